@@ -1,0 +1,20 @@
+"""fibrepro: a literate replication of Cong Zhang's thesis *Modeling of Flexible Fiber
+Motion and Prediction of Material Properties* (Baylor University).
+
+Subpackages
+-----------
+micromechanics
+    Unidirectional lamina stiffness (Tandon-Weng, Mori-Tanaka from tensors), wavy-fiber
+    constants (Hsiao-Daniel) and the tensor algebra they need (Voigt/Mandel, rotation).
+figures
+    One module per thesis figure: ``compute`` builds the artifact, ``render`` draws it.
+"""
+
+from importlib.metadata import PackageNotFoundError, version
+
+try:
+    __version__ = version("fibrepro")
+except PackageNotFoundError:  # running from a source tree that was never installed
+    __version__ = "0.0.0+unknown"
+
+__all__ = ["__version__"]

@@ -1,0 +1,151 @@
+"""Configuration: load, merge and validate ``config/*.yaml`` before any computation.
+
+The schema (``fibrepro/schema/config.schema.yaml``) states every field's type and accepted
+range; :func:`validate_config` reports *all* violations at once, each as
+``<field path>: <what is wrong> (accepted: <range>)``, so that a user who mistypes a value
+learns which field and which range without reading a traceback.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+from collections.abc import Iterator, Mapping
+from importlib.resources import files
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+SCHEMA_FILE = "config.schema.yaml"
+
+
+class ConfigError(ValueError):
+    """A configuration value is missing, unknown, of the wrong type or out of range."""
+
+
+def load_schema() -> dict[str, Any]:
+    """The JSON schema shipped with the package."""
+    text = files("fibrepro").joinpath("schema", SCHEMA_FILE).read_text(encoding="utf-8")
+    return yaml.safe_load(text)
+
+
+def load_config(*paths: str | Path) -> dict[str, Any]:
+    """Read YAML files and merge them left to right (later files override earlier ones)."""
+    merged: dict[str, Any] = {}
+    for path in paths:
+        try:
+            with open(path, encoding="utf-8") as handle:
+                data = yaml.safe_load(handle) or {}
+        except FileNotFoundError as err:
+            raise ConfigError(f"config file not found: {path}") from err
+        except yaml.YAMLError as err:
+            raise ConfigError(f"config file {path} is not valid YAML: {err}") from err
+        if not isinstance(data, dict):
+            raise ConfigError(f"config file {path} must hold a mapping, not {type(data).__name__}")
+        merged = deep_merge(merged, data)
+    return merged
+
+
+def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
+    """Recursive dictionary update, as Snakemake applies ``--configfile`` over ``configfile:``."""
+    out = copy.deepcopy(dict(base))
+    for key, value in override.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def _field(path: Iterator[Any] | list[Any]) -> str:
+    parts = [str(p) for p in path]
+    return ".".join(parts) if parts else "<top level>"
+
+
+def _accepted(schema: Mapping[str, Any]) -> str:
+    """Human-readable range of a schema node: type, bounds, enumerations."""
+    bits: list[str] = []
+    if "type" in schema:
+        bits.append(str(schema["type"]))
+    lo = (
+        f"> {schema['exclusiveMinimum']}"
+        if "exclusiveMinimum" in schema
+        else (f">= {schema['minimum']}" if "minimum" in schema else None)
+    )
+    hi = (
+        f"< {schema['exclusiveMaximum']}"
+        if "exclusiveMaximum" in schema
+        else (f"<= {schema['maximum']}" if "maximum" in schema else None)
+    )
+    bits += [b for b in (lo, hi) if b]
+    if "enum" in schema:
+        bits.append("one of " + ", ".join(map(repr, schema["enum"])))
+    if "minLength" in schema:
+        bits.append(f"of at least {schema['minLength']} character(s)")
+    if "properties" in schema:
+        bits.append("keys: " + ", ".join(schema["properties"]))
+    return " ".join(bits) if bits else "see the schema"
+
+
+def _schema_errors(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[str]:
+    validator = jsonschema.Draft202012Validator(schema)
+    messages = []
+    for err in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path))):
+        node = err.schema if isinstance(err.schema, Mapping) else {}
+        field = _field(list(err.absolute_path))
+        if err.validator == "additionalProperties":
+            unknown = sorted(set(err.instance) - set(node.get("properties", {})))
+            messages.append(
+                f"{field}: unknown key(s) {', '.join(map(repr, unknown))} "
+                f"(accepted keys: {', '.join(node.get('properties', {}))})"
+            )
+        elif err.validator == "required":
+            messages.append(f"{field}: {err.message} (accepted: {_accepted(node)})")
+        else:
+            messages.append(f"{field}: {err.instance!r} is invalid: {err.message} "
+                            f"(accepted: {_accepted(node)})")
+    return messages
+
+
+def _non_finite(node: Any, path: list[Any]) -> Iterator[str]:
+    if isinstance(node, Mapping):
+        for key, value in node.items():
+            yield from _non_finite(value, [*path, key])
+    elif isinstance(node, list):
+        for i, value in enumerate(node):
+            yield from _non_finite(value, [*path, i])
+    elif isinstance(node, float) and not math.isfinite(node):
+        yield f"{_field(path)}: {node!r} is not a finite number"
+
+
+def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    for section in ("fig_4_7", "fig_4_8"):
+        for name, grid in (config.get(section) or {}).items():
+            if isinstance(grid, Mapping) and {"start", "stop"} <= grid.keys():
+                start, stop = grid["start"], grid["stop"]
+                if isinstance(start, int | float) and isinstance(stop, int | float):
+                    if not start < stop:
+                        yield (f"{section}.{name}.stop: {stop!r} is invalid: start ({start}) "
+                               "must be smaller than stop")
+
+
+def validate_config(config: Mapping[str, Any]) -> None:
+    """Check a merged configuration; raise :class:`ConfigError` listing every problem."""
+    if not isinstance(config, Mapping):
+        raise ConfigError(f"configuration must be a mapping, not {type(config).__name__}")
+    problems = list(_non_finite(config, []))
+    problems += _schema_errors(config, load_schema())
+    if not problems:  # cross-field checks assume the types are right
+        problems += list(_grid_errors(config))
+    if problems:
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
+
+
+def section_hash(section: Any) -> str:
+    """SHA-256 of a configuration section in canonical JSON (sorted keys)."""
+    blob = json.dumps(section, sort_keys=True, separators=(",", ":")).encode()
+    return hashlib.sha256(blob).hexdigest()

@@ -1,0 +1,115 @@
+"""The configuration is validated before any computation, with errors naming the field."""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import pytest
+
+from fibrepro.config import ConfigError, deep_merge, load_config, validate_config
+
+
+def test_shipped_configs_are_valid(thesis_config, ci_config):
+    validate_config(thesis_config)
+    validate_config(ci_config)
+
+
+def test_ci_profile_only_overrides_grids(thesis_config, ci_config):
+    assert ci_config["materials"] == thesis_config["materials"]
+    assert ci_config["fig_4_8"]["aspect_ratio"] == thesis_config["fig_4_8"]["aspect_ratio"]
+    assert ci_config["fig_4_7"]["aspect_ratio"]["num"] < thesis_config["fig_4_7"][
+        "aspect_ratio"]["num"]
+
+
+def _set(config: dict, path: str, value) -> dict:
+    out = copy.deepcopy(config)
+    *parents, leaf = path.split(".")
+    node = out
+    for key in parents:
+        node = node[key]
+    if value is _DELETE:
+        del node[leaf]
+    else:
+        node[leaf] = value
+    return out
+
+
+_DELETE = object()
+
+# (field, bad value, words the message must contain besides the field path)
+BAD = [
+    ("materials.Vf", 0.0, "> 0"),
+    ("materials.Vf", 1.0, "< 1"),
+    ("materials.Vf", -0.2, "> 0"),
+    ("materials.Vf", "0.03", "not of type 'number'"),
+    ("materials.Vf", math.nan, "not a finite number"),
+    ("materials.nu_m", 0.5, "< 0.5"),
+    ("materials.nu_m", -1.0, "> -1"),
+    ("materials.nu_f", 0.7, "< 0.5"),
+    ("materials.nu_f", True, "not of type 'number'"),
+    ("materials.Em", 0.0, "> 0"),
+    ("materials.Em", -3.0, "> 0"),
+    ("materials.Em", math.inf, "not a finite number"),
+    ("materials.Ef_over_Em", 0, "> 0"),
+    ("materials.Ef_over_Em", None, "not of type 'number'"),
+    ("materials.Vf", _DELETE, "required"),
+    ("materials.colour", "blue", "unknown key"),
+    ("fig_4_7.aspect_ratio.start", 1.0, "> 1"),
+    ("fig_4_7.aspect_ratio.start", 0.5, "> 1"),
+    ("fig_4_7.aspect_ratio.num", 1, ">= 2"),
+    ("fig_4_7.aspect_ratio.num", 10.5, "not of type 'integer'"),
+    ("fig_4_7.aspect_ratio.stop", 1.05, "smaller than stop"),
+    ("fig_4_7.aspect_ratio", [1.1, 10], "not of type 'object'"),
+    ("fig_4_8.aspect_ratio", 1.0, "> 1"),
+    ("fig_4_8.A_over_L.start", -0.1, ">= 0"),
+    ("fig_4_8.A_over_L.stop", 0.0, "smaller than stop"),
+    ("fig_4_8.A_over_L", _DELETE, "required"),
+    ("fig_4_8.extra", 1, "unknown key"),
+    ("results", "", "at least 1 character"),
+    ("results", 3, "not of type 'string'"),
+    ("fig_4_9", {}, "unknown key"),
+]
+
+
+@pytest.mark.parametrize(("field", "value", "words"), BAD,
+                         ids=[f"{f}={v!r}" for f, v, _ in BAD])
+def test_bad_value_is_reported_with_field_and_range(thesis_config, field, value, words):
+    bad = _set(thesis_config, field, value)
+    with pytest.raises(ConfigError) as info:
+        validate_config(bad)
+    message = str(info.value)
+    parent = field.rsplit(".", 1)[0] if value is _DELETE or words == "unknown key" else field
+    assert parent in message, message
+    assert words in message, message
+
+
+def test_all_problems_are_reported_at_once(thesis_config):
+    bad = _set(_set(thesis_config, "materials.Vf", 2.0), "materials.nu_m", 0.9)
+    message = str(pytest.raises(ConfigError, validate_config, bad).value)
+    assert "materials.Vf" in message and "materials.nu_m" in message
+
+
+def test_non_mapping_config_is_rejected():
+    with pytest.raises(ConfigError, match="mapping"):
+        validate_config([1, 2])  # type: ignore[arg-type]
+
+
+def test_load_config_errors_name_the_file(tmp_path):
+    with pytest.raises(ConfigError, match="not found"):
+        load_config(tmp_path / "missing.yaml")
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("materials: [1, 2\n")
+    with pytest.raises(ConfigError, match="broken.yaml"):
+        load_config(broken)
+    scalar = tmp_path / "scalar.yaml"
+    scalar.write_text("3\n")
+    with pytest.raises(ConfigError, match="mapping"):
+        load_config(scalar)
+
+
+def test_deep_merge_is_recursive_and_pure():
+    base = {"a": {"b": 1, "c": 2}, "d": 3}
+    merged = deep_merge(base, {"a": {"c": 20}, "e": 5})
+    assert merged == {"a": {"b": 1, "c": 20}, "d": 3, "e": 5}
+    assert base == {"a": {"b": 1, "c": 2}, "d": 3}
