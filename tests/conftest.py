@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -11,6 +13,8 @@ from hypothesis import settings
 from fibrepro.config import load_config
 
 ROOT = Path(__file__).resolve().parent.parent
+#: the figures the CI profile builds
+FIGURES = ["fig_4_7", "fig_4_8"]
 
 settings.register_profile("fibrepro", deadline=None, max_examples=60)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "fibrepro"))
@@ -29,3 +33,22 @@ def thesis_config() -> dict:
 @pytest.fixture()
 def ci_config() -> dict:
     return load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
+
+
+def snakemake(workdir: Path, *args: str, extra_config: Path | None = None
+              ) -> subprocess.CompletedProcess:
+    """Run the workflow on the CI profile (plus ``extra_config``) in ``workdir``."""
+    exe = Path(sys.executable).with_name("snakemake")
+    configs = [str(ROOT / "config" / "ci.yaml")] + ([str(extra_config)] if extra_config else [])
+    cmd = [str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(workdir),
+           "--cores", "2", *args, "--configfile", *configs]
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
+
+
+@pytest.fixture(scope="session")
+def build(tmp_path_factory) -> Path:
+    workdir = tmp_path_factory.mktemp("ci_build")
+    run = snakemake(workdir)
+    assert run.returncode == 0, run.stderr[-4000:]
+    return workdir

@@ -79,7 +79,7 @@ def test_missing_truncated_and_foreign_files_are_named(tmp_path):
         read_dataset(truncated)
     garbage = tmp_path / "garbage.nc"
     garbage.write_text("not a netCDF file")
-    with pytest.raises(ArtifactError, match="garbage.nc"):
+    with pytest.raises(ArtifactError, match=r"garbage\.nc"):
         read_dataset(garbage)
     plain = tmp_path / "plain.nc"
     xr.Dataset({"y": ("x", np.zeros(3))}).to_netcdf(plain)

@@ -86,7 +86,9 @@ def test_bad_value_is_reported_with_field_and_range(thesis_config, field, value,
 
 def test_all_problems_are_reported_at_once(thesis_config):
     bad = _set(_set(thesis_config, "materials.Vf", 2.0), "materials.nu_m", 0.9)
-    message = str(pytest.raises(ConfigError, validate_config, bad).value)
+    with pytest.raises(ConfigError) as info:
+        validate_config(bad)
+    message = str(info.value)
     assert "materials.Vf" in message and "materials.nu_m" in message
 
 
@@ -100,7 +102,7 @@ def test_load_config_errors_name_the_file(tmp_path):
         load_config(tmp_path / "missing.yaml")
     broken = tmp_path / "broken.yaml"
     broken.write_text("materials: [1, 2\n")
-    with pytest.raises(ConfigError, match="broken.yaml"):
+    with pytest.raises(ConfigError, match=r"broken\.yaml"):
         load_config(broken)
     scalar = tmp_path / "scalar.yaml"
     scalar.write_text("3\n")

@@ -1,0 +1,40 @@
+# fibrepro: rebuild every computational figure of the thesis and the book.
+#
+#   snakemake --cores 2                 everything (figures + book)
+#   snakemake --cores 2 fig_4_7         one figure
+#   snakemake --profile workflow/profiles/ci     the small CI profile
+#
+# The rules only wire files; the work is done by the fibrepro package.
+import sys
+from pathlib import Path
+
+from fibrepro.config import ConfigError, validate_config
+
+configfile: Path(workflow.basedir) / "config" / "config.yaml"
+
+try:
+    validate_config(config)
+except ConfigError as err:
+    sys.stderr.write(f"fibrepro: {err}\n")
+    sys.exit(1)
+
+RESULTS = config["results"]
+ROOT = Path(workflow.basedir)
+FIGURES = ["fig_4_7", "fig_4_8"]
+IMAGE_FORMATS = ["png", "svg"]
+
+
+def figure_files(name):
+    return expand(f"{RESULTS}/{name}/{name}.{{ext}}", ext=IMAGE_FORMATS)
+
+
+include: "workflow/rules/micromechanics.smk"
+include: "workflow/rules/render.smk"
+include: "workflow/rules/book.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        [figure_files(name) for name in FIGURES],
+        f"{RESULTS}/book/_build/html/index.html",

@@ -1,0 +1,48 @@
+"""Shared pieces of the figure modules: claims, grids, plot style."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+
+Verdict = Literal["holds", "does not hold", "holds only for the thesis variant", "undecided"]
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One claim of the thesis about a figure and what the artifact shows.
+
+    ``claim`` paraphrases the thesis (with its section), ``measured`` states the numbers
+    the verdict rests on, ``criterion`` the threshold used to decide.
+    """
+
+    claim: str
+    measured: str
+    criterion: str
+    verdict: Verdict
+
+
+def log_grid(spec: Mapping[str, Any]) -> np.ndarray:
+    """``num`` points from ``start`` to ``stop``, evenly spaced in log10."""
+    return np.geomspace(float(spec["start"]), float(spec["stop"]), int(spec["num"]))
+
+
+def linear_grid(spec: Mapping[str, Any]) -> np.ndarray:
+    """``num`` points from ``start`` to ``stop``, evenly spaced."""
+    return np.linspace(float(spec["start"]), float(spec["stop"]), int(spec["num"]))
+
+
+def save(fig: Any, paths: list[str]) -> None:
+    """Save a matplotlib figure to every path (format from the suffix), reproducibly."""
+    for path in paths:
+        # fixed metadata: no creation date, so reruns give identical files
+        meta = {"Date": None} if str(path).endswith(".svg") else {"Software": None}
+        fig.savefig(path, dpi=150, bbox_inches="tight", metadata=meta)
+
+
+def subsample(n: int, target: int = 15) -> slice:
+    """A slice picking about ``target`` of ``n`` points, for marker overlays."""
+    return slice(None, None, max(1, n // target))

@@ -1,0 +1,150 @@
+"""Thesis Fig. 4.8: Hsiao-Daniel constants of a wavy aligned lamina against waviness A/L.
+
+The straight-fibre lamina comes from Tandon-Weng (Eqs. 2.106-2.117); Hsiao and Daniel's
+slice average (Eqs. 4.8-4.9, alpha = 2 pi A/L) gives the wavy lamina in the frame x'
+(end-to-end direction), y' (normal to the plane of the wave), z' (in the plane of the
+wave). The thesis's E11, E22 and nu12 are E_x', E_y' and nu_x'y'. The artifact also holds
+the same constants from a direct numerical average of the rotated compliance over one
+wavelength, the independent check of the closed form.
+
+The thesis (Sec. 4.4.1) says E11 falls quickly as the waviness grows, E22 is hardly
+affected, and nu12 first falls and then rises.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from fibrepro.figures.common import Finding, linear_grid, save, subsample
+from fibrepro.figures.fig_4_7 import _materials
+from fibrepro.micromechanics import (
+    hsiao_daniel_constants,
+    orthotropic_constants,
+    tandon_weng_constants,
+    transversely_isotropic_compliance,
+    wavy_compliance_numerical,
+)
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_4_8"
+SECTIONS = ("materials", "fig_4_8")
+TITLE = "Hsiao-Daniel constants against fibre waviness"
+
+#: "hardly influenced", read against the fall of E11 that the same sentence describes:
+#: relative variation below this fraction of E11's relative variation
+HARDLY_CHANGES = 0.1
+#: "decreases rapidly": E11 loses at least this fraction by A/L = RAPID_AT
+RAPID_LOSS, RAPID_AT = 0.25, 0.05
+
+#: the wavy-lamina constants in the artifact: variable -> (attribute, long name)
+CONSTANTS = {
+    "E11_over_Em": ("E_x", "modulus along the end-to-end direction E_x' / Em"),
+    "E22_over_Em": ("E_y", "modulus normal to the plane of the wave E_y' / Em"),
+    "E33_over_Em": ("E_z", "modulus in the plane of the wave, across the fibre E_z' / Em"),
+    "nu12": ("nu_xy", "Poisson ratio nu_x'y'"),
+    "nu13": ("nu_xz", "Poisson ratio nu_x'z'"),
+    "G13_over_Em": ("G_xz", "shear modulus G_x'z' / Em"),
+}
+MODULI = {"E11_over_Em", "E22_over_Em", "E33_over_Em", "G13_over_Em"}
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """The data behind Fig. 4.8 on the configured waviness grid."""
+    mat = _materials(config)
+    section = config["fig_4_8"]
+    a_over_l = linear_grid(section["A_over_L"])
+    lamina = tandon_weng_constants(ar=float(section["aspect_ratio"]), **mat)
+    S = transversely_isotropic_compliance(lamina)
+    closed = [hsiao_daniel_constants(S, w) for w in a_over_l]
+    numeric = [orthotropic_constants(wavy_compliance_numerical(S, w)) for w in a_over_l]
+    Em = mat["Em"]
+    data = {}
+    for name, (attr, long_name) in CONSTANTS.items():
+        scale = 1.0 / Em if name in MODULI else 1.0
+        for prefix, rows, how in (("", closed, "Hsiao-Daniel closed form"),
+                                  ("num_", numeric, "numerical average over one wavelength")):
+            data[prefix + name] = ("A_over_L",
+                                   np.array([getattr(r, attr) * scale for r in rows]),
+                                   {"long_name": f"{long_name} ({how})", "units": "1"})
+    ds = xr.Dataset(
+        data,
+        coords={
+            "A_over_L": ("A_over_L", a_over_l,
+                         {"long_name": "waviness: amplitude / wavelength A/L", "units": "1"}),
+            "alpha": ("A_over_L", 2 * np.pi * a_over_l,
+                      {"long_name": "waviness alpha = 2 pi A/L (Eq. 4.2)", "units": "1"}),
+        },
+        attrs={
+            "title": f"Thesis Fig. 4.8: {TITLE}",
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               method="closed form; check by adaptive quadrature"),
+        },
+    )
+    return ds
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Three panels: E11/Em, E22/Em and nu12 against A/L."""
+    import matplotlib.pyplot as plt
+
+    x = ds["A_over_L"].values
+    every = subsample(x.size)
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), layout="constrained")
+    panels = [("E11_over_Em", r"$E_{11}/E_m$"), ("E22_over_Em", r"$E_{22}/E_m$"),
+              ("nu12", r"$\nu_{12}$")]
+    for ax, (name, label) in zip(axes, panels, strict=True):
+        ax.plot(x, ds[name], color="C0", label="Hsiao-Daniel")
+        ax.plot(x[every], ds["num_" + name].values[every], "o", mfc="none", color="C1",
+                label="numerical slice average")
+        ax.set_xlabel(r"waviness $A/L$")
+        ax.set_ylabel(label)
+    axes[1].plot(x, ds["E33_over_Em"], color="C2", ls="--", label=r"$E_{33}/E_m$ (in-plane)")
+    for ax in axes:
+        ax.legend(fontsize=8, frameon=False)
+    fig.suptitle(f"Fig. 4.8 replicated: {TITLE}", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """Measure the thesis's three statements about Fig. 4.8 on the artifact."""
+    x = ds["A_over_L"].values
+    e11 = ds["E11_over_Em"].values
+    e22 = ds["E22_over_Em"].values
+    nu12 = ds["nu12"].values
+    falling = bool(np.all(np.diff(e11) < 0))
+    loss = 1.0 - float(np.interp(RAPID_AT, x, e11)) / e11[0]
+    e11_range = float((e11.max() - e11.min()) / e11.min())
+    e22_range = float((e22.max() - e22.min()) / e22.min())
+    i_min = int(np.argmin(nu12))
+    interior_min = 0 < i_min < x.size - 1
+    nu_text = (f"nu12 is {nu12[0]:.4f} at A/L = 0, has its minimum {nu12[i_min]:.4f} at "
+               f"A/L = {x[i_min]:.3g}, and is {nu12[-1]:.4f} at A/L = {x[-1]:.3g}.")
+    return [
+        Finding(
+            claim="E11 decreases rapidly as the fibre waviness grows (Sec. 4.4.1).",
+            measured=(f"E11/Em falls monotonically: {falling}; it loses {loss:.1%} of its "
+                      f"straight-fibre value by A/L = {RAPID_AT}."),
+            criterion=f"monotonic fall and a loss of at least {RAPID_LOSS:.0%} by "
+                      f"A/L = {RAPID_AT}",
+            verdict="holds" if falling and loss >= RAPID_LOSS else "does not hold",
+        ),
+        Finding(
+            claim="E22 is hardly influenced by the waviness (Sec. 4.4.1).",
+            measured=(f"E22/Em varies by {e22_range:.2g} (relative) over the plotted range, "
+                      f"against {e11_range:.0%} for E11/Em."),
+            criterion=(f"relative variation below {HARDLY_CHANGES:g} times that of E11, the "
+                       "contrast the thesis draws"),
+            verdict="holds" if e22_range < HARDLY_CHANGES * e11_range else "does not hold",
+        ),
+        Finding(
+            claim="nu12 first decreases and then increases with the waviness (Sec. 4.4.1).",
+            measured=nu_text,
+            criterion="a minimum strictly inside the plotted range",
+            verdict="holds" if interior_min else "does not hold",
+        ),
+    ]

@@ -1,0 +1,93 @@
+"""End to end: Snakemake on the CI profile builds artifacts, figures and the book.
+
+One Snakemake run (session fixture) in a temporary working directory serves every test
+here; each test then inspects what a user would look at.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+
+import pytest
+
+from fibrepro.artifacts import read_dataset
+from tests.conftest import FIGURES, snakemake
+
+pytestmark = pytest.mark.workflow
+
+
+def test_every_figure_has_artifact_and_images(build):
+    for name in FIGURES:
+        folder = build / "results" / name
+        for suffix in (".nc", ".png", ".svg"):
+            path = folder / f"{name}{suffix}"
+            assert path.is_file() and path.stat().st_size > 1000, path
+
+
+def test_artifacts_carry_provenance_and_units(build, ci_config):
+    for name in FIGURES:
+        ds = read_dataset(build / "results" / name / f"{name}.nc")
+        assert ds.attrs["fibrepro_version"]
+        assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?|unknown", ds.attrs["git_commit"])
+        recorded = json.loads(ds.attrs["config"])
+        assert recorded["materials"] == ci_config["materials"]
+        assert recorded[name] == ci_config[name]
+        for var in ds.variables.values():
+            assert var.attrs["units"] and var.attrs["long_name"]
+
+
+def test_rerun_has_nothing_to_do(build):
+    run = snakemake(build, "--dry-run")
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert "Nothing to be done" in run.stdout + run.stderr
+
+
+def test_book_pages_show_their_figures(build):
+    html = build / "results" / "book" / "_build" / "html"
+    for name in FIGURES:
+        page = (html / f"{name}.html").read_text(encoding="utf-8")
+        images = re.findall(r'<img[^>]+src="([^"]+)"', page)
+        assert any(name in src and src.endswith(".png") for src in images), images
+        for src in images:
+            assert (html / src).is_file() and (html / src).stat().st_size > 1000, src
+        # parameters come from the artifact, verdicts from the findings
+        assert "materials.Ef_over_Em" in page and "chosen" in page
+        assert re.search(r"<strong>(holds|does not hold)</strong>", page)
+    assert (html / "errata.html").is_file()
+    assert "Eshelby" in (html / "errata.html").read_text(encoding="utf-8")
+
+
+def test_book_needs_no_network(build):
+    html = build / "results" / "book" / "_build" / "html"
+    assert (html / "mathjax" / "tex-chtml.js").is_file()
+    remote = re.compile(r'<(?:script|link|img)[^>]+(?:src|href)="(?:https?:)?//', re.I)
+    for page in html.glob("*.html"):
+        text = page.read_text(encoding="utf-8")
+        assert not remote.search(text), (page.name, remote.search(text).group(0))
+        if 'class="math' in text:  # every page with math loads the local MathJax
+            assert 'src="_static/../mathjax/tex-chtml.js' in text, page.name
+    for name in FIGURES:
+        assert 'class="math' in (html / f"{name}.html").read_text(encoding="utf-8")
+
+
+def test_bad_config_stops_before_any_work(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("materials:\n  Vf: 1.5\n")
+    run = snakemake(tmp_path, extra_config=bad)
+    assert run.returncode != 0
+    assert "materials.Vf" in run.stderr and "< 1" in run.stderr
+    assert "Traceback" not in run.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_changing_a_parameter_reruns_only_what_depends_on_it(build, tmp_path):
+    work = tmp_path / "w"
+    shutil.copytree(build, work, symlinks=True)
+    override = tmp_path / "override.yaml"
+    override.write_text("fig_4_8:\n  aspect_ratio: 50.0\n")
+    run = snakemake(work, "--dry-run", extra_config=override)
+    assert run.returncode == 0, run.stderr[-2000:]
+    out = run.stdout
+    assert "fig_4_8_artifact" in out and "fig_4_7_artifact" not in out, out

@@ -1,0 +1,23 @@
+# The Jupyter Book (1.x, offline): stage sources + figures + artifact-derived tables, build.
+
+BOOK_SOURCES = sorted(
+    str(p) for p in (ROOT / "book").rglob("*") if p.is_file() and "_build" not in p.parts
+)
+
+
+rule book:
+    input:
+        sources=BOOK_SOURCES,
+        figures=[figure_files(name) for name in FIGURES],
+        artifacts=[f"{RESULTS}/{name}/{name}.nc" for name in FIGURES],
+    output:
+        f"{RESULTS}/book/_build/html/index.html",
+    params:
+        src=f"{RESULTS}/book/src",
+        out=f"{RESULTS}/book",
+        book=ROOT / "book",
+        results=RESULTS,
+    log:
+        f"{RESULTS}/book/build.log",
+    script:
+        "../scripts/build_book.py"
