@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from fibrepro.config import ConfigError, validate_config
+from fibrepro.sources import source_files
 
 configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
@@ -26,6 +27,11 @@ IMAGE_FORMATS = ["png", "svg"]
 
 def figure_files(name):
     return expand(f"{RESULTS}/{name}/{name}.{{ext}}", ext=IMAGE_FORMATS)
+
+
+def figure_code(name):
+    """The package modules behind a figure: editing one reruns that figure only."""
+    return source_files(f"fibrepro.figures.{name}")
 
 
 include: "workflow/rules/micromechanics.smk"

@@ -35,15 +35,18 @@ def ci_config() -> dict:
     return load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
 
 
-def snakemake(workdir: Path, *args: str, extra_config: Path | None = None
+def snakemake(workdir: Path, *args: str, extra_config: Path | None = None,
+              snakefile: Path = ROOT / "Snakefile", env: dict[str, str] | None = None
               ) -> subprocess.CompletedProcess:
     """Run the workflow on the CI profile (plus ``extra_config``) in ``workdir``."""
     exe = Path(sys.executable).with_name("snakemake")
     configs = [str(ROOT / "config" / "ci.yaml")] + ([str(extra_config)] if extra_config else [])
-    cmd = [str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(workdir),
+    cmd = [str(exe), "-s", str(snakefile), "--directory", str(workdir),
            "--cores", "2", *args, "--configfile", *configs]
-    env = {**os.environ, "MPLBACKEND": "Agg"}
-    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
+    env = {**os.environ, "MPLBACKEND": "Agg", **(env or {})}
+    workdir.mkdir(parents=True, exist_ok=True)
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900,
+                          cwd=workdir)
 
 
 @pytest.fixture(scope="session")

@@ -175,7 +175,9 @@ def test_orbit_constant_is_thesis_eq_2_9(p, ae):
     alpha = np.arccos(p[1])
     gamma = np.arctan2(p[0], p[2])
     c_thesis = np.tan(alpha) * np.sqrt(np.cos(gamma) ** 2 + np.sin(gamma) ** 2 / ae**2)
-    assert orbit_constant(p, ae) == pytest.approx(abs(c_thesis), rel=1e-9)
+    # arccos loses precision near the axis (alpha ~ sqrt(eps) ~ 1.5e-8 is unresolved), so
+    # the literal Eq. 2.9 is compared with an absolute floor of 1e-7
+    assert orbit_constant(p, ae) == pytest.approx(abs(c_thesis), rel=1e-9, abs=1e-7)
     assert orbit_constant(-p, ae) == orbit_constant(p, ae)
 
 

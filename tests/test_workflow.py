@@ -7,13 +7,16 @@ here; each test then inspects what a user would look at.
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
+import subprocess
+import sys
 
 import pytest
 
 from fibrepro.artifacts import read_dataset
-from tests.conftest import FIGURES, snakemake
+from tests.conftest import FIGURES, ROOT, snakemake
 
 pytestmark = pytest.mark.workflow
 
@@ -91,3 +94,31 @@ def test_changing_a_parameter_reruns_only_what_depends_on_it(build, tmp_path):
     assert run.returncode == 0, run.stderr[-2000:]
     out = run.stdout
     assert "fig_4_8_artifact" in out and "fig_4_7_artifact" not in out, out
+
+
+def test_editing_a_figure_module_reruns_that_figure_only(tmp_path):
+    """Figure code lives in the package; the rules list it as input (fibrepro.sources).
+
+    A copy of the tracked tree is built, one figure module of the copy is edited, and a
+    dry run must schedule that figure (and the book) but not the other figure.
+    """
+    tree = tmp_path / "tree"
+    files = subprocess.run(["git", "-C", str(ROOT), "ls-files"], capture_output=True,
+                           text=True, check=True).stdout.split()
+    for name in files:
+        (tree / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, tree / name)
+    env = {"PYTHONPATH": str(tree)}  # the copy's fibrepro shadows the installed one
+    probe = subprocess.run(
+        [sys.executable, "-c", "import fibrepro.sources as s, fibrepro.figures.fig_4_8 as f;"
+         "print(s.__file__); print(f.__file__)"],
+        capture_output=True, text=True, check=True, env={**os.environ, **env}, cwd=tmp_path)
+    assert all(line.startswith(str(tree)) for line in probe.stdout.split()), probe.stdout
+    work = tmp_path / "work"
+    run = snakemake(work, snakefile=tree / "Snakefile", env=env)
+    assert run.returncode == 0, run.stderr[-3000:]
+    module = tree / "fibrepro" / "figures" / "fig_4_8.py"
+    module.write_text(module.read_text(encoding="utf-8") + "\n# an edit\n", encoding="utf-8")
+    run = snakemake(work, "--dry-run", snakefile=tree / "Snakefile", env=env)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "fig_4_8_artifact" in run.stdout and "fig_4_7_artifact" not in run.stdout, run.stdout

@@ -25,6 +25,18 @@ class Finding:
     verdict: Verdict
 
 
+def materials(config: Mapping[str, Any]) -> dict[str, float]:
+    """Phase properties of the ``materials`` section, as keyword arguments of the models."""
+    m = config["materials"]
+    return {
+        "Em": float(m["Em"]),
+        "Ef": float(m["Ef_over_Em"]) * float(m["Em"]),
+        "nu_f": float(m["nu_f"]),
+        "nu_m": float(m["nu_m"]),
+        "Vf": float(m["Vf"]),
+    }
+
+
 def log_grid(spec: Mapping[str, Any]) -> np.ndarray:
     """``num`` points from ``start`` to ``stop``, evenly spaced in log10."""
     return np.geomspace(float(spec["start"]), float(spec["stop"]), int(spec["num"]))

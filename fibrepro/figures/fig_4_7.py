@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.figures.common import Finding, log_grid, save, subsample
+from fibrepro.figures.common import Finding, log_grid, materials, save, subsample
 from fibrepro.micromechanics import (
     mori_tanaka_constants,
     tandon_weng_constants,
@@ -36,20 +36,9 @@ PLATEAU_FRACTION = 0.95
 LONG_FIBRE_AR = 1.0e6
 
 
-def _materials(config: Mapping[str, Any]) -> dict[str, float]:
-    m = config["materials"]
-    return {
-        "Em": float(m["Em"]),
-        "Ef": float(m["Ef_over_Em"]) * float(m["Em"]),
-        "nu_f": float(m["nu_f"]),
-        "nu_m": float(m["nu_m"]),
-        "Vf": float(m["Vf"]),
-    }
-
-
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
     """The data behind Fig. 4.7 on the configured aspect-ratio grid."""
-    mat = _materials(config)
+    mat = materials(config)
     ar = log_grid(config["fig_4_7"]["aspect_ratio"])
     tw = [tandon_weng_constants(ar=a, **mat) for a in ar]
     listing = [tandon_weng_constants(ar=a, nu12_form="thesis_listing", **mat) for a in ar]
@@ -115,6 +104,9 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
                     label="long-fibre limit")
     axes[2].plot(ar, ds["nu12_thesis_listing"], color="C3", ls="--",
                  label=r"App. B listing ($\nu_f$ for $V_f$)")
+    # the listing's nu12 has a pole at small aspect ratio: keep the axis on the physics
+    nu = ds["nu12"].values
+    axes[2].set_ylim(nu.min() - 0.1, nu.max() + 0.1)
     for ax in (axes[0], axes[2]):
         ax.legend(fontsize=8, frameon=False)
     fig.suptitle(f"Fig. 4.7 replicated: {TITLE}", fontsize=10)
@@ -137,7 +129,12 @@ def findings(ds: xr.Dataset) -> list[Finding]:
     e11_range = _relative_range(e11)
     e22_range = _relative_range(ds["E22_over_Em"].values)
     nu_range = _relative_range(ds["nu12"].values)
-    nu_listing_range = _relative_range(ds["nu12_thesis_listing"].values)
+    listing = ds["nu12_thesis_listing"].values
+    nu12 = ds["nu12"].values
+    i_pole = int(np.argmax(np.abs(listing)))
+    has_pole = bool(np.abs(listing[i_pole]) > 1.0)  # |nu12| <= 1/2 for any admissible solid
+    beyond = ar > (ar[i_pole] * 2 if has_pole else ar[0])
+    listing_error = float(np.max(np.abs(listing[beyond] / nu12[beyond] - 1)))
     return [
         Finding(
             claim="E11 increases with the aspect ratio and then levels off (Sec. 4.4.1).",
@@ -159,9 +156,14 @@ def findings(ds: xr.Dataset) -> list[Finding]:
         ),
         Finding(
             claim="nu12 hardly changes with the aspect ratio (Sec. 4.4.1).",
-            measured=(f"nu12 varies by {nu_range:.2%} (Tucker-Liang form), by "
-                      f"{nu_listing_range:.2%} as the Appendix B listing computes it, "
-                      f"against {e11_range:.0%} for E11/Em."),
+            measured=(f"nu12 varies by {nu_range:.2%} (Tucker-Liang form, which equals "
+                      f"Mori-Tanaka), against {e11_range:.0%} for E11/Em. As the Appendix B "
+                      "listing computes it, nu12 "
+                      + (f"has a pole near a_r = {ar[i_pole]:.3g} (|nu12| reaches "
+                         f"{abs(listing[i_pole]):.3g}); above a_r = {2 * ar[i_pole]:.3g} "
+                         if has_pole else "")
+                      + f"it differs from the Tucker-Liang form by up to "
+                        f"{listing_error:.2%}."),
             criterion=(f"relative variation below {HARDLY_CHANGES:g} times that of E11, the "
                        "contrast the thesis draws"),
             verdict="holds" if nu_range < HARDLY_CHANGES * e11_range else "does not hold",

@@ -19,8 +19,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.figures.common import Finding, linear_grid, save, subsample
-from fibrepro.figures.fig_4_7 import _materials
+from fibrepro.figures.common import Finding, linear_grid, materials, save, subsample
 from fibrepro.micromechanics import (
     hsiao_daniel_constants,
     orthotropic_constants,
@@ -37,8 +36,9 @@ TITLE = "Hsiao-Daniel constants against fibre waviness"
 #: "hardly influenced", read against the fall of E11 that the same sentence describes:
 #: relative variation below this fraction of E11's relative variation
 HARDLY_CHANGES = 0.1
-#: "decreases rapidly": E11 loses at least this fraction by A/L = RAPID_AT
-RAPID_LOSS, RAPID_AT = 0.25, 0.05
+#: "decreases rapidly" is read as: half of the stiffening E11 - Em that straight fibres give
+#: is lost before the waviness reaches A/L = RAPID_AT (a largest fibre tilt of 32 degrees)
+RAPID_LOSS, RAPID_AT = 0.5, 0.1
 
 #: the wavy-lamina constants in the artifact: variable -> (attribute, long name)
 CONSTANTS = {
@@ -54,7 +54,7 @@ MODULI = {"E11_over_Em", "E22_over_Em", "E33_over_Em", "G13_over_Em"}
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
     """The data behind Fig. 4.8 on the configured waviness grid."""
-    mat = _materials(config)
+    mat = materials(config)
     section = config["fig_4_8"]
     a_over_l = linear_grid(section["A_over_L"])
     lamina = tandon_weng_constants(ar=float(section["aspect_ratio"]), **mat)
@@ -117,7 +117,8 @@ def findings(ds: xr.Dataset) -> list[Finding]:
     e22 = ds["E22_over_Em"].values
     nu12 = ds["nu12"].values
     falling = bool(np.all(np.diff(e11) < 0))
-    loss = 1.0 - float(np.interp(RAPID_AT, x, e11)) / e11[0]
+    loss = 1.0 - (float(np.interp(RAPID_AT, x, e11)) - 1.0) / (e11[0] - 1.0)
+    loss_005 = 1.0 - float(np.interp(0.05, x, e11)) / e11[0]
     e11_range = float((e11.max() - e11.min()) / e11.min())
     e22_range = float((e22.max() - e22.min()) / e22.min())
     i_min = int(np.argmin(nu12))
@@ -127,10 +128,11 @@ def findings(ds: xr.Dataset) -> list[Finding]:
     return [
         Finding(
             claim="E11 decreases rapidly as the fibre waviness grows (Sec. 4.4.1).",
-            measured=(f"E11/Em falls monotonically: {falling}; it loses {loss:.1%} of its "
-                      f"straight-fibre value by A/L = {RAPID_AT}."),
-            criterion=f"monotonic fall and a loss of at least {RAPID_LOSS:.0%} by "
-                      f"A/L = {RAPID_AT}",
+            measured=(f"E11/Em falls monotonically: {falling}; it is {e11[0]:.3f} for "
+                      f"straight fibres, {loss_005:.1%} lower at A/L = 0.05, and "
+                      f"{loss:.1%} of the stiffening E11 - Em is gone by A/L = {RAPID_AT}."),
+            criterion=(f"monotonic fall, and at least {RAPID_LOSS:.0%} of the stiffening "
+                       f"E11 - Em lost by A/L = {RAPID_AT}"),
             verdict="holds" if falling and loss >= RAPID_LOSS else "does not hold",
         ),
         Finding(

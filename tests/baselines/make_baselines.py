@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from fibrepro.config import load_config
-from fibrepro.figures.common import linear_grid, log_grid
+from fibrepro.figures.common import linear_grid, log_grid, materials
 from fibrepro.micromechanics import (
     mori_tanaka_stiffness,
     orthotropic_constants,
@@ -27,12 +27,6 @@ from fibrepro.micromechanics import (
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-
-
-def _materials(config: dict) -> dict[str, float]:
-    m = config["materials"]
-    return {"Em": m["Em"], "Ef": m["Ef_over_Em"] * m["Em"], "nu_f": m["nu_f"],
-            "nu_m": m["nu_m"], "Vf": m["Vf"]}
 
 
 def _write(path: Path, header: list[str], rows: list[list[float]]) -> None:
@@ -44,7 +38,7 @@ def _write(path: Path, header: list[str], rows: list[list[float]]) -> None:
 
 def main() -> None:
     config = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
-    mat = _materials(config)
+    mat = materials(config)
     Em = mat["Em"]
     rows = []
     for ar in log_grid(config["fig_4_7"]["aspect_ratio"]):

@@ -10,6 +10,8 @@ rule book:
         sources=BOOK_SOURCES,
         figures=[figure_files(name) for name in FIGURES],
         artifacts=[f"{RESULTS}/{name}/{name}.nc" for name in FIGURES],
+        code=sorted({f for name in FIGURES for f in figure_code(name)}
+                    | set(source_files("fibrepro.book"))),
     output:
         f"{RESULTS}/book/_build/html/index.html",
     params:

@@ -2,6 +2,8 @@
 
 
 rule fig_4_7_artifact:
+    input:
+        code=figure_code("fig_4_7"),
     output:
         f"{RESULTS}/fig_4_7/fig_4_7.nc",
     params:
@@ -17,6 +19,8 @@ rule fig_4_7:
 
 
 rule fig_4_8_artifact:
+    input:
+        code=figure_code("fig_4_8"),
     output:
         f"{RESULTS}/fig_4_8/fig_4_8.nc",
     params:

@@ -3,7 +3,8 @@
 
 rule render_figure:
     input:
-        f"{RESULTS}/{{fig}}/{{fig}}.nc",
+        artifact=f"{RESULTS}/{{fig}}/{{fig}}.nc",
+        code=lambda w: figure_code(w.fig),
     output:
         [f"{RESULTS}/{{fig}}/{{fig}}.{ext}" for ext in IMAGE_FORMATS],
     wildcard_constraints:

@@ -3,5 +3,5 @@
 from fibrepro.artifacts import read_dataset
 from fibrepro.figures import figure_module
 
-figure_module(snakemake.wildcards.fig).render(read_dataset(snakemake.input[0]),
+figure_module(snakemake.wildcards.fig).render(read_dataset(snakemake.input.artifact),
                                              list(snakemake.output))
