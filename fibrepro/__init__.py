@@ -1,8 +1,11 @@
 """fibrepro: a literate replication of Cong Zhang's thesis *Modeling of Flexible Fiber
 Motion and Prediction of Material Properties* (Baylor University).
 
-Subpackages
------------
+Modules and subpackages
+-----------------------
+flow, jeffery, buckling
+    Simple shear kinematics, Jeffery's equation for rigid fibres (exact solution, orbit
+    constant, period) and the critical buckle aspect ratio of Eq. 3.1.
 micromechanics
     Unidirectional lamina stiffness (Tandon-Weng, Mori-Tanaka from tensors), wavy-fiber
     constants (Hsiao-Daniel) and the tensor algebra they need (Voigt/Mandel, rotation).
