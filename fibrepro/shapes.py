@@ -189,11 +189,6 @@ def end_to_end(
     ------
     ValueError
         Bad shapes, non-finite values, non-unit ``p``, ``N <= 0``, or ``|e| = 0``.
-
-    Notes
-    -----
-    The same quantity as :func:`fibrepro.rodchain.shapes.end_to_end`, which takes its
-    arguments in the order ``(p, r, N)``.
     """
     r_a, p_a, n = _rods(r, p, N)
     _, direction, length = _end_to_end_vector(r_a, p_a, n)

@@ -1,0 +1,149 @@
+"""Benchmark of the rod-chain kernels (variant "thesis"); not a test.
+
+Measures, in one run on one machine:
+
+* steps per second of one fibre at ``Nr = 10, 30, 100`` for the numba kernel
+  (:func:`fibrepro.rodchain.kernels.run`) and for the plain-numpy reference step
+  (:func:`fibrepro.rodchain.reference_numpy.step`, dense constraint solve), side by side;
+* fibre-steps per second of the many-fibre kernel
+  (:func:`fibrepro.rodchain.kernels.simulate_many`) with 1 and 2 numba threads.
+
+Timings are medians of repeats, after a warm-up that also compiles the kernels. The
+fibre is flexible (``E/(eta gamma_dot) = 2e3``) and tilted, so that every joint has a
+bending and a twisting angle to evaluate. The Octave figure printed at the end is the
+one recorded when the reference data of ``tests/data/rodchain_listing`` were made (a
+different run, same machine kind; see its README).
+
+Usage: ``python benchmarks/rodchain_steps.py [--quick]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+
+from fibrepro.rodchain import RodChainParameters, kernels
+from fibrepro.rodchain import reference_numpy as ref
+from fibrepro.rodchain.simulate import initial_vectors, initialise, kernel_constants
+
+ROOT = Path(__file__).resolve().parent.parent
+P0 = [0.5, 0.5, 2**-0.5]
+
+
+def params_for(Nr: int) -> RodChainParameters:
+    return RodChainParameters(Nr=Nr, N=1, Re=0.1, stiffness=2e3, dt=1e-3, t_end=1.0)
+
+
+def numba_steps_per_second(Nr: int, n_steps: int, repeats: int) -> float:
+    prm = params_for(Nr)
+    p0, u0 = initial_vectors(P0)
+    saves = np.array([0], dtype=np.int64)
+    rates = []
+    for _ in range(repeats + 1):  # the first is the warm-up
+        arrays, constants = initialise(prm, p0, u0)
+        out = [np.empty((1, Nr, 3)) for _ in range(3)] + [np.empty((1, 3))]
+        start = time.perf_counter()
+        failed = kernels.run(*arrays.state, prm.kappa_hat, prm.omega_inf, constants, 1,
+                             n_steps, saves, *out, arrays.r_old, *arrays.work)
+        rates.append(n_steps / (time.perf_counter() - start))
+        assert failed < 0
+    return statistics.median(rates[1:])
+
+
+def numpy_steps_per_second(Nr: int, n_steps: int, repeats: int) -> float:
+    prm = params_for(Nr)
+    p0, u0 = initial_vectors(P0)
+    rates = []
+    for _ in range(repeats + 1):
+        state = ref.initial_state(p0, u0, prm)
+        start = time.perf_counter()
+        for _ in range(n_steps):
+            state = ref.step(state, prm)
+        rates.append(n_steps / (time.perf_counter() - start))
+    return statistics.median(rates[1:])
+
+
+def many_fibre_steps_per_second(Nr: int, n_fibres: int, n_steps: int, threads: int,
+                                repeats: int) -> float:
+    prm = params_for(Nr)
+    rng = np.random.default_rng(0)
+    p0 = rng.normal(size=(n_fibres, 3))
+    p0 /= np.linalg.norm(p0, axis=1, keepdims=True)
+    pairs = [initial_vectors(p) for p in p0]
+    p_init = np.array([a for a, _ in pairs])
+    u_init = np.array([b for _, b in pairs])
+    saves = np.array([0, n_steps], dtype=np.int64)
+    constants = kernel_constants(prm)
+    numba.set_num_threads(threads)
+    rates = []
+    for _ in range(repeats + 1):
+        outs = [np.empty((n_fibres, 2, Nr, 3)) for _ in range(3)]
+        rm_out = np.empty((n_fibres, 2, 3))
+        failed = np.empty(n_fibres, dtype=np.int64)
+        start = time.perf_counter()
+        kernels.simulate_many(p_init, u_init, prm.kappa_hat, prm.omega_inf, constants, Nr,
+                              n_steps, saves, *outs, rm_out, failed)
+        rates.append(n_fibres * n_steps / (time.perf_counter() - start))
+        assert (failed < 0).all()
+    return statistics.median(rates[1:])
+
+
+def cpu_model() -> str:
+    """The CPU model name from /proc/cpuinfo where there is one (Linux)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer steps and repeats")
+    args = parser.parse_args()
+    scale = 0.1 if args.quick else 1.0
+    repeats = 3 if args.quick else 7
+
+    print(f"machine: processor={platform.processor()!r} ({cpu_model()}) "
+          f"machine={platform.machine()!r} "
+          f"cpu_count={os.cpu_count()} python={platform.python_version()} "
+          f"numpy={np.__version__} numba={numba.__version__} "
+          f"numba threading layer={numba.config.THREADING_LAYER!r}")
+    print("\none fibre, steps/s (median of repeats; flexible fibre, tilted)")
+    print(f"{'Nr':>5} {'numba':>12} {'numpy ref':>12} {'speed-up':>9}")
+    for Nr in (10, 30, 100):
+        fast = numba_steps_per_second(Nr, int(200_000 * scale * 10 / Nr) or 1000, repeats)
+        slow = numpy_steps_per_second(Nr, max(int(2000 * scale * 10 / Nr), 20), repeats)
+        print(f"{Nr:>5} {fast:>12.4g} {slow:>12.4g} {fast / slow:>9.0f}")
+
+    print("\nsimulate_many (Nr = 30), fibre-steps/s")
+    n_fibres, n_steps = 32, max(int(4000 * scale), 200)
+    rates = {}
+    for threads in (1, 2):
+        if threads > numba.config.NUMBA_NUM_THREADS:
+            print(f"  {threads} threads: not available")
+            continue
+        rates[threads] = many_fibre_steps_per_second(30, n_fibres, n_steps, threads, repeats)
+        print(f"  {threads} thread(s): {rates[threads]:.4g}")
+    if 1 in rates and 2 in rates:
+        print(f"  2-thread / 1-thread: {rates[2] / rates[1]:.2f}x")
+
+    data = ROOT / "tests" / "data" / "rodchain_listing" / "a_rigid_nr10.npz"
+    if data.exists():
+        with np.load(data) as f:
+            print(f"\nOctave {f['octave_version']} running Appendix A (case a, Nr = 10), "
+                  f"recorded with the reference data: {float(f['octave_steps_per_second']):.4g}"
+                  " steps/s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,41 @@
+"""The rod-chain model of a flexible fibre in a linear flow (thesis Sec. 2.3.4, Appendix A).
+
+A fibre is a chain of ``Nr`` rigid rods of ``N`` beads each, joined by constraint forces
+and by bending and twisting torques (Eqs. 2.69-2.85, after Wang et al. 2006).
+
+Modules
+-------
+parameters
+    :class:`RodChainParameters` and the dimensionless constants they imply.
+kernels
+    Numba kernels of the variant "thesis" (Appendix A as printed), the block-tridiagonal
+    constraint solve and the many-fibre kernel.
+reference_numpy
+    A plain numpy step of the same algorithm, for cross-checks and benchmarks.
+simulate
+    :func:`simulate` and :func:`simulate_ensemble`: input checks, stability guard,
+    saved frames as an xarray Dataset.
+shapes
+    The unit end-to-end vector (Fig. 2.6).
+"""
+
+from fibrepro.shapes import end_to_end
+
+from .parameters import RodChainParameters
+from .simulate import (
+    RodChainUnstable,
+    initial_vectors,
+    save_steps,
+    simulate,
+    simulate_ensemble,
+)
+
+__all__ = [
+    "RodChainParameters",
+    "RodChainUnstable",
+    "end_to_end",
+    "initial_vectors",
+    "save_steps",
+    "simulate",
+    "simulate_ensemble",
+]

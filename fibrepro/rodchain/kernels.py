@@ -1,0 +1,683 @@
+"""Numba kernels of the rod-chain model, variant "thesis" (Appendix A as printed).
+
+Each kernel works in place on preallocated arrays; nothing is allocated inside the time
+loop. Rod ``i`` (0-based here, ``i + 1`` in the thesis) has unit direction ``p[i]``,
+body-fixed unit vector ``u[i]``, centre ``r[i]``, centre velocity ``v[i]`` and angular
+velocity ``omega[i]``. Joint quantities have ``Nr + 1`` rows: ``X[i]``, ``Tb[i]``, ``Tt[i]``
+act at the joint at the ``-p`` end of rod ``i`` (the joint between rods ``i - 1`` and
+``i``), and rows ``0`` and ``Nr`` (the free ends) stay zero.
+
+The update order of one step is that of Appendix A, main code:
+
+1. ``omega`` from the torque balance (Eq. 2.78) with the previous step's torques and
+   constraint forces, prefactor ``3 pi / (8 Re N^3)``;
+2. the fibre centre ``rm`` from the mean of the previous rod velocities (Eq. 2.81);
+3. ``p`` and ``u`` rotated explicitly by the new ``omega`` and renormalised (Eq. 2.82);
+4. rod centres from ``rm`` and ``p`` (Appendix A, get_r; Eqs. 2.83-2.84);
+5. rod velocities by finite differences of the centres (Eq. 2.85);
+6. hydrodynamic force and torque (Eqs. 2.73-2.74), bending and twisting torques
+   (Eqs. 2.75-2.76, with the listing's twist angle);
+7. constraint forces ``X`` from the joint continuity (Eqs. 2.79-2.80, Appendix A, get_X),
+   by a block-tridiagonal (block Thomas) solve in place of the listing's dense ``A\\R``.
+
+Floating-point operations follow the listing's order where that is cheap (sums are left
+to right as the listing writes them), so that the kernels agree with the listing to
+round-off. No ``fastmath``: the NaN checks and the reproducibility need IEEE semantics.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+#: the listing's guard ``abs(1 - dot) < 10 eps`` (Appendix A, main code)
+GUARD = 10.0 * float(np.finfo(np.float64).eps)
+
+#: positions in the float constants vector passed to the kernels
+DT, RE, N_BEADS, K_BEND, K_TWIST, OMEGA_BOUND = range(6)
+N_CONSTANTS = 6
+
+
+@njit(cache=True, inline="always")
+def _accumulate(scale: float, total: float, x: float) -> tuple[float, float]:
+    t = abs(x)
+    if t != 0.0:
+        if scale == t:
+            total += 1.0
+        elif scale < t:
+            ratio = scale / t
+            total *= ratio * ratio
+            total += 1.0
+            scale = t
+        else:
+            ratio = t / scale
+            total += ratio * ratio
+    return scale, total
+
+
+@njit(cache=True, inline="always")
+def norm3(x0: float, x1: float, x2: float) -> float:
+    """Euclidean norm of a 3-vector as Octave's ``norm`` computes it (scaled sum of squares).
+
+    Octave 7 accumulates ``scale`` and ``sum (x / scale)^2`` element by element
+    (liboctave, oct-norm.cc, ``norm_accumulator_2``); doing the same makes the unit
+    vectors of the kernels bit-identical to the listing's where their inputs are. It costs
+    a few divisions more than ``sqrt(x0^2 + x1^2 + x2^2)``.
+    """
+    scale, total = 0.0, 0.0
+    scale, total = _accumulate(scale, total, x0)
+    scale, total = _accumulate(scale, total, x1)
+    scale, total = _accumulate(scale, total, x2)
+    return scale * math.sqrt(total)
+
+
+@njit(cache=True)
+def rod_centres(rm: np.ndarray, p: np.ndarray, N: float, r: np.ndarray) -> None:
+    """Centres of the rods from the fibre centre and the rod directions (Appendix A, get_r).
+
+    Odd ``Nr``: the middle rod sits at ``rm``; even ``Nr``: the joint between the two
+    middle rods sits at ``rm``. Neighbours follow from ``r[i + 1] = r[i] + N (p[i] +
+    p[i + 1])`` (Eqs. 2.83-2.84; the listing's left half sums ``p_n + p_{n+1}``, which is
+    the geometry; the printed Eq. 2.83 has ``p_{n-1} + p_n`` there). The running sums are
+    accumulated in the listing's order, so each rod's sum is bit-identical to the
+    listing's re-summation from the middle.
+    """
+    Nr = p.shape[0]
+    if Nr % 2 == 0:
+        right = Nr // 2  # rod Nr/2 + 1 of the thesis
+        left = right - 1  # rod Nr/2
+        for c in range(3):
+            r[right, c] = rm[c] + N * p[right, c]
+            r[left, c] = rm[c] - N * p[left, c]
+    else:
+        right = (Nr - 1) // 2
+        left = right
+        for c in range(3):
+            r[right, c] = rm[c]
+    for c in range(3):
+        s = 0.0
+        for i in range(right + 1, Nr):
+            s = s + p[i - 1, c] + p[i, c]
+            r[i, c] = r[right, c] + N * s
+        s = 0.0
+        for i in range(left - 1, -1, -1):
+            s = s + p[i, c] + p[i + 1, c]
+            r[i, c] = r[left, c] - N * s
+
+
+@njit(cache=True)
+def rod_loads(
+    p: np.ndarray,
+    u: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    N: float,
+    k_b: float,
+    k_t: float,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+) -> None:
+    """Hydrodynamic force and torque, bending and twisting torques of every rod, in place.
+
+    * ``Fh[i] = 6 N (kappa . r[i] - v[i])`` (Eq. 2.73);
+    * ``Th[i] = -2 N^3 (omega[i] - omega_inf)`` (Eq. 2.74);
+    * ``Tb[i] = -k_b theta_b n_b`` with ``theta_b = acos(p[i-1] . p[i])`` and
+      ``n_b = p[i-1] x p[i] / |p[i-1] x p[i]|`` (Eq. 2.75, with the listing's angle);
+    * ``Tt[i] = -k_t theta_t p[i]`` (Eq. 2.76) with the listing's twist angle
+      ``theta_t = acos(u[i-1] . w / |w|)``, ``w = u[i-1] - (u[i-1] . p[i]) p[i]``: it
+      involves ``u[i-1]`` and ``p[i]`` only (Appendix A, main code).
+
+    Both angles are set to zero when ``abs(1 - cos) < 10 eps``, as in the listing.
+    """
+    Nr = p.shape[0]
+    six_N = 6.0 * N
+    minus_two_N3 = -2.0 * N**3
+    for i in range(Nr):
+        for c in range(3):
+            flow = kappa[c, 0] * r[i, 0] + kappa[c, 1] * r[i, 1] + kappa[c, 2] * r[i, 2]
+            Fh[i, c] = six_N * (flow - v[i, c])
+            Th[i, c] = minus_two_N3 * (omega[i, c] - omega_inf[c])
+    for i in range(1, Nr):
+        a0, a1, a2 = p[i - 1, 0], p[i - 1, 1], p[i - 1, 2]
+        b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
+        cos_b = a0 * b0 + a1 * b1 + a2 * b2
+        if abs(1.0 - cos_b) < GUARD:
+            Tb[i, 0] = 0.0
+            Tb[i, 1] = 0.0
+            Tb[i, 2] = 0.0
+        else:
+            theta_b = math.acos(cos_b)
+            n0 = -a2 * b1 + a1 * b2
+            n1 = a2 * b0 - a0 * b2
+            n2 = -a1 * b0 + a0 * b1
+            norm_n = norm3(n0, n1, n2)
+            f = -k_b * theta_b
+            Tb[i, 0] = f * (n0 / norm_n)
+            Tb[i, 1] = f * (n1 / norm_n)
+            Tb[i, 2] = f * (n2 / norm_n)
+    for i in range(1, Nr):
+        q0, q1, q2 = u[i - 1, 0], u[i - 1, 1], u[i - 1, 2]
+        b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
+        qp = q0 * b0 + q1 * b1 + q2 * b2
+        w0 = q0 - qp * b0
+        w1 = q1 - qp * b1
+        w2 = q2 - qp * b2
+        cos_t = (q0 * w0 + q1 * w1 + q2 * w2) / norm3(w0, w1, w2)
+        if abs(1.0 - cos_t) < GUARD:
+            Tt[i, 0] = 0.0
+            Tt[i, 1] = 0.0
+            Tt[i, 2] = 0.0
+        else:
+            f = -k_t * math.acos(cos_t)
+            Tt[i, 0] = f * b0
+            Tt[i, 1] = f * b1
+            Tt[i, 2] = f * b2
+
+
+@njit(cache=True)
+def _coupling_block(q0: float, q1: float, q2: float, out: np.ndarray, j: int) -> None:
+    """``out[j] = I - 0.75 (|q|^2 I - q q^T)``, in the listing's order (get_X, Ksm)."""
+    out[j, 0, 0] = 1.0 - 0.75 * q1**2 - 0.75 * q2**2
+    out[j, 1, 1] = 1.0 - 0.75 * q0**2 - 0.75 * q2**2
+    out[j, 2, 2] = 1.0 - 0.75 * q0**2 - 0.75 * q1**2
+    out[j, 0, 1] = out[j, 1, 0] = 0.75 * q0 * q1
+    out[j, 0, 2] = out[j, 2, 0] = 0.75 * q0 * q2
+    out[j, 1, 2] = out[j, 2, 1] = 0.75 * q1 * q2
+
+
+@njit(cache=True)
+def constraint_system(
+    p: np.ndarray,
+    omega: np.ndarray,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+    N: float,
+    Re: float,
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+) -> None:
+    """Blocks and right-hand side of the constraint-force system (Appendix A, get_X).
+
+    Row ``j`` (``0 <= j < Nr - 1``) is the continuity of the joint between rods ``j`` and
+    ``j + 1`` (Eq. 2.79 with Eqs. 2.77-2.78 substituted, i.e. Eq. 2.80 with the listing's
+    constants ``0.75``, ``0.75 / N``, ``2 Re N^2 / pi``); its unknowns are the forces at
+    joints ``j``, ``j + 1`` and ``j + 2`` (``X[j + 1]`` is unknown ``j``). With
+    ``B(q) = I - 0.75 (|q|^2 I - q q^T)``::
+
+        lower[j] = B(p[j]),  upper[j] = B(p[j + 1]),
+        diag[j]  = -2 I - 0.75 (|p_j|^2 I - p_j p_j^T + |p_{j+1}|^2 I - p_{j+1} p_{j+1}^T),
+        rhs[j]   = Fh[j+1] - Fh[j] - 0.75/N (T_j x p_j + T_{j+1} x p_{j+1})
+                   - 2 Re N^2 / pi (w_j x (w_j x p_j) + w_{j+1} x (w_{j+1} x p_{j+1}))
+
+    with ``T_j = Th[j] + Tb[j] - Tb[j+1] + Tt[j] - Tt[j+1]`` and ``w = omega``. The matrix
+    is symmetric (``lower[j + 1] = upper[j]``) and negative definite, since its quadratic
+    form is ``-sum |X_{i+1} - X_i|^2 - 0.75 sum (X_i + X_{i+1}) . (|p|^2 I - p p^T)
+    (X_i + X_{i+1})`` with zero end forces; block elimination needs no pivoting.
+    ``lower[0]`` and ``upper[Nr - 2]`` are filled but unused.
+    """
+    c1 = 0.75 / N
+    c2 = 2.0 * Re * N**2 / math.pi
+    for j in range(p.shape[0] - 1):
+        a0, a1, a2 = p[j, 0], p[j, 1], p[j, 2]
+        b0, b1, b2 = p[j + 1, 0], p[j + 1, 1], p[j + 1, 2]
+        _coupling_block(a0, a1, a2, lower, j)
+        _coupling_block(b0, b1, b2, upper, j)
+        diag[j, 0, 0] = -2.0 - 0.75 * a1**2 - 0.75 * a2**2 - 0.75 * b1**2 - 0.75 * b2**2
+        diag[j, 1, 1] = -2.0 - 0.75 * a0**2 - 0.75 * a2**2 - 0.75 * b0**2 - 0.75 * b2**2
+        diag[j, 2, 2] = -2.0 - 0.75 * a0**2 - 0.75 * a1**2 - 0.75 * b0**2 - 0.75 * b1**2
+        diag[j, 0, 1] = diag[j, 1, 0] = 0.75 * a0 * a1 + 0.75 * b0 * b1
+        diag[j, 0, 2] = diag[j, 2, 0] = 0.75 * a0 * a2 + 0.75 * b0 * b2
+        diag[j, 1, 2] = diag[j, 2, 1] = 0.75 * a1 * a2 + 0.75 * b1 * b2
+        # torque sums on rods j and j + 1 (atemp and btemp of get_X)
+        s0 = Th[j, 0] + Tb[j, 0] - Tb[j + 1, 0] + Tt[j, 0] - Tt[j + 1, 0]
+        s1 = Th[j, 1] + Tb[j, 1] - Tb[j + 1, 1] + Tt[j, 1] - Tt[j + 1, 1]
+        s2 = Th[j, 2] + Tb[j, 2] - Tb[j + 1, 2] + Tt[j, 2] - Tt[j + 1, 2]
+        t0 = Th[j + 1, 0] + Tb[j + 1, 0] - Tb[j + 2, 0] + Tt[j + 1, 0] - Tt[j + 2, 0]
+        t1 = Th[j + 1, 1] + Tb[j + 1, 1] - Tb[j + 2, 1] + Tt[j + 1, 1] - Tt[j + 2, 1]
+        t2 = Th[j + 1, 2] + Tb[j + 1, 2] - Tb[j + 2, 2] + Tt[j + 1, 2] - Tt[j + 2, 2]
+        # my_cross(atemp, p_j) + my_cross(btemp, p_{j+1})
+        x0 = (-s2 * a1 + s1 * a2) + (-t2 * b1 + t1 * b2)
+        x1 = (s2 * a0 - s0 * a2) + (t2 * b0 - t0 * b2)
+        x2 = (-s1 * a0 + s0 * a1) + (-t1 * b0 + t0 * b1)
+        # my_double_cross_special(omega, p) = omega x (omega x p), for rods j and j + 1
+        w0, w1, w2 = omega[j, 0], omega[j, 1], omega[j, 2]
+        z0, z1, z2 = omega[j + 1, 0], omega[j + 1, 1], omega[j + 1, 2]
+        y0 = (-(w1**2) * a0 - w2**2 * a0 + w0 * w1 * a1 + w0 * w2 * a2) + (
+            -(z1**2) * b0 - z2**2 * b0 + z0 * z1 * b1 + z0 * z2 * b2
+        )
+        y1 = (w0 * w1 * a0 - w0**2 * a1 - w2**2 * a1 + w1 * w2 * a2) + (
+            z0 * z1 * b0 - z0**2 * b1 - z2**2 * b1 + z1 * z2 * b2
+        )
+        y2 = (w0 * w2 * a0 + w1 * w2 * a1 - w0**2 * a2 - w1**2 * a2) + (
+            z0 * z2 * b0 + z1 * z2 * b1 - z0**2 * b2 - z1**2 * b2
+        )
+        rhs[j, 0] = (Fh[j + 1, 0] - Fh[j, 0]) - c1 * x0 - c2 * y0
+        rhs[j, 1] = (Fh[j + 1, 1] - Fh[j, 1]) - c1 * x1 - c2 * y1
+        rhs[j, 2] = (Fh[j + 1, 2] - Fh[j, 2]) - c1 * x2 - c2 * y2
+
+
+@njit(cache=True)
+def block_thomas_solve(
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+    x: np.ndarray,
+    work_c: np.ndarray,
+    work_d: np.ndarray,
+) -> None:
+    """Solve a block-tridiagonal system with 3x3 blocks by block LU without pivoting.
+
+    Row ``j`` reads ``lower[j] x[j-1] + diag[j] x[j] + upper[j] x[j+1] = rhs[j]``
+    (``lower[0]`` and ``upper[m-1]`` are ignored). Forward sweep
+    ``S_j = diag[j] - lower[j] C_{j-1}``, ``C_j = S_j^{-1} upper[j]``,
+    ``d_j = S_j^{-1} (rhs[j] - lower[j] d_{j-1})``; back substitution
+    ``x[j] = d_j - C_j x[j+1]``. ``S_j^{-1}`` by the adjugate. O(m) work; stable for the
+    symmetric definite constraint system (its Schur complements ``S_j`` stay definite).
+    ``work_c`` (m, 3, 3) and ``work_d`` (m, 3) are scratch; ``x`` (m, 3) may be a view.
+    """
+    _block_thomas(lower, diag, upper, rhs, diag.shape[0], x, 0, work_c, work_d)
+
+
+@njit(cache=True)
+def _block_thomas(
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+    m: int,
+    x: np.ndarray,
+    offset: int,
+    work_c: np.ndarray,
+    work_d: np.ndarray,
+) -> None:
+    """:func:`block_thomas_solve` on the first ``m`` blocks, solution to ``x[offset:]``.
+
+    (No array slicing, which costs reference counting in the time loop.)
+    """
+    # C_{j-1} and d_{j-1}, carried in registers from one block to the next
+    c00 = c01 = c02 = c10 = c11 = c12 = c20 = c21 = c22 = 0.0
+    e0 = e1 = e2 = 0.0
+    for j in range(m):
+        s00, s01, s02 = diag[j, 0, 0], diag[j, 0, 1], diag[j, 0, 2]
+        s10, s11, s12 = diag[j, 1, 0], diag[j, 1, 1], diag[j, 1, 2]
+        s20, s21, s22 = diag[j, 2, 0], diag[j, 2, 1], diag[j, 2, 2]
+        g0, g1, g2 = rhs[j, 0], rhs[j, 1], rhs[j, 2]
+        if j > 0:
+            l00, l01, l02 = lower[j, 0, 0], lower[j, 0, 1], lower[j, 0, 2]
+            l10, l11, l12 = lower[j, 1, 0], lower[j, 1, 1], lower[j, 1, 2]
+            l20, l21, l22 = lower[j, 2, 0], lower[j, 2, 1], lower[j, 2, 2]
+            s00 -= l00 * c00 + l01 * c10 + l02 * c20
+            s01 -= l00 * c01 + l01 * c11 + l02 * c21
+            s02 -= l00 * c02 + l01 * c12 + l02 * c22
+            s10 -= l10 * c00 + l11 * c10 + l12 * c20
+            s11 -= l10 * c01 + l11 * c11 + l12 * c21
+            s12 -= l10 * c02 + l11 * c12 + l12 * c22
+            s20 -= l20 * c00 + l21 * c10 + l22 * c20
+            s21 -= l20 * c01 + l21 * c11 + l22 * c21
+            s22 -= l20 * c02 + l21 * c12 + l22 * c22
+            g0 -= l00 * e0 + l01 * e1 + l02 * e2
+            g1 -= l10 * e0 + l11 * e1 + l12 * e2
+            g2 -= l20 * e0 + l21 * e1 + l22 * e2
+        # adjugate inverse of S
+        i00 = s11 * s22 - s12 * s21
+        i01 = s02 * s21 - s01 * s22
+        i02 = s01 * s12 - s02 * s11
+        i10 = s12 * s20 - s10 * s22
+        i11 = s00 * s22 - s02 * s20
+        i12 = s02 * s10 - s00 * s12
+        i20 = s10 * s21 - s11 * s20
+        i21 = s01 * s20 - s00 * s21
+        i22 = s00 * s11 - s01 * s10
+        inv_det = 1.0 / (s00 * i00 + s01 * i10 + s02 * i20)
+        i00 *= inv_det
+        i01 *= inv_det
+        i02 *= inv_det
+        i10 *= inv_det
+        i11 *= inv_det
+        i12 *= inv_det
+        i20 *= inv_det
+        i21 *= inv_det
+        i22 *= inv_det
+        e0 = i00 * g0 + i01 * g1 + i02 * g2
+        e1 = i10 * g0 + i11 * g1 + i12 * g2
+        e2 = i20 * g0 + i21 * g1 + i22 * g2
+        work_d[j, 0], work_d[j, 1], work_d[j, 2] = e0, e1, e2
+        if j < m - 1:
+            u00, u01, u02 = upper[j, 0, 0], upper[j, 0, 1], upper[j, 0, 2]
+            u10, u11, u12 = upper[j, 1, 0], upper[j, 1, 1], upper[j, 1, 2]
+            u20, u21, u22 = upper[j, 2, 0], upper[j, 2, 1], upper[j, 2, 2]
+            c00 = i00 * u00 + i01 * u10 + i02 * u20
+            c01 = i00 * u01 + i01 * u11 + i02 * u21
+            c02 = i00 * u02 + i01 * u12 + i02 * u22
+            c10 = i10 * u00 + i11 * u10 + i12 * u20
+            c11 = i10 * u01 + i11 * u11 + i12 * u21
+            c12 = i10 * u02 + i11 * u12 + i12 * u22
+            c20 = i20 * u00 + i21 * u10 + i22 * u20
+            c21 = i20 * u01 + i21 * u11 + i22 * u21
+            c22 = i20 * u02 + i21 * u12 + i22 * u22
+            work_c[j, 0, 0], work_c[j, 0, 1], work_c[j, 0, 2] = c00, c01, c02
+            work_c[j, 1, 0], work_c[j, 1, 1], work_c[j, 1, 2] = c10, c11, c12
+            work_c[j, 2, 0], work_c[j, 2, 1], work_c[j, 2, 2] = c20, c21, c22
+    # back substitution x_j = d_j - C_j x_{j+1}
+    y0, y1, y2 = e0, e1, e2
+    x[offset + m - 1, 0], x[offset + m - 1, 1], x[offset + m - 1, 2] = y0, y1, y2
+    for j in range(m - 2, -1, -1):
+        z0 = work_d[j, 0] - (work_c[j, 0, 0] * y0 + work_c[j, 0, 1] * y1 + work_c[j, 0, 2] * y2)
+        z1 = work_d[j, 1] - (work_c[j, 1, 0] * y0 + work_c[j, 1, 1] * y1 + work_c[j, 1, 2] * y2)
+        z2 = work_d[j, 2] - (work_c[j, 2, 0] * y0 + work_c[j, 2, 1] * y1 + work_c[j, 2, 2] * y2)
+        x[offset + j, 0], x[offset + j, 1], x[offset + j, 2] = z0, z1, z2
+        y0, y1, y2 = z0, z1, z2
+
+
+@njit(cache=True)
+def constraint_forces(
+    p: np.ndarray,
+    omega: np.ndarray,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+    N: float,
+    Re: float,
+    X: np.ndarray,
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+    work_c: np.ndarray,
+    work_d: np.ndarray,
+) -> None:
+    """Internal constraint forces ``X`` (``Nr + 1`` joints, ends zero), Appendix A, get_X.
+
+    Builds the system with :func:`constraint_system` and solves it with
+    :func:`block_thomas_solve`; the work arrays have ``max(Nr - 1, 1)`` rows.
+    """
+    Nr = p.shape[0]
+    for c in range(3):
+        X[0, c] = 0.0
+        X[Nr, c] = 0.0
+    if Nr < 2:
+        return
+    m = Nr - 1
+    constraint_system(p, omega, Fh, Th, Tb, Tt, N, Re, lower, diag, upper, rhs)
+    _block_thomas(lower, diag, upper, rhs, m, X, 1, work_c, work_d)
+
+
+@njit(cache=True)
+def initialise(
+    p0: np.ndarray,
+    u0: np.ndarray,
+    p: np.ndarray,
+    u: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    rm: np.ndarray,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+    X: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    constants: np.ndarray,
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+    work_c: np.ndarray,
+    work_d: np.ndarray,
+) -> None:
+    """A straight fibre at rest at the origin along ``p0`` (Appendix A, initial_condition).
+
+    Every rod gets ``p0`` and ``u0`` (unit vectors, already normalised by the caller);
+    ``omega = v = 0``, ``rm = 0``; centres from :func:`rod_centres`; then the initial loads
+    and constraint forces.
+    """
+    N = constants[N_BEADS]
+    Nr = p.shape[0]
+    for i in range(Nr):
+        for c in range(3):
+            p[i, c] = p0[c]
+            u[i, c] = u0[c]
+            omega[i, c] = 0.0
+            v[i, c] = 0.0
+    for c in range(3):
+        rm[c] = 0.0
+    for i in range(Nr + 1):
+        for c in range(3):
+            Tb[i, c] = 0.0
+            Tt[i, c] = 0.0
+            X[i, c] = 0.0
+    rod_centres(rm, p, N, r)
+    rod_loads(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND], constants[K_TWIST],
+              Fh, Th, Tb, Tt)
+    constraint_forces(p, omega, Fh, Th, Tb, Tt, N, constants[RE], X,
+                      lower, diag, upper, rhs, work_c, work_d)
+
+
+@njit(cache=True)
+def step(
+    p: np.ndarray,
+    u: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    rm: np.ndarray,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+    X: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    constants: np.ndarray,
+    r_old: np.ndarray,
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+    work_c: np.ndarray,
+    work_d: np.ndarray,
+) -> float:
+    """Advance the state by one time step, in place, in Appendix A's order (module doc).
+
+    Returns the largest ``|omega_i|^2`` after the angular-velocity update (NaN if any is
+    NaN), for the caller's stability check.
+    """
+    Nr = p.shape[0]
+    dt = constants[DT]
+    Re = constants[RE]
+    N = constants[N_BEADS]
+    prefactor = 3.0 * math.pi / (Re * 8.0 * N**3)
+    omega_max2 = 0.0
+    # 1. angular velocities (Eq. 2.78, listing constant)
+    for i in range(Nr):
+        a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+        f0 = X[i, 0] + X[i + 1, 0]
+        f1 = X[i, 1] + X[i + 1, 1]
+        f2 = X[i, 2] + X[i + 1, 2]
+        m0 = Th[i, 0] + Tb[i, 0] - Tb[i + 1, 0] + Tt[i, 0] - Tt[i + 1, 0] - N * (-a2 * f1 + a1 * f2)
+        m1 = Th[i, 1] + Tb[i, 1] - Tb[i + 1, 1] + Tt[i, 1] - Tt[i + 1, 1] - N * (a2 * f0 - a0 * f2)
+        m2 = Th[i, 2] + Tb[i, 2] - Tb[i + 1, 2] + Tt[i, 2] - Tt[i + 1, 2] - N * (-a1 * f0 + a0 * f1)
+        w0 = omega[i, 0] + dt * (prefactor * m0)
+        w1 = omega[i, 1] + dt * (prefactor * m1)
+        w2 = omega[i, 2] + dt * (prefactor * m2)
+        omega[i, 0] = w0
+        omega[i, 1] = w1
+        omega[i, 2] = w2
+        w_sq = w0 * w0 + w1 * w1 + w2 * w2
+        if not (w_sq <= omega_max2):  # also propagates NaN
+            omega_max2 = w_sq
+    # 2. fibre centre from the mean of the previous rod velocities (Eq. 2.81)
+    for c in range(3):
+        s = 0.0
+        for i in range(Nr):
+            s = s + v[i, c]
+        rm[c] = rm[c] + dt * s / Nr
+    # 3. explicit rotation of p and u, renormalised (Eq. 2.82)
+    for i in range(Nr):
+        w0, w1, w2 = omega[i, 0], omega[i, 1], omega[i, 2]
+        a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+        n0 = a0 + (-w2 * a1 + w1 * a2) * dt
+        n1 = a1 + (w2 * a0 - w0 * a2) * dt
+        n2 = a2 + (-w1 * a0 + w0 * a1) * dt
+        norm = norm3(n0, n1, n2)
+        p[i, 0] = n0 / norm
+        p[i, 1] = n1 / norm
+        p[i, 2] = n2 / norm
+        a0, a1, a2 = u[i, 0], u[i, 1], u[i, 2]
+        n0 = a0 + (-w2 * a1 + w1 * a2) * dt
+        n1 = a1 + (w2 * a0 - w0 * a2) * dt
+        n2 = a2 + (-w1 * a0 + w0 * a1) * dt
+        norm = norm3(n0, n1, n2)
+        u[i, 0] = n0 / norm
+        u[i, 1] = n1 / norm
+        u[i, 2] = n2 / norm
+    # 4.-5. rod centres and finite-difference velocities (Eqs. 2.83-2.85)
+    for i in range(Nr):
+        for c in range(3):
+            r_old[i, c] = r[i, c]
+    rod_centres(rm, p, N, r)
+    for i in range(Nr):
+        for c in range(3):
+            v[i, c] = (r[i, c] - r_old[i, c]) / dt
+    # 6.-7. loads and constraint forces at the new state
+    rod_loads(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND], constants[K_TWIST],
+              Fh, Th, Tb, Tt)
+    constraint_forces(p, omega, Fh, Th, Tb, Tt, N, Re, X, lower, diag, upper, rhs, work_c, work_d)
+    return omega_max2
+
+
+@njit(cache=True)
+def run(
+    p: np.ndarray,
+    u: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    rm: np.ndarray,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+    X: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    constants: np.ndarray,
+    first_step: int,
+    last_step: int,
+    save_steps: np.ndarray,
+    p_out: np.ndarray,
+    u_out: np.ndarray,
+    r_out: np.ndarray,
+    rm_out: np.ndarray,
+    r_old: np.ndarray,
+    lower: np.ndarray,
+    diag: np.ndarray,
+    upper: np.ndarray,
+    rhs: np.ndarray,
+    work_c: np.ndarray,
+    work_d: np.ndarray,
+) -> int:
+    """Take steps ``first_step .. last_step`` (the state is at ``first_step - 1``).
+
+    After each step ``n`` found in the sorted ``save_steps``, frame ``k`` (its position
+    there) of ``p_out``, ``u_out``, ``r_out``, ``rm_out`` is written; a ``save_steps``
+    entry equal to ``first_step - 1`` saves the incoming state. Stops and returns the step
+    at which some ``|omega_i|`` exceeds ``constants[OMEGA_BOUND]`` or is NaN; returns -1
+    when all steps were taken.
+    """
+    bound2 = constants[OMEGA_BOUND] ** 2
+    n_save = save_steps.shape[0]
+    k = 0
+    while k < n_save and save_steps[k] < first_step - 1:
+        k += 1
+    if k < n_save and save_steps[k] == first_step - 1:
+        _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out)
+        k += 1
+    for n in range(first_step, last_step + 1):
+        omega_max2 = step(p, u, omega, r, v, rm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
+                          constants, r_old, lower, diag, upper, rhs, work_c, work_d)
+        if not (omega_max2 <= bound2):
+            return n
+        if k < n_save and save_steps[k] == n:
+            _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out)
+            k += 1
+    return -1
+
+
+@njit(cache=True)
+def _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out) -> None:
+    for i in range(p.shape[0]):
+        for c in range(3):
+            p_out[k, i, c] = p[i, c]
+            u_out[k, i, c] = u[i, c]
+            r_out[k, i, c] = r[i, c]
+    for c in range(3):
+        rm_out[k, c] = rm[c]
+
+
+@njit(cache=True, parallel=True)
+def simulate_many(
+    p0: np.ndarray,
+    u0: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    constants: np.ndarray,
+    Nr: int,
+    n_steps: int,
+    save_steps: np.ndarray,
+    p_out: np.ndarray,
+    u_out: np.ndarray,
+    r_out: np.ndarray,
+    rm_out: np.ndarray,
+    failed_at: np.ndarray,
+) -> None:
+    """Many fibres with identical parameters and different initial directions, in parallel.
+
+    Fibre ``f`` starts straight along ``p0[f]`` with body vector ``u0[f]`` (unit vectors)
+    and is advanced ``n_steps`` steps by :func:`run`; its saved frames go to
+    ``p_out[f]``, ``u_out[f]``, ``r_out[f]`` (frames, Nr, 3) and ``rm_out[f]`` (frames, 3).
+    ``failed_at[f]`` is the step at which it went unstable, or -1. Work arrays are
+    allocated once per fibre, outside its time loop; ``prange`` spreads the fibres over
+    numba's threads (``numba.set_num_threads``).
+    """
+    n_fibres = p0.shape[0]
+    m = max(Nr - 1, 1)
+    for f in prange(n_fibres):
+        p = np.empty((Nr, 3))
+        u = np.empty((Nr, 3))
+        omega = np.empty((Nr, 3))
+        r = np.empty((Nr, 3))
+        v = np.empty((Nr, 3))
+        rm = np.empty(3)
+        Fh = np.empty((Nr, 3))
+        Th = np.empty((Nr, 3))
+        Tb = np.empty((Nr + 1, 3))
+        Tt = np.empty((Nr + 1, 3))
+        X = np.empty((Nr + 1, 3))
+        r_old = np.empty((Nr, 3))
+        lower = np.empty((m, 3, 3))
+        diag = np.empty((m, 3, 3))
+        upper = np.empty((m, 3, 3))
+        rhs = np.empty((m, 3))
+        work_c = np.empty((m, 3, 3))
+        work_d = np.empty((m, 3))
+        initialise(p0[f], u0[f], p, u, omega, r, v, rm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
+                   constants, lower, diag, upper, rhs, work_c, work_d)
+        failed_at[f] = run(p, u, omega, r, v, rm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
+                           constants, 1, n_steps, save_steps, p_out[f], u_out[f], r_out[f],
+                           rm_out[f], r_old, lower, diag, upper, rhs, work_c, work_d)

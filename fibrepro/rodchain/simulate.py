@@ -1,0 +1,306 @@
+"""Run the rod-chain model: input checks, the time loop, saved frames as an xarray Dataset.
+
+``simulate`` advances one fibre with the numba kernels of
+:mod:`fibrepro.rodchain.kernels`; ``simulate_ensemble`` advances many fibres with the
+same parameters in parallel (:func:`fibrepro.rodchain.kernels.simulate_many`). Both start
+from a straight fibre at rest at the origin (Appendix A, initial_condition).
+
+Saved frames. Appendix A saves the initial state and then the states after steps
+``s - 1, 2 s - 1, ...`` (``s = save_every``; ``t = 0.099, 0.199, ...`` for its ``s = 100``,
+``dt = 1e-3``): ``listing_save_rows=True`` reproduces that. The default saves after steps
+``0, s, 2 s, ...`` (``t = 0, 0.1, 0.2, ...``).
+
+Stability. The scheme is explicit (Eqs. 2.78, 2.82) and its stable step shrinks as the
+fibre stiffens: the thesis uses ``dt = 1e-3`` at ``E / (eta gamma_dot) = 2e5``. The kernels
+check ``|omega_i|`` after every step; a NaN or a value above ``omega_bound`` (default
+1e3 flow units, i.e. a rod turning by a radian per step at ``dt = 1e-3``) stops the run with
+:class:`RodChainUnstable`. No NaN is ever returned.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import xarray as xr
+from numpy.typing import ArrayLike, NDArray
+
+from fibrepro.shapes import end_to_end
+
+from . import kernels
+from .parameters import RodChainParameters
+
+#: tolerance on |p0| - 1 (and on |u0| - 1, u0 . p0) before an input is rejected
+UNIT_TOLERANCE = 1e-12
+#: default bound on the rods' angular velocity, in flow units (gamma_dot)
+OMEGA_BOUND = 1.0e3
+
+
+class RodChainUnstable(RuntimeError):
+    """The explicit time integration blew up (NaN or ``|omega| > omega_bound``)."""
+
+    def __init__(self, time: float, dt: float, step: int, omega_bound: float,
+                 fibre: int | None = None) -> None:
+        self.time, self.dt, self.step, self.omega_bound, self.fibre = (
+            time, dt, step, omega_bound, fibre)
+        which = "" if fibre is None else f"fibre {fibre}: "
+        super().__init__(
+            f"{which}rod-chain integration unstable at t = {time:.6g} (step {step}) with "
+            f"dt = {dt:g}: an angular velocity exceeded {omega_bound:g} or became NaN. Use a "
+            "smaller dt; the thesis's explicit scheme is stable only up to dt ~ 1e-3 at "
+            "E/(eta gamma_dot) = 2e5, and stiffer fibres need smaller steps.")
+
+
+def _unit_vector(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    try:
+        x = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be a 3-vector of finite numbers: {error}") from None
+    if x.shape != (3,):
+        raise ValueError(f"{name} must have shape (3,), got {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{name} must be finite, got {x}")
+    norm = float(np.linalg.norm(x))
+    if abs(norm - 1.0) > UNIT_TOLERANCE:
+        raise ValueError(f"{name} must be a unit vector (| |{name}| - 1 | <= "
+                         f"{UNIT_TOLERANCE:g}), got |{name}| = {norm!r}")
+    return x
+
+
+def initial_vectors(p0: ArrayLike, u0: ArrayLike | None = None
+                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Checked, normalised initial direction and body vector of a straight fibre.
+
+    ``p0`` must be a finite unit 3-vector to within ``UNIT_TOLERANCE`` (1e-12): anything
+    further from unit length is rejected rather than silently rescaled. It is then divided
+    by its norm, as Appendix A, initial_condition does. ``u0`` defaults to the listing's
+    ``[1, 1, 1] x p0``, normalised (computed from ``p0`` before its normalisation, as the
+    listing does); a given ``u0`` must be a unit vector perpendicular to ``p0`` (both to
+    1e-12). ``p0`` parallel to ``[1, 1, 1]`` needs an explicit ``u0``.
+    """
+    p_raw = _unit_vector("p0", p0)
+    if u0 is None:
+        u = np.cross(np.ones(3), p_raw)
+        norm_u = float(np.linalg.norm(u))
+        if norm_u < 1e-8:
+            raise ValueError("p0 is parallel to [1, 1, 1], so the listing's default "
+                             "u0 = [1, 1, 1] x p0 vanishes: pass u0 explicitly")
+        u = u / norm_u
+    else:
+        u = _unit_vector("u0", u0)
+        if abs(float(u @ p_raw)) > UNIT_TOLERANCE:
+            raise ValueError(f"u0 must be perpendicular to p0 (|u0 . p0| <= "
+                             f"{UNIT_TOLERANCE:g}), got u0 . p0 = {float(u @ p_raw)!r}")
+        u = u / np.linalg.norm(u)
+    return p_raw / np.linalg.norm(p_raw), u
+
+
+def save_steps(params: RodChainParameters, listing_save_rows: bool = False) -> NDArray[np.int64]:
+    """Step numbers after which frames are saved (0 is the initial state).
+
+    ``listing_save_rows=True``: ``0`` and ``k s - 1`` for ``k = 1, 2, ...`` up to the last
+    step, Appendix A's rows (it needs ``save_every >= 2``: with 1 the listing's counter
+    never matches again). Otherwise ``0, s, 2 s, ...``.
+    """
+    s, n = params.save_every, params.n_steps
+    if listing_save_rows:
+        if s < 2:
+            raise ValueError("save_every must be >= 2 with listing_save_rows=True (Appendix A's"
+                             " save counter never fires again for save_every = 1)")
+        return np.concatenate([[0], np.arange(s - 1, n + 1, s)]).astype(np.int64)
+    return np.arange(0, n + 1, s, dtype=np.int64)
+
+
+def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUND
+                     ) -> NDArray[np.float64]:
+    """The float constants vector of the kernels (indices in :mod:`.kernels`)."""
+    if not (np.isfinite(omega_bound) and omega_bound > 0):
+        raise ValueError(f"omega_bound must be finite and > 0, got {omega_bound!r}")
+    c = np.empty(kernels.N_CONSTANTS)
+    c[kernels.DT] = params.dt
+    c[kernels.RE] = params.Re
+    c[kernels.N_BEADS] = params.N
+    c[kernels.K_BEND] = params.bending_constant
+    c[kernels.K_TWIST] = params.torsion_constant
+    c[kernels.OMEGA_BOUND] = omega_bound
+    return c
+
+
+@dataclasses.dataclass
+class FibreArrays:
+    """Preallocated state and work arrays of one fibre (argument order of the kernels)."""
+
+    p: NDArray[np.float64]
+    u: NDArray[np.float64]
+    omega: NDArray[np.float64]
+    r: NDArray[np.float64]
+    v: NDArray[np.float64]
+    rm: NDArray[np.float64]
+    Fh: NDArray[np.float64]
+    Th: NDArray[np.float64]
+    Tb: NDArray[np.float64]
+    Tt: NDArray[np.float64]
+    X: NDArray[np.float64]
+    r_old: NDArray[np.float64]
+    lower: NDArray[np.float64]
+    diag: NDArray[np.float64]
+    upper: NDArray[np.float64]
+    rhs: NDArray[np.float64]
+    work_c: NDArray[np.float64]
+    work_d: NDArray[np.float64]
+
+    @classmethod
+    def allocate(cls, Nr: int) -> FibreArrays:
+        m = max(Nr - 1, 1)
+        rods, joints = np.zeros((Nr, 3)), np.zeros((Nr + 1, 3))
+        return cls(rods, rods.copy(), rods.copy(), rods.copy(), rods.copy(), np.zeros(3),
+                   rods.copy(), rods.copy(), joints, joints.copy(), joints.copy(), rods.copy(),
+                   np.zeros((m, 3, 3)), np.zeros((m, 3, 3)), np.zeros((m, 3, 3)),
+                   np.zeros((m, 3)), np.zeros((m, 3, 3)), np.zeros((m, 3)))
+
+    @property
+    def state(self) -> tuple[NDArray[np.float64], ...]:
+        return (self.p, self.u, self.omega, self.r, self.v, self.rm, self.Fh, self.Th,
+                self.Tb, self.Tt, self.X)
+
+    @property
+    def work(self) -> tuple[NDArray[np.float64], ...]:
+        return (self.lower, self.diag, self.upper, self.rhs, self.work_c, self.work_d)
+
+
+def initialise(params: RodChainParameters, p0: NDArray[np.float64], u0: NDArray[np.float64],
+               omega_bound: float = OMEGA_BOUND) -> tuple[FibreArrays, NDArray[np.float64]]:
+    """Allocate and initialise one fibre; returns its arrays and the constants vector."""
+    arrays = FibreArrays.allocate(params.Nr)
+    constants = kernel_constants(params, omega_bound)
+    kernels.initialise(p0, u0, *arrays.state, params.kappa_hat, params.omega_inf, constants,
+                       *arrays.work)
+    return arrays, constants
+
+
+def _dataset(params: RodChainParameters, steps: NDArray[np.int64], p: NDArray[np.float64],
+             u: NDArray[np.float64], r: NDArray[np.float64], rm: NDArray[np.float64],
+             listing_save_rows: bool, omega_bound: float,
+             fibre_dim: bool = False) -> xr.Dataset:
+    direction, length = end_to_end(r, p, params.N)
+    lead = ("fibre",) if fibre_dim else ()
+    rod_dims = (*lead, "time", "rod", "xyz")
+    dims = (*lead, "time", "xyz")
+    ds = xr.Dataset(
+        {
+            "p": (rod_dims, p, {"long_name": "rod unit direction vector", "units": "1"}),
+            "u": (rod_dims, u, {"long_name": "rod body-fixed unit vector", "units": "1"}),
+            "r": (rod_dims, r, {"long_name": "rod centre position",
+                                "units": "fibre radius a"}),
+            "rm": (dims, rm, {"long_name": "fibre centre (Appendix A's rm)",
+                              "units": "fibre radius a"}),
+            "p_end_to_end": (dims, direction, {"long_name": "unit end-to-end vector, first "
+                                               "rod's free end to last rod's", "units": "1"}),
+            "end_to_end_length": (dims[:-1], length, {"long_name": "end-to-end distance",
+                                                      "units": "fibre radius a"}),
+        },
+        coords={
+            "time": ("time", steps * params.dt,
+                     {"long_name": "time", "units": "1/gamma_dot (flow-time units)"}),
+            "step": ("time", steps, {"long_name": "time step number"}),
+            "rod": ("rod", np.arange(1, params.Nr + 1), {"long_name": "rod index (thesis)"}),
+            "xyz": ("xyz", ["x1", "x2", "x3"], {"long_name": "Cartesian component"}),
+        },
+    )
+    attrs = {k: v for k, v in dataclasses.asdict(params).items() if k != "kappa"}
+    attrs["kappa"] = [float(x) for x in np.ravel(params.kappa)]
+    attrs.update(listing_save_rows=int(listing_save_rows), omega_bound=omega_bound,
+                 model="rod chain (thesis Sec. 2.3.4, Appendix A)")
+    ds.attrs.update(attrs)
+    return ds
+
+
+def _check_finite(*arrays: NDArray[np.float64]) -> bool:
+    return all(bool(np.all(np.isfinite(a))) for a in arrays)
+
+
+def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = None, *,
+             listing_save_rows: bool = False, omega_bound: float = OMEGA_BOUND) -> xr.Dataset:
+    """Simulate one initially straight fibre.
+
+    Parameters
+    ----------
+    params : RodChainParameters
+    p0 : array_like, shape (3,)
+        Initial direction of every rod (unit vector, see :func:`initial_vectors`).
+    u0 : array_like, shape (3,), optional
+        Initial body-fixed vector; default the listing's ``[1, 1, 1] x p0``, normalised.
+    listing_save_rows : bool
+        Save at Appendix A's rows (steps ``s - 1, 2 s - 1, ...``) instead of
+        ``0, s, 2 s, ...``; see the module docstring.
+    omega_bound : float
+        Stability bound on ``|omega_i|`` (flow units).
+
+    Returns
+    -------
+    xarray.Dataset
+        Dims ``time``, ``rod``, ``xyz``: ``p``, ``u``, ``r``, ``rm``, ``p_end_to_end``,
+        ``end_to_end_length``; coordinates ``time`` (flow units) and ``step``.
+
+    Raises
+    ------
+    ValueError
+        Bad ``p0`` or ``u0``.
+    RodChainUnstable
+        The integration blew up; carries the time and step reached and ``dt``.
+    """
+    p_init, u_init = initial_vectors(p0, u0)
+    steps = save_steps(params, listing_save_rows)
+    arrays, constants = initialise(params, p_init, u_init, omega_bound)
+    n_frames, Nr = steps.size, params.Nr
+    p_out, u_out, r_out = (np.empty((n_frames, Nr, 3)) for _ in range(3))
+    rm_out = np.empty((n_frames, 3))
+    failed = kernels.run(*arrays.state, params.kappa_hat, params.omega_inf, constants, 1,
+                         params.n_steps, steps, p_out, u_out, r_out, rm_out, arrays.r_old,
+                         *arrays.work)
+    if failed >= 0:
+        raise RodChainUnstable(failed * params.dt, params.dt, int(failed), omega_bound)
+    if not _check_finite(p_out, u_out, r_out, rm_out, arrays.X):
+        raise RodChainUnstable(params.n_steps * params.dt, params.dt, params.n_steps,
+                               omega_bound)
+    return _dataset(params, steps, p_out, u_out, r_out, rm_out, listing_save_rows, omega_bound)
+
+
+def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = None,
+                      *, listing_save_rows: bool = False,
+                      omega_bound: float = OMEGA_BOUND) -> xr.Dataset:
+    """Simulate many fibres with the same parameters, in parallel over fibres.
+
+    ``p0`` has shape ``(n_fibres, 3)`` (``u0`` likewise, or None); each row is checked as
+    in :func:`initial_vectors`. Returns the Dataset of :func:`simulate` with a leading
+    ``fibre`` dimension; raises :class:`RodChainUnstable` for the first unstable fibre.
+    The thread count is numba's (``numba.set_num_threads``).
+    """
+    p0 = np.asarray(p0, dtype=np.float64)
+    if p0.ndim != 2 or p0.shape[1] != 3 or p0.shape[0] < 1:
+        raise ValueError(f"p0 must have shape (n_fibres, 3), got {p0.shape}")
+    if u0 is not None:
+        u0 = np.asarray(u0, dtype=np.float64)
+        if u0.shape != p0.shape:
+            raise ValueError(f"u0 must have the shape of p0 {p0.shape}, got {u0.shape}")
+    pairs = [initial_vectors(p0[f], None if u0 is None else u0[f]) for f in range(p0.shape[0])]
+    p_init = np.array([pair[0] for pair in pairs])
+    u_init = np.array([pair[1] for pair in pairs])
+    steps = save_steps(params, listing_save_rows)
+    constants = kernel_constants(params, omega_bound)
+    n_fibres, n_frames, Nr = p0.shape[0], steps.size, params.Nr
+    p_out, u_out, r_out = (np.empty((n_fibres, n_frames, Nr, 3)) for _ in range(3))
+    rm_out = np.empty((n_fibres, n_frames, 3))
+    failed = np.full(n_fibres, -1, dtype=np.int64)
+    kernels.simulate_many(p_init, u_init, params.kappa_hat, params.omega_inf, constants, Nr,
+                          params.n_steps, steps, p_out, u_out, r_out, rm_out, failed)
+    bad = np.flatnonzero(failed >= 0)
+    if bad.size:
+        f = int(bad[0])
+        raise RodChainUnstable(failed[f] * params.dt, params.dt, int(failed[f]), omega_bound,
+                               fibre=f)
+    if not _check_finite(p_out, u_out, r_out, rm_out):
+        raise RodChainUnstable(params.n_steps * params.dt, params.dt, params.n_steps,
+                               omega_bound)
+    return _dataset(params, steps, p_out, u_out, r_out, rm_out, listing_save_rows, omega_bound,
+                    fibre_dim=True)
