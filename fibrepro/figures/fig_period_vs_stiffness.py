@@ -1,0 +1,216 @@
+"""A figure the thesis lacks: the orbit period of a fibre against its stiffness.
+
+Chapter One of the thesis says the period of a flexible fibre is inversely proportional
+to its stiffness; Sec. 4.3 says the period falls as the fibre becomes more flexible,
+i.e. rises with stiffness. The two cannot both hold. This figure measures the period of
+the end-to-end vector over the first orbit (before any orbit drift) for E/(eta gamma_dot)
+from 1e2 to 1e6 and three aspect ratios, and marks the two rigid limits (Eq. 2.10 with
+Eq. 2.8's cylinder, and the chain's own, see :mod:`fibrepro.rodchain.rigid_limit`) and the
+stiffness at which Eq. 3.1 puts the onset of buckling for each aspect ratio.
+
+The period is the time between the first two downward zero crossings of the end-to-end
+vector's p1 (linear interpolation between saved frames). A run that has not crossed twice
+within its span has no measured period (NaN, said so on the page).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
+from fibrepro.figures.common import Finding, log_grid, save
+from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
+from fibrepro.rodchain.rigid_limit import chain_period
+
+NAME = "fig_period_vs_stiffness"
+SECTIONS = ("rod_chain", NAME)
+TITLE = "orbit period of the end-to-end vector against fibre stiffness"
+
+#: stiffness at which the thesis scheme's dt = 1e-3 is known to be stable (Sec. 3.1)
+DT_REFERENCE_STIFFNESS = 2.0e5
+#: how many times dt is halved when a run goes unstable before the point is given up
+MAX_HALVINGS = 3
+#: relative accuracy of a measured period (frames every save_interval, dt error, Re
+#: inertia: measured ~4e-5 in the rigid limit); smaller changes are not trends
+PERIOD_RESOLUTION = 1e-4
+#: a period departs from the rigid chain's when it differs by more than this fraction
+DEPARTURE = 0.01
+
+
+def downward_crossings(t: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Times where ``x`` crosses zero from above, by linear interpolation."""
+    i = np.flatnonzero((x[:-1] > 0) & (x[1:] <= 0))
+    return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+
+
+def step_size(dt: float, stiffness: float) -> float:
+    """The configured ``dt``, shrunk as ``sqrt(2e5 / stiffness)`` for stiffer fibres.
+
+    The explicit scheme's stable step falls with stiffness (measured for Nr = 30:
+    1e-3 at 2e5, 5e-4 at 2e6); the square-root rule stays inside those limits.
+    """
+    return min(dt, dt * np.sqrt(DT_REFERENCE_STIFFNESS / stiffness))
+
+
+def first_orbit_period(params: RodChainParameters, p0: np.ndarray) -> tuple[float, float]:
+    """Period of the first orbit and the step size used (halved on instability)."""
+    for _ in range(MAX_HALVINGS + 1):
+        try:
+            ds = simulate(params, p0)
+            break
+        except RodChainUnstable:
+            params = RodChainParameters(**{**_fields(params), "dt": params.dt / 2,
+                                           "save_every": params.save_every * 2})
+    else:
+        return float("nan"), params.dt
+    crossings = downward_crossings(ds["time"].values, ds["p_end_to_end"].values[:, 0])
+    period = float(crossings[1] - crossings[0]) if crossings.size >= 2 else float("nan")
+    return period, params.dt
+
+
+def _fields(params: RodChainParameters) -> dict[str, Any]:
+    names = ("Nr", "N", "Re", "stiffness", "nu", "dt", "t_end", "save_every", "variant")
+    return {k: getattr(params, k) for k in names}
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Simulate every (variant, aspect ratio, stiffness) and measure the first period."""
+    chain = config["rod_chain"]
+    section = config[NAME]
+    variants = list(chain["variants"])
+    ars = np.array(section["aspect_ratios"], dtype=int)
+    stiffness = log_grid(section["stiffness"])
+    p0 = np.asarray(section["p0"], dtype=float)
+    period = np.full((len(variants), ars.size, stiffness.size), np.nan)
+    dt_used = np.full_like(period, np.nan)
+    for iv, variant in enumerate(variants):
+        for ia, Nr in enumerate(ars):
+            t_end = float(section["periods"]) * chain_period(Nr)
+            for ie, E in enumerate(stiffness):
+                dt = step_size(float(chain["dt"]), E)
+                params = RodChainParameters(
+                    Nr=int(Nr), N=int(chain["N"]), Re=float(chain["Re"]), stiffness=float(E),
+                    nu=float(chain["nu"]), dt=dt, t_end=t_end,
+                    save_every=max(1, round(float(section["save_interval"]) / dt)),
+                    variant=variant)
+                period[iv, ia, ie], dt_used[iv, ia, ie] = first_orbit_period(params, p0)
+    ae = effective_aspect_ratio(ars.astype(float))
+    onset = np.where(ars >= 4, critical_stiffness(np.maximum(ars, 4.0)), np.nan)
+    dims = ("variant", "aspect_ratio", "stiffness")
+    return xr.Dataset(
+        {
+            "period": (dims, period, {"long_name": "period of the first orbit of the "
+                                      "end-to-end vector", "units": "1/gamma_dot"}),
+            "dt": (dims, dt_used, {"long_name": "time step used", "units": "1/gamma_dot"}),
+            "period_jeffery_eq_2_10": ("aspect_ratio", jeffery_period(ae), {
+                "long_name": "Eq. 2.10 at Eq. 2.8's ae = 1.24 ar / sqrt(ln ar)",
+                "units": "1/gamma_dot"}),
+            "period_rigid_chain": ("aspect_ratio", chain_period(ars), {
+                "long_name": "rigid chain's own period (lambda = 1 - 1/Nr^2)",
+                "units": "1/gamma_dot"}),
+            "buckling_stiffness": ("aspect_ratio", onset, {
+                "long_name": "E/(eta gamma_dot) at which ar is the critical buckle aspect "
+                             "ratio of Eq. 3.1", "units": "1"}),
+        },
+        coords={
+            "variant": ("variant", variants, {"long_name": "rod-chain model variant",
+                                              "units": "1"}),
+            "aspect_ratio": ("aspect_ratio", ars, {"long_name": "aspect ratio ar = N Nr "
+                                                   "(N = 1)", "units": "1"}),
+            "stiffness": ("stiffness", stiffness, {"long_name": "E / (eta gamma_dot)",
+                                                   "units": "1"}),
+        },
+        attrs={
+            "title": f"{TITLE} (not in the thesis)",
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               integrator="thesis explicit scheme (Appendix A)",
+                               dt_rule="min(dt, dt sqrt(2e5 / stiffness)), halved on "
+                                       "instability up to 3 times",
+                               minimum_buckling_stiffness=MIN_STIFFNESS_RATIO),
+        },
+    )
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Period against stiffness, one colour per aspect ratio, one line style per variant."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
+    styles = {"thesis": "-o", "corrected": "--s"}
+    E = ds["stiffness"].values
+    for ia, ar in enumerate(ds["aspect_ratio"].values):
+        colour = f"C{ia}"
+        for iv, variant in enumerate(ds["variant"].values):
+            ax.plot(E, ds["period"].values[iv, ia], styles.get(str(variant), "-x"),
+                    color=colour, ms=4, label=f"$a_r$ = {ar}, {variant}")
+        ax.axhline(float(ds["period_rigid_chain"][ia]), color=colour, lw=0.8, ls=":")
+        ax.axhline(float(ds["period_jeffery_eq_2_10"][ia]), color=colour, lw=0.8, ls="-.")
+        onset = float(ds["buckling_stiffness"][ia])
+        if np.isfinite(onset):
+            ax.axvline(onset, color=colour, lw=0.8, alpha=0.6)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$E/\eta\dot\gamma$")
+    ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
+    ax.set_title("dotted: rigid chain; dash-dot: Eq. 2.10 with Eq. 2.8; "
+                 "vertical: Eq. 3.1 buckling onset", fontsize=8)
+    ax.legend(fontsize=7, frameon=False, ncol=2, loc="lower right")
+    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """Which of the thesis's two statements about period and stiffness holds."""
+    out = []
+    rising, falling, spans = [], [], []
+    for iv, variant in enumerate(ds["variant"].values):
+        for ia, ar in enumerate(ds["aspect_ratio"].values):
+            T = ds["period"].values[iv, ia]
+            ok = np.isfinite(T)
+            d = np.diff(T[ok])
+            rising.append(bool(np.all(d > -PERIOD_RESOLUTION * T[ok][1:])))
+            falling.append(bool(np.all(d < 0)))
+            spans.append(f"{variant}, ar = {ar}: {np.nanmin(T):.3g} to {np.nanmax(T):.3g}")
+    text = "; ".join(spans)
+    out.append(Finding(
+        claim="The period falls as the fibre becomes more flexible (Sec. 4.3, Fig. 4.3).",
+        measured=f"first-orbit periods over the stiffness range: {text}.",
+        criterion="the period does not decrease as the stiffness increases, for every "
+                  "aspect ratio and variant",
+        verdict="holds" if all(rising) else "does not hold"))
+    out.append(Finding(
+        claim="The period is inversely proportional to the fibre stiffness (Chapter One).",
+        measured="as above: the period grows (or stays) with stiffness, towards the rigid "
+                 "chain's period, rather than falling as 1/E.",
+        criterion="the period decreases as the stiffness increases",
+        verdict="holds" if all(falling) else "does not hold"))
+    E = ds["stiffness"].values
+    for iv, variant in enumerate(ds["variant"].values):
+        notes, agree = [], []
+        for ia, ar in enumerate(ds["aspect_ratio"].values):
+            T = ds["period"].values[iv, ia]
+            rigid = float(ds["period_rigid_chain"][ia])
+            departed = np.abs(T / rigid - 1) > DEPARTURE
+            stiffest = float(E[departed].max()) if departed.any() else float("nan")
+            onset = float(ds["buckling_stiffness"][ia])
+            notes.append(f"ar = {ar}: the stiffest grid point whose period differs from "
+                         f"the rigid chain's is E/(eta gamma_dot) = {stiffest:.3g}; Eq. 3.1 "
+                         f"puts the onset of buckling at {onset:.3g}")
+            # agreement within one grid step (a factor of the grid spacing)
+            step = E[1] / E[0]
+            agree.append(bool(np.isfinite(stiffest) and onset / step <= stiffest <= onset))
+        out.append(Finding(
+            claim=("Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a given "
+                   f"aspect ratio stops behaving as rigid ({variant} variant)."),
+            measured="; ".join(notes) + ".",
+            criterion=(f"the stiffest grid point whose period differs from the rigid chain's "
+                       f"by more than {DEPARTURE:.0%} lies within one grid step below the "
+                       "Eq. 3.1 onset"),
+            verdict="holds" if all(agree) else "does not hold"))
+    return out

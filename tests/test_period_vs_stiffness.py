@@ -1,0 +1,35 @@
+"""The period-vs-stiffness figure's measurement on small, independently known cases."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fibrepro.figures import fig_period_vs_stiffness as fig
+from fibrepro.rodchain.rigid_limit import chain_period
+
+
+def test_downward_crossings_of_a_cosine():
+    t = np.linspace(0.0, 20.0, 2001)
+    crossings = fig.downward_crossings(t, np.cos(t))
+    np.testing.assert_allclose(crossings, [np.pi / 2, np.pi / 2 + 2 * np.pi,
+                                           np.pi / 2 + 4 * np.pi], atol=1e-5)
+
+
+def test_step_size_shrinks_only_above_the_reference_stiffness():
+    assert fig.step_size(1e-3, 2e3) == 1e-3
+    assert fig.step_size(1e-3, 2e5) == 1e-3
+    assert fig.step_size(1e-3, 2e7) == pytest.approx(1e-4)
+
+
+def test_stiff_and_flexible_chains():
+    config = {
+        "rod_chain": {"N": 1, "Re": 0.1, "nu": 0.3, "dt": 1e-3, "variants": ["thesis"]},
+        fig.NAME: {"aspect_ratios": [10], "stiffness": {"start": 1e2, "stop": 1e5, "num": 2},
+                   "p0": [0.5, 0.5, 0.5**0.5], "periods": 2.3, "save_interval": 0.05},
+    }
+    ds = fig.compute(config)
+    flexible, stiff = ds["period"].values[0, 0]
+    assert stiff == pytest.approx(chain_period(10), rel=2e-4)  # the derived rigid limit
+    assert flexible < 0.99 * stiff
+    assert ds["period_rigid_chain"].values[0] == pytest.approx(chain_period(10))
