@@ -1,9 +1,10 @@
-"""Benchmark of the rod-chain kernels (variant "thesis"); not a test.
+"""Benchmark of the rod-chain kernels (variants "thesis" and "corrected"); not a test.
 
 Measures, in one run on one machine:
 
 * steps per second of one fibre at ``Nr = 10, 30, 100`` for the numba kernel
-  (:func:`fibrepro.rodchain.kernels.run`) and for the plain-numpy reference step
+  (:func:`fibrepro.rodchain.kernels.run`), variant "thesis" and variant "corrected", and
+  for the plain-numpy reference step of the thesis variant
   (:func:`fibrepro.rodchain.reference_numpy.step`, dense constraint solve), side by side;
 * fibre-steps per second of the many-fibre kernel
   (:func:`fibrepro.rodchain.kernels.simulate_many`) with 1 and 2 numba threads.
@@ -37,13 +38,15 @@ ROOT = Path(__file__).resolve().parent.parent
 P0 = [0.5, 0.5, 2**-0.5]
 
 
-def params_for(Nr: int) -> RodChainParameters:
-    return RodChainParameters(Nr=Nr, N=1, Re=0.1, stiffness=2e3, dt=1e-3, t_end=1.0)
+def params_for(Nr: int, variant: str = "thesis") -> RodChainParameters:
+    return RodChainParameters(Nr=Nr, N=1, Re=0.1, stiffness=2e3, dt=1e-3, t_end=1.0,
+                              variant=variant)
 
 
-def numba_steps_per_second(Nr: int, n_steps: int, repeats: int) -> float:
-    prm = params_for(Nr)
-    p0, u0 = initial_vectors(P0)
+def numba_steps_per_second(Nr: int, n_steps: int, repeats: int, variant: str = "thesis"
+                           ) -> float:
+    prm = params_for(Nr, variant)
+    p0, u0 = initial_vectors(P0, symmetric_u0="u0" in prm.fixes)
     saves = np.array([0], dtype=np.int64)
     rates = []
     for _ in range(repeats + 1):  # the first is the warm-up
@@ -81,6 +84,7 @@ def many_fibre_steps_per_second(Nr: int, n_fibres: int, n_steps: int, threads: i
     u_init = np.array([b for _, b in pairs])
     saves = np.array([0, n_steps], dtype=np.int64)
     constants = kernel_constants(prm)
+    centres = np.zeros((n_fibres, 3))
     numba.set_num_threads(threads)
     rates = []
     for _ in range(repeats + 1):
@@ -88,7 +92,7 @@ def many_fibre_steps_per_second(Nr: int, n_fibres: int, n_steps: int, threads: i
         rm_out = np.empty((n_fibres, 2, 3))
         failed = np.empty(n_fibres, dtype=np.int64)
         start = time.perf_counter()
-        kernels.simulate_many(p_init, u_init, prm.kappa_hat, prm.omega_inf, constants, Nr,
+        kernels.simulate_many(p_init, u_init, centres, prm.kappa_hat, prm.omega_inf, constants, Nr,
                               n_steps, saves, *outs, rm_out, failed)
         rates.append(n_fibres * n_steps / (time.perf_counter() - start))
         assert (failed < 0).all()
@@ -119,11 +123,13 @@ def main() -> None:
           f"numpy={np.__version__} numba={numba.__version__} "
           f"numba threading layer={numba.config.THREADING_LAYER!r}")
     print("\none fibre, steps/s (median of repeats; flexible fibre, tilted)")
-    print(f"{'Nr':>5} {'numba':>12} {'numpy ref':>12} {'speed-up':>9}")
+    print(f"{'Nr':>5} {'thesis':>12} {'corrected':>12} {'numpy ref':>12} {'speed-up':>9}")
     for Nr in (10, 30, 100):
-        fast = numba_steps_per_second(Nr, int(200_000 * scale * 10 / Nr) or 1000, repeats)
+        n_fast = int(200_000 * scale * 10 / Nr) or 1000
+        fast = numba_steps_per_second(Nr, n_fast, repeats)
+        corrected = numba_steps_per_second(Nr, n_fast, repeats, "corrected")
         slow = numpy_steps_per_second(Nr, max(int(2000 * scale * 10 / Nr), 20), repeats)
-        print(f"{Nr:>5} {fast:>12.4g} {slow:>12.4g} {fast / slow:>9.0f}")
+        print(f"{Nr:>5} {fast:>12.4g} {corrected:>12.4g} {slow:>12.4g} {fast / slow:>9.0f}")
 
     print("\nsimulate_many (Nr = 30), fibre-steps/s")
     n_fibres, n_steps = 32, max(int(4000 * scale), 200)

@@ -8,10 +8,11 @@ Modules
 parameters
     :class:`RodChainParameters` and the dimensionless constants they imply.
 kernels
-    Numba kernels of the variant "thesis" (Appendix A as printed), the block-tridiagonal
-    constraint solve and the many-fibre kernel.
+    Numba kernels of the variants "thesis" (Appendix A as printed) and "corrected"
+    (signed twist by parallel transport, centre of mass driven by the hydrodynamic force,
+    ``atan2`` angles), the block-tridiagonal constraint solve and the many-fibre kernel.
 reference_numpy
-    A plain numpy step of the same algorithm, for cross-checks and benchmarks.
+    A plain numpy step of the thesis variant, for cross-checks and benchmarks.
 simulate
     :func:`simulate` and :func:`simulate_ensemble`: input checks, stability guard,
     saved frames as an xarray Dataset.
@@ -28,6 +29,7 @@ from .simulate import (
     save_steps,
     simulate,
     simulate_ensemble,
+    symmetric_body_vector,
 )
 
 __all__ = [
@@ -38,4 +40,5 @@ __all__ = [
     "save_steps",
     "simulate",
     "simulate_ensemble",
+    "symmetric_body_vector",
 ]

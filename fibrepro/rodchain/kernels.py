@@ -1,11 +1,12 @@
-"""Numba kernels of the rod-chain model, variant "thesis" (Appendix A as printed).
+"""Numba kernels of the rod-chain model: variant "thesis" (Appendix A) and "corrected".
 
 Each kernel works in place on preallocated arrays; nothing is allocated inside the time
 loop. Rod ``i`` (0-based here, ``i + 1`` in the thesis) has unit direction ``p[i]``,
 body-fixed unit vector ``u[i]``, centre ``r[i]``, centre velocity ``v[i]`` and angular
 velocity ``omega[i]``. Joint quantities have ``Nr + 1`` rows: ``X[i]``, ``Tb[i]``, ``Tt[i]``
 act at the joint at the ``-p`` end of rod ``i`` (the joint between rods ``i - 1`` and
-``i``), and rows ``0`` and ``Nr`` (the free ends) stay zero.
+``i``), and rows ``0`` and ``Nr`` (the free ends) stay zero. ``rm`` is the fibre centre
+and ``vm`` its velocity (used by the corrected centre only).
 
 The update order of one step is that of Appendix A, main code:
 
@@ -20,9 +21,29 @@ The update order of one step is that of Appendix A, main code:
 7. constraint forces ``X`` from the joint continuity (Eqs. 2.79-2.80, Appendix A, get_X),
    by a block-tridiagonal (block Thomas) solve in place of the listing's dense ``A\\R``.
 
-Floating-point operations follow the listing's order where that is cheap (sums are left
-to right as the listing writes them), so that the kernels agree with the listing to
-round-off. No ``fastmath``: the NaN checks and the reproducibility need IEEE semantics.
+Variant "corrected" changes three of these steps, each switched by a flag in the
+constants vector (``FIX_TWIST``, ``FIX_CENTRE``, ``FIX_ANGLES``) so that each can also be
+run alone; with all flags off the kernels perform the listing's arithmetic exactly:
+
+* ``FIX_CENTRE`` (steps 2 and 4): the centre of mass has its own velocity ``vm``,
+  advanced by the total hydrodynamic force, ``d vm / dt = pi / (2 N Re) mean_i Fh_i``
+  (Eq. 2.77 summed over the rods: the constraint forces cancel in pairs and vanish at the
+  ends), then ``rm += dt vm``; the rods are placed by the chain geometry of get_r shifted
+  so that the mean of their centres is ``rm`` (:func:`centre_of_mass_chain`). Step 5 is
+  kept: the finite-difference velocities then have mean ``vm`` exactly, so the total drag
+  is the drag on the centre of mass, and the relative motion of the rods is the one
+  their positions actually made.
+* ``FIX_TWIST`` (steps 3 and 6): the twist of rod ``i`` is measured from the
+  parallel-transported body vector of rod ``i - 1`` (:func:`signed_twist_angle`), and each
+  body vector is carried with its rod as a rigid frame (:func:`_carry_body`), so that it
+  stays a unit vector normal to the rod.
+* ``FIX_ANGLES`` (step 6): angles by ``atan2`` of sine and cosine, no ``10 eps`` guards
+  (:func:`bending_torques_atan2`).
+
+Floating-point operations of the thesis variant follow the listing's order where that is
+cheap (sums are left to right as the listing writes them), so that the kernels agree with
+the listing to round-off. No ``fastmath``: the NaN checks and the reproducibility need
+IEEE semantics.
 """
 
 from __future__ import annotations
@@ -37,7 +58,9 @@ GUARD = 10.0 * float(np.finfo(np.float64).eps)
 
 #: positions in the float constants vector passed to the kernels
 DT, RE, N_BEADS, K_BEND, K_TWIST, OMEGA_BOUND = range(6)
-N_CONSTANTS = 6
+#: positions of the variant's flags (1.0 on, 0.0 off; all off for the thesis variant)
+FIX_TWIST, FIX_CENTRE, FIX_ANGLES = range(6, 9)
+N_CONSTANTS = 9
 
 
 @njit(cache=True, inline="always")
@@ -108,35 +131,41 @@ def rod_centres(rm: np.ndarray, p: np.ndarray, N: float, r: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def rod_loads(
-    p: np.ndarray,
-    u: np.ndarray,
+def centre_of_mass_chain(rm: np.ndarray, p: np.ndarray, N: float, r: np.ndarray) -> None:
+    """Rod centres from the fibre's centre of mass ``rm`` and the rod directions (corrected).
+
+    The chain geometry of :func:`rod_centres` (consecutive rods share a joint,
+    ``r[i + 1] = r[i] + N (p[i] + p[i + 1])``, Eqs. 2.83-2.84), shifted rigidly so that
+    the mean of the rod centres is ``rm``. The rods have equal masses, so the mean of their
+    centres is the fibre's centre of mass.
+    """
+    Nr = p.shape[0]
+    rod_centres(rm, p, N, r)
+    for c in range(3):
+        s = 0.0
+        for i in range(Nr):
+            s = s + r[i, c]
+        shift = rm[c] - s / Nr
+        for i in range(Nr):
+            r[i, c] = r[i, c] + shift
+
+
+@njit(cache=True)
+def hydrodynamic_loads(
     omega: np.ndarray,
     r: np.ndarray,
     v: np.ndarray,
     kappa: np.ndarray,
     omega_inf: np.ndarray,
     N: float,
-    k_b: float,
-    k_t: float,
     Fh: np.ndarray,
     Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
 ) -> None:
-    """Hydrodynamic force and torque, bending and twisting torques of every rod, in place.
+    """Hydrodynamic force and torque on every rod, in place (Eqs. 2.73-2.74).
 
-    * ``Fh[i] = 6 N (kappa . r[i] - v[i])`` (Eq. 2.73);
-    * ``Th[i] = -2 N^3 (omega[i] - omega_inf)`` (Eq. 2.74);
-    * ``Tb[i] = -k_b theta_b n_b`` with ``theta_b = acos(p[i-1] . p[i])`` and
-      ``n_b = p[i-1] x p[i] / |p[i-1] x p[i]|`` (Eq. 2.75, with the listing's angle);
-    * ``Tt[i] = -k_t theta_t p[i]`` (Eq. 2.76) with the listing's twist angle
-      ``theta_t = acos(u[i-1] . w / |w|)``, ``w = u[i-1] - (u[i-1] . p[i]) p[i]``: it
-      involves ``u[i-1]`` and ``p[i]`` only (Appendix A, main code).
-
-    Both angles are set to zero when ``abs(1 - cos) < 10 eps``, as in the listing.
+    ``Fh[i] = 6 N (kappa . r[i] - v[i])`` and ``Th[i] = -2 N^3 (omega[i] - omega_inf)``.
     """
-    Nr = p.shape[0]
+    Nr = r.shape[0]
     six_N = 6.0 * N
     minus_two_N3 = -2.0 * N**3
     for i in range(Nr):
@@ -144,7 +173,18 @@ def rod_loads(
             flow = kappa[c, 0] * r[i, 0] + kappa[c, 1] * r[i, 1] + kappa[c, 2] * r[i, 2]
             Fh[i, c] = six_N * (flow - v[i, c])
             Th[i, c] = minus_two_N3 * (omega[i, c] - omega_inf[c])
-    for i in range(1, Nr):
+
+
+@njit(cache=True)
+def bending_torques_listing(p: np.ndarray, k_b: float, Tb: np.ndarray) -> None:
+    """``Tb[i] = -k_b theta_b n_b`` with the listing's ``theta_b = acos(p[i-1] . p[i])``.
+
+    Eq. 2.75 with ``n_b = p[i-1] x p[i] / |p[i-1] x p[i]|`` (Appendix A, main code); the
+    torque is set to zero when ``abs(1 - cos) < 10 eps``, as in the listing. ``acos`` of a
+    cosine near 1 loses half the digits: an ulp of the cosine moves ``theta_b`` by
+    ``eps / theta_b``.
+    """
+    for i in range(1, p.shape[0]):
         a0, a1, a2 = p[i - 1, 0], p[i - 1, 1], p[i - 1, 2]
         b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
         cos_b = a0 * b0 + a1 * b1 + a2 * b2
@@ -162,23 +202,213 @@ def rod_loads(
             Tb[i, 0] = f * (n0 / norm_n)
             Tb[i, 1] = f * (n1 / norm_n)
             Tb[i, 2] = f * (n2 / norm_n)
-    for i in range(1, Nr):
+
+
+@njit(cache=True)
+def bending_torques_atan2(p: np.ndarray, k_b: float, Tb: np.ndarray) -> None:
+    """``Tb[i] = -k_b theta_b n_b`` with ``theta_b = atan2(|p[i-1] x p[i]|, p[i-1] . p[i])``.
+
+    Corrected variant (Eq. 2.75). ``atan2`` of the sine and cosine is accurate to an ulp
+    of ``theta_b`` at every angle, where ``acos`` of the cosine loses half the digits near
+    0. The torque is written ``-k_b (theta_b / s) (p[i-1] x p[i])`` with
+    ``s = |p[i-1] x p[i]|``: ``theta_b / s = theta_b / sin theta_b`` tends to 1 as the
+    joint straightens, so the torque vanishes smoothly with the angle and no guard is
+    needed (``s = 0`` exactly gives zero torque).
+    """
+    for i in range(1, p.shape[0]):
+        a0, a1, a2 = p[i - 1, 0], p[i - 1, 1], p[i - 1, 2]
+        b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
+        n0 = a1 * b2 - a2 * b1
+        n1 = a2 * b0 - a0 * b2
+        n2 = a0 * b1 - a1 * b0
+        s = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+        theta_over_s = math.atan2(s, a0 * b0 + a1 * b1 + a2 * b2) / s if s > 0.0 else 1.0
+        f = -k_b * theta_over_s
+        Tb[i, 0] = f * n0
+        Tb[i, 1] = f * n1
+        Tb[i, 2] = f * n2
+
+
+@njit(cache=True)
+def twist_torques_listing(p: np.ndarray, u: np.ndarray, k_t: float, acos_form: bool,
+                          Tt: np.ndarray) -> None:
+    """``Tt[i] = -k_t theta_t p[i]`` (Eq. 2.76) with the listing's twist angle.
+
+    ``theta_t`` is the angle between ``u[i-1]`` and its projection
+    ``w = u[i-1] - (u[i-1] . p[i]) p[i]`` on the plane normal to ``p[i]`` (Appendix A,
+    main code), i.e. ``asin |u[i-1] . p[i]|``: it involves ``u[i-1]`` and ``p[i]`` only and
+    is never negative. ``acos_form=True`` evaluates it as the listing does,
+    ``acos(u[i-1] . w / |w|)`` with the ``10 eps`` guard (the thesis variant);
+    ``acos_form=False`` as ``atan2(|u[i-1] x w|, u[i-1] . w)`` (the same angle, accurate
+    near 0; for ablation runs only).
+    """
+    for i in range(1, p.shape[0]):
         q0, q1, q2 = u[i - 1, 0], u[i - 1, 1], u[i - 1, 2]
         b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
         qp = q0 * b0 + q1 * b1 + q2 * b2
         w0 = q0 - qp * b0
         w1 = q1 - qp * b1
         w2 = q2 - qp * b2
-        cos_t = (q0 * w0 + q1 * w1 + q2 * w2) / norm3(w0, w1, w2)
-        if abs(1.0 - cos_t) < GUARD:
-            Tt[i, 0] = 0.0
-            Tt[i, 1] = 0.0
-            Tt[i, 2] = 0.0
-        else:
+        if acos_form:
+            cos_t = (q0 * w0 + q1 * w1 + q2 * w2) / norm3(w0, w1, w2)
+            if abs(1.0 - cos_t) < GUARD:
+                Tt[i, 0] = 0.0
+                Tt[i, 1] = 0.0
+                Tt[i, 2] = 0.0
+                continue
             f = -k_t * math.acos(cos_t)
-            Tt[i, 0] = f * b0
-            Tt[i, 1] = f * b1
-            Tt[i, 2] = f * b2
+        else:
+            c0 = q1 * w2 - q2 * w1
+            c1 = q2 * w0 - q0 * w2
+            c2 = q0 * w1 - q1 * w0
+            f = -k_t * math.atan2(math.sqrt(c0 * c0 + c1 * c1 + c2 * c2),
+                                  q0 * w0 + q1 * w1 + q2 * w2)
+        Tt[i, 0] = f * b0
+        Tt[i, 1] = f * b1
+        Tt[i, 2] = f * b2
+
+
+@njit(cache=True, inline="always")
+def transported_body_vector(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float,
+                            q0: float, q1: float, q2: float) -> tuple[float, float, float]:
+    """``q`` rotated by the minimal rotation taking the unit vector ``a`` to ``b``.
+
+    The rotation about ``a x b`` by the angle between them (parallel transport from rod
+    ``i - 1`` to rod ``i``), by Rodrigues' formula in a form free of ``sin`` and of any
+    division but one: with ``c = a . b`` and ``n = a x b``,
+    ``R q = c q + n x q + (n . q) n / (1 + c)``. Singular only for ``b = -a`` (a joint
+    folded back on itself).
+    """
+    c = a0 * b0 + a1 * b1 + a2 * b2
+    n0 = a1 * b2 - a2 * b1
+    n1 = a2 * b0 - a0 * b2
+    n2 = a0 * b1 - a1 * b0
+    g = (n0 * q0 + n1 * q1 + n2 * q2) / (1.0 + c)
+    return (c * q0 + (n1 * q2 - n2 * q1) + g * n0,
+            c * q1 + (n2 * q0 - n0 * q2) + g * n1,
+            c * q2 + (n0 * q1 - n1 * q0) + g * n2)
+
+
+@njit(cache=True, inline="always")
+def signed_twist_angle(p: np.ndarray, u: np.ndarray, i: int) -> float:
+    """Signed twist of rod ``i`` relative to rod ``i - 1`` about ``p[i]`` (corrected).
+
+    ``u[i-1]`` is parallel-transported onto rod ``i`` (:func:`transported_body_vector`),
+    giving ``t``; the twist is the angle from ``t`` to ``u[i]``, positive when it turns
+    right-handedly about ``p[i]``: ``atan2((t x u[i]) . p[i], t . u[i] - (t . p[i])
+    (u[i] . p[i]))``. Both arguments are unchanged by components of ``t`` or ``u[i]``
+    along ``p[i]``, so the angle is that of their projections on the plane normal to the
+    rod. It is zero for a bent but untwisted chain, odd under a mirror reflection and
+    unchanged by a rotation of the whole fibre.
+    """
+    b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
+    t0, t1, t2 = transported_body_vector(p[i - 1, 0], p[i - 1, 1], p[i - 1, 2], b0, b1, b2,
+                                         u[i - 1, 0], u[i - 1, 1], u[i - 1, 2])
+    w0, w1, w2 = u[i, 0], u[i, 1], u[i, 2]
+    y = (t1 * w2 - t2 * w1) * b0 + (t2 * w0 - t0 * w2) * b1 + (t0 * w1 - t1 * w0) * b2
+    x = (t0 * w0 + t1 * w1 + t2 * w2) - (t0 * b0 + t1 * b1 + t2 * b2) * (
+        w0 * b0 + w1 * b1 + w2 * b2)
+    return math.atan2(y, x)
+
+
+@njit(cache=True)
+def twist_angles(p: np.ndarray, u: np.ndarray, theta: np.ndarray) -> None:
+    """``theta[i]`` = the signed twist of rod ``i`` relative to rod ``i - 1`` (``theta[0] = 0``).
+
+    See :func:`signed_twist_angle`; ``theta`` has ``Nr`` entries.
+    """
+    theta[0] = 0.0
+    for i in range(1, p.shape[0]):
+        theta[i] = signed_twist_angle(p, u, i)
+
+
+@njit(cache=True)
+def twist_torques_transport(p: np.ndarray, u: np.ndarray, k_t: float, Tt: np.ndarray) -> None:
+    """``Tt[i] = -k_t theta_t p[i]`` (Eq. 2.76) with the signed relative twist (corrected).
+
+    ``theta_t`` is the twist of rod ``i`` relative to rod ``i - 1``
+    (:func:`signed_twist_angle`). As in Eq. 2.78 (and the listing), ``Tt[i]`` acts on rod
+    ``i`` and ``-Tt[i]`` on rod ``i - 1``: a positive twist (``u[i]`` turned right-handedly
+    about ``p[i]`` from the transported ``u[i-1]``) is opposed on rod ``i`` and passed on,
+    reversed, to rod ``i - 1``, so the pair restores the twist and exerts no net torque.
+    """
+    for i in range(1, p.shape[0]):
+        f = -k_t * signed_twist_angle(p, u, i)
+        Tt[i, 0] = f * p[i, 0]
+        Tt[i, 1] = f * p[i, 1]
+        Tt[i, 2] = f * p[i, 2]
+
+
+@njit(cache=True)
+def rod_loads(
+    p: np.ndarray,
+    u: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    N: float,
+    k_b: float,
+    k_t: float,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+) -> None:
+    """Hydrodynamic force and torque, bending and twisting torques of every rod (thesis).
+
+    * ``Fh[i] = 6 N (kappa . r[i] - v[i])`` (Eq. 2.73);
+    * ``Th[i] = -2 N^3 (omega[i] - omega_inf)`` (Eq. 2.74);
+    * ``Tb[i] = -k_b theta_b n_b`` with ``theta_b = acos(p[i-1] . p[i])`` and
+      ``n_b = p[i-1] x p[i] / |p[i-1] x p[i]|`` (Eq. 2.75, with the listing's angle);
+    * ``Tt[i] = -k_t theta_t p[i]`` (Eq. 2.76) with the listing's twist angle
+      ``theta_t = acos(u[i-1] . w / |w|)``, ``w = u[i-1] - (u[i-1] . p[i]) p[i]``: it
+      involves ``u[i-1]`` and ``p[i]`` only (Appendix A, main code).
+
+    Both angles are set to zero when ``abs(1 - cos) < 10 eps``, as in the listing.
+    :func:`rod_loads_variant` selects the corrected forms.
+    """
+    hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
+    bending_torques_listing(p, k_b, Tb)
+    twist_torques_listing(p, u, k_t, True, Tt)
+
+
+@njit(cache=True)
+def rod_loads_variant(
+    p: np.ndarray,
+    u: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    N: float,
+    k_b: float,
+    k_t: float,
+    fix_twist: bool,
+    fix_angles: bool,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+    Tb: np.ndarray,
+    Tt: np.ndarray,
+) -> None:
+    """:func:`rod_loads` with the corrected twist and/or angle formulas switched in.
+
+    ``fix_twist``: the signed relative twist (:func:`twist_torques_transport`) in place of
+    the listing's angle. ``fix_angles``: angles by ``atan2``, no guards
+    (:func:`bending_torques_atan2`; the listing's twist angle, where it is kept, likewise).
+    Both false: exactly the listing's arithmetic.
+    """
+    hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
+    if fix_angles:
+        bending_torques_atan2(p, k_b, Tb)
+    else:
+        bending_torques_listing(p, k_b, Tb)
+    if fix_twist:
+        twist_torques_transport(p, u, k_t, Tt)
+    else:
+        twist_torques_listing(p, u, k_t, not fix_angles, Tt)
 
 
 @njit(cache=True)
@@ -419,12 +649,14 @@ def constraint_forces(
 def initialise(
     p0: np.ndarray,
     u0: np.ndarray,
+    centre: np.ndarray,
     p: np.ndarray,
     u: np.ndarray,
     omega: np.ndarray,
     r: np.ndarray,
     v: np.ndarray,
     rm: np.ndarray,
+    vm: np.ndarray,
     Fh: np.ndarray,
     Th: np.ndarray,
     Tb: np.ndarray,
@@ -440,11 +672,12 @@ def initialise(
     work_c: np.ndarray,
     work_d: np.ndarray,
 ) -> None:
-    """A straight fibre at rest at the origin along ``p0`` (Appendix A, initial_condition).
+    """A straight fibre at rest centred at ``centre`` along ``p0`` (Appendix A, initial_condition).
 
     Every rod gets ``p0`` and ``u0`` (unit vectors, already normalised by the caller);
-    ``omega = v = 0``, ``rm = 0``; centres from :func:`rod_centres`; then the initial loads
-    and constraint forces.
+    ``omega = v = 0``, ``vm = 0``, ``rm = centre`` (the listing's is the origin); centres
+    from :func:`rod_centres` (for a straight fibre the listing's ``rm`` and the centre of
+    mass coincide); then the initial loads and constraint forces.
     """
     N = constants[N_BEADS]
     Nr = p.shape[0]
@@ -455,17 +688,67 @@ def initialise(
             omega[i, c] = 0.0
             v[i, c] = 0.0
     for c in range(3):
-        rm[c] = 0.0
+        rm[c] = centre[c]
+        vm[c] = 0.0
     for i in range(Nr + 1):
         for c in range(3):
             Tb[i, c] = 0.0
             Tt[i, c] = 0.0
             X[i, c] = 0.0
-    rod_centres(rm, p, N, r)
-    rod_loads(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND], constants[K_TWIST],
-              Fh, Th, Tb, Tt)
+    if constants[FIX_CENTRE] != 0.0:
+        centre_of_mass_chain(rm, p, N, r)
+    else:
+        rod_centres(rm, p, N, r)
+    rod_loads_variant(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND],
+                      constants[K_TWIST], constants[FIX_TWIST] != 0.0,
+                      constants[FIX_ANGLES] != 0.0, Fh, Th, Tb, Tt)
     constraint_forces(p, omega, Fh, Th, Tb, Tt, N, constants[RE], X,
                       lower, diag, upper, rhs, work_c, work_d)
+
+
+@njit(cache=True, inline="always")
+def _rotate(x: np.ndarray, i: int, w0: float, w1: float, w2: float, dt: float) -> None:
+    """``x[i] <- (x[i] + omega x x[i] dt) / |...|`` (Eq. 2.82), Octave-style norm."""
+    a0, a1, a2 = x[i, 0], x[i, 1], x[i, 2]
+    n0 = a0 + (-w2 * a1 + w1 * a2) * dt
+    n1 = a1 + (w2 * a0 - w0 * a2) * dt
+    n2 = a2 + (-w1 * a0 + w0 * a1) * dt
+    norm = norm3(n0, n1, n2)
+    x[i, 0] = n0 / norm
+    x[i, 1] = n1 / norm
+    x[i, 2] = n2 / norm
+
+
+@njit(cache=True, inline="always")
+def _carry_body(a0: float, a1: float, a2: float, p: np.ndarray, u: np.ndarray, i: int,
+                spin: float) -> None:
+    """Carry ``u[i]`` with its rod from direction ``a`` to ``p[i]``, turning it by ``spin``.
+
+    Corrected variant, step 3. The rod's rotation over the step is split into the swing
+    that takes ``a`` to the new ``p[i]`` (the minimal rotation,
+    :func:`transported_body_vector`) and the spin ``(omega . a) dt`` about the rod; ``u``
+    gets both, ``u <- cos(spin) t + sin(spin) p x t`` with ``t`` the transported ``u``,
+    then is projected on the plane normal to ``p[i]`` and normalised (round-off only). So
+    ``u`` stays a unit vector normal to its rod and the frame ``(p, u)`` moves rigidly,
+    whereas rotating ``p`` and ``u`` separately by Eq. 2.82 (the listing) is not a
+    rotation: it loses ``u . p = 0`` at ``O((omega dt)^2)`` per step and turns the
+    components of ``u`` along and across ``omega`` by different angles, which the
+    twist angle would read as twist. ``p`` itself still follows Eq. 2.82.
+    """
+    b0, b1, b2 = p[i, 0], p[i, 1], p[i, 2]
+    t0, t1, t2 = transported_body_vector(a0, a1, a2, b0, b1, b2, u[i, 0], u[i, 1], u[i, 2])
+    cs, sn = math.cos(spin), math.sin(spin)
+    n0 = cs * t0 + sn * (b1 * t2 - b2 * t1)
+    n1 = cs * t1 + sn * (b2 * t0 - b0 * t2)
+    n2 = cs * t2 + sn * (b0 * t1 - b1 * t0)
+    d = n0 * b0 + n1 * b1 + n2 * b2
+    n0 -= d * b0
+    n1 -= d * b1
+    n2 -= d * b2
+    norm = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+    u[i, 0] = n0 / norm
+    u[i, 1] = n1 / norm
+    u[i, 2] = n2 / norm
 
 
 @njit(cache=True)
@@ -476,6 +759,7 @@ def step(
     r: np.ndarray,
     v: np.ndarray,
     rm: np.ndarray,
+    vm: np.ndarray,
     Fh: np.ndarray,
     Th: np.ndarray,
     Tb: np.ndarray,
@@ -494,13 +778,20 @@ def step(
 ) -> float:
     """Advance the state by one time step, in place, in Appendix A's order (module doc).
 
-    Returns the largest ``|omega_i|^2`` after the angular-velocity update (NaN if any is
-    NaN), for the caller's stability check.
+    The flags in ``constants`` (``FIX_TWIST``, ``FIX_CENTRE``, ``FIX_ANGLES``; all zero
+    for the thesis variant) switch in the corrected steps; with all three off the
+    arithmetic is the listing's, operation for operation.
+
+    Returns the largest ``|omega_i|^2`` after the angular-velocity update and, with
+    ``FIX_CENTRE``, also ``|vm - kappa . rm|^2`` (the centre's slip through the fluid), NaN
+    if any is NaN, for the caller's stability check.
     """
     Nr = p.shape[0]
     dt = constants[DT]
     Re = constants[RE]
     N = constants[N_BEADS]
+    fix_centre = constants[FIX_CENTRE] != 0.0
+    fix_twist = constants[FIX_TWIST] != 0.0
     prefactor = 3.0 * math.pi / (Re * 8.0 * N**3)
     omega_max2 = 0.0
     # 1. angular velocities (Eq. 2.78, listing constant)
@@ -521,42 +812,56 @@ def step(
         w_sq = w0 * w0 + w1 * w1 + w2 * w2
         if not (w_sq <= omega_max2):  # also propagates NaN
             omega_max2 = w_sq
-    # 2. fibre centre from the mean of the previous rod velocities (Eq. 2.81)
-    for c in range(3):
-        s = 0.0
-        for i in range(Nr):
-            s = s + v[i, c]
-        rm[c] = rm[c] + dt * s / Nr
-    # 3. explicit rotation of p and u, renormalised (Eq. 2.82)
+    # 2. fibre centre
+    if fix_centre:
+        # corrected: centre of mass from the total hydrodynamic force (Eq. 2.77 summed over
+        # the rods, internal forces cancel), translational prefactor pi / (2 N Re)
+        alpha_t = math.pi / (2.0 * N * Re)
+        for c in range(3):
+            s = 0.0
+            for i in range(Nr):
+                s = s + Fh[i, c]
+            vm[c] = vm[c] + dt * (alpha_t * (s / Nr))
+            rm[c] = rm[c] + dt * vm[c]
+        slip2 = 0.0
+        for c in range(3):
+            d = vm[c] - (kappa[c, 0] * rm[0] + kappa[c, 1] * rm[1] + kappa[c, 2] * rm[2])
+            slip2 += d * d
+        if not (slip2 <= omega_max2):
+            omega_max2 = slip2
+    else:
+        # thesis: from the mean of the previous rod velocities (Eq. 2.81)
+        for c in range(3):
+            s = 0.0
+            for i in range(Nr):
+                s = s + v[i, c]
+            rm[c] = rm[c] + dt * s / Nr
+    # 3. explicit rotation of p (Eq. 2.82) and of u, renormalised
     for i in range(Nr):
         w0, w1, w2 = omega[i, 0], omega[i, 1], omega[i, 2]
-        a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
-        n0 = a0 + (-w2 * a1 + w1 * a2) * dt
-        n1 = a1 + (w2 * a0 - w0 * a2) * dt
-        n2 = a2 + (-w1 * a0 + w0 * a1) * dt
-        norm = norm3(n0, n1, n2)
-        p[i, 0] = n0 / norm
-        p[i, 1] = n1 / norm
-        p[i, 2] = n2 / norm
-        a0, a1, a2 = u[i, 0], u[i, 1], u[i, 2]
-        n0 = a0 + (-w2 * a1 + w1 * a2) * dt
-        n1 = a1 + (w2 * a0 - w0 * a2) * dt
-        n2 = a2 + (-w1 * a0 + w0 * a1) * dt
-        norm = norm3(n0, n1, n2)
-        u[i, 0] = n0 / norm
-        u[i, 1] = n1 / norm
-        u[i, 2] = n2 / norm
+        if fix_twist:
+            # corrected: u moves with p as a rigid frame (transport + spin), see _carry_body
+            a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+            _rotate(p, i, w0, w1, w2, dt)
+            _carry_body(a0, a1, a2, p, u, i, (w0 * a0 + w1 * a1 + w2 * a2) * dt)
+        else:
+            _rotate(p, i, w0, w1, w2, dt)
+            _rotate(u, i, w0, w1, w2, dt)
     # 4.-5. rod centres and finite-difference velocities (Eqs. 2.83-2.85)
     for i in range(Nr):
         for c in range(3):
             r_old[i, c] = r[i, c]
-    rod_centres(rm, p, N, r)
+    if fix_centre:
+        centre_of_mass_chain(rm, p, N, r)
+    else:
+        rod_centres(rm, p, N, r)
     for i in range(Nr):
         for c in range(3):
             v[i, c] = (r[i, c] - r_old[i, c]) / dt
     # 6.-7. loads and constraint forces at the new state
-    rod_loads(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND], constants[K_TWIST],
-              Fh, Th, Tb, Tt)
+    rod_loads_variant(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND],
+                      constants[K_TWIST], fix_twist, constants[FIX_ANGLES] != 0.0,
+                      Fh, Th, Tb, Tt)
     constraint_forces(p, omega, Fh, Th, Tb, Tt, N, Re, X, lower, diag, upper, rhs, work_c, work_d)
     return omega_max2
 
@@ -569,6 +874,7 @@ def run(
     r: np.ndarray,
     v: np.ndarray,
     rm: np.ndarray,
+    vm: np.ndarray,
     Fh: np.ndarray,
     Th: np.ndarray,
     Tb: np.ndarray,
@@ -597,8 +903,9 @@ def run(
     After each step ``n`` found in the sorted ``save_steps``, frame ``k`` (its position
     there) of ``p_out``, ``u_out``, ``r_out``, ``rm_out`` is written; a ``save_steps``
     entry equal to ``first_step - 1`` saves the incoming state. Stops and returns the step
-    at which some ``|omega_i|`` exceeds ``constants[OMEGA_BOUND]`` or is NaN; returns -1
-    when all steps were taken.
+    at which the value :func:`step` returns (``|omega_i|^2``, and the centre's squared slip
+    with ``FIX_CENTRE``) exceeds ``constants[OMEGA_BOUND]^2`` or is NaN; returns -1 when
+    all steps were taken.
     """
     bound2 = constants[OMEGA_BOUND] ** 2
     n_save = save_steps.shape[0]
@@ -609,7 +916,7 @@ def run(
         _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out)
         k += 1
     for n in range(first_step, last_step + 1):
-        omega_max2 = step(p, u, omega, r, v, rm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
+        omega_max2 = step(p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
                           constants, r_old, lower, diag, upper, rhs, work_c, work_d)
         if not (omega_max2 <= bound2):
             return n
@@ -634,6 +941,7 @@ def _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out) -> None:
 def simulate_many(
     p0: np.ndarray,
     u0: np.ndarray,
+    centre0: np.ndarray,
     kappa: np.ndarray,
     omega_inf: np.ndarray,
     constants: np.ndarray,
@@ -646,13 +954,13 @@ def simulate_many(
     rm_out: np.ndarray,
     failed_at: np.ndarray,
 ) -> None:
-    """Many fibres with identical parameters and different initial directions, in parallel.
+    """Many fibres with identical parameters and different initial states, in parallel.
 
-    Fibre ``f`` starts straight along ``p0[f]`` with body vector ``u0[f]`` (unit vectors)
-    and is advanced ``n_steps`` steps by :func:`run`; its saved frames go to
-    ``p_out[f]``, ``u_out[f]``, ``r_out[f]`` (frames, Nr, 3) and ``rm_out[f]`` (frames, 3).
-    ``failed_at[f]`` is the step at which it went unstable, or -1. Work arrays are
-    allocated once per fibre, outside its time loop; ``prange`` spreads the fibres over
+    Fibre ``f`` starts straight along ``p0[f]`` with body vector ``u0[f]`` (unit vectors),
+    centred at ``centre0[f]``, and is advanced ``n_steps`` steps by :func:`run`; its saved
+    frames go to ``p_out[f]``, ``u_out[f]``, ``r_out[f]`` (frames, Nr, 3) and ``rm_out[f]``
+    (frames, 3). ``failed_at[f]`` is the step at which it went unstable, or -1. Work arrays
+    are allocated once per fibre, outside its time loop; ``prange`` spreads the fibres over
     numba's threads (``numba.set_num_threads``).
     """
     n_fibres = p0.shape[0]
@@ -664,6 +972,7 @@ def simulate_many(
         r = np.empty((Nr, 3))
         v = np.empty((Nr, 3))
         rm = np.empty(3)
+        vm = np.empty(3)
         Fh = np.empty((Nr, 3))
         Th = np.empty((Nr, 3))
         Tb = np.empty((Nr + 1, 3))
@@ -676,8 +985,8 @@ def simulate_many(
         rhs = np.empty((m, 3))
         work_c = np.empty((m, 3, 3))
         work_d = np.empty((m, 3))
-        initialise(p0[f], u0[f], p, u, omega, r, v, rm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
-                   constants, lower, diag, upper, rhs, work_c, work_d)
-        failed_at[f] = run(p, u, omega, r, v, rm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
+        initialise(p0[f], u0[f], centre0[f], p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X,
+                   kappa, omega_inf, constants, lower, diag, upper, rhs, work_c, work_d)
+        failed_at[f] = run(p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
                            constants, 1, n_steps, save_steps, p_out[f], u_out[f], r_out[f],
                            rm_out[f], r_old, lower, diag, upper, rhs, work_c, work_d)

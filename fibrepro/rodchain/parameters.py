@@ -19,10 +19,42 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-Variant = Literal["thesis"]
+Variant = Literal["thesis", "corrected"]
 
-#: the variants implemented so far (``"thesis"``: Appendix A as printed)
-VARIANTS: tuple[str, ...] = ("thesis",)
+#: the variants: ``"thesis"`` is Appendix A as printed, ``"corrected"`` has every fix below
+VARIANTS: tuple[str, ...] = ("thesis", "corrected")
+
+#: the corrections of variant ``"corrected"``, each of which can also be applied alone
+#: (``fixes=`` of :func:`fibrepro.rodchain.simulate`):
+#:
+#: * ``"twist"``: signed twist of rod ``i`` relative to the parallel-transported body vector
+#:   of rod ``i - 1``, body vectors kept normal to their rods (Eq. 2.76);
+#: * ``"centre"``: the centre of mass advanced by the total hydrodynamic force, rods placed
+#:   around it (Eqs. 2.77, 2.81, 2.83-2.84);
+#: * ``"angles"``: angles by ``atan2``, no ``10 eps`` guards (Eqs. 2.75-2.76);
+#: * ``"u0"``: the default body vector chosen mirror-symmetrically in ``x2``.
+FIXES: tuple[str, ...] = ("twist", "centre", "angles", "u0")
+
+#: the fixes each variant applies
+VARIANT_FIXES: dict[str, frozenset[str]] = {
+    "thesis": frozenset(),
+    "corrected": frozenset(FIXES),
+}
+
+
+def check_fixes(fixes: object) -> frozenset[str]:
+    """``fixes`` as a frozenset of names from :data:`FIXES`; ValueError for anything else."""
+    if isinstance(fixes, str):
+        fixes = (fixes,)
+    try:
+        out = frozenset(fixes)  # type: ignore[arg-type]
+    except TypeError:
+        raise ValueError(f"fixes must be a collection of names from {FIXES}, got {fixes!r}"
+                         ) from None
+    unknown = sorted(str(x) for x in out - set(FIXES))
+    if unknown:
+        raise ValueError(f"unknown fixes {unknown}: the fixes are {FIXES}")
+    return out
 
 #: simple shear ``v1 = gamma_dot x3`` (thesis Appendix A, main code), rows ``d v_i / d x_j``
 SIMPLE_SHEAR: tuple[tuple[float, ...], ...] = ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
@@ -77,9 +109,12 @@ class RodChainParameters:
         Length of the simulation in flow-time units; finite, > 0 and >= ``dt``.
     save_every : int
         Steps between saved frames (>= 1); Appendix A uses 100.
-    variant : {"thesis"}
+    variant : {"thesis", "corrected"}
         Which form of the equations: ``"thesis"`` is Appendix A as printed, constants and
-        update order included.
+        update order included; ``"corrected"`` applies every fix of :data:`FIXES` (see
+        :attr:`fixes` and the errata page of the book): a signed twist angle from parallel
+        transport, a centre of mass driven by the hydrodynamic force, ``atan2`` angles and
+        a mirror-symmetric default body vector. Both use the listing's constants.
     """
 
     Nr: int = 30
@@ -122,6 +157,11 @@ class RodChainParameters:
         for name in ("Re", "stiffness", "nu", "shear_rate", "dt", "t_end"):
             object.__setattr__(self, name, float(getattr(self, name)))
         object.__setattr__(self, "kappa", tuple(tuple(float(x) for x in row) for row in kappa))
+
+    @property
+    def fixes(self) -> frozenset[str]:
+        """The corrections this variant applies (a subset of :data:`FIXES`)."""
+        return VARIANT_FIXES[self.variant]
 
     # ------------------------------------------------------------------ flow
     @property
@@ -193,6 +233,21 @@ class RodChainParameters:
         ``3``, ``1 / N`` and ``2 Re N^2``.
         """
         return 0.75, 0.75 / self.N, 2.0 * self.Re * self.N**2 / math.pi
+
+    @property
+    def translational_prefactor(self) -> float:
+        """Prefactor of the momentum balance, ``pi / (2 N Re)`` (Eq. 2.77 as the listing implies).
+
+        A rod is a cylinder of length ``2 N a`` and radius ``a``, mass
+        ``m = 2 pi N a^3 rho``; in the scales of Eqs. 2.69-2.72, ``m dv/dt = F`` becomes
+        ``dv/dt = pi eta / (2 N a^2 rho gamma_dot) F = pi / (2 N Re) F`` with
+        ``Re = pi a^2 rho gamma_dot / eta``. It is also the one value for which the
+        listing's get_X coefficients satisfy the joint condition Eq. 2.79: the centripetal
+        coefficient ``2 Re N^2 / pi`` is ``N`` over it. The printed Eq. 2.77 has
+        ``1 / (2 N Re)``. The listing never integrates Eq. 2.77; the corrected variant
+        uses this value for its centre of mass.
+        """
+        return math.pi / (2.0 * self.N * self.Re)
 
     # ------------------------------------------------------------ stepping
     @property

@@ -114,12 +114,12 @@ def rod_loads(p: Array, u: Array, omega: Array, r: Array, v: Array,
     return Fh, Th, Tb, Tt
 
 
-def constraint_matrix(p: Array) -> Array:
+def constraint_matrix(p: Array, c0: float = 0.75) -> Array:
     """Dense ``3 (Nr - 1)`` square matrix of Appendix A, get_X (after dropping the ends).
 
-    Row block ``j`` has ``I - 0.75 M(p_j)``, ``-2 I - 0.75 (M(p_j) + M(p_{j+1}))`` and
-    ``I - 0.75 M(p_{j+1})`` in column blocks ``j - 1``, ``j``, ``j + 1``, with
-    ``M(q) = |q|^2 I - q q^T``.
+    Row block ``j`` has ``I - c0 M(p_j)``, ``-2 I - c0 (M(p_j) + M(p_{j+1}))`` and
+    ``I - c0 M(p_{j+1})`` in column blocks ``j - 1``, ``j``, ``j + 1``, with
+    ``M(q) = |q|^2 I - q q^T``; the listing's ``c0`` is 0.75, the printed Eq. 2.80's 3.
     """
     Nr = p.shape[0]
     m = Nr - 1
@@ -128,16 +128,21 @@ def constraint_matrix(p: Array) -> Array:
     full = np.zeros((3 * m, 3 * (Nr + 1)))
     for j in range(m):
         rows = slice(3 * j, 3 * j + 3)
-        full[rows, 3 * j:3 * j + 3] = eye - 0.75 * M[j]
-        full[rows, 3 * j + 3:3 * j + 6] = -2.0 * eye - 0.75 * (M[j] + M[j + 1])
-        full[rows, 3 * j + 6:3 * j + 9] = eye - 0.75 * M[j + 1]
+        full[rows, 3 * j:3 * j + 3] = eye - c0 * M[j]
+        full[rows, 3 * j + 3:3 * j + 6] = -2.0 * eye - c0 * (M[j] + M[j + 1])
+        full[rows, 3 * j + 6:3 * j + 9] = eye - c0 * M[j + 1]
     return full[:, 3:3 * Nr]
 
 
 def constraint_rhs(p: Array, omega: Array, Fh: Array, Th: Array, Tb: Array, Tt: Array,
-                   params: RodChainParameters) -> Array:
-    """Right-hand side of Appendix A, get_X, shape ``(Nr - 1, 3)``."""
-    _, c1, c2 = params.constraint_coefficients
+                   params: RodChainParameters,
+                   coefficients: tuple[float, float, float] | None = None) -> Array:
+    """Right-hand side of Appendix A, get_X, shape ``(Nr - 1, 3)``.
+
+    ``coefficients`` ``(c0, c1, c2)`` replace the listing's
+    ``params.constraint_coefficients`` (``c0`` is the matrix's and unused here).
+    """
+    _, c1, c2 = params.constraint_coefficients if coefficients is None else coefficients
     torque = Th + Tb[:-1] - Tb[1:] + Tt[:-1] - Tt[1:]
     torque_x_p = np.cross(torque, p)
     centripetal = np.cross(omega, np.cross(omega, p))
@@ -146,13 +151,20 @@ def constraint_rhs(p: Array, omega: Array, Fh: Array, Th: Array, Tb: Array, Tt: 
 
 
 def constraint_forces(p: Array, omega: Array, Fh: Array, Th: Array, Tb: Array, Tt: Array,
-                      params: RodChainParameters) -> Array:
-    """Constraint forces at the ``Nr + 1`` joints, ends zero, by a dense solve."""
+                      params: RodChainParameters,
+                      coefficients: tuple[float, float, float] | None = None) -> Array:
+    """Constraint forces at the ``Nr + 1`` joints, ends zero, by a dense solve.
+
+    ``coefficients`` ``(c0, c1, c2)`` of Eq. 2.80 default to the listing's
+    (``params.constraint_coefficients``: 0.75, 0.75 / N, 2 Re N^2 / pi); the printed
+    Eq. 2.80 has (3, 1 / N, 2 Re N^2).
+    """
     Nr = p.shape[0]
     X = np.zeros((Nr + 1, 3))
     if Nr > 1:
-        rhs = constraint_rhs(p, omega, Fh, Th, Tb, Tt, params).reshape(-1)
-        X[1:Nr] = np.linalg.solve(constraint_matrix(p), rhs).reshape(Nr - 1, 3)
+        c = params.constraint_coefficients if coefficients is None else coefficients
+        rhs = constraint_rhs(p, omega, Fh, Th, Tb, Tt, params, c).reshape(-1)
+        X[1:Nr] = np.linalg.solve(constraint_matrix(p, c[0]), rhs).reshape(Nr - 1, 3)
     return X
 
 

@@ -3,7 +3,9 @@
 ``simulate`` advances one fibre with the numba kernels of
 :mod:`fibrepro.rodchain.kernels`; ``simulate_ensemble`` advances many fibres with the
 same parameters in parallel (:func:`fibrepro.rodchain.kernels.simulate_many`). Both start
-from a straight fibre at rest at the origin (Appendix A, initial_condition).
+from a straight fibre at rest, by default at the origin (Appendix A, initial_condition).
+The variant (``params.variant``) selects the listing's equations or the corrected ones;
+``fixes=`` applies a chosen subset of the corrections instead (ablation runs).
 
 Saved frames. Appendix A saves the initial state and then the states after steps
 ``s - 1, 2 s - 1, ...`` (``s = save_every``; ``t = 0.099, 0.199, ...`` for its ``s = 100``,
@@ -14,7 +16,10 @@ Stability. The scheme is explicit (Eqs. 2.78, 2.82) and its stable step shrinks 
 fibre stiffens: the thesis uses ``dt = 1e-3`` at ``E / (eta gamma_dot) = 2e5``. The kernels
 check ``|omega_i|`` after every step; a NaN or a value above ``omega_bound`` (default
 1e3 flow units, i.e. a rod turning by a radian per step at ``dt = 1e-3``) stops the run with
-:class:`RodChainUnstable`. No NaN is ever returned.
+:class:`RodChainUnstable`. No NaN is ever returned. With the ``"centre"`` fix the centre of
+mass relaxes to the local flow at the rate ``3 pi / Re`` by an explicit step, stable for
+``dt < 2 Re / (3 pi)`` (0.021 at ``Re = 0.1``); the same bound then applies to its slip
+``|v_cm - kappa . r_cm|`` (radii per flow unit), which also catches that instability.
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 from fibrepro.shapes import end_to_end
 
 from . import kernels
-from .parameters import RodChainParameters
+from .parameters import RodChainParameters, check_fixes
 
 #: tolerance on |p0| - 1 (and on |u0| - 1, u0 . p0) before an input is rejected
 UNIT_TOLERANCE = 1e-12
@@ -37,7 +42,11 @@ OMEGA_BOUND = 1.0e3
 
 
 class RodChainUnstable(RuntimeError):
-    """The explicit time integration blew up (NaN or ``|omega| > omega_bound``)."""
+    """The explicit time integration blew up (NaN or ``|omega| > omega_bound``).
+
+    With the ``"centre"`` fix, also when the centre's slip ``|v_cm - kappa . r_cm|``
+    exceeds ``omega_bound``.
+    """
 
     def __init__(self, time: float, dt: float, step: int, omega_bound: float,
                  fibre: int | None = None) -> None:
@@ -46,7 +55,8 @@ class RodChainUnstable(RuntimeError):
         which = "" if fibre is None else f"fibre {fibre}: "
         super().__init__(
             f"{which}rod-chain integration unstable at t = {time:.6g} (step {step}) with "
-            f"dt = {dt:g}: an angular velocity exceeded {omega_bound:g} or became NaN. Use a "
+            f"dt = {dt:g}: an angular velocity (or, with the centre-of-mass fix, the "
+            f"centre's slip through the fluid) exceeded {omega_bound:g} or became NaN. Use a "
             "smaller dt; the thesis's explicit scheme is stable only up to dt ~ 1e-3 at "
             "E/(eta gamma_dot) = 2e5, and stiffer fibres need smaller steps.")
 
@@ -67,7 +77,24 @@ def _unit_vector(name: str, value: ArrayLike) -> NDArray[np.float64]:
     return x
 
 
-def initial_vectors(p0: ArrayLike, u0: ArrayLike | None = None
+def symmetric_body_vector(p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A unit vector normal to the unit vector ``p``, chosen mirror-symmetrically in ``x2``.
+
+    The normalised component of ``e2`` normal to ``p``, or, when ``|p_2| > 1/sqrt 2``
+    (``p`` nearer ``e2`` than the ``x1``-``x3`` plane), that of ``e1``; the component
+    kept has length at least ``1/sqrt 2``, so the choice is well conditioned. The
+    corrected variant's default ``u0``. Under the mirror ``M = diag(1, -1, 1)`` it is
+    covariant: ``u(M p) = -M u(p)`` (``e2`` branch) or ``M u(p)`` (``e1`` branch), and the
+    sign of a body vector is immaterial to every torque. For ``p`` in the shear plane
+    ``x1``-``x3`` it is ``e2``, normal to that plane. The listing's ``[1, 1, 1] x p`` is not
+    covariant (it is not ``+-M`` of itself at ``M p``).
+    """
+    e = np.array([1.0, 0.0, 0.0]) if abs(p[1]) > 2**-0.5 else np.array([0.0, 1.0, 0.0])
+    u = e - (e @ p) * p
+    return u / np.linalg.norm(u)
+
+
+def initial_vectors(p0: ArrayLike, u0: ArrayLike | None = None, *, symmetric_u0: bool = False
                     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Checked, normalised initial direction and body vector of a straight fibre.
 
@@ -75,10 +102,15 @@ def initial_vectors(p0: ArrayLike, u0: ArrayLike | None = None
     further from unit length is rejected rather than silently rescaled. It is then divided
     by its norm, as Appendix A, initial_condition does. ``u0`` defaults to the listing's
     ``[1, 1, 1] x p0``, normalised (computed from ``p0`` before its normalisation, as the
-    listing does); a given ``u0`` must be a unit vector perpendicular to ``p0`` (both to
-    1e-12). ``p0`` parallel to ``[1, 1, 1]`` needs an explicit ``u0``.
+    listing does), or with ``symmetric_u0=True`` (the corrected variant's ``"u0"`` fix) to
+    :func:`symmetric_body_vector` of ``p0``; a given ``u0`` must be a unit vector
+    perpendicular to ``p0`` (both to 1e-12). With the listing's default, ``p0`` parallel to
+    ``[1, 1, 1]`` needs an explicit ``u0``.
     """
     p_raw = _unit_vector("p0", p0)
+    if u0 is None and symmetric_u0:
+        p_unit = p_raw / np.linalg.norm(p_raw)
+        return p_unit, symmetric_body_vector(p_unit)
     if u0 is None:
         u = np.cross(np.ones(3), p_raw)
         norm_u = float(np.linalg.norm(u))
@@ -111,11 +143,22 @@ def save_steps(params: RodChainParameters, listing_save_rows: bool = False) -> N
     return np.arange(0, n + 1, s, dtype=np.int64)
 
 
-def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUND
-                     ) -> NDArray[np.float64]:
-    """The float constants vector of the kernels (indices in :mod:`.kernels`)."""
+def resolve_fixes(params: RodChainParameters, fixes: object = None) -> frozenset[str]:
+    """The fixes to apply: ``params.fixes`` when ``fixes`` is None, else ``fixes`` checked."""
+    return params.fixes if fixes is None else check_fixes(fixes)
+
+
+def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUND,
+                     fixes: object = None) -> NDArray[np.float64]:
+    """The float constants vector of the kernels (indices in :mod:`.kernels`).
+
+    ``fixes`` (None: the variant's, ``params.fixes``) sets the kernels' flags
+    ``FIX_TWIST``, ``FIX_CENTRE``, ``FIX_ANGLES``; ``"u0"`` acts on the initial vectors
+    only (:func:`initial_vectors`).
+    """
     if not (np.isfinite(omega_bound) and omega_bound > 0):
         raise ValueError(f"omega_bound must be finite and > 0, got {omega_bound!r}")
+    chosen = resolve_fixes(params, fixes)
     c = np.empty(kernels.N_CONSTANTS)
     c[kernels.DT] = params.dt
     c[kernels.RE] = params.Re
@@ -123,6 +166,9 @@ def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUN
     c[kernels.K_BEND] = params.bending_constant
     c[kernels.K_TWIST] = params.torsion_constant
     c[kernels.OMEGA_BOUND] = omega_bound
+    c[kernels.FIX_TWIST] = float("twist" in chosen)
+    c[kernels.FIX_CENTRE] = float("centre" in chosen)
+    c[kernels.FIX_ANGLES] = float("angles" in chosen)
     return c
 
 
@@ -136,6 +182,7 @@ class FibreArrays:
     r: NDArray[np.float64]
     v: NDArray[np.float64]
     rm: NDArray[np.float64]
+    vm: NDArray[np.float64]
     Fh: NDArray[np.float64]
     Th: NDArray[np.float64]
     Tb: NDArray[np.float64]
@@ -154,33 +201,51 @@ class FibreArrays:
         m = max(Nr - 1, 1)
         rods, joints = np.zeros((Nr, 3)), np.zeros((Nr + 1, 3))
         return cls(rods, rods.copy(), rods.copy(), rods.copy(), rods.copy(), np.zeros(3),
-                   rods.copy(), rods.copy(), joints, joints.copy(), joints.copy(), rods.copy(),
+                   np.zeros(3), rods.copy(), rods.copy(), joints, joints.copy(), joints.copy(),
+                   rods.copy(),
                    np.zeros((m, 3, 3)), np.zeros((m, 3, 3)), np.zeros((m, 3, 3)),
                    np.zeros((m, 3)), np.zeros((m, 3, 3)), np.zeros((m, 3)))
 
     @property
     def state(self) -> tuple[NDArray[np.float64], ...]:
-        return (self.p, self.u, self.omega, self.r, self.v, self.rm, self.Fh, self.Th,
-                self.Tb, self.Tt, self.X)
+        return (self.p, self.u, self.omega, self.r, self.v, self.rm, self.vm, self.Fh,
+                self.Th, self.Tb, self.Tt, self.X)
 
     @property
     def work(self) -> tuple[NDArray[np.float64], ...]:
         return (self.lower, self.diag, self.upper, self.rhs, self.work_c, self.work_d)
 
 
+def _centre(centre: ArrayLike | None) -> NDArray[np.float64]:
+    if centre is None:
+        return np.zeros(3)
+    try:
+        x = np.array(centre, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"centre must be a 3-vector of finite numbers: {error}") from None
+    if x.shape != (3,) or not np.all(np.isfinite(x)):
+        raise ValueError(f"centre must be a 3-vector of finite numbers, got {centre!r}")
+    return x
+
+
 def initialise(params: RodChainParameters, p0: NDArray[np.float64], u0: NDArray[np.float64],
-               omega_bound: float = OMEGA_BOUND) -> tuple[FibreArrays, NDArray[np.float64]]:
-    """Allocate and initialise one fibre; returns its arrays and the constants vector."""
+               omega_bound: float = OMEGA_BOUND, *, centre: ArrayLike | None = None,
+               fixes: object = None) -> tuple[FibreArrays, NDArray[np.float64]]:
+    """Allocate and initialise one fibre; returns its arrays and the constants vector.
+
+    ``centre``: the initial fibre centre (default the origin); ``fixes``: as in
+    :func:`kernel_constants`.
+    """
     arrays = FibreArrays.allocate(params.Nr)
-    constants = kernel_constants(params, omega_bound)
-    kernels.initialise(p0, u0, *arrays.state, params.kappa_hat, params.omega_inf, constants,
-                       *arrays.work)
+    constants = kernel_constants(params, omega_bound, fixes)
+    kernels.initialise(p0, u0, _centre(centre), *arrays.state, params.kappa_hat,
+                       params.omega_inf, constants, *arrays.work)
     return arrays, constants
 
 
 def _dataset(params: RodChainParameters, steps: NDArray[np.int64], p: NDArray[np.float64],
              u: NDArray[np.float64], r: NDArray[np.float64], rm: NDArray[np.float64],
-             listing_save_rows: bool, omega_bound: float,
+             listing_save_rows: bool, omega_bound: float, fixes: frozenset[str],
              fibre_dim: bool = False) -> xr.Dataset:
     direction, length = end_to_end(r, p, params.N)
     lead = ("fibre",) if fibre_dim else ()
@@ -192,7 +257,8 @@ def _dataset(params: RodChainParameters, steps: NDArray[np.int64], p: NDArray[np
             "u": (rod_dims, u, {"long_name": "rod body-fixed unit vector", "units": "1"}),
             "r": (rod_dims, r, {"long_name": "rod centre position",
                                 "units": "fibre radius a"}),
-            "rm": (dims, rm, {"long_name": "fibre centre (Appendix A's rm)",
+            "rm": (dims, rm, {"long_name": "fibre centre of mass" if "centre" in fixes
+                              else "fibre centre (Appendix A's rm)",
                               "units": "fibre radius a"}),
             "p_end_to_end": (dims, direction, {"long_name": "unit end-to-end vector, first "
                                                "rod's free end to last rod's", "units": "1"}),
@@ -210,6 +276,7 @@ def _dataset(params: RodChainParameters, steps: NDArray[np.int64], p: NDArray[np
     attrs = {k: v for k, v in dataclasses.asdict(params).items() if k != "kappa"}
     attrs["kappa"] = [float(x) for x in np.ravel(params.kappa)]
     attrs.update(listing_save_rows=int(listing_save_rows), omega_bound=omega_bound,
+                 fixes=",".join(f for f in ("twist", "centre", "angles", "u0") if f in fixes),
                  model="rod chain (thesis Sec. 2.3.4, Appendix A)")
     ds.attrs.update(attrs)
     return ds
@@ -220,7 +287,8 @@ def _check_finite(*arrays: NDArray[np.float64]) -> bool:
 
 
 def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = None, *,
-             listing_save_rows: bool = False, omega_bound: float = OMEGA_BOUND) -> xr.Dataset:
+             listing_save_rows: bool = False, omega_bound: float = OMEGA_BOUND,
+             centre: ArrayLike | None = None, fixes: object = None) -> xr.Dataset:
     """Simulate one initially straight fibre.
 
     Parameters
@@ -229,12 +297,20 @@ def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = N
     p0 : array_like, shape (3,)
         Initial direction of every rod (unit vector, see :func:`initial_vectors`).
     u0 : array_like, shape (3,), optional
-        Initial body-fixed vector; default the listing's ``[1, 1, 1] x p0``, normalised.
+        Initial body-fixed vector; default the listing's ``[1, 1, 1] x p0``, normalised,
+        or with the ``"u0"`` fix (variant "corrected") the mirror-symmetric
+        :func:`symmetric_body_vector` of ``p0``.
     listing_save_rows : bool
         Save at Appendix A's rows (steps ``s - 1, 2 s - 1, ...``) instead of
         ``0, s, 2 s, ...``; see the module docstring.
     omega_bound : float
-        Stability bound on ``|omega_i|`` (flow units).
+        Stability bound on ``|omega_i|`` (flow units) and, with the ``"centre"`` fix, on
+        the centre's speed relative to the fluid there (``a gamma_dot``).
+    centre : array_like, shape (3,), optional
+        Initial fibre centre (fibre radii); default the origin, as in the listing.
+    fixes : collection of str, optional
+        Apply these corrections (names from :data:`~.parameters.FIXES`) instead of the
+        variant's: ablation runs, e.g. ``fixes={"twist"}`` with the listing otherwise.
 
     Returns
     -------
@@ -249,9 +325,11 @@ def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = N
     RodChainUnstable
         The integration blew up; carries the time and step reached and ``dt``.
     """
-    p_init, u_init = initial_vectors(p0, u0)
+    chosen = resolve_fixes(params, fixes)
+    p_init, u_init = initial_vectors(p0, u0, symmetric_u0="u0" in chosen)
     steps = save_steps(params, listing_save_rows)
-    arrays, constants = initialise(params, p_init, u_init, omega_bound)
+    arrays, constants = initialise(params, p_init, u_init, omega_bound, centre=centre,
+                                   fixes=chosen)
     n_frames, Nr = steps.size, params.Nr
     p_out, u_out, r_out = (np.empty((n_frames, Nr, 3)) for _ in range(3))
     rm_out = np.empty((n_frames, 3))
@@ -263,18 +341,21 @@ def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = N
     if not _check_finite(p_out, u_out, r_out, rm_out, arrays.X):
         raise RodChainUnstable(params.n_steps * params.dt, params.dt, params.n_steps,
                                omega_bound)
-    return _dataset(params, steps, p_out, u_out, r_out, rm_out, listing_save_rows, omega_bound)
+    return _dataset(params, steps, p_out, u_out, r_out, rm_out, listing_save_rows, omega_bound,
+                    chosen)
 
 
 def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = None,
                       *, listing_save_rows: bool = False,
-                      omega_bound: float = OMEGA_BOUND) -> xr.Dataset:
+                      omega_bound: float = OMEGA_BOUND, centre: ArrayLike | None = None,
+                      fixes: object = None) -> xr.Dataset:
     """Simulate many fibres with the same parameters, in parallel over fibres.
 
-    ``p0`` has shape ``(n_fibres, 3)`` (``u0`` likewise, or None); each row is checked as
-    in :func:`initial_vectors`. Returns the Dataset of :func:`simulate` with a leading
-    ``fibre`` dimension; raises :class:`RodChainUnstable` for the first unstable fibre.
-    The thread count is numba's (``numba.set_num_threads``).
+    ``p0`` has shape ``(n_fibres, 3)`` (``u0`` and ``centre`` likewise, or None); each row
+    is checked as in :func:`initial_vectors`; ``fixes`` as in :func:`simulate`. Returns the
+    Dataset of :func:`simulate` with a leading ``fibre`` dimension; raises
+    :class:`RodChainUnstable` for the first unstable fibre. The thread count is numba's
+    (``numba.set_num_threads``).
     """
     p0 = np.asarray(p0, dtype=np.float64)
     if p0.ndim != 2 or p0.shape[1] != 3 or p0.shape[0] < 1:
@@ -283,17 +364,27 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
         u0 = np.asarray(u0, dtype=np.float64)
         if u0.shape != p0.shape:
             raise ValueError(f"u0 must have the shape of p0 {p0.shape}, got {u0.shape}")
-    pairs = [initial_vectors(p0[f], None if u0 is None else u0[f]) for f in range(p0.shape[0])]
+    if centre is None:
+        centres = np.zeros(p0.shape)
+    else:
+        centres = np.asarray(centre, dtype=np.float64)
+        if centres.shape != p0.shape:
+            raise ValueError(f"centre must have the shape of p0 {p0.shape}, got "
+                             f"{centres.shape}")
+        centres = np.array([_centre(c) for c in centres])
+    chosen = resolve_fixes(params, fixes)
+    pairs = [initial_vectors(p0[f], None if u0 is None else u0[f], symmetric_u0="u0" in chosen)
+             for f in range(p0.shape[0])]
     p_init = np.array([pair[0] for pair in pairs])
     u_init = np.array([pair[1] for pair in pairs])
     steps = save_steps(params, listing_save_rows)
-    constants = kernel_constants(params, omega_bound)
+    constants = kernel_constants(params, omega_bound, chosen)
     n_fibres, n_frames, Nr = p0.shape[0], steps.size, params.Nr
     p_out, u_out, r_out = (np.empty((n_fibres, n_frames, Nr, 3)) for _ in range(3))
     rm_out = np.empty((n_fibres, n_frames, 3))
     failed = np.full(n_fibres, -1, dtype=np.int64)
-    kernels.simulate_many(p_init, u_init, params.kappa_hat, params.omega_inf, constants, Nr,
-                          params.n_steps, steps, p_out, u_out, r_out, rm_out, failed)
+    kernels.simulate_many(p_init, u_init, centres, params.kappa_hat, params.omega_inf,
+                          constants, Nr, params.n_steps, steps, p_out, u_out, r_out, rm_out, failed)
     bad = np.flatnonzero(failed >= 0)
     if bad.size:
         f = int(bad[0])
@@ -303,4 +394,4 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
         raise RodChainUnstable(params.n_steps * params.dt, params.dt, params.n_steps,
                                omega_bound)
     return _dataset(params, steps, p_out, u_out, r_out, rm_out, listing_save_rows, omega_bound,
-                    fibre_dim=True)
+                    chosen, fibre_dim=True)
