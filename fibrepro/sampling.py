@@ -1,0 +1,421 @@
+"""Initial fibre orientations for the ensembles (thesis Sec. 4.4.2, App. B 2.1-2.2).
+
+Directions follow thesis Eq. 2.1: ``p = [sin(theta) cos(phi), sin(theta) sin(phi),
+cos(theta)]``, ``theta`` the polar angle from x3 and ``phi`` the azimuth from x1
+(:func:`fibrepro.jeffery.unit_vector`). An orientation distribution ``psi(theta, phi)`` is a
+density with respect to the area element ``sin(theta) dtheta dphi`` of the unit sphere, so
+the isotropic one is ``psi = 1/(4 pi)``.
+
+Three samplers and one symmetrisation are provided.
+
+:func:`accept_reject_orientations`
+    The thesis's grid generator, reproduced as Sec. 4.4.2.2 describes it and App. B 2.2
+    (``ARGA_3D``) lists it. It lays a grid ``theta_i = (i-1) pi / (N_theta - 1)``,
+    ``phi_j = (j-1) 2 pi / (N_phi - 1)`` (both ends included), makes *one* uniform draw
+    ``U_ij`` per node, and keeps the node when ``U_ij max(psi) / mean(U) <= psi sin(theta)``
+    (the listing's normaliser ``mean(U)``, the mean of all the draws, about 1/2), so every
+    node is kept with probability ``mean(U) psi sin(theta) / max(psi)``, proportional to
+    ``psi sin(theta)``. The sample therefore lives *on the grid*, and its size is random
+    (about ``N_theta N_phi / pi`` for the isotropic ``psi``). The text's version (steps
+    1-5 of Sec. 4.4.2.2: ``K = max(psi)(1 + eps)``, keep when ``K U < psi sin(theta)``)
+    keeps more nodes but samples the same grid distribution; ``normalisation="text"``
+    selects it. :func:`choose_fibres` then draws the ensemble from the accepted nodes as
+    App. B 2.1 does (a random subset of ``N_fiber`` of them, without replacement).
+
+:func:`grid_orientation_tensor2`
+    The exact orientation tensor of the grid distribution (the node weights
+    ``psi sin(theta)`` normalised), i.e. the expectation the accept-reject sample
+    estimates. Its difference from the continuous one is the sampler's bias. For the
+    isotropic ``psi`` it has two sources, both vanishing with grid refinement:
+
+    * the **duplicated phi column**: ``phi = 0`` and ``phi = 2 pi`` are the same
+      direction, so the meridian ``phi = 0`` is sampled twice as often as every other one.
+      With ``M = N_phi - 1 >= 3`` distinct equally spaced azimuths, the mean of
+      ``cos^2(phi)`` over the ``N_phi`` columns is ``(M/2 + 1)/(M + 1) = 1/2 + 1/(2 N_phi)``,
+      so ``a11 - 1/3 = +1/(3 N_phi)`` and ``a22 - 1/3 = -1/(3 N_phi)`` to leading order:
+      first order in the grid spacing;
+    * the **theta quadrature**: the weights ``sin(theta_i)`` make the theta marginal a
+      trapezoidal rule for ``int sin(theta) f dtheta``. Its integrand is not periodic on
+      ``[0, pi]``, so the error is second order: ``a33 - 1/3 = -h^2/18`` with
+      ``h = pi/(N_theta - 1)`` (and ``+h^2/36`` in ``a11`` and ``a22``).
+
+    The **pole rows** (``theta = 0`` and ``pi``, where all ``N_phi`` nodes are one
+    direction) contribute nothing: their weight ``sin(theta)`` is 0 (the listing's
+    ``sin(pi)``, 1.2e-16 in floating point, would keep one of its ``2e3`` pole nodes with
+    probability ~1e-13). Off-diagonal components are unbiased by the grid's symmetry.
+    ``tests/test_sampling.py`` measures all of this. On the listing's 2000 x 2000 grid the
+    bias is ``+1.7e-4`` in ``a11``, ``-1.7e-4`` in ``a22``, ``-1.4e-7`` in ``a33``, far
+    below the sampling error of its 100 fibres (~0.03).
+
+    The accepted nodes are a Bernoulli sample of the grid (each node at most once), not
+    independent draws from the grid distribution; where most nodes are kept (coarse grids,
+    the text's test) the sample varies less than an independent one. Drawing a small
+    ensemble from many accepted nodes (:func:`choose_fibres`, as the listing does) makes
+    the fibres practically independent again.
+
+:func:`isotropic_orientations`
+    The exact isotropic sampler, ``theta = arccos(1 - 2 u)``, ``phi = 2 pi v`` with ``u``,
+    ``v`` independent uniform draws (Archimedes: ``cos(theta)`` is uniform on ``[-1, 1]``).
+
+:func:`mirror_pairs` (with :func:`mirror_image`, :func:`mirror_angles`)
+    Variance reduction by the mirror ``M = diag(1, -1, 1)`` (x2 -> -x2). In simple shear
+    ``v1 = gamma_dot x3`` the flow is its own mirror image (``M kappa M = kappa``) and
+    the isotropic distribution is mirror symmetric, so if the fibre model is covariant
+    under ``M``, the run started from ``M p0`` (with body vector ``M u0``) is exactly the
+    mirror image of the run from ``p0``. Simulating ``n/2`` fibres and appending their
+    images gives an ensemble of ``n`` that is mirror symmetric at every frame:
+    ``a12 = a23 = 0`` exactly (and every stiffness component with an odd number of
+    indices equal to 2 vanishes). The components even in x2 gain nothing (a mirror image
+    duplicates them), so they are as accurate as from the ``n/2`` simulated fibres: the
+    mirror halves the cost of imposing the symmetry, and removes the odd components'
+    sampling error entirely.
+    The pairs are not independent; standard errors must be computed from pair means
+    (``paired=True`` in :func:`fibrepro.orientation.standard_error2` and
+    :func:`fibrepro.micromechanics.averaging.sample_mean_stiffness`).
+
+    *The model must be mirror symmetric.* Variant ``"corrected"`` of
+    :mod:`fibrepro.rodchain` is (bit for bit; ``tests/rodchain/test_symmetry.py``). Variant
+    ``"thesis"`` is not: its default body vector ``[1, 1, 1] x p`` is not the mirror image
+    of itself at ``M p``, and its twist angle (from ``u_{i-1}`` and ``p_i`` only) always
+    gives a torque of one sign, whereas a correct twist angle is odd under a reflection.
+    Mirroring a thesis-variant ensemble would impose a symmetry the model does not have.
+
+    *Body vectors transform like positions:* ``u`` marks a material line of the rod's
+    cross-section, a polar vector, so the mirrored fibre starts with ``u -> M u``
+    (:func:`mirror_image` applies to ``p``, ``u`` and ``r`` alike). ``-M u`` would do as
+    well, since the sign of ``u`` enters no torque. Angular velocities and torques are axial
+    vectors (``w -> -M w``), but they are not initial data. In angles, ``M`` maps
+    ``(theta, phi, beta)`` to ``(theta, -phi, -beta)`` (:func:`mirror_angles`): the proper
+    rotation of Eq. 4.7 at the mirrored angles is ``diag(1, -1, 1) Q M``, the image frame
+    with ``y'`` reversed, which leaves an orthotropic lamina stiffness unchanged.
+
+Every random function takes a :class:`numpy.random.Generator` from the caller: the same
+seed gives the same sample. (The listing seeds MATLAB's generator from the clock,
+``sum(100*clock)``, so its ensembles cannot be regenerated.)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from fibrepro.jeffery import unit_vector
+
+__all__ = [
+    "MIRROR",
+    "accept_reject_orientations",
+    "choose_fibres",
+    "grid_nodes",
+    "grid_orientation_tensor2",
+    "isotropic_density",
+    "isotropic_orientations",
+    "mirror_angles",
+    "mirror_image",
+    "mirror_pairs",
+]
+
+#: the mirror x2 -> -x2, a symmetry of simple shear v1 = gamma_dot x3
+MIRROR: NDArray[np.float64] = np.diag([1.0, -1.0, 1.0])
+
+Density = Callable[[NDArray[np.float64], NDArray[np.float64]], ArrayLike]
+Normalisation = Literal["listing", "text"]
+
+
+def isotropic_density(theta: NDArray[np.float64], phi: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The isotropic orientation density ``psi = 1/(4 pi)`` (App. B 2.2's ``dist``)."""
+    return np.full(np.broadcast_shapes(np.shape(theta), np.shape(phi)), 1.0 / (4.0 * np.pi))
+
+
+def _check_rng(rng: object) -> np.random.Generator:
+    if not isinstance(rng, np.random.Generator):
+        raise ValueError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    return rng
+
+
+def _positive_int(n: object, name: str, minimum: int = 1) -> int:
+    if isinstance(n, bool) or not isinstance(n, int | np.integer):
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {n!r}")
+    if n < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {n!r}")
+    return int(n)
+
+
+def grid_nodes(n_theta: int, n_phi: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Node angles of the accept-reject grid (Sec. 4.4.2.2; App. B 2.2).
+
+    ``theta_i = (i-1) pi/(N_theta - 1)``, ``phi_j = (j-1) 2 pi/(N_phi - 1)``, ``i = 1 ..
+    N_theta``, ``j = 1 .. N_phi``: both ends of both ranges are nodes, so the last column
+    (``phi = 2 pi``) repeats the first and the first and last rows are the poles.
+
+    Parameters
+    ----------
+    n_theta, n_phi : int
+        Numbers of nodes, each >= 2.
+
+    Returns
+    -------
+    theta, phi : ndarray, shape (n_theta, n_phi)
+        The grid (``theta`` varies along axis 0).
+    """
+    n_theta = _positive_int(n_theta, "n_theta", 2)
+    n_phi = _positive_int(n_phi, "n_phi", 2)
+    theta = np.arange(n_theta) / (n_theta - 1) * np.pi
+    phi = np.arange(n_phi) / (n_phi - 1) * 2.0 * np.pi
+    return np.meshgrid(theta, phi, indexing="ij")
+
+
+def _density_on_grid(distribution: Density | None, theta: NDArray[np.float64],
+                     phi: NDArray[np.float64]) -> NDArray[np.float64]:
+    psi_fn = isotropic_density if distribution is None else distribution
+    if not callable(psi_fn):
+        raise ValueError("distribution must be a callable psi(theta, phi) or None")
+    psi = np.asarray(psi_fn(theta, phi), dtype=float)
+    try:
+        psi = np.broadcast_to(psi, theta.shape)
+    except ValueError:
+        raise ValueError(f"distribution(theta, phi) must broadcast to the grid shape "
+                         f"{theta.shape}, got {psi.shape}") from None
+    if not np.all(np.isfinite(psi)):
+        raise ValueError("distribution(theta, phi) must be finite on the grid")
+    if np.any(psi < 0.0):
+        raise ValueError("distribution(theta, phi) must be non-negative on the grid")
+    if not np.any(psi > 0.0):
+        raise ValueError("distribution(theta, phi) must be positive somewhere on the grid")
+    return psi
+
+
+def accept_reject_orientations(
+    n_theta: int,
+    n_phi: int,
+    rng: np.random.Generator,
+    distribution: Density | None = None,
+    *,
+    normalisation: Normalisation = "listing",
+    epsilon: float = 1e-2,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Accept-reject grid sample of orientations (Sec. 4.4.2.2; App. B 2.2, ``ARGA_3D``).
+
+    One uniform draw ``U_ij`` on ``[0, 1)`` per node of :func:`grid_nodes`; node
+    ``(theta_i, phi_j)`` is accepted when
+
+    * ``normalisation="listing"`` (App. B 2.2): ``U_ij max(psi) / mean(U) <= psi_ij
+      sin(theta_i)``, ``mean(U)`` the mean of all ``N_theta N_phi`` draws;
+    * ``normalisation="text"`` (Sec. 4.4.2.2, steps 1-5): ``K U_ij < psi_ij sin(theta_i)``
+      with ``K = max(psi) (1 + epsilon)``.
+
+    Either way a node is kept with probability proportional to ``psi sin(theta)`` (the
+    listing's ``mean(U) <= 1`` keeps the probability below 1), so the accepted nodes sample
+    the *grid* distribution whose moments :func:`grid_orientation_tensor2` gives, not
+    ``psi`` itself (see the module notes for the resulting bias). The nodes are returned in
+    the listing's order (theta outer, phi inner).
+
+    Parameters
+    ----------
+    n_theta, n_phi : int
+        Grid sizes, each >= 2 (the listing uses 2000 and 2000).
+    rng : numpy.random.Generator
+        Source of the draws (seeded by the caller).
+    distribution : callable, optional
+        ``psi(theta, phi)`` evaluated on the grid arrays (shape ``(n_theta, n_phi)``):
+        finite, non-negative, positive somewhere. Default: isotropic, ``1/(4 pi)``.
+    normalisation : {"listing", "text"}
+        Which acceptance test (above).
+    epsilon : float
+        The text's ``epsilon`` (``~1e-2``), > 0; unused by the listing's test.
+
+    Returns
+    -------
+    theta, phi : ndarray, shape (k,)
+        Accepted node angles; ``k`` is random (``~ n_theta n_phi / pi`` when isotropic with
+        the listing's test, ``~ 2 n_theta n_phi / (pi (1 + epsilon))`` with the text's).
+    """
+    rng = _check_rng(rng)
+    theta, phi = grid_nodes(n_theta, n_phi)
+    psi = _density_on_grid(distribution, theta, phi)
+    target = psi * np.sin(theta)
+    draws = rng.random(theta.shape)
+    psi_max = psi.max()
+    if normalisation == "listing":
+        accepted = draws * psi_max / draws.mean() <= target
+    elif normalisation == "text":
+        if not (np.isfinite(epsilon) and epsilon > 0.0):
+            raise ValueError(f"epsilon must be finite and > 0, got {epsilon!r}")
+        accepted = psi_max * (1.0 + epsilon) * draws < target
+    else:
+        raise ValueError(f"normalisation must be 'listing' or 'text', got {normalisation!r}")
+    return theta[accepted], phi[accepted]
+
+
+def grid_orientation_tensor2(
+    n_theta: int, n_phi: int, distribution: Density | None = None
+) -> NDArray[np.float64]:
+    """Exact ``a_ij`` (Eq. 2.6) of the distribution the accept-reject grid samples.
+
+    The node weights are ``psi(theta_i, phi_j) sin(theta_i)`` (both acceptance tests of
+    :func:`accept_reject_orientations` keep a node with probability proportional to them);
+    this returns ``sum w p_i p_j / sum w``. Its difference from the orientation tensor of
+    the continuous ``psi`` is the sampler's bias (``delta_ij/3`` for the isotropic
+    ``psi``; see the module notes for its leading terms).
+
+    Parameters
+    ----------
+    n_theta, n_phi : int
+        Grid sizes, each >= 2.
+    distribution : callable, optional
+        As in :func:`accept_reject_orientations`.
+
+    Returns
+    -------
+    ndarray, shape (3, 3)
+    """
+    theta, phi = grid_nodes(n_theta, n_phi)
+    w = _density_on_grid(distribution, theta, phi) * np.sin(theta)
+    total = w.sum()
+    if not total > 0.0:
+        raise ValueError("distribution(theta, phi) sin(theta) must be positive somewhere "
+                         "on the grid (it vanishes on the poles)")
+    p = unit_vector(theta, phi)
+    return np.einsum("ab,abi,abj->ij", w, p, p) / total
+
+
+def choose_fibres(
+    theta: ArrayLike, phi: ArrayLike, n_fibres: int, rng: np.random.Generator
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """A random subset of ``n_fibres`` accepted nodes, without replacement (App. B 2.1).
+
+    The listing sorts one uniform draw per accepted node and keeps the nodes of the
+    ``N_fiber`` smallest (``N_fiber = 100`` there; the text's Fig. 4.11 says 1000); this
+    does the same, so every subset of that size is equally likely.
+
+    Parameters
+    ----------
+    theta, phi : array_like, shape (k,)
+        Accepted angles (:func:`accept_reject_orientations`).
+    n_fibres : int
+        Ensemble size, ``1 <= n_fibres <= k``.
+    rng : numpy.random.Generator
+
+    Returns
+    -------
+    theta, phi : ndarray, shape (n_fibres,)
+    """
+    rng = _check_rng(rng)
+    th = np.asarray(theta, dtype=float)
+    ph = np.asarray(phi, dtype=float)
+    if th.ndim != 1 or th.shape != ph.shape:
+        raise ValueError(f"theta and phi must be 1-D of one length, got {th.shape} and "
+                         f"{ph.shape}")
+    n_fibres = _positive_int(n_fibres, "n_fibres")
+    if n_fibres > th.size:
+        raise ValueError(f"n_fibres = {n_fibres} exceeds the {th.size} accepted nodes")
+    order = np.argsort(rng.random(th.size), kind="stable")[:n_fibres]
+    return th[order], ph[order]
+
+
+def isotropic_orientations(n: int, rng: np.random.Generator) -> NDArray[np.float64]:
+    """``n`` independent isotropic unit vectors (exact sampler).
+
+    ``theta = arccos(1 - 2 u)``, ``phi = 2 pi v`` with ``u``, ``v`` uniform on ``[0, 1)``,
+    and ``p`` from Eq. 2.1 (:func:`fibrepro.jeffery.unit_vector`). Then ``cos(theta)`` is
+    uniform on ``(-1, 1]``, ``phi`` on ``[0, 2 pi)``, and ``E[p_i p_j] = delta_ij / 3``.
+
+    Parameters
+    ----------
+    n : int
+        Sample size, >= 1.
+    rng : numpy.random.Generator
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+    """
+    rng = _check_rng(rng)
+    n = _positive_int(n, "n")
+    u = rng.random(n)
+    v = rng.random(n)
+    return unit_vector(np.arccos(1.0 - 2.0 * u), 2.0 * np.pi * v)
+
+
+def _vectors(v: ArrayLike, name: str) -> NDArray[np.float64]:
+    x = np.asarray(v, dtype=float)
+    if x.ndim == 0 or x.shape[-1] != 3:
+        raise ValueError(f"{name} must have shape (..., 3), got {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{name} must be finite")
+    return x
+
+
+def mirror_image(v: ArrayLike) -> NDArray[np.float64]:
+    """``M v = (v1, -v2, v3)`` for polar vectors: directions ``p``, body vectors ``u``, positions.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
+    return _vectors(v, "v") * np.array([1.0, -1.0, 1.0])
+
+
+def mirror_pairs(p: ArrayLike) -> NDArray[np.float64]:
+    """The sample ``p`` followed by its x2-mirror images ``(p1, -p2, p3)``.
+
+    Fibre ``k`` and fibre ``k + n`` of the result are a mirror pair, so the result is
+    symmetric in x2 and its ``a12`` and ``a23`` vanish exactly. Pass the same layout to
+    the ``paired=True`` standard errors. Valid for a simulated ensemble only when the model
+    is mirror symmetric (rod chain variant ``"corrected"``) and the mirrored fibres start
+    from mirrored body vectors ``M u`` (see the module notes).
+
+    Parameters
+    ----------
+    p : array_like, shape (..., n, 3)
+        Directions (or any polar vectors); leading axes (frames, ...) are kept.
+
+    Returns
+    -------
+    ndarray, shape (..., 2 n, 3)
+    """
+    x = _vectors(p, "p")
+    if x.ndim < 2 or x.shape[-2] == 0:
+        raise ValueError(f"p must have shape (..., n, 3) with n >= 1, got {x.shape}")
+    return np.concatenate([x, mirror_image(x)], axis=-2)
+
+
+def mirror_angles(
+    theta: ArrayLike, phi: ArrayLike, beta: ArrayLike, wrap: bool = False
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Angles ``(theta, -phi, -beta)`` of the x2-mirror image of a fibre.
+
+    With ``Q`` of Eq. 4.7 (:func:`fibrepro.shapes.rotation_matrix`),
+    ``Q(theta, -phi, -beta) = diag(1, -1, 1) Q(theta, phi, beta) M``: the first and third
+    material axes are mirrored, the plane normal ``y'`` is mirrored and reversed (keeping
+    the frame right-handed), which an orthotropic lamina stiffness does not see.
+
+    Parameters
+    ----------
+    theta, phi, beta : array_like
+        Finite angles in radians; broadcast together.
+    wrap : bool
+        Return ``phi`` and ``beta`` in ``[0, 2 pi)`` (the range of
+        :func:`fibrepro.shapes.angles_from_direction`). Unwrapped (default) the sines
+        change sign exactly, so ``Q`` at the mirrored angles is the exact mirror image, bit
+        for bit; wrapping costs round-off (``2 pi - phi`` is rounded).
+
+    Returns
+    -------
+    theta, phi, beta : ndarray
+    """
+    th, ph, be = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (theta, phi, beta)))
+    if not (np.all(np.isfinite(th)) and np.all(np.isfinite(ph)) and np.all(np.isfinite(be))):
+        raise ValueError("angles theta, phi and beta must be finite")
+    if not wrap:
+        return th.copy(), -ph, -be
+    two_pi = 2.0 * np.pi
+    ph_m = np.mod(-ph, two_pi)
+    be_m = np.mod(-be, two_pi)
+    return th.copy(), np.where(ph_m >= two_pi, 0.0, ph_m), np.where(be_m >= two_pi, 0.0, be_m)
