@@ -1,7 +1,7 @@
 # fibrepro: rebuild every computational figure of the thesis and the book.
 #
 #   snakemake --cores 2                 everything (figures + book)
-#   snakemake --cores 2 fig_4_7         one figure
+#   snakemake --cores 2 fig_4_7         one figure (fig_3_1 ... fig_4_4: single fibres)
 #   snakemake --profile workflow/profiles/ci     the small CI profile
 #
 # The rules only wire files; the work is done by the fibrepro package.
@@ -21,7 +21,8 @@ except ConfigError as err:
 
 RESULTS = config["results"]
 ROOT = Path(workflow.basedir)
-FIGURES = ["fig_4_7", "fig_4_8"]
+FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6", "fig_4_3", "fig_4_4",
+           "fig_4_7", "fig_4_8", "fig_period_vs_stiffness"]
 IMAGE_FORMATS = ["png", "svg"]
 
 
@@ -34,6 +35,7 @@ def figure_code(name):
     return source_files(f"fibrepro.figures.{name}")
 
 
+include: "workflow/rules/single_fibre.smk"
 include: "workflow/rules/micromechanics.smk"
 include: "workflow/rules/render.smk"
 include: "workflow/rules/book.smk"

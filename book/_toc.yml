@@ -1,6 +1,16 @@
 format: jb-book
 root: intro
 parts:
+  - caption: Single fibres
+    chapters:
+      - file: fig_3_1
+      - file: fig_3_2
+      - file: fig_3_3
+      - file: fig_3_4
+      - file: fig_3_6
+      - file: fig_4_3
+      - file: fig_4_4
+      - file: fig_period_vs_stiffness
   - caption: Micromechanics
     chapters:
       - file: fig_4_7

@@ -11,3 +11,13 @@ fig_4_8:
     start: 0.0
     stop: 0.3
     num: 13
+# Figs. 4.3/4.4: half the span (the three runs take ~10 s at 800 flow units); the other
+# single-fibre figures take a few seconds each and keep the thesis values.
+fig_4_3:
+  t_end: 400.0
+fig_period_vs_stiffness:
+  Nr: [10]
+  stiffness:
+    start: 1.0e+2
+    stop: 1.0e+6
+    num: 3

@@ -40,3 +40,139 @@ fig_4_8:
   source:
     aspect_ratio: "chosen: the value of Fig. 4.11; Fig. 4.8 does not state it"
     A_over_L: "chosen: the thesis does not give the plotted range"
+
+# ---------------------------------------------------------------------------------------
+# Single fibres (thesis Secs. 3.2 and 4.3): the rod chain model of Sec. 2.3.4.
+# Shared by Figs. 3.1-3.6 and 4.3-4.4. Lengths are in fibre radii, times in 1/gamma_dot.
+rod_chain:
+  N: 1                      # beads per rod (rod half-length in fibre radii)
+  Re: 0.1                   # particle Reynolds number pi a^2 rho gamma_dot / eta
+  nu: 0.3                   # fibre Poisson ratio (sets the torsion constant)
+  dt: 1.0e-3                # time step [1/gamma_dot]
+  variants: [thesis, corrected]  # rod-chain model variants to run and compare (fibrepro.rodchain)
+  source:
+    N: "stated: every rod-chain result of the thesis (Sec. 3.2, Figs. 3.1-4.4) uses N = 1"
+    Re: "stated: captions of Figs. 4.3-4.5 and the Appendix A listing"
+    nu: "stated: the Appendix A listing; the text gives no value"
+    dt: "stated: Sec. 3.1, the largest stable step for runs up to 1000 flow units"
+    variants: "chosen: 'thesis' is Appendix A as printed, 'corrected' fixes its twist, centre, angles and body vector (see the errata); each figure plots every variant listed"
+
+# Fig. 3.1: orbits of an effectively rigid fibre for several initial angles.
+fig_3_1:
+  Nr: 10                    # rods per fibre (aspect ratio N Nr = 10)
+  stiffness: 2.0e+5         # E / (eta gamma_dot)
+  alpha_deg: [15.0, 30.0, 45.0, 60.0, 75.0]   # initial angle from the vorticity axis x2
+  t_end: 90.0               # simulated time [1/gamma_dot]
+  save_interval: 0.1        # time between saved frames [1/gamma_dot]
+  source:
+    Nr: "stated: caption of Fig. 3.1 (Nr = 10, ar = 10)"
+    stiffness: "stated: caption of Fig. 3.1"
+    alpha_deg: "chosen: the thesis gives no angles; five starts in the x2-x3 plane, C = tan(alpha) from 0.27 to 3.7"
+    t_end: "chosen: one orbit, just over the rigid chain's period 89.08"
+    save_interval: "chosen: smooth curves; not a model parameter"
+
+# Fig. 3.2: end-to-end vector against time, rod chain against Jeffery.
+fig_3_2:
+  p0: [1.0, 0.0, 0.0]       # initial direction (normalised before use)
+  save_interval: 0.1        # time between saved frames [1/gamma_dot]
+  panel_a:                  # (a) the rigid fibre
+    Nr: 10
+    stiffness: 2.0e+5
+    t_end: 200.0
+  panel_b:                  # (b) the flexible fibre
+    Nr: 30
+    stiffness: 2.0e+3
+    t_end: 500.0
+  source:
+    p0: "stated: caption of Fig. 3.2"
+    save_interval: "chosen: smooth curves; not a model parameter"
+    panel_a.Nr: "stated: caption of Fig. 3.2 (a)"
+    panel_a.stiffness: "stated: caption of Fig. 3.2 (a)"
+    panel_a.t_end: "chosen: two periods of the rigid chain (89.1), four of Eq. 2.10 at Eq. 2.8's ae (52.1)"
+    panel_b.Nr: "stated: caption of Fig. 3.2 (b)"
+    panel_b.stiffness: "stated: caption of Fig. 3.2 (b)"
+    panel_b.t_end: "chosen: at least two periods of the flexible fibre (117 in the thesis variant, 194 in the corrected one)"
+
+# Fig. 3.3: snapshots of the flexible fibre of Fig. 3.2 (b).
+fig_3_3:
+  Nr: 30
+  stiffness: 2.0e+3
+  p0: [1.0, 0.0, 0.0]
+  t_end: 70.0
+  save_interval: 0.1
+  times: [0.0, 28.0, 31.0, 34.0, 37.0, 45.0, 57.0, 62.0]   # snapshot times [1/gamma_dot]
+  source:
+    Nr: "stated: caption of Fig. 3.3"
+    stiffness: "stated: caption of Fig. 3.3"
+    p0: "stated: caption of Fig. 3.3"
+    t_end: "chosen: the first flip of the fibre, both folds, and its straightening (about 65)"
+    save_interval: "chosen: resolves the folds (about 5 flow units); not a model parameter"
+    times: "chosen: the thesis does not give them; straight start, first fold, second fold"
+
+# Fig. 3.4: with one rod (Nr = 1) the number of beads N does not change the motion.
+fig_3_4:
+  Nr: 1
+  beads: [1, 2, 5, 10]      # values of N compared (replace rod_chain.N)
+  stiffness: 2.0e+5
+  p0: [0.5, 0.5, 0.7071067811865476]
+  t_end: 30.0
+  save_interval: 0.05
+  source:
+    Nr: "stated: caption of Fig. 3.4"
+    beads: "chosen: the thesis shows several N without listing them"
+    stiffness: "stated: caption of Fig. 3.4 (it plays no part with one rod)"
+    p0: "chosen: the orientation of Sec. 4.3, off the shear plane so that all three components move"
+    t_end: "chosen: more than two spin periods 4 pi"
+    save_interval: "chosen: smooth curves; not a model parameter"
+
+# Fig. 3.6: nine consecutive frames of a strongly flexing fibre.
+fig_3_6:
+  Nr: 30
+  stiffness: 1.0e+4
+  p0: [1.0, 0.0, 0.0]
+  t_end: 80.0
+  save_interval: 0.05
+  frames: 9                 # number of consecutive frames
+  frame_interval: 1.0       # time between frames [1/gamma_dot]
+  lead_time: 2.0            # the first frame is this long before the first fold
+  source:
+    Nr: "stated: caption of Fig. 3.6"
+    stiffness: "stated: caption of Fig. 3.6"
+    p0: "chosen: not stated; the orientation of Figs. 3.2-3.3, whose first flip folds the fibre at once"
+    t_end: "chosen: the first flip and its rebound"
+    save_interval: "chosen: resolves contact between rods (a rod moves less than a radius per frame)"
+    frames: "stated: Sec. 3.2 and Fig. 3.6 (9 consecutive frames)"
+    frame_interval: "chosen: not stated; nine frames then span the fold and the rebound"
+    lead_time: "chosen: the fold is the first minimum of the end-to-end length below half the fibre length"
+
+# Figs. 4.3 and 4.4: single fibres of several stiffnesses from the same start. One set of
+# runs serves both figures (4.3: end-to-end vector, 4.4: waviness).
+fig_4_3:
+  Nr: 30
+  stiffness: [2.0e+5, 1.0e+4, 5.0e+3]
+  p0: [0.5, 0.5, 0.7071067811865476]
+  t_end: 800.0
+  save_interval: 0.1
+  source:
+    Nr: "stated: captions of Figs. 4.3 and 4.4 (Nr = 30, ar = 30)"
+    stiffness: "stated: Sec. 4.3 (2e5 the rigid fibre, 1e4 and 5e3 the flexible ones)"
+    p0: "stated: Sec. 4.3, theta = phi = pi/4, i.e. [1/2, 1/2, 1/sqrt(2)]"
+    t_end: "chosen: the thesis gives no span; long enough for the 1e4 fibre's drift (it sets in after about 330)"
+    save_interval: "chosen: resolves the waviness peaks of the folds; not a model parameter"
+
+# Not in the thesis: first-orbit period against fibre stiffness (target fig_period_vs_stiffness).
+fig_period_vs_stiffness:
+  Nr: [10, 20, 30]          # rods per fibre (aspect ratio N Nr)
+  stiffness:                # log-spaced grid of E / (eta gamma_dot)
+    start: 1.0e+2
+    stop: 1.0e+6
+    num: 9
+  p0: [0.5, 0.5, 0.7071067811865476]
+  periods: 2.3              # simulated span, in periods of the rigid chain
+  save_interval: 0.05       # time between saved frames [1/gamma_dot]
+  source:
+    Nr: "chosen: the aspect ratios 10, 20, 30 named by the issue that asked for this figure"
+    stiffness: "chosen: four decades around the thesis's stiffnesses (2e3 to 2e5)"
+    p0: "chosen: the initial direction of Figs. 4.3-4.5"
+    periods: "chosen: enough for two downward zero crossings of p1 at the rigid period"
+    save_interval: "chosen: resolves the zero crossings; not a model parameter"

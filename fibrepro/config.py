@@ -122,8 +122,18 @@ def _non_finite(node: Any, path: list[Any]) -> Iterator[str]:
         yield f"{_field(path)}: {node!r} is not a finite number"
 
 
+#: the single-fibre sections: each has a save_interval and a t_end (Fig. 3.2: per panel)
+SINGLE_FIBRE = ("fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6", "fig_4_3")
+
+
 def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
-    for section in ("fig_4_7", "fig_4_8"):
+    """Cross-field checks, run once every field has the right type and range.
+
+    Grids: ``start < stop``. Single-fibre sections: the save interval is a whole number
+    of time steps ``rod_chain.dt`` and no longer than the run; the initial direction is
+    not the zero vector; snapshot times and frame windows fit in the run.
+    """
+    for section in ("fig_4_7", "fig_4_8", "fig_period_vs_stiffness"):
         for name, grid in (config.get(section) or {}).items():
             if isinstance(grid, Mapping) and {"start", "stop"} <= grid.keys():
                 start, stop = grid["start"], grid["stop"]
@@ -131,6 +141,36 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
                     if not start < stop:
                         yield (f"{section}.{name}.stop: {stop!r} is invalid: start ({start}) "
                                "must be smaller than stop")
+    dt = float((config.get("rod_chain") or {}).get("dt", 0.0))
+    for section in SINGLE_FIBRE:
+        sec = config.get(section)
+        if not isinstance(sec, Mapping):
+            continue
+        interval = float(sec["save_interval"])
+        steps = interval / dt
+        if abs(steps - round(steps)) > 1e-9 * max(1.0, steps) or round(steps) < 1:
+            yield (f"{section}.save_interval: {interval!r} is invalid: it must be a whole "
+                   f"number (>= 1) of time steps rod_chain.dt = {dt!r}")
+        spans = ({f"{section}.{p}.t_end": float(sec[p]["t_end"]) for p in ("panel_a", "panel_b")}
+                 if section == "fig_3_2" else {f"{section}.t_end": float(sec["t_end"])})
+        for field, t_end in spans.items():
+            if t_end < interval:
+                yield (f"{field}: {t_end!r} is invalid: the run must be at least one save "
+                       f"interval ({interval}) long")
+        if "p0" in sec and math.hypot(*(float(x) for x in sec["p0"])) == 0.0:
+            yield f"{section}.p0: {sec['p0']!r} is invalid: the initial direction must be non-zero"
+        t_end = float(sec.get("t_end", math.inf))
+        if section == "fig_3_3" and max(float(t) for t in sec["times"]) > t_end:
+            yield (f"fig_3_3.times: {sec['times']!r} is invalid: every snapshot time must be "
+                   f"at most t_end ({t_end})")
+        if section == "fig_3_6":
+            window = (int(sec["frames"]) - 1) * float(sec["frame_interval"])
+            if window > t_end:
+                yield (f"fig_3_6.frame_interval: {sec['frame_interval']!r} is invalid: the "
+                       f"{sec['frames']} frames span {window:g}, longer than t_end ({t_end})")
+            if float(sec["frame_interval"]) < interval:
+                yield (f"fig_3_6.frame_interval: {sec['frame_interval']!r} is invalid: it must "
+                       f"be at least save_interval ({interval})")
 
 
 def validate_config(config: Mapping[str, Any]) -> None:

@@ -17,6 +17,10 @@ def test_shipped_configs_are_valid(thesis_config, ci_config):
 
 def test_ci_profile_only_overrides_grids(thesis_config, ci_config):
     assert ci_config["materials"] == thesis_config["materials"]
+    assert ci_config["rod_chain"] == thesis_config["rod_chain"]
+    for name in ("fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6"):
+        assert ci_config[name] == thesis_config[name]
+    assert ci_config["fig_4_3"]["t_end"] < thesis_config["fig_4_3"]["t_end"]
     assert ci_config["fig_4_8"]["aspect_ratio"] == thesis_config["fig_4_8"]["aspect_ratio"]
     assert ci_config["fig_4_7"]["aspect_ratio"]["num"] < thesis_config["fig_4_7"][
         "aspect_ratio"]["num"]
@@ -27,9 +31,11 @@ def _set(config: dict, path: str, value) -> dict:
     *parents, leaf = path.split(".")
     node = out
     for key in parents:
-        node = node[key]
+        node = node[int(key)] if isinstance(node, list) else node[key]
     if value is _DELETE:
         del node[leaf]
+    elif isinstance(node, list):
+        node[int(leaf)] = value
     else:
         node[leaf] = value
     return out
@@ -69,6 +75,55 @@ BAD = [
     ("results", "", "at least 1 character"),
     ("results", 3, "not of type 'string'"),
     ("fig_4_9", {}, "unknown key"),
+    # single fibres: the shared rod-chain section
+    ("rod_chain.N", 0, ">= 1"),
+    ("rod_chain.N", 1.5, "not of type 'integer'"),
+    ("rod_chain.Re", 0.0, "> 0"),
+    ("rod_chain.nu", 0.6, "<= 0.5"),
+    ("rod_chain.nu", -1.0, "> -1"),
+    ("rod_chain.dt", 0.0, "> 0"),
+    ("rod_chain.dt", 0.5, "<= 0.1"),
+    ("rod_chain.dt", "1e-3", "not of type 'number'"),
+    ("rod_chain.variants", [], "should be non-empty"),
+    ("rod_chain.variants", ["thesis", "thesis"], "non-unique"),
+    ("rod_chain.variants.0", "listing", "is not one of"),
+    ("rod_chain.variants", "thesis", "not of type 'array'"),
+    ("rod_chain.variants", _DELETE, "required"),
+    ("rod_chain.tolerance", 1e-3, "unknown key"),
+    # single fibres: the figures
+    ("fig_3_1.Nr", 0, ">= 1"),
+    ("fig_3_1.stiffness", 0.0, "> 0"),
+    ("fig_3_1.stiffness", -2e5, "> 0"),
+    ("fig_3_1.alpha_deg.0", 90.0, "< 90"),
+    ("fig_3_1.alpha_deg.0", 0.0, "> 0"),
+    ("fig_3_1.alpha_deg", [], "should be non-empty"),
+    ("fig_3_1.t_end", 0.0, "> 0"),
+    ("fig_3_1.t_end", 0.05, "at least one save interval"),
+    ("fig_3_1.save_interval", 0.0, "> 0"),
+    ("fig_3_1.save_interval", 0.1005, "whole number"),
+    ("fig_3_2.p0", [1.0, 0.0], "too short"),
+    ("fig_3_2.p0", [0.0, 0.0, 0.0], "non-zero"),
+    ("fig_3_2.p0.1", "x", "not of type 'number'"),
+    ("fig_3_2.p0.2", math.nan, "not a finite number"),
+    ("fig_3_2.panel_a.Nr", 2.5, "not of type 'integer'"),
+    ("fig_3_2.panel_b.t_end", 0.01, "at least one save interval"),
+    ("fig_3_2.panel_b.colour", "red", "unknown key"),
+    ("fig_3_2.panel_a", _DELETE, "required"),
+    ("fig_3_3.times.0", -1.0, ">= 0"),
+    ("fig_3_3.times", [0.0, 1000.0], "at most t_end"),
+    ("fig_3_4.beads", [1], "too short"),
+    ("fig_3_4.beads", [1, 1], "non-unique"),
+    ("fig_3_4.beads.1", 0, ">= 1"),
+    ("fig_3_6.frames", 1, ">= 2"),
+    ("fig_3_6.frame_interval", 0.0, "> 0"),
+    ("fig_3_6.frame_interval", 0.01, "at least save_interval"),
+    ("fig_3_6.frame_interval", 50.0, "longer than t_end"),
+    ("fig_3_6.lead_time", -1.0, ">= 0"),
+    ("fig_4_3.stiffness", [2e5], "too short"),
+    ("fig_4_3.stiffness", [2e5, 2e5], "non-unique"),
+    ("fig_4_3.stiffness.1", 0.0, "> 0"),
+    ("fig_4_3.save_interval", 1e-4, "whole number"),
+    ("fig_4_3", _DELETE, "required"),
 ]
 
 

@@ -25,7 +25,7 @@ def test_step_size_shrinks_only_above_the_reference_stiffness():
 def test_stiff_and_flexible_chains():
     config = {
         "rod_chain": {"N": 1, "Re": 0.1, "nu": 0.3, "dt": 1e-3, "variants": ["thesis"]},
-        fig.NAME: {"aspect_ratios": [10], "stiffness": {"start": 1e2, "stop": 1e5, "num": 2},
+        fig.NAME: {"Nr": [10], "stiffness": {"start": 1e2, "stop": 1e5, "num": 2},
                    "p0": [0.5, 0.5, 0.5**0.5], "periods": 2.3, "save_interval": 0.05},
     }
     ds = fig.compute(config)

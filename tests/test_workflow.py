@@ -16,6 +16,7 @@ import sys
 import pytest
 
 from fibrepro.artifacts import read_dataset
+from fibrepro.figures import figure_module
 from tests.conftest import FIGURES, ROOT, snakemake
 
 pytestmark = pytest.mark.workflow
@@ -35,8 +36,9 @@ def test_artifacts_carry_provenance_and_units(build, ci_config):
         assert ds.attrs["fibrepro_version"]
         assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?|unknown", ds.attrs["git_commit"])
         recorded = json.loads(ds.attrs["config"])
-        assert recorded["materials"] == ci_config["materials"]
-        assert recorded[name] == ci_config[name]
+        assert set(recorded) == set(figure_module(name).SECTIONS)
+        for section, values in recorded.items():
+            assert values == ci_config[section], (name, section)
         for var in ds.variables.values():
             assert var.attrs["units"] and var.attrs["long_name"]
 
@@ -56,7 +58,9 @@ def test_book_pages_show_their_figures(build):
         for src in images:
             assert (html / src).is_file() and (html / src).stat().st_size > 1000, src
         # parameters come from the artifact, verdicts from the findings
-        assert "materials.Ef_over_Em" in page and "chosen" in page
+        for section in figure_module(name).SECTIONS:
+            assert f"{section}." in page, (name, section)
+        assert "chosen" in page
         assert re.search(r"<strong>(holds|does not hold)</strong>", page)
     assert (html / "errata.html").is_file()
     assert "Eshelby" in (html / "errata.html").read_text(encoding="utf-8")

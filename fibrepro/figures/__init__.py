@@ -12,15 +12,33 @@ Each module exposes the same small contract:
     draws the figure from the artifact alone, into each of ``paths`` (PNG, SVG);
 ``findings(ds) -> list[Finding]``
     the thesis's claims about the figure, measured on the artifact.
+
+A figure whose data are another figure's runs (Fig. 4.4 uses Fig. 4.3's) also has
+``derive(ds) -> xarray.Dataset``, which makes its artifact from the other artifact, and
+``DERIVED_FROM``, the other figure's name; the workflow then simulates only once.
 """
 
 from __future__ import annotations
 
 from types import ModuleType
 
-from fibrepro.figures import fig_4_7, fig_4_8
+from fibrepro.figures import (
+    fig_3_1,
+    fig_3_2,
+    fig_3_3,
+    fig_3_4,
+    fig_3_6,
+    fig_4_3,
+    fig_4_4,
+    fig_4_7,
+    fig_4_8,
+    fig_period_vs_stiffness,
+)
 
-FIGURES: dict[str, ModuleType] = {m.NAME: m for m in (fig_4_7, fig_4_8)}
+#: every figure, in the thesis's order
+FIGURES: dict[str, ModuleType] = {m.NAME: m for m in (
+    fig_3_1, fig_3_2, fig_3_3, fig_3_4, fig_3_6, fig_4_3, fig_4_4, fig_4_7, fig_4_8,
+    fig_period_vs_stiffness)}
 
 
 def figure_module(name: str) -> ModuleType:

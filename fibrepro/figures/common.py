@@ -8,7 +8,8 @@ from typing import Any, Literal
 
 import numpy as np
 
-Verdict = Literal["holds", "does not hold", "holds only for the thesis variant", "undecided"]
+Verdict = Literal["holds", "does not hold", "holds only for the thesis variant",
+                  "holds only for the corrected variant", "undecided"]
 
 
 @dataclass(frozen=True)

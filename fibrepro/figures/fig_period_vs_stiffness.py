@@ -23,6 +23,7 @@ import xarray as xr
 
 from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
 from fibrepro.figures.common import Finding, log_grid, save
+from fibrepro.figures.single_fibre import over_variants
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
@@ -84,18 +85,21 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     chain = config["rod_chain"]
     section = config[NAME]
     variants = list(chain["variants"])
-    ars = np.array(section["aspect_ratios"], dtype=int)
+    rods = np.array(section["Nr"], dtype=int)
+    N = int(chain["N"])
+    ars = N * rods
     stiffness = log_grid(section["stiffness"])
     p0 = np.asarray(section["p0"], dtype=float)
+    p0 = p0 / np.linalg.norm(p0)
     period = np.full((len(variants), ars.size, stiffness.size), np.nan)
     dt_used = np.full_like(period, np.nan)
     for iv, variant in enumerate(variants):
-        for ia, Nr in enumerate(ars):
+        for ia, Nr in enumerate(rods):
             t_end = float(section["periods"]) * chain_period(Nr)
             for ie, E in enumerate(stiffness):
                 dt = step_size(float(chain["dt"]), E)
                 params = RodChainParameters(
-                    Nr=int(Nr), N=int(chain["N"]), Re=float(chain["Re"]), stiffness=float(E),
+                    Nr=int(Nr), N=N, Re=float(chain["Re"]), stiffness=float(E),
                     nu=float(chain["nu"]), dt=dt, t_end=t_end,
                     save_every=max(1, round(float(section["save_interval"]) / dt)),
                     variant=variant)
@@ -111,7 +115,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "period_jeffery_eq_2_10": ("aspect_ratio", jeffery_period(ae), {
                 "long_name": "Eq. 2.10 at Eq. 2.8's ae = 1.24 ar / sqrt(ln ar)",
                 "units": "1/gamma_dot"}),
-            "period_rigid_chain": ("aspect_ratio", chain_period(ars), {
+            "period_rigid_chain": ("aspect_ratio", chain_period(rods), {
                 "long_name": "rigid chain's own period (lambda = 1 - 1/Nr^2)",
                 "units": "1/gamma_dot"}),
             "buckling_stiffness": ("aspect_ratio", onset, {
@@ -121,8 +125,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         coords={
             "variant": ("variant", variants, {"long_name": "rod-chain model variant",
                                               "units": "1"}),
-            "aspect_ratio": ("aspect_ratio", ars, {"long_name": "aspect ratio ar = N Nr "
-                                                   "(N = 1)", "units": "1"}),
+            "aspect_ratio": ("aspect_ratio", ars, {"long_name": "aspect ratio ar = N Nr",
+                                                   "units": "1"}),
+            "Nr": ("aspect_ratio", rods, {"long_name": "rods per fibre", "units": "1"}),
             "stiffness": ("stiffness", stiffness, {"long_name": "E / (eta gamma_dot)",
                                                    "units": "1"}),
         },
@@ -166,30 +171,39 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
 
 
 def findings(ds: xr.Dataset) -> list[Finding]:
-    """Which of the thesis's two statements about period and stiffness holds."""
+    """Which of the thesis's two statements about period and stiffness holds, per variant."""
     out = []
-    rising, falling, spans = [], [], []
-    for iv, variant in enumerate(ds["variant"].values):
+    rising: dict[str, bool] = {}
+    falling: dict[str, bool] = {}
+    spans = []
+    for iv, variant in enumerate(map(str, ds["variant"].values)):
+        up, down = [], []
         for ia, ar in enumerate(ds["aspect_ratio"].values):
             T = ds["period"].values[iv, ia]
             ok = np.isfinite(T)
             d = np.diff(T[ok])
-            rising.append(bool(np.all(d > -PERIOD_RESOLUTION * T[ok][1:])))
-            falling.append(bool(np.all(d < 0)))
-            spans.append(f"{variant}, ar = {ar}: {np.nanmin(T):.3g} to {np.nanmax(T):.3g}")
-    text = "; ".join(spans)
+            up.append(bool(np.all(d > -PERIOD_RESOLUTION * T[ok][1:])))
+            down.append(bool(np.all(d < 0)))
+            missing = ", ".join(f"{e:.3g}" for e in ds["stiffness"].values[~ok])
+            spans.append(f"{variant}, ar = {ar}: " + " ".join(f"{x:.4g}" for x in T)
+                         + (f" (no period measured at {missing})" if missing else "")
+                         + ("" if up[-1] else " — not monotonic"))
+        rising[variant], falling[variant] = all(up), all(down)
+    grid = " ".join(f"{e:.3g}" for e in ds["stiffness"].values)
+    measured = f"periods at E/(eta gamma_dot) = {grid}: " + "; ".join(spans) + "."
     out.append(Finding(
         claim="The period falls as the fibre becomes more flexible (Sec. 4.3, Fig. 4.3).",
-        measured=f"first-orbit periods over the stiffness range: {text}.",
-        criterion="the period does not decrease as the stiffness increases, for every "
-                  "aspect ratio and variant",
-        verdict="holds" if all(rising) else "does not hold"))
+        measured=measured,
+        criterion=(f"the period never decreases (beyond the measurement resolution "
+                   f"{PERIOD_RESOLUTION:g}) as the stiffness increases, for every aspect "
+                   "ratio"),
+        verdict=over_variants(rising)))
     out.append(Finding(
         claim="The period is inversely proportional to the fibre stiffness (Chapter One).",
-        measured="as above: the period grows (or stays) with stiffness, towards the rigid "
-                 "chain's period, rather than falling as 1/E.",
+        measured="see the periods above: where the period changes with stiffness it grows "
+                 "towards the rigid chain's period; it does not fall as 1/E.",
         criterion="the period decreases as the stiffness increases",
-        verdict="holds" if all(falling) else "does not hold"))
+        verdict=over_variants(falling)))
     E = ds["stiffness"].values
     for iv, variant in enumerate(ds["variant"].values):
         notes, agree = [], []

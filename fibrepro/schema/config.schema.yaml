@@ -5,7 +5,8 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: fibrepro configuration
 type: object
 additionalProperties: false
-required: [results, materials, fig_4_7, fig_4_8]
+required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fig_3_3, fig_3_4,
+           fig_3_6, fig_4_3, fig_period_vs_stiffness]
 
 $defs:
   source:
@@ -33,6 +34,51 @@ $defs:
       start: {$ref: "#/$defs/aspect_ratio"}
       stop: {$ref: "#/$defs/aspect_ratio"}
       num: {type: integer, minimum: 2, maximum: 100000}
+  rods:
+    description: number of rods Nr in the fibre
+    type: integer
+    minimum: 1
+    maximum: 1000
+  beads:
+    description: beads per rod N (rod half-length in fibre radii)
+    type: integer
+    minimum: 1
+    maximum: 100
+  stiffness:
+    description: dimensionless fibre stiffness E / (eta gamma_dot)
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+12
+  t_end:
+    description: simulated time in flow units 1/gamma_dot (at least one save interval)
+    type: number
+    exclusiveMinimum: 0
+    maximum: 100000
+  save_interval:
+    description: time between saved frames in flow units; a whole number of steps rod_chain.dt
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1000
+  direction:
+    description: initial direction of the straight fibre (any non-zero vector; normalised)
+    type: array
+    items: {type: number, minimum: -1.0e+6, maximum: 1.0e+6}
+    minItems: 3
+    maxItems: 3
+  panel:
+    description: one panel of Fig. 3.2
+    type: object
+    additionalProperties: false
+    required: [Nr, stiffness, t_end]
+    properties:
+      Nr: {$ref: "#/$defs/rods"}
+      stiffness: {$ref: "#/$defs/stiffness"}
+      t_end: {$ref: "#/$defs/t_end"}
+  time:
+    description: a time in flow units 1/gamma_dot
+    type: number
+    minimum: 0
+    maximum: 100000
 
 properties:
   results:
@@ -75,4 +121,169 @@ properties:
           start: {type: number, minimum: 0, maximum: 10}
           stop: {type: number, minimum: 0, maximum: 10}
           num: {type: integer, minimum: 2, maximum: 100000}
+      source: {$ref: "#/$defs/source"}
+  rod_chain:
+    description: settings shared by every rod-chain run (thesis Sec. 2.3.4, Appendix A)
+    type: object
+    additionalProperties: false
+    required: [N, Re, nu, dt, variants]
+    properties:
+      N: {$ref: "#/$defs/beads"}
+      Re:
+        description: particle Reynolds number pi a^2 rho gamma_dot / eta
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+      nu:
+        description: fibre Poisson ratio (torsion constant)
+        type: number
+        exclusiveMinimum: -1
+        maximum: 0.5
+      dt:
+        description: time step in flow units 1/gamma_dot (explicit scheme, Sec. 3.1)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+      variants:
+        description: rod-chain model variants to run, in plotting order
+        type: array
+        items: {type: string, enum: [thesis, corrected]}
+        minItems: 1
+        uniqueItems: true
+      source: {$ref: "#/$defs/source"}
+  fig_3_1:
+    type: object
+    additionalProperties: false
+    required: [Nr, stiffness, alpha_deg, t_end, save_interval]
+    properties:
+      Nr: {$ref: "#/$defs/rods"}
+      stiffness: {$ref: "#/$defs/stiffness"}
+      alpha_deg:
+        description: initial angles from the vorticity axis x2 (start in the x2-x3 plane)
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+        minItems: 1
+        maxItems: 20
+        uniqueItems: true
+      t_end: {$ref: "#/$defs/t_end"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      source: {$ref: "#/$defs/source"}
+  fig_3_2:
+    type: object
+    additionalProperties: false
+    required: [p0, save_interval, panel_a, panel_b]
+    properties:
+      p0: {$ref: "#/$defs/direction"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      panel_a: {$ref: "#/$defs/panel"}
+      panel_b: {$ref: "#/$defs/panel"}
+      source: {$ref: "#/$defs/source"}
+  fig_3_3:
+    type: object
+    additionalProperties: false
+    required: [Nr, stiffness, p0, t_end, save_interval, times]
+    properties:
+      Nr: {$ref: "#/$defs/rods"}
+      stiffness: {$ref: "#/$defs/stiffness"}
+      p0: {$ref: "#/$defs/direction"}
+      t_end: {$ref: "#/$defs/t_end"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      times:
+        description: snapshot times (at most t_end)
+        type: array
+        items: {$ref: "#/$defs/time"}
+        minItems: 1
+        maxItems: 20
+      source: {$ref: "#/$defs/source"}
+  fig_3_4:
+    type: object
+    additionalProperties: false
+    required: [Nr, beads, stiffness, p0, t_end, save_interval]
+    properties:
+      Nr: {$ref: "#/$defs/rods"}
+      beads:
+        description: the numbers of beads per rod N compared (they replace rod_chain.N)
+        type: array
+        items: {$ref: "#/$defs/beads"}
+        minItems: 2
+        maxItems: 10
+        uniqueItems: true
+      stiffness: {$ref: "#/$defs/stiffness"}
+      p0: {$ref: "#/$defs/direction"}
+      t_end: {$ref: "#/$defs/t_end"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      source: {$ref: "#/$defs/source"}
+  fig_3_6:
+    type: object
+    additionalProperties: false
+    required: [Nr, stiffness, p0, t_end, save_interval, frames, frame_interval, lead_time]
+    properties:
+      Nr: {$ref: "#/$defs/rods"}
+      stiffness: {$ref: "#/$defs/stiffness"}
+      p0: {$ref: "#/$defs/direction"}
+      t_end: {$ref: "#/$defs/t_end"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      frames:
+        description: number of consecutive frames
+        type: integer
+        minimum: 2
+        maximum: 30
+      frame_interval:
+        description: time between frames in flow units
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+      lead_time:
+        description: time from the first frame to the first fold of the fibre
+        type: number
+        minimum: 0
+        maximum: 1000
+      source: {$ref: "#/$defs/source"}
+  fig_4_3:
+    description: the runs of Figs. 4.3 and 4.4
+    type: object
+    additionalProperties: false
+    required: [Nr, stiffness, p0, t_end, save_interval]
+    properties:
+      Nr: {$ref: "#/$defs/rods"}
+      stiffness:
+        description: fibre stiffnesses E / (eta gamma_dot); the largest is the rigid fibre
+        type: array
+        items: {$ref: "#/$defs/stiffness"}
+        minItems: 2
+        maxItems: 10
+        uniqueItems: true
+      p0: {$ref: "#/$defs/direction"}
+      t_end: {$ref: "#/$defs/t_end"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      source: {$ref: "#/$defs/source"}
+  fig_period_vs_stiffness:
+    description: first-orbit period against stiffness (not in the thesis)
+    type: object
+    additionalProperties: false
+    required: [Nr, stiffness, p0, periods, save_interval]
+    properties:
+      Nr:
+        description: rods per fibre, one curve each
+        type: array
+        items: {$ref: "#/$defs/rods"}
+        minItems: 1
+        maxItems: 10
+        uniqueItems: true
+      stiffness:
+        description: log-spaced grid of E / (eta gamma_dot)
+        type: object
+        additionalProperties: false
+        required: [start, stop, num]
+        properties:
+          start: {$ref: "#/$defs/stiffness"}
+          stop: {$ref: "#/$defs/stiffness"}
+          num: {type: integer, minimum: 2, maximum: 50}
+      p0: {$ref: "#/$defs/direction"}
+      periods:
+        description: simulated span in rigid-chain periods (two zero crossings are needed)
+        type: number
+        exclusiveMinimum: 1
+        maximum: 10
+      save_interval: {$ref: "#/$defs/save_interval"}
       source: {$ref: "#/$defs/source"}

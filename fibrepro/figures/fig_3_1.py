@@ -1,0 +1,230 @@
+"""Thesis Fig. 3.1: orbits of an effectively rigid rod chain for several initial angles.
+
+A rod chain of ``Nr = 10`` rods at ``E / (eta gamma_dot) = 2e5`` is below its critical
+buckle aspect ratio (Eq. 3.1: ``rc = 21.1``), so it turns as a rigid body. The figure
+traces one of its ends on the unit sphere, i.e. the unit end-to-end vector, for fibres
+starting at several polar angles ``alpha`` from the vorticity axis x2 (the caption of the
+thesis calls x3 the vortex axis; for ``v1 = gamma_dot x3`` the vorticity is along x2). Each
+fibre starts in the x2-x3 plane, ``p0 = (0, cos alpha, sin alpha)``, where Jeffery's orbit
+constant (Eq. 2.9) is ``C = tan alpha`` whatever the shape factor.
+
+The thesis (Sec. 3.2) says the orbits are stable, as Jeffery's equation predicts. The
+artifact holds the rod chain's trajectories for every configured variant and Jeffery's
+exact orbits from the same starts with the chain's own shape factor ``1 - 1/Nr^2`` and
+with Eq. 2.8's cylinder of aspect ratio ``N Nr``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.single_fibre as sf
+from fibrepro.buckling import critical_aspect_ratio
+from fibrepro.figures.common import Finding, save
+from fibrepro.jeffery import orbit_constant
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain import simulate_ensemble
+
+NAME = "fig_3_1"
+SECTIONS = ("rod_chain", "fig_3_1")
+TITLE = "orbits of a rigid rod chain for several initial angles"
+
+#: an orbit is closed when the end comes back to within this distance of its start, and
+#: stable when the orbit constant C (Eq. 2.9, chain's ae) varies by less than this
+#: fraction; 5 times the ~1e-2 trajectory error that particle inertia (Re = 0.1) causes
+CLOSED_TOL = 0.05
+#: largest distance (on the unit sphere) of the chain's path from a Jeffery orbit that
+#: still counts as the same orbit; same reasoning as CLOSED_TOL
+ORBIT_TOL = 0.05
+
+
+def initial_directions(alpha_deg: list[float]) -> np.ndarray:
+    """``(0, cos alpha, sin alpha)``: in the x2-x3 plane, ``alpha`` from the vorticity axis."""
+    a = np.radians(np.asarray(alpha_deg, dtype=float))
+    return np.stack([np.zeros_like(a), np.cos(a), np.sin(a)], axis=-1)
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Trajectories of the rod chain (every variant) and the two Jeffery references."""
+    sec = config["fig_3_1"]
+    Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
+    ar = int(config["rod_chain"]["N"]) * Nr
+    alpha = sf.as_list(sec["alpha_deg"])
+    p0 = initial_directions(alpha)
+    runs = []
+    for variant in sf.variants(config):
+        params = sf.parameters(config, Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
+                               save_interval=sec["save_interval"], variant=variant)
+        runs.append(simulate_ensemble(params, p0))
+    time = runs[0]["time"].values
+    refs = sf.reference_attrs(Nr, ar)
+    chain = np.swapaxes(sf.jeffery(p0, time, refs["lambda_chain"]), 0, 1)
+    cylinder = np.swapaxes(sf.jeffery(p0, time, refs["lambda_eq_2_8"]), 0, 1)
+    dims = ("orbit", "time", "xyz")
+    ds = xr.Dataset(
+        {
+            "p_end_to_end": (("variant", *dims),
+                             np.stack([r["p_end_to_end"].values for r in runs]),
+                             {"long_name": "unit end-to-end vector of the rod chain",
+                              "units": "1"}),
+            "p_jeffery_chain": (dims, chain, {
+                "long_name": "Jeffery orbit with the chain's shape factor 1 - 1/Nr^2",
+                "units": "1"}),
+            "p_jeffery_eq_2_8": (dims, cylinder, {
+                "long_name": "Jeffery orbit with Eq. 2.8's ae of a cylinder of aspect ratio "
+                             "N Nr", "units": "1"}),
+            "p0": (("orbit", "xyz"), p0, {"long_name": "initial direction", "units": "1"}),
+            "critical_aspect_ratio": ((), float(critical_aspect_ratio(stiffness)), {
+                "long_name": "critical buckle aspect ratio rc of Eq. 3.1", "units": "1"}),
+        },
+        coords={
+            "variant": ("variant", sf.variants(config), sf.VARIANT),
+            "orbit": ("orbit", np.arange(len(alpha)),
+                      {"long_name": "initial-angle index", "units": "1"}),
+            "alpha_deg": ("orbit", np.asarray(alpha), {
+                "long_name": "initial polar angle from the vorticity axis x2",
+                "units": "degree"}),
+            "time": ("time", time, sf.TIME),
+            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+        },
+        attrs={
+            "title": f"Thesis Fig. 3.1: {TITLE}",
+            "Nr": Nr, "aspect_ratio": ar, "stiffness": stiffness, **refs,
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               **sf.numerical_settings(config)),
+        },
+    )
+    return ds
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """3-D view of the orbits on the unit sphere, and their projection along x2."""
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(11.5, 4.8), layout="constrained")
+    grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.25), wspace=0.08)
+    ax3 = fig.add_subplot(grid[0], projection="3d")
+    ax2 = fig.add_subplot(grid[1])
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
+    ax3.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v),
+                       color="0.85", lw=0.4)
+    ax2.add_patch(plt.Circle((0, 0), 1.0, fill=False, color="0.7", lw=0.6))
+    colours = plt.get_cmap("viridis")(np.linspace(0.0, 0.85, ds.sizes["orbit"]))
+    for k in ds["orbit"].values:
+        color = colours[k]
+        label = rf"$\alpha_0 = {float(ds['alpha_deg'][k]):g}^\circ$"
+        for v_name in ds["variant"].values:
+            p = ds["p_end_to_end"].sel(variant=v_name, orbit=k).values
+            style = sf.variant_style(str(v_name))
+            tag = label if ds.sizes["variant"] == 1 else f"{label}, {v_name}"
+            ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=color, ls=style, lw=1.4)
+            ax2.plot(p[:, 0], p[:, 2], color=color, ls=style, lw=1.4, label=tag)
+        for name, style in (("p_jeffery_chain", sf.JEFFERY_CHAIN),
+                            ("p_jeffery_eq_2_8", sf.JEFFERY_EQ_2_8)):
+            q = ds[name].sel(orbit=k).values
+            ax3.plot(q[:, 0], q[:, 1], q[:, 2], **style)
+            ax2.plot(q[:, 0], q[:, 2], **style)
+        ax3.scatter(*ds["p0"].values[k], color=color, s=12)
+    ax2.plot([], [], **sf.JEFFERY_CHAIN,
+             label=rf"Jeffery, chain's $\lambda = {ds.attrs['lambda_chain']:.3f}$")
+    ax2.plot([], [], **sf.JEFFERY_EQ_2_8,
+             label=rf"Jeffery, Eq. 2.8 ($\lambda = {ds.attrs['lambda_eq_2_8']:.3f}$)")
+    ax3.set_box_aspect((1, 1, 1))
+    ax3.view_init(elev=20, azim=-60)
+    for axis in (ax3.xaxis, ax3.yaxis, ax3.zaxis):
+        axis.set_ticks([-1, 0, 1])
+    ax3.tick_params(labelsize=7)
+    ax3.set_xlabel(r"$x_1$ (flow)")
+    ax3.set_ylabel(r"$x_2$ (vorticity)")
+    ax3.set_zlabel(r"$x_3$ (gradient)", labelpad=2)
+    ax3.set_title("end of the fibre on the unit sphere", fontsize=9)
+    ax2.set_aspect("equal")
+    ax2.set_xlim(-1.05, 1.05)
+    ax2.set_ylim(-1.05, 1.05)
+    ax2.set_xlabel(r"$p_1$ (flow)")
+    ax2.set_ylabel(r"$p_3$ (gradient)")
+    ax2.set_title(r"seen along the vorticity axis $x_2$ (the end with $p_2 > 0$)", fontsize=9)
+    ax2.legend(fontsize=7, frameon=False, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.suptitle(f"Fig. 3.1 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
+                 f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e})", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def path_distance(path: np.ndarray, reference: np.ndarray) -> float:
+    """Largest distance from a point of ``path`` to the polyline ``reference`` (n, 3)."""
+    a, b = reference[:-1], reference[1:]
+    ab = b - a
+    length2 = np.maximum(np.sum(ab * ab, axis=-1), 1e-300)
+    worst = 0.0
+    for chunk in np.array_split(path, max(1, path.shape[0] // 200)):
+        rel = chunk[:, None, :] - a[None]
+        s = np.clip(np.sum(rel * ab[None], axis=-1) / length2[None], 0.0, 1.0)
+        d = np.linalg.norm(rel - s[..., None] * ab[None], axis=-1).min(axis=1)
+        worst = max(worst, float(d.max()))
+    return worst
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """Closed and stable orbits; the same orbits as Jeffery's (two shape factors)."""
+    time = ds["time"].values
+    later = time >= 0.5 * ds.attrs["period_chain"]
+    closure, c_var, d_chain, d_cyl = {}, {}, {}, {}
+    for v in ds["variant"].values:
+        p = ds["p_end_to_end"].sel(variant=v).values  # (orbit, time, 3)
+        back = (np.linalg.norm(p[:, later] - ds["p0"].values[:, None], axis=-1).min(axis=1)
+                if later.any() else np.full(p.shape[0], np.inf))  # too short to come back
+        C = orbit_constant(p, ds.attrs["ae_chain"])
+        C0 = C[:, :1]
+        closure[str(v)] = float(back.max())
+        c_var[str(v)] = float(np.max(np.abs(C / C0 - 1.0)))
+        d_chain[str(v)] = max(path_distance(p[k], ds["p_jeffery_chain"].values[k])
+                              for k in range(p.shape[0]))
+        d_cyl[str(v)] = max(path_distance(p[k], ds["p_jeffery_eq_2_8"].values[k])
+                            for k in range(p.shape[0]))
+    alphas = ", ".join(f"{a:g}" for a in ds["alpha_deg"].values)
+    span = f"{time[-1]:g}"
+    return [
+        Finding(
+            claim=("The rigid rod chain moves on stable (closed) orbits, as Jeffery's "
+                   "equation predicts for a rigid fibre (Sec. 3.2, Fig. 3.1)."),
+            measured=sf.per_variant({
+                v: (f"over {span} flow units from alpha_0 = {alphas} degrees the end comes "
+                    f"back to within {closure[v]:.2g} of its start after at least half the "
+                    f"chain's period; the orbit constant C (Eq. 2.9, chain's ae = "
+                    f"{ds.attrs['ae_chain']:.2f}) varies by at most {c_var[v]:.2%}.")
+                for v in closure}),
+            criterion=(f"return distance below {CLOSED_TOL} and relative variation of C "
+                       f"below {CLOSED_TOL:.0%} for every initial angle (5 times the 1e-2 "
+                       "inertia error at Re = 0.1)"),
+            verdict=sf.over_variants({v: closure[v] < CLOSED_TOL and c_var[v] < CLOSED_TOL
+                                      for v in closure}),
+        ),
+        Finding(
+            claim=("The orbits are Jeffery's orbits of the thesis's rigid fibre, Eq. 2.8's "
+                   f"cylinder of aspect ratio {ds.attrs['aspect_ratio']} (Sec. 3.2)."),
+            measured=sf.per_variant({
+                v: (f"the chain's path lies up to {d_cyl[v]:.3f} from the Eq. 2.8 orbit "
+                    f"(ae = {ds.attrs['ae_eq_2_8']:.2f}) through the same start.")
+                for v in d_cyl}),
+            criterion=(f"largest distance on the unit sphere from the path to the Jeffery "
+                       f"orbit below {ORBIT_TOL}"),
+            verdict=sf.over_variants({v: d_cyl[v] < ORBIT_TOL for v in d_cyl}),
+        ),
+        Finding(
+            claim=("(Replication check, not a thesis claim.) The orbits are Jeffery's orbits "
+                   "with the straight chain's own shape factor 1 - 1/Nr^2."),
+            measured=sf.per_variant({
+                v: (f"the chain's path lies up to {d_chain[v]:.3f} from the Jeffery orbit "
+                    f"with lambda = {ds.attrs['lambda_chain']:.4f} (ae = "
+                    f"{ds.attrs['ae_chain']:.2f}).")
+                for v in d_chain}),
+            criterion=(f"largest distance on the unit sphere from the path to the Jeffery "
+                       f"orbit below {ORBIT_TOL}"),
+            verdict=sf.over_variants({v: d_chain[v] < ORBIT_TOL for v in d_chain}),
+        ),
+    ]

@@ -1,0 +1,235 @@
+"""Thesis Fig. 3.2: the end-to-end vector against time, rod chain against Jeffery.
+
+Both panels start along the flow, ``p0 = [1, 0, 0]``, and plot p1 and p3 of the unit
+end-to-end vector (Fig. 2.6). (a) A rigid chain, ``Nr = 10`` at ``E / (eta gamma_dot) =
+2e5``; (b) a flexible one, ``Nr = 30`` at ``2e3``. The thesis (Sec. 3.2) says that in (a)
+the rod chain and Jeffery's equation predict the same orientation, and that in (b) the
+motion is still periodic with a period considerably shorter than Jeffery's.
+
+Jeffery's equation is drawn twice: with Eq. 2.8's equivalent ellipsoid of a cylinder of
+aspect ratio ``N Nr``, the thesis's rigid fibre, and with the straight chain's own shape
+factor ``1 - 1/Nr^2`` (:mod:`fibrepro.rodchain.rigid_limit`). Periods are measured from
+the zero crossings of p1 and p3 (:func:`fibrepro.figures.single_fibre.orientation_period`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.single_fibre as sf
+from fibrepro.buckling import critical_aspect_ratio
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_3_2"
+SECTIONS = ("rod_chain", "fig_3_2")
+TITLE = "end-to-end vector of a rigid and a flexible fibre against Jeffery"
+
+PANELS = ("a", "b")
+#: the same orientation: largest |p - p_Jeffery| over the run below this. Particle inertia
+#: makes the rigid chain lag Jeffery's solution by about 0.06 flow units at Re = 0.1 (the
+#: lag falls in proportion to Re), which moves p by up to 0.065 during the fast flip from
+#: p0 = [1, 0, 0]; a wrong period moves it by O(1)
+SAME_TOL = 0.1
+#: "periodic": every full-period estimate within this fraction of their mean
+PERIODIC_TOL = 0.05
+#: "considerably shorter": at least this fraction below the Jeffery period
+SHORTER = 0.05
+#: the thesis prints rc to two decimals (Sec. 3.2): 21.13 for 2e5 and 4.75 for 2e3
+THESIS_RC = {"a": 21.13, "b": 4.75}
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Both panels: the rod chain (every variant) and the two Jeffery references."""
+    sec = config["fig_3_2"]
+    N = int(config["rod_chain"]["N"])
+    p0 = sf.unit(sec["p0"])
+    data: dict[str, Any] = {}
+    coords: dict[str, Any] = {
+        "variant": ("variant", sf.variants(config), sf.VARIANT),
+        "panel": ("panel", list(PANELS), {"long_name": "panel of Fig. 3.2", "units": "1"}),
+        "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+    }
+    scalars: dict[str, list[float]] = {k: [] for k in (
+        "Nr", "aspect_ratio", "stiffness", "critical_aspect_ratio", "lambda_chain",
+        "period_chain", "lambda_eq_2_8", "period_eq_2_8")}
+    for panel in PANELS:
+        ps = sec[f"panel_{panel}"]
+        Nr, stiffness = int(ps["Nr"]), float(ps["stiffness"])
+        runs = [sf.run(config, p0, Nr=Nr, stiffness=stiffness, t_end=ps["t_end"],
+                       save_interval=sec["save_interval"], variant=v)
+                for v in sf.variants(config)]
+        time = runs[0]["time"].values
+        refs = sf.reference_attrs(Nr, N * Nr)
+        tdim = f"time_{panel}"
+        coords[tdim] = (tdim, time, {**sf.TIME, "long_name": f"time, panel ({panel})"})
+        data[f"p_{panel}"] = (("variant", tdim, "xyz"),
+                              np.stack([r["p_end_to_end"].values for r in runs]),
+                              {"long_name": f"unit end-to-end vector, panel ({panel})",
+                               "units": "1"})
+        data[f"jeffery_chain_{panel}"] = ((tdim, "xyz"),
+                                          sf.jeffery(p0, time, refs["lambda_chain"]),
+                                          {"long_name": "Jeffery with the chain's shape "
+                                           f"factor 1 - 1/Nr^2, panel ({panel})",
+                                           "units": "1"})
+        data[f"jeffery_eq_2_8_{panel}"] = ((tdim, "xyz"),
+                                           sf.jeffery(p0, time, refs["lambda_eq_2_8"]),
+                                           {"long_name": "Jeffery with Eq. 2.8's ae of a "
+                                            f"cylinder of aspect ratio N Nr, panel ({panel})",
+                                            "units": "1"})
+        for key, value in (("Nr", Nr), ("aspect_ratio", N * Nr), ("stiffness", stiffness),
+                           ("critical_aspect_ratio", critical_aspect_ratio(stiffness))):
+            scalars[key].append(float(value))
+        for key in ("lambda_chain", "period_chain", "lambda_eq_2_8", "period_eq_2_8"):
+            scalars[key].append(refs[key])
+    names = {
+        "Nr": ("rods per fibre", "1"),
+        "aspect_ratio": ("fibre aspect ratio N Nr", "1"),
+        "stiffness": ("fibre stiffness E / (eta gamma_dot)", "1"),
+        "critical_aspect_ratio": ("critical buckle aspect ratio rc of Eq. 3.1", "1"),
+        "lambda_chain": ("shape factor of the straight chain, 1 - 1/Nr^2", "1"),
+        "period_chain": ("Jeffery period with the chain's shape factor", "1/gamma_dot"),
+        "lambda_eq_2_8": ("shape factor at Eq. 2.8's ae", "1"),
+        "period_eq_2_8": ("Jeffery period at Eq. 2.8's ae (Eq. 2.10)", "1/gamma_dot"),
+    }
+    for key, values in scalars.items():
+        data[key] = ("panel", np.asarray(values), {"long_name": names[key][0],
+                                                   "units": names[key][1]})
+    return xr.Dataset(data, coords=coords, attrs={
+        "title": f"Thesis Fig. 3.2: {TITLE}",
+        **provenance_attrs({s: config[s] for s in SECTIONS}, **sf.numerical_settings(config)),
+    })
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Two rows (panels a, b), two columns (p1, p3)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6.2), layout="constrained")
+    for row, panel in enumerate(PANELS):
+        t = ds[f"time_{panel}"].values
+        sel = {"panel": panel}
+        for col, comp in enumerate((0, 2)):
+            ax = axes[row, col]
+            for v in ds["variant"].values:
+                label = "rod chain" + ("" if ds.sizes["variant"] == 1 else f" ({v})")
+                ax.plot(t, ds[f"p_{panel}"].sel(variant=v).values[:, comp], color="C0",
+                        ls=sf.variant_style(str(v)), lw=1.5, label=label)
+            ax.plot(t, ds[f"jeffery_chain_{panel}"].values[:, comp], **sf.JEFFERY_CHAIN,
+                    label=sf.LABEL_CHAIN)
+            ax.plot(t, ds[f"jeffery_eq_2_8_{panel}"].values[:, comp], **sf.JEFFERY_EQ_2_8,
+                    label=sf.LABEL_EQ_2_8)
+            ax.set_ylabel(f"$p_{comp + 1}$")
+            ax.set_ylim(-1.08, 1.08)
+            ax.set_xlim(t[0], t[-1])
+            ax.set_title(f"({panel}) $N_r$ = {int(ds['Nr'].sel(sel))}, "
+                         f"$E/\\eta\\dot\\gamma$ = {float(ds['stiffness'].sel(sel)):.0e}, "
+                         f"$r_c$ = {float(ds['critical_aspect_ratio'].sel(sel)):.2f}; "
+                         f"$\\lambda$ = {float(ds['lambda_chain'].sel(sel)):.4f} (chain), "
+                         f"{float(ds['lambda_eq_2_8'].sel(sel)):.4f} (Eq. 2.8)",
+                         fontsize=9)
+            if row == 1:
+                ax.set_xlabel(r"time $\dot\gamma t$")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=len(labels), fontsize=8,
+               frameon=False)
+    fig.suptitle(f"Fig. 3.2 replicated: {TITLE}", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def _relative(period: float, reference: float) -> str:
+    x = 1.0 - period / reference
+    return f"{x:.0%} shorter" if x >= 0 else f"{-x:.0%} longer"
+
+
+def _measures(ds: xr.Dataset, panel: str) -> dict[str, dict[str, Any]]:
+    t = ds[f"time_{panel}"].values
+    out = {}
+    for v in ds["variant"].values:
+        p = ds[f"p_{panel}"].sel(variant=v).values
+        T, estimates = sf.orientation_period(t, p)
+        out[str(v)] = {
+            "period": T,
+            "spread": (float(np.max(np.abs(estimates / T - 1.0))) if estimates.size
+                       else np.nan),
+            "n": int(estimates.size),
+            "d_eq": float(np.max(np.linalg.norm(p - ds[f"jeffery_eq_2_8_{panel}"].values,
+                                                axis=-1))),
+            "d_chain": float(np.max(np.linalg.norm(p - ds[f"jeffery_chain_{panel}"].values,
+                                                   axis=-1))),
+        }
+    return out
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """Same orientation as Jeffery in (a); periodic and shorter period in (b); rc."""
+    a, b = _measures(ds, "a"), _measures(ds, "b")
+    ref = {k: {p: float(ds[k].sel(panel=p)) for p in PANELS}
+           for k in ("period_chain", "period_eq_2_8", "critical_aspect_ratio", "stiffness")}
+    span_a = float(ds["time_a"].values[-1])
+    rc_ok = {p: round(ref["critical_aspect_ratio"][p], 2) == THESIS_RC[p] for p in PANELS}
+    out = [
+        Finding(
+            claim=("(a) For the rigid fibre (Nr = 10, 2e5) the rod chain and Jeffery's "
+                   "equation predict the same orientation (Sec. 3.2); the thesis's Jeffery "
+                   "fibre is Eq. 2.8's cylinder of aspect ratio 10."),
+            measured=sf.per_variant({
+                v: (f"over {span_a:g} flow units |p - p_Jeffery| reaches {m['d_eq']:.2f}; "
+                    f"the chain's period is {m['period']:.2f} against "
+                    f"{ref['period_eq_2_8']['a']:.2f} for Eq. 2.10 at Eq. 2.8's ae.")
+                for v, m in a.items()}),
+            criterion=f"largest |p - p_Jeffery| below {SAME_TOL} over the plotted span",
+            verdict=sf.over_variants({v: m["d_eq"] < SAME_TOL for v, m in a.items()}),
+        ),
+        Finding(
+            claim=("(a, replication check, not a thesis claim) The rigid chain follows "
+                   "Jeffery's equation with its own shape factor 1 - 1/Nr^2."),
+            measured=sf.per_variant({
+                v: (f"|p - p_Jeffery| reaches {m['d_chain']:.3f}; the measured period "
+                    f"{m['period']:.2f} against {ref['period_chain']['a']:.2f} from "
+                    "lambda = 1 - 1/Nr^2.")
+                for v, m in a.items()}),
+            criterion=(f"largest |p - p_Jeffery| below {SAME_TOL} (particle inertia at "
+                       "Re = 0.1 delays the chain by about 0.06 flow units, up to 0.065 in p "
+                       "during a flip)"),
+            verdict=sf.over_variants({v: m["d_chain"] < SAME_TOL for v, m in a.items()}),
+        ),
+        Finding(
+            claim=("(b) The flexible fibre (Nr = 30, 2e3) still moves periodically, with a "
+                   "period considerably shorter than Jeffery's (Sec. 3.2)."),
+            measured=sf.per_variant({
+                v: (f"period {m['period']:.1f} ({m['n']} full-period estimate(s) from the "
+                    f"crossings of p1 and p3, within {m['spread']:.1%} of each other), "
+                    f"against {ref['period_eq_2_8']['b']:.1f} for Eq. 2.10 at Eq. 2.8's ae "
+                    f"({_relative(m['period'], ref['period_eq_2_8']['b'])}) and "
+                    f"{ref['period_chain']['b']:.1f} for the rigid chain's own shape factor "
+                    f"({_relative(m['period'], ref['period_chain']['b'])}).")
+                for v, m in b.items()}),
+            criterion=(f"periodic: at least two full-period estimates, all within "
+                       f"{PERIODIC_TOL:.0%} of their mean; considerably shorter: at least "
+                       f"{SHORTER:.0%} below the period of Eq. 2.10 at Eq. 2.8's ae, the "
+                       "thesis's comparison"),
+            verdict=sf.over_variants({
+                v: bool(m["n"] >= 2 and m["spread"] < PERIODIC_TOL
+                        and m["period"] < (1 - SHORTER) * ref["period_eq_2_8"]["b"])
+                for v, m in b.items()}),
+        ),
+        Finding(
+            claim=("The critical buckle aspect ratio of Eq. 3.1 is rc = 21.13 for "
+                   "E/(eta gamma_dot) = 2e5 and 4.75 for 2e3 (Sec. 3.2, caption of "
+                   "Fig. 3.2)."),
+            measured=(f"Eq. 3.1 solved here gives rc = "
+                      f"{ref['critical_aspect_ratio']['a']:.3f} for "
+                      f"{ref['stiffness']['a']:.0e} and "
+                      f"{ref['critical_aspect_ratio']['b']:.3f} for "
+                      f"{ref['stiffness']['b']:.0e}."),
+            criterion="agreement to the two decimals the thesis prints",
+            verdict="holds" if all(rc_ok.values()) else "does not hold",
+        ),
+    ]
+    return out

@@ -1,0 +1,182 @@
+"""Thesis Fig. 3.3: snapshots of a flexible fibre bending and twisting in shear.
+
+The fibre of Fig. 3.2 (b): ``Nr = 30`` rods (aspect ratio 30) at ``E / (eta gamma_dot) =
+2e3``, far above its critical buckle aspect ratio (Eq. 3.1: 4.71), starting straight along
+the flow. The thesis (Sec. 3.2) says the fibre is bent and twisted significantly. The
+artifact holds the centreline at the configured times and, at every saved frame, the
+shape measures that test the claim:
+
+* bending: the waviness ``A/L`` of the sine fit (Eqs. 4.1-4.4,
+  :func:`fibrepro.shapes.waviness`), the largest angle between neighbouring rods and the
+  end-to-end length;
+* twisting out of a plane: the largest distance of a centreline point from the fibre's
+  best-fit plane (:func:`fibrepro.figures.fibre_geometry.out_of_plane`), zero for any
+  planar shape however bent.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.fibre_geometry as geo
+import fibrepro.figures.single_fibre as sf
+from fibrepro.buckling import critical_aspect_ratio
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+from fibrepro.shapes import waviness
+
+NAME = "fig_3_3"
+SECTIONS = ("rod_chain", "fig_3_3")
+TITLE = "deformation of a flexible fibre"
+
+#: "bent significantly": a sine-fit waviness of at least this much (a wave whose amplitude
+#: is 5 % of the end-to-end length; Fig. 4.8's E11 has lost a third of its stiffening there)
+BENT = 0.05
+#: "twisted significantly": some part of the centreline at least one fibre diameter out of
+#: the fibre's best-fit plane
+TWISTED = geo.DIAMETER
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Shape measures at every frame and the centreline at the snapshot times."""
+    sec = config["fig_3_3"]
+    N = int(config["rod_chain"]["N"])
+    Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
+    runs = [sf.run(config, sec["p0"], Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
+                   save_interval=sec["save_interval"], variant=v)
+            for v in sf.variants(config)]
+    time = runs[0]["time"].values
+    wanted = np.asarray(sf.as_list(sec["times"]))
+    frames = np.array([int(np.argmin(np.abs(time - t))) for t in wanted])
+    series = {"A_over_L": [], "bending": [], "out_of_plane": [], "length": [], "shape": []}
+    for ds in runs:
+        r, p = ds["r"].values, ds["p"].values
+        series["A_over_L"].append(waviness(r, p, N))
+        series["bending"].append(np.degrees(geo.bending_angles(p).max(axis=-1)))
+        series["out_of_plane"].append(geo.out_of_plane(r, p, N))
+        series["length"].append(ds["end_to_end_length"].values)
+        series["shape"].append(geo.joints(r[frames], p[frames], N))
+    vt = ("variant", "time")
+    return xr.Dataset(
+        {
+            "A_over_L": (vt, np.stack(series["A_over_L"]), {
+                "long_name": "waviness A/L of the sine fit (Eqs. 4.1-4.4, joints)",
+                "units": "1"}),
+            "max_bending_angle": (vt, np.stack(series["bending"]), {
+                "long_name": "largest angle between neighbouring rods", "units": "degree"}),
+            "out_of_plane": (vt, np.stack(series["out_of_plane"]), {
+                "long_name": "largest distance of the centreline from its best-fit plane",
+                "units": "fibre radius a"}),
+            "end_to_end_length": (vt, np.stack(series["length"]), {
+                "long_name": "end-to-end distance", "units": "fibre radius a"}),
+            "centreline": (("variant", "snapshot", "point", "xyz"), np.stack(series["shape"]),
+                           {"long_name": "centreline points: tail, joints, head",
+                            "units": "fibre radius a"}),
+            "critical_aspect_ratio": ((), float(critical_aspect_ratio(stiffness)), {
+                "long_name": "critical buckle aspect ratio rc of Eq. 3.1", "units": "1"}),
+        },
+        coords={
+            "variant": ("variant", sf.variants(config), sf.VARIANT),
+            "time": ("time", time, sf.TIME),
+            "snapshot": ("snapshot", np.arange(wanted.size),
+                         {"long_name": "snapshot index", "units": "1"}),
+            "snapshot_time": ("snapshot", time[frames], {**sf.TIME,
+                                                         "long_name": "snapshot time"}),
+            "point": ("point", np.arange(Nr + 1),
+                      {"long_name": "centreline point (0 = tail, end 1)", "units": "1"}),
+            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+        },
+        attrs={
+            "title": f"Thesis Fig. 3.3: {TITLE}", "Nr": Nr, "N": N, "stiffness": stiffness,
+            "contour_length": 2.0 * N * Nr,
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               **sf.numerical_settings(config)),
+        },
+    )
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """A row of 3-D snapshots per variant; below, the shape measures against time."""
+    import matplotlib.pyplot as plt
+
+    n_var, n_snap = ds.sizes["variant"], ds.sizes["snapshot"]
+    fig = plt.figure(figsize=(13, 2.5 * n_var + 2.8), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=(2.5 * n_var, 2.8))
+    axes = top.subplots(n_var, n_snap, subplot_kw={"projection": "3d"}, squeeze=False)
+    half = 0.5 * ds.attrs["contour_length"]
+    for i, v in enumerate(ds["variant"].values):
+        for k in range(n_snap):
+            ax = axes[i, k]
+            sf.draw_fibre(ax, ds["centreline"].sel(variant=v).values[k])
+            title = f"t = {float(ds['snapshot_time'][k]):g}"
+            if n_var > 1 and k == 0:
+                title = f"{v}: {title}"
+            sf.fibre_axes(ax, half, title=title, labels=(k == 0))
+    top.suptitle(f"Fig. 3.3 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
+                 f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e}); grey arrow: "
+                 "end-to-end vector, red dot: end 1", fontsize=10)
+    panels = bottom.subplots(1, 3)
+    t = ds["time"].values
+    specs = (("A_over_L", "waviness $A/L$", BENT),
+             ("max_bending_angle", "largest bend between rods (deg)", None),
+             ("out_of_plane", "out of plane (radii)", TWISTED))
+    for ax, (name, label, threshold) in zip(panels, specs, strict=True):
+        for v in ds["variant"].values:
+            ax.plot(t, ds[name].sel(variant=v), color="C0", ls=sf.variant_style(str(v)),
+                    label=str(v))
+        if threshold is not None:
+            ax.axhline(threshold, color="0.5", lw=0.8, ls=":")
+        for ts in ds["snapshot_time"].values:
+            ax.axvline(ts, color="0.85", lw=0.6, zorder=0)
+        ax.set_xlabel(r"time $\dot\gamma t$")
+        ax.set_ylabel(label)
+        ax.set_xlim(t[0], t[-1])
+    if n_var > 1:
+        panels[0].legend(fontsize=7, frameon=False)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """Bent and twisted significantly, measured by waviness and out-of-plane distance."""
+    bent, twisted, texts_b, texts_t = {}, {}, {}, {}
+    L0 = ds.attrs["contour_length"]
+    for v in ds["variant"].values:
+        sel = {"variant": v}
+        w = ds["A_over_L"].sel(sel).values
+        k = int(np.argmax(w))
+        ang = float(ds["max_bending_angle"].sel(sel).max())
+        lmin = float(ds["end_to_end_length"].sel(sel).min())
+        oop = ds["out_of_plane"].sel(sel).values
+        j = int(np.argmax(oop))
+        t = ds["time"].values
+        bent[str(v)] = bool(w[k] >= BENT)
+        twisted[str(v)] = bool(oop[j] >= TWISTED)
+        texts_b[str(v)] = (f"largest waviness A/L = {w[k]:.3f} at t = {t[k]:g}; largest angle "
+                           f"between neighbouring rods {ang:.0f} degrees; the end-to-end "
+                           f"length falls to {lmin / L0:.0%} of the fibre length.")
+        texts_t[str(v)] = (f"the centreline leaves its best-fit plane by up to {oop[j]:.2f} "
+                           f"fibre radii (at t = {t[j]:g}), {oop[j] / L0:.1%} of the fibre "
+                           "length.")
+    return [
+        Finding(
+            claim=("A fibre well above its critical aspect ratio (ar = 30, rc = "
+                   f"{float(ds['critical_aspect_ratio']):.2f}) is bent significantly in the "
+                   "flow (Sec. 3.2, Fig. 3.3)."),
+            measured=sf.per_variant(texts_b),
+            criterion=f"largest sine-fit waviness A/L of at least {BENT}",
+            verdict=sf.over_variants(bent),
+        ),
+        Finding(
+            claim="The fibre is also twisted significantly (Sec. 3.2, Fig. 3.3).",
+            measured=sf.per_variant(texts_t),
+            criterion=(f"some part of the centreline at least {TWISTED:g} radii (one fibre "
+                       "diameter) out of the fibre's best-fit plane: a twist of the shape "
+                       "into three dimensions"),
+            verdict=sf.over_variants(twisted),
+        ),
+    ]

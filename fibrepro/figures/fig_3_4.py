@@ -1,0 +1,164 @@
+"""Thesis Fig. 3.4: with one rod (Nr = 1) the number of beads N does not change the motion.
+
+The thesis (Sec. 3.2) shows that a "fibre" of a single rod moves the same whatever its
+number of beads ``N``, explains it (the hydrodynamic torque of Eq. 2.74 and the angular
+inertia of Eq. 2.78 both scale with ``N^3``), and calls it a deficiency of the model,
+since ``N Nr`` is the aspect ratio that sets Jeffery's period (Eq. 2.10).
+
+The rigid-limit analysis of :mod:`fibrepro.rodchain.rigid_limit` says more: a lone rod
+feels no torque from the rate of strain at all (Eq. 2.74 resists only rotation relative
+to the fluid), so its shape factor is ``lambda = 0`` and it spins with the vorticity like
+a sphere, period ``4 pi / gamma_dot``, whatever ``N``. The artifact holds the runs for
+every configured ``N`` and variant, Jeffery's solution for ``lambda = 0``, and, for
+contrast, Jeffery's solution for a rigid rod of aspect ratio ``max(N)`` (Eq. 2.8).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.single_fibre as sf
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain.rigid_limit import chain_period, chain_shape_factor
+
+NAME = "fig_3_4"
+SECTIONS = ("rod_chain", "fig_3_4")
+TITLE = "one rod: the number of beads N does not change the motion"
+
+#: "does not change the motion": runs for different N agree to this (largest |p - p_N1|);
+#: far below the 1e-2 effect of particle inertia, far above round-off
+SAME_TOL = 1.0e-3
+#: the measured spin period matches 4 pi to this relative tolerance
+PERIOD_RTOL = 1.0e-3
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Runs for every N (and variant), the sphere's spin, a rigid rod of aspect ratio max N."""
+    sec = config["fig_3_4"]
+    Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
+    beads = [int(n) for n in sec["beads"]]
+    p0 = sf.unit(sec["p0"])
+    p = np.stack([
+        np.stack([sf.run(config, p0, Nr=Nr, N=n, stiffness=stiffness, t_end=sec["t_end"],
+                         save_interval=sec["save_interval"], variant=v)["p_end_to_end"].values
+                  for n in beads])
+        for v in sf.variants(config)])
+    dt, interval = float(config["rod_chain"]["dt"]), float(sec["save_interval"])
+    time = np.arange(p.shape[2]) * sf.steps_per_save(interval, dt) * dt
+    long_rod = max(beads) * Nr
+    lam_rod = sf.lambda_cylinder(long_rod) if long_rod > 1 else 0.0
+    return xr.Dataset(
+        {
+            "p_end_to_end": (("variant", "beads", "time", "xyz"), p, {
+                "long_name": "unit end-to-end vector (the rod's direction)", "units": "1"}),
+            "p_jeffery_chain": (("time", "xyz"), sf.jeffery(p0, time, chain_shape_factor(Nr)),
+                                {"long_name": "Jeffery with the chain's shape factor "
+                                              "1 - 1/Nr^2 (0 for one rod: a sphere's spin)",
+                                 "units": "1"}),
+            "p_jeffery_rod": (("time", "xyz"), sf.jeffery(p0, time, lam_rod), {
+                "long_name": "Jeffery for a rigid rod of aspect ratio max(N) Nr (Eq. 2.8)",
+                "units": "1"}),
+            "period_jeffery_rod": (("beads",), np.array(
+                [sf.period_cylinder(n * Nr) if n * Nr > 1 else np.nan for n in beads]), {
+                "long_name": "Jeffery period (Eq. 2.10) of a rigid rod of aspect ratio N Nr "
+                             "at Eq. 2.8's ae (NaN for aspect ratio 1)",
+                "units": "1/gamma_dot"}),
+        },
+        coords={
+            "variant": ("variant", sf.variants(config), sf.VARIANT),
+            "beads": ("beads", np.asarray(beads), {"long_name": "beads per rod N",
+                                                   "units": "1"}),
+            "time": ("time", time, sf.TIME),
+            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+        },
+        attrs={
+            "title": f"Thesis Fig. 3.4: {TITLE}", "Nr": Nr, "stiffness": stiffness,
+            "lambda_chain": float(chain_shape_factor(Nr)),
+            "period_chain": float(chain_period(Nr)), "lambda_rod": lam_rod,
+            "rod_aspect_ratio": long_rod,
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               **sf.numerical_settings(config)),
+        },
+    )
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """p1, p2, p3 against time for every N, with the two Jeffery references."""
+    import matplotlib.pyplot as plt
+
+    t = ds["time"].values
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6), layout="constrained", sharey=True)
+    widths = np.linspace(3.5, 1.0, ds.sizes["beads"])
+    for c, ax in enumerate(axes):
+        for v in ds["variant"].values:
+            for k, n in enumerate(ds["beads"].values):
+                tag = f"N = {n}" + ("" if ds.sizes["variant"] == 1 else f" ({v})")
+                ax.plot(t, ds["p_end_to_end"].sel(variant=v, beads=n).values[:, c],
+                        color=f"C{k}", lw=widths[k], ls=sf.variant_style(str(v)), label=tag)
+        ax.plot(t, ds["p_jeffery_chain"].values[:, c], **sf.JEFFERY_CHAIN,
+                label=r"Jeffery, $\lambda = 0$ (sphere; the chain's $1 - 1/N_r^2$)")
+        ax.plot(t, ds["p_jeffery_rod"].values[:, c], color="0.5", ls="--", lw=0.9,
+                label=(f"Jeffery, rigid rod of aspect ratio {ds.attrs['rod_aspect_ratio']} "
+                       "(Eq. 2.8)"))
+        ax.set_xlabel(r"time $\dot\gamma t$")
+        ax.set_title(f"$p_{c + 1}$", fontsize=9)
+        ax.set_xlim(t[0], t[-1])
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 6),
+               fontsize=8, frameon=False)
+    fig.suptitle(f"Fig. 3.4 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']})", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """N changes nothing; the period is the sphere's 4 pi; Eq. 2.10 would say otherwise."""
+    t = ds["time"].values
+    spread, periods, off = {}, {}, {}
+    for v in ds["variant"].values:
+        p = ds["p_end_to_end"].sel(variant=v).values
+        spread[str(v)] = float(np.max(np.linalg.norm(p - p[:1], axis=-1)))
+        periods[str(v)] = [sf.orientation_period(t, p[k])[0] for k in range(p.shape[0])]
+        off[str(v)] = float(np.max(np.linalg.norm(p - ds["p_jeffery_chain"].values, axis=-1)))
+    beads = ", ".join(str(n) for n in ds["beads"].values)
+    T = ds.attrs["period_chain"]
+    rod = ds["period_jeffery_rod"].values
+    rod_text = ", ".join(f"{r:.1f} (N = {n})" for n, r in zip(ds["beads"].values, rod,
+                                                               strict=True) if np.isfinite(r))
+    return [
+        Finding(
+            claim=("With a single rod (Nr = 1) the number of beads N does not change the "
+                   "motion (Sec. 3.2, Fig. 3.4)."),
+            measured=sf.per_variant({
+                v: (f"for N = {beads} the end-to-end vectors differ by at most "
+                    f"{spread[v]:.1e} over {t[-1]:g} flow units.") for v in spread}),
+            criterion=f"largest difference between the runs below {SAME_TOL:g}",
+            verdict=sf.over_variants({v: spread[v] < SAME_TOL for v in spread}),
+        ),
+        Finding(
+            claim=("(Replication check, not a thesis claim.) The lone rod has the rigid-limit "
+                   "shape factor lambda = 1 - 1/Nr^2 = 0: it spins with the vorticity like a "
+                   "sphere, period 4 pi, whatever N."),
+            measured=sf.per_variant({
+                v: (f"measured periods {', '.join(f'{x:.4f}' for x in periods[v])} against "
+                    f"4 pi = {T:.4f}; largest distance from Jeffery's lambda = 0 solution "
+                    f"{off[v]:.1e}.") for v in periods}),
+            criterion=f"every period within {PERIOD_RTOL:.1%} of 4 pi",
+            verdict=sf.over_variants({
+                v: all(abs(x / T - 1) < PERIOD_RTOL for x in periods[v]) for v in periods}),
+        ),
+        Finding(
+            claim=("This contradicts Eq. 2.10, by which a rigid fibre's period grows with its "
+                   "aspect ratio N Nr (Sec. 3.2, the thesis's own reading of Fig. 3.4)."),
+            measured=(f"Eq. 2.10 at Eq. 2.8's ae gives {rod_text} for a rigid rod of aspect "
+                      f"ratio N, against the one period {T:.2f} the model gives for every N."),
+            criterion="Eq. 2.10's periods differ from the model's by more than 10 %",
+            verdict=("holds" if np.all(np.abs(rod[np.isfinite(rod)] / T - 1) > 0.1)
+                     and np.isfinite(rod).any() else "does not hold"),
+        ),
+    ]

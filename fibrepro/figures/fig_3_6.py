@@ -1,0 +1,249 @@
+"""Thesis Fig. 3.6: nine consecutive frames of a strongly flexing fibre.
+
+``Nr = 30`` rods (aspect ratio 30) at ``E / (eta gamma_dot) = 1e4``. The thesis (Sec. 3.2)
+reads two things off its nine frames: the ends of the fibre suddenly "bounce back" after
+a heavy deformation (frames 6-9), and the fibre cuts across and passes through itself
+(frames 3-5), which a solid fibre cannot do (the rod chain has no contact forces).
+
+The frames are placed around the first fold of the fibre, the first minimum of the
+end-to-end length below half the fibre length: the first frame is ``lead_time`` before
+it, then one every ``frame_interval``. Contact is measured at every saved frame of the
+run (:mod:`fibrepro.figures.fibre_geometry`): the smallest axis-to-axis distance between
+rods at least two apart in the chain (below the fibre diameter 2 the solid fibre
+overlaps itself), and the pass-through events, where the separation of two rods in
+contact along their common normal changes sign.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.fibre_geometry as geo
+import fibrepro.figures.single_fibre as sf
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_3_6"
+SECTIONS = ("rod_chain", "fig_3_6")
+TITLE = "nine consecutive frames of a strongly flexing fibre"
+
+#: the fold: the end-to-end length falls below this fraction of the fibre length
+FOLD = 0.5
+#: "bounce back": after the fold the ends separate again by at least this fraction of the
+#: fibre length within the frames
+REBOUND = 0.1
+
+
+def fold_time(time: np.ndarray, length: np.ndarray, contour: float) -> float:
+    """Time of the first local minimum of the end-to-end length below ``FOLD`` of it.
+
+    NaN when the length never falls that low.
+    """
+    below = np.flatnonzero(length < FOLD * contour)
+    if below.size == 0:
+        return float("nan")
+    k = int(below[0])
+    while k + 1 < length.size and length[k + 1] <= length[k]:
+        k += 1
+    return float(time[k])
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Contact and length at every frame; the nine frames around the first fold."""
+    sec = config["fig_3_6"]
+    N = int(config["rod_chain"]["N"])
+    Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
+    n_frames, interval = int(sec["frames"]), float(sec["frame_interval"])
+    contour = 2.0 * N * Nr
+    names = sf.variants(config)
+    out: dict[str, list[Any]] = {k: [] for k in (
+        "length", "contact", "pair", "fold", "frame_time", "shape", "events")}
+    time = np.empty(0)
+    for v in names:
+        ds = sf.run(config, sec["p0"], Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
+                    save_interval=sec["save_interval"], variant=v)
+        time = ds["time"].values
+        r, p = ds["r"].values, ds["p"].values
+        length = ds["end_to_end_length"].values
+        contact = geo.self_contact(r, p, N)
+        t_fold = fold_time(time, length, contour)
+        start = (t_fold if np.isfinite(t_fold) else float(time[np.argmin(length)])
+                 ) - float(sec["lead_time"])
+        wanted = np.clip(start + interval * np.arange(n_frames), time[0], time[-1])
+        frames = np.array([int(np.argmin(np.abs(time - t))) for t in wanted])
+        out["length"].append(length)
+        out["contact"].append(contact.distance)
+        out["pair"].append(np.stack([contact.rod_i, contact.rod_j], axis=-1) + 1)
+        out["fold"].append(t_fold)
+        out["frame_time"].append(time[frames])
+        out["shape"].append(geo.joints(r[frames], p[frames], N))
+        out["events"].append(geo.pass_through_events(time, r, p, N))
+    n_events = max(1, max(len(e) for e in out["events"]))
+    ev_time = np.full((len(names), n_events), np.nan)
+    ev_pair = np.zeros((len(names), n_events, 2), dtype=np.int64)
+    for i, events in enumerate(out["events"]):
+        for k, (t_e, a, b) in enumerate(events):
+            ev_time[i, k] = t_e
+            ev_pair[i, k] = (a + 1, b + 1)
+    vt = ("variant", "time")
+    return xr.Dataset(
+        {
+            "end_to_end_length": (vt, np.stack(out["length"]), {
+                "long_name": "end-to-end distance", "units": "fibre radius a"}),
+            "contact_distance": (vt, np.stack(out["contact"]), {
+                "long_name": "smallest axis distance between rods two or more apart",
+                "units": "fibre radius a"}),
+            "contact_pair": ((*vt, "pair"), np.stack(out["pair"]), {
+                "long_name": "the closest pair of rods (thesis numbering)", "units": "1"}),
+            "fold_time": (("variant",), np.asarray(out["fold"]), {
+                "long_name": "first minimum of the end-to-end length below half the fibre "
+                             "length", **sf.TIME}),
+            "frame_time": (("variant", "frame"), np.stack(out["frame_time"]), {
+                **sf.TIME, "long_name": "time of each frame"}),
+            "centreline": (("variant", "frame", "point", "xyz"), np.stack(out["shape"]), {
+                "long_name": "centreline points: tail (end 1), joints, head",
+                "units": "fibre radius a"}),
+            "pass_through_time": (("variant", "event"), ev_time, {
+                **sf.TIME, "long_name": "time at which two rods pass through each other "
+                                        "(NaN: no event)"}),
+            "pass_through_pair": (("variant", "event", "pair"), ev_pair, {
+                "long_name": "rods that pass through each other (thesis numbering; 0: none)",
+                "units": "1"}),
+        },
+        coords={
+            "variant": ("variant", names, sf.VARIANT),
+            "time": ("time", time, sf.TIME),
+            "frame": ("frame", np.arange(1, n_frames + 1),
+                      {"long_name": "frame number", "units": "1"}),
+            "event": ("event", np.arange(n_events),
+                      {"long_name": "pass-through event index", "units": "1"}),
+            "pair": ("pair", ["i", "j"], {"long_name": "rod of the pair", "units": "1"}),
+            "point": ("point", np.arange(Nr + 1),
+                      {"long_name": "centreline point (0 = tail, end 1)", "units": "1"}),
+            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+        },
+        attrs={
+            "title": f"Thesis Fig. 3.6: {TITLE}", "Nr": Nr, "N": N, "stiffness": stiffness,
+            "contour_length": contour, "diameter": geo.DIAMETER,
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               **sf.numerical_settings(config)),
+        },
+    )
+
+
+def _window(ds: xr.Dataset, v: Any) -> np.ndarray:
+    ft = ds["frame_time"].sel(variant=v).values
+    t = ds["time"].values
+    return (t >= ft[0] - 1e-9) & (t <= ft[-1] + 1e-9)
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """A row of nine 3-D frames per variant; below, length and contact against time."""
+    import matplotlib.pyplot as plt
+
+    n_var, n_fr = ds.sizes["variant"], ds.sizes["frame"]
+    fig = plt.figure(figsize=(14, 2.1 * n_var + 2.8), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=(2.1 * n_var, 2.8))
+    axes = top.subplots(n_var, n_fr, subplot_kw={"projection": "3d"}, squeeze=False)
+    half = 0.5 * ds.attrs["contour_length"]
+    t = ds["time"].values
+    for i, v in enumerate(ds["variant"].values):
+        for k in range(n_fr):
+            ax = axes[i, k]
+            ft = float(ds["frame_time"].sel(variant=v)[k])
+            j = int(np.argmin(np.abs(t - ft)))
+            d = float(ds["contact_distance"].sel(variant=v)[j])
+            touching = bool(geo.overlaps(d))
+            sf.draw_fibre(ax, ds["centreline"].sel(variant=v).values[k],
+                          color="C3" if touching else "C0")
+            title = f"{k + 1}: t = {ft:.2f}" + (" (overlap)" if touching else "")
+            if n_var > 1 and k == 0:
+                title = f"{v}, {title}"
+            sf.fibre_axes(ax, half, title=title, labels=(k == 0))
+    top.suptitle(f"Fig. 3.6 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
+                 f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e}); red fibre: rods "
+                 "closer than a diameter; red dot: end 1", fontsize=10)
+    ax_l, ax_d = bottom.subplots(1, 2)
+    for v in ds["variant"].values:
+        style = sf.variant_style(str(v))
+        L = ds["end_to_end_length"].sel(variant=v).values / ds.attrs["contour_length"]
+        ax_l.plot(t, L, color="C0", ls=style, label=str(v))
+        ax_d.plot(t, ds["contact_distance"].sel(variant=v), color="C0", ls=style, label=str(v))
+        ft = ds["frame_time"].sel(variant=v).values
+        for ax in (ax_l, ax_d):
+            ax.axvspan(ft[0], ft[-1], color="0.92", zorder=0)
+        ev = ds["pass_through_time"].sel(variant=v).values
+        ev = ev[np.isfinite(ev)]
+        ax_d.plot(ev, np.zeros_like(ev), "v", color="C3", ms=5,
+                  label="rods pass through each other" if v == ds["variant"].values[0]
+                  else None)
+    ax_d.axhline(ds.attrs["diameter"], color="0.4", lw=0.8, ls=":",
+                 label="fibre diameter")
+    ax_l.set_ylabel("end-to-end length / fibre length")
+    ax_d.set_ylabel("closest approach of rods (radii)")
+    ax_d.set_ylim(-0.3, 6.0)
+    first = float(ds["frame_time"].values.min())
+    for ax in (ax_l, ax_d):
+        ax.set_xlabel(r"time $\dot\gamma t$ (shaded: the nine frames)")
+        ax.set_xlim(max(t[0], first - 15.0), t[-1])
+    ax_d.legend(fontsize=7, frameon=False, loc="upper left")
+    save(fig, paths)
+    plt.close(fig)
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """The ends bounce back; the fibre passes through itself, within the nine frames."""
+    L0 = ds.attrs["contour_length"]
+    t = ds["time"].values
+    bounce, through, tb, tt = {}, {}, {}, {}
+    for v in ds["variant"].values:
+        key = str(v)
+        w = _window(ds, v)
+        L = ds["end_to_end_length"].sel(variant=v).values
+        Lw, tw = L[w], t[w]
+        k = int(np.argmin(Lw))
+        rebound = float(Lw[k:].max() - Lw[k])
+        bounce[key] = bool(Lw[k] <= FOLD * L0 and rebound >= REBOUND * L0)
+        tb[key] = (f"within the frames (t = {tw[0]:.2f} to {tw[-1]:.2f}) the end-to-end length "
+                   f"falls from {Lw[0] / L0:.0%} to {Lw[k] / L0:.0%} of the fibre length at "
+                   f"t = {tw[k]:.2f} and the ends then separate again by "
+                   f"{rebound / L0:.0%} of it (to {Lw[k:].max() / L0:.0%}).")
+        d = ds["contact_distance"].sel(variant=v).values
+        ev = ds["pass_through_time"].sel(variant=v).values
+        pairs = ds["pass_through_pair"].sel(variant=v).values
+        inside = np.isfinite(ev) & (ev >= tw[0]) & (ev <= tw[-1])
+        overlap_frames = int(np.sum(geo.overlaps(d[w])))
+        j = int(np.argmin(d[w]))
+        through[key] = bool(inside.any())
+        listed = "; ".join(f"rods {a} and {b} at t = {e:.2f}" for e, (a, b) in
+                           zip(ev[inside], pairs[inside], strict=True)) or "none"
+        tt[key] = (f"within the frames the closest approach of two rods is {d[w][j]:.2f} "
+                   f"radii (t = {tw[j]:.2f}; diameter {ds.attrs['diameter']:g}), "
+                   f"{overlap_frames} of {int(w.sum())} saved frames overlap, and the "
+                   f"pass-through events are: {listed}. Over the whole run "
+                   f"({t[-1]:g} flow units): {int(np.isfinite(ev).sum())} event(s), "
+                   f"closest approach {d.min():.2f}.")
+    return [
+        Finding(
+            claim=("After the heavy deformation the ends of the fibre suddenly bounce back "
+                   "(Sec. 3.2, frames 6-9 of Fig. 3.6)."),
+            measured=sf.per_variant(tb),
+            criterion=(f"within the nine frames the end-to-end length falls to at most "
+                       f"{FOLD:.0%} of the fibre length and then grows again by at least "
+                       f"{REBOUND:.0%} of it"),
+            verdict=sf.over_variants(bounce),
+        ),
+        Finding(
+            claim=("The fibre cuts across and passes through itself (Sec. 3.2, frames 3-5 of "
+                   "Fig. 3.6)."),
+            measured=sf.per_variant(tt),
+            criterion=("within the nine frames two rods in contact (axes closer than a "
+                       "fibre diameter) pass through each other: their separation along the "
+                       "common normal changes sign"),
+            verdict=sf.over_variants(through),
+        ),
+    ]

@@ -1,0 +1,263 @@
+"""Thesis Fig. 4.3: end-to-end vector of single fibres of several stiffnesses against time.
+
+``Nr = 30`` rods (aspect ratio 30) starting straight along ``p0 = [1/2, 1/2, 1/sqrt(2)]``
+(``theta = phi = pi/4``, Sec. 4.3) at ``E / (eta gamma_dot) = 2e5`` (the rigid fibre),
+``1e4`` and ``5e3``, against Jeffery's rigid fibre of the same aspect ratio. The thesis
+(Sec. 4.3) says
+
+* the rigid rod chain is visually identical to Jeffery's fibre;
+* before their orbits drift, the flexible fibres move periodically with a period that
+  falls as the stiffness falls;
+* the orbit of the 1e4 fibre drifts toward ``C = 0`` (p3 falls toward 0), that of the
+  5e3 fibre toward ``C = infinity`` (p2 falls toward 0): the direction of the drift depends
+  on the flexibility.
+
+The same runs give the waviness of Fig. 4.4 (:mod:`fibrepro.figures.fig_4_4` derives its
+artifact from this one, so the fibres are simulated once). Drift is measured with
+Jeffery's orbit constant (Eq. 2.9) of the end-to-end vector, with the chain's own
+effective aspect ratio ``sqrt(2 Nr^2 - 1)``: its median over each full period (from the
+zero crossings of p3) against its initial value ``C0``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from itertools import pairwise
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.single_fibre as sf
+from fibrepro.buckling import critical_aspect_ratio
+from fibrepro.figures.common import Finding, save
+from fibrepro.jeffery import orbit_constant
+from fibrepro.provenance import provenance_attrs
+from fibrepro.shapes import listing_waviness, waviness
+
+NAME = "fig_4_3"
+SECTIONS = ("rod_chain", "fig_4_3")
+TITLE = "end-to-end vector of single fibres of several stiffnesses"
+
+#: "visually identical": largest |p - p_Jeffery| below this; particle inertia (Re = 0.1)
+#: makes the rigid chain lag Jeffery's solution by about 0.06 flow units, up to ~0.065
+#: in p during a flip, and a wrong period moves p by O(1)
+SAME_TOL = 0.1
+#: "the period falls": each softer fibre's period at least this fraction shorter
+PERIOD_STEP = 0.01
+#: a drift: the median orbit constant of the last full period differs from that of the
+#: first full period by this factor (C fluctuates within a period and jumps at a fold, so
+#: the trend between whole periods is measured, not single values)
+DRIFT_FACTOR = 2.0
+#: the thesis's reading of the drift (Sec. 4.3): stiffness -> direction
+THESIS_DRIFT = {1.0e4: "C = 0", 5.0e3: "C = infinity"}
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Runs for every stiffness and variant: end-to-end vector, length, both waviness
+    measures; Jeffery's solution with Eq. 2.8's ae and with the chain's shape factor."""
+    sec = config["fig_4_3"]
+    N = int(config["rod_chain"]["N"])
+    Nr = int(sec["Nr"])
+    stiffness = sf.as_list(sec["stiffness"])
+    p0 = sf.unit(sec["p0"])
+    names = sf.variants(config)
+    fields: dict[str, list[list[np.ndarray]]] = {k: [] for k in (
+        "p", "length", "shape", "listing")}
+    time = np.empty(0)
+    for v in names:
+        rows: dict[str, list[np.ndarray]] = {k: [] for k in fields}
+        for E in stiffness:
+            ds = sf.run(config, p0, Nr=Nr, stiffness=E, t_end=sec["t_end"],
+                        save_interval=sec["save_interval"], variant=v)
+            time = ds["time"].values
+            r, p, u = ds["r"].values, ds["p"].values, ds["u"].values
+            rows["p"].append(ds["p_end_to_end"].values)
+            rows["length"].append(ds["end_to_end_length"].values)
+            rows["shape"].append(waviness(r, p, N))
+            rows["listing"].append(listing_waviness(r, p, u, N))
+        for k in fields:
+            fields[k].append(rows[k])
+    refs = sf.reference_attrs(Nr, N * Nr)
+    dims = ("variant", "stiffness", "time")
+    return xr.Dataset(
+        {
+            "p_end_to_end": ((*dims, "xyz"), np.array(fields["p"]), {
+                "long_name": "unit end-to-end vector of the rod chain", "units": "1"}),
+            "end_to_end_length": (dims, np.array(fields["length"]), {
+                "long_name": "end-to-end distance", "units": "fibre radius a"}),
+            "A_over_L": (dims, np.array(fields["shape"]), {
+                "long_name": "waviness A/L of the sine fit to the shape (Eqs. 4.1-4.4, "
+                             "fibrepro.shapes.waviness)", "units": "1"}),
+            "A_over_L_listing": (dims, np.array(fields["listing"]), {
+                "long_name": "waviness A/L as the Appendix B listing computes it, signs "
+                             "from the body vectors u (fibrepro.shapes.listing_waviness)",
+                "units": "1"}),
+            "p_jeffery_eq_2_8": (("time", "xyz"), sf.jeffery(p0, time, refs["lambda_eq_2_8"]),
+                                 {"long_name": "Jeffery with Eq. 2.8's ae of a cylinder of "
+                                               "aspect ratio N Nr (the thesis's rigid fibre)",
+                                  "units": "1"}),
+            "p_jeffery_chain": (("time", "xyz"), sf.jeffery(p0, time, refs["lambda_chain"]), {
+                "long_name": "Jeffery with the chain's shape factor 1 - 1/Nr^2",
+                "units": "1"}),
+            "p0": (("xyz",), p0, {"long_name": "initial direction", "units": "1"}),
+            "critical_aspect_ratio": (("stiffness",), np.array(
+                [critical_aspect_ratio(E) for E in stiffness]), {
+                "long_name": "critical buckle aspect ratio rc of Eq. 3.1", "units": "1"}),
+        },
+        coords={
+            "variant": ("variant", names, sf.VARIANT),
+            "stiffness": ("stiffness", np.asarray(stiffness), {
+                "long_name": "fibre stiffness E / (eta gamma_dot)", "units": "1"}),
+            "time": ("time", time, sf.TIME),
+            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+        },
+        attrs={
+            "title": f"Thesis Fig. 4.3: {TITLE}", "Nr": Nr, "aspect_ratio": N * Nr, **refs,
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               **sf.numerical_settings(config)),
+        },
+    )
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Three rows: p1, p2, p3 against time; Jeffery and every stiffness (and variant)."""
+    import matplotlib.pyplot as plt
+
+    t = ds["time"].values
+    fig, axes = plt.subplots(3, 1, figsize=(11, 8), layout="constrained", sharex=True)
+    for c, ax in enumerate(axes):
+        ax.plot(t, ds["p_jeffery_eq_2_8"].values[:, c], color="C3", lw=1.0,
+                label=sf.LABEL_EQ_2_8)
+        ax.plot(t, ds["p_jeffery_chain"].values[:, c], **sf.JEFFERY_CHAIN,
+                label=sf.LABEL_CHAIN)
+        for k, E in enumerate(ds["stiffness"].values):
+            for v in ds["variant"].values:
+                tag = f"rod chain, $E/\\eta\\dot\\gamma$ = {E:.0e}"
+                if ds.sizes["variant"] > 1:
+                    tag += f" ({v})"
+                ax.plot(t, ds["p_end_to_end"].sel(variant=v, stiffness=E).values[:, c],
+                        color=("C2", "C0", "C1", "C4", "C5")[k % 5],
+                        ls=sf.variant_style(str(v)), lw=1.1, label=tag)
+        ax.set_ylabel(f"$p_{c + 1}$")
+        ax.set_ylim(-1.05, 1.05)
+        ax.set_title(f"({'abc'[c]}) component {c + 1}", fontsize=9, loc="left")
+    axes[-1].set_xlabel(r"time $\dot\gamma t$")
+    axes[-1].set_xlim(t[0], t[-1])
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8,
+               frameon=False)
+    fig.suptitle(f"Fig. 4.3 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
+                 r"$p_0 = [1/2, 1/2, 1/\sqrt{2}]$)", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def drift(ds: xr.Dataset, variant: Any, E: float) -> dict[str, Any]:
+    """Period and orbit drift of one run.
+
+    ``first_period``: the mean of the first full-period estimate of p1 and of p3, before
+    the orbit has drifted far; ``medians``: the median of C (Eq. 2.9, chain's ae) over each
+    full period between every second zero crossing of p3; ``C0``: C of ``p0``;
+    ``direction``: the trend from the first to the last full period ("undetermined" with
+    fewer than two).
+    """
+    t = ds["time"].values
+    p = ds["p_end_to_end"].sel(variant=variant, stiffness=E).values
+    firsts = []
+    for comp in (0, 2):
+        c = sf.crossing_times(t, p[:, comp])
+        if c.size >= 3:
+            firsts.append(c[2] - c[0])
+    C = orbit_constant(p, ds.attrs["ae_chain"])
+    C0 = float(orbit_constant(ds["p0"].values, ds.attrs["ae_chain"]))
+    windows = sf.full_periods(sf.crossing_times(t, p[:, 2]))
+    medians = [float(np.median(C[(t >= a) & (t < b)])) for a, b in windows]
+    direction = "undetermined"
+    if len(medians) >= 2:
+        ratio = medians[-1] / medians[0]
+        direction = ("C = 0" if ratio < 1 / DRIFT_FACTOR else
+                     "C = infinity" if ratio > DRIFT_FACTOR else "none")
+    return {"first_period": float(np.mean(firsts)) if firsts else float("nan"),
+            "period": sf.orientation_period(t, p)[0], "C0": C0, "medians": medians,
+            "windows": windows, "direction": direction,
+            "d_eq": float(np.max(np.linalg.norm(p - ds["p_jeffery_eq_2_8"].values, axis=-1))),
+            "d_chain": float(np.max(np.linalg.norm(p - ds["p_jeffery_chain"].values,
+                                                   axis=-1)))}
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """Rigid = Jeffery?; period falls with stiffness; drift directions."""
+    stiff = [float(E) for E in ds["stiffness"].values]
+    rigid = max(stiff)
+    m = {str(v): {E: drift(ds, v, E) for E in stiff} for v in ds["variant"].values}
+    span = float(ds["time"].values[-1])
+    order = sorted(stiff, reverse=True)
+
+    def periods_text(v: str) -> str:
+        return ", ".join(f"{m[v][E]['first_period']:.1f} at {E:.0e}" for E in order)
+
+    def falls(v: str) -> bool:
+        T = [m[v][E]["first_period"] for E in order]
+        return bool(np.all(np.isfinite(T)) and all(
+            b < (1 - PERIOD_STEP) * a for a, b in pairwise(T)))
+
+    def drift_text(v: str, E: float) -> str:
+        d = m[v][E]
+        seq = ", ".join(f"{x:.3g}" for x in d["medians"]) or "no full period"
+        return (f"{E:.0e}: C0 = {d['C0']:.3f}, median C per full period {seq} "
+                f"(drift: {d['direction']})")
+
+    out = [
+        Finding(
+            claim=("The rigid rod chain (E/(eta gamma_dot) = 2e5) moves visually identically "
+                   "to Jeffery's rigid fibre of the same aspect ratio (Sec. 4.3; the thesis's "
+                   "Jeffery fibre is Eq. 2.8's cylinder)."),
+            measured=sf.per_variant({
+                v: (f"over {span:g} flow units |p - p_Jeffery| reaches "
+                    f"{m[v][rigid]['d_eq']:.2f}; periods {m[v][rigid]['period']:.1f} "
+                    f"(rod chain) and {ds.attrs['period_eq_2_8']:.1f} (Eq. 2.10 at Eq. 2.8's "
+                    f"ae). With the chain's own shape factor (period "
+                    f"{ds.attrs['period_chain']:.1f}) the gap is "
+                    f"{m[v][rigid]['d_chain']:.3f}.") for v in m}),
+            criterion=(f"largest |p - p_Jeffery| (Eq. 2.8) below {SAME_TOL} (the inertial lag "
+                       "at Re = 0.1 accounts for up to 0.065)"),
+            verdict=sf.over_variants({v: m[v][rigid]["d_eq"] < SAME_TOL for v in m}),
+        ),
+        Finding(
+            claim=("Before their orbits drift, the fibres move periodically with a period "
+                   "that decreases as the stiffness decreases (Sec. 4.3)."),
+            measured=sf.per_variant({
+                v: (f"first full period (from the zero crossings of p1 and p3): "
+                    f"{periods_text(v)}.") for v in m}),
+            criterion=(f"each softer fibre's first period at least {PERIOD_STEP:.0%} shorter "
+                       "than the next stiffer one's"),
+            verdict=sf.over_variants({v: falls(v) for v in m}),
+        ),
+    ]
+    for E, expected in THESIS_DRIFT.items():
+        if E not in stiff:
+            continue
+        out.append(Finding(
+            claim=(f"The orbit of the fibre with E/(eta gamma_dot) = {E:.0e} drifts toward "
+                   f"{expected} (Sec. 4.3)."),
+            measured=sf.per_variant({v: drift_text(v, E) + "." for v in m}),
+            criterion=(f"the median orbit constant of the last full period at least "
+                       f"{DRIFT_FACTOR:g} times smaller (drift to C = 0) or larger (drift to "
+                       f"C = infinity) than that of the first, within {span:g} flow units"),
+            verdict=sf.over_variants({v: m[v][E]["direction"] == expected for v in m}),
+        ))
+    flexible = [E for E in stiff if E != rigid]
+    if len(flexible) >= 2:
+        out.append(Finding(
+            claim=("Fibres of the same aspect ratio and start drift in different directions "
+                   "depending on their flexibility (Sec. 4.3)."),
+            measured=sf.per_variant({
+                v: "; ".join(drift_text(v, E) for E in flexible) + "." for v in m}),
+            criterion="the flexible fibres' drifts have different directions, none 'none'",
+            verdict=sf.over_variants({
+                v: (len({m[v][E]["direction"] for E in flexible}) == len(flexible)
+                    and all(m[v][E]["direction"] in ("C = 0", "C = infinity")
+                            for E in flexible)) for v in m}),
+        ))
+    return out

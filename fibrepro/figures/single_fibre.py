@@ -1,0 +1,252 @@
+"""Shared pieces of the single-fibre figures (thesis Secs. 3.2 and 4.3): runs, periods, plots.
+
+Every single-fibre figure reads the ``rod_chain`` section (beads per rod, Reynolds
+number, fibre Poisson ratio, time step, and the model variants to run) and its own
+section, runs the rod chain once per variant, and compares with Jeffery's equation twice:
+
+* with the shape factor of the straight chain itself, ``lambda = 1 - 1/Nr^2``
+  (:mod:`fibrepro.rodchain.rigid_limit`), the rigid limit of the model;
+* with the shape factor the thesis uses, Eq. 2.8's equivalent ellipsoid of a cylinder of
+  aspect ratio ``ar = N Nr``, ``ae = 1.24 ar / sqrt(ln ar)``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from numpy.typing import ArrayLike, NDArray
+
+from fibrepro.figures.common import Verdict
+from fibrepro.flow import simple_shear_gradient
+from fibrepro.jeffery import (
+    effective_aspect_ratio,
+    exact_orientation,
+    jeffery_period,
+    shape_factor,
+)
+from fibrepro.rodchain import RodChainParameters, simulate
+from fibrepro.rodchain.rigid_limit import (
+    chain_effective_aspect_ratio,
+    chain_period,
+    chain_shape_factor,
+)
+
+#: tolerance on save_interval / dt being a whole number of steps
+STEP_TOL = 1.0e-9
+#: hysteresis of the zero-crossing detector: a component must pass from below -h to above
+#: +h (or back) to count, so that round-off and small wobbles about zero do not
+CROSSING_HYSTERESIS = 0.05
+
+TIME = {"long_name": "time", "units": "1/gamma_dot (flow-time units)"}
+XYZ = {"long_name": "Cartesian component (x1 flow, x2 vorticity, x3 gradient)", "units": "1"}
+VARIANT = {"long_name": "rod-chain model variant", "units": "1"}
+
+
+def variants(config: Mapping[str, Any]) -> list[str]:
+    """The rod-chain variants the configuration asks for, in order."""
+    return [str(v) for v in config["rod_chain"]["variants"]]
+
+
+def steps_per_save(interval: float, dt: float) -> int:
+    """Whole number of time steps in a save interval (validated by the configuration)."""
+    n = interval / dt
+    if abs(n - round(n)) > STEP_TOL * max(1.0, n) or round(n) < 1:
+        raise ValueError(f"save interval {interval} is not a whole number of steps dt = {dt}")
+    return round(n)
+
+
+def unit(p: ArrayLike) -> NDArray[np.float64]:
+    """A configured direction, normalised (the configuration checks it is non-zero)."""
+    v = np.asarray(p, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def parameters(config: Mapping[str, Any], *, Nr: int, stiffness: float, t_end: float,
+               save_interval: float, variant: str, N: int | None = None
+               ) -> RodChainParameters:
+    """Rod-chain parameters from the ``rod_chain`` section and a figure's values."""
+    rc = config["rod_chain"]
+    dt = float(rc["dt"])
+    return RodChainParameters(
+        Nr=int(Nr), N=int(rc["N"] if N is None else N), Re=float(rc["Re"]),
+        stiffness=float(stiffness), nu=float(rc["nu"]), dt=dt, t_end=float(t_end),
+        save_every=steps_per_save(float(save_interval), dt), variant=variant)
+
+
+def run(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Dataset:
+    """One rod-chain run (see :func:`parameters` for the keywords)."""
+    return simulate(parameters(config, **kwargs), unit(p0))
+
+
+def numerical_settings(config: Mapping[str, Any]) -> dict[str, Any]:
+    """What the artifacts record beside the configuration."""
+    return {
+        "integrator": "rod chain, explicit scheme of Appendix A (fibrepro.rodchain.simulate)",
+        "jeffery": "exact solution exp(M t) p0 / |exp(M t) p0| (fibrepro.jeffery)",
+        "crossing_hysteresis": CROSSING_HYSTERESIS,
+        "dt": float(config["rod_chain"]["dt"]),
+    }
+
+
+# ------------------------------------------------------------------ Jeffery references
+def lambda_cylinder(ar: float) -> float:
+    """Shape factor of Eq. 2.8 for a cylinder of aspect ratio ``ar`` (thesis's Jeffery)."""
+    return float(shape_factor(effective_aspect_ratio(ar)))
+
+
+def period_cylinder(ar: float) -> float:
+    """Jeffery period (Eq. 2.10) at Eq. 2.8's effective aspect ratio of ``ar``."""
+    return float(jeffery_period(effective_aspect_ratio(ar)))
+
+
+def jeffery(p0: ArrayLike, time: ArrayLike, lam: float) -> NDArray[np.float64]:
+    """Jeffery's exact orientation in the thesis's simple shear, shape ``time + (3,)``."""
+    return exact_orientation(unit(p0), np.asarray(time, dtype=float),
+                             simple_shear_gradient(1.0), lam)
+
+
+def reference_attrs(Nr: int, ar: float) -> dict[str, float]:
+    """Shape factors and periods of the two Jeffery references, as artifact attributes."""
+    return {
+        "lambda_chain": float(chain_shape_factor(Nr)),
+        "ae_chain": float(chain_effective_aspect_ratio(Nr)),
+        "period_chain": float(chain_period(Nr)),
+        "lambda_eq_2_8": lambda_cylinder(ar),
+        "ae_eq_2_8": float(effective_aspect_ratio(ar)),
+        "period_eq_2_8": period_cylinder(ar),
+    }
+
+
+# ------------------------------------------------------------------ periods
+def crossing_times(t: ArrayLike, x: ArrayLike, hysteresis: float = CROSSING_HYSTERESIS
+                   ) -> NDArray[np.float64]:
+    """Times at which ``x`` changes sign, ignoring excursions smaller than ``hysteresis``.
+
+    A crossing is counted when ``x`` passes from below ``-h`` to above ``+h`` or back;
+    its time is the last sign change before that, interpolated linearly.
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    out: list[float] = []
+    state = 0.0 if abs(x[0]) <= hysteresis else float(np.sign(x[0]))
+    for k in range(1, x.size):
+        side = 1.0 if x[k] > hysteresis else (-1.0 if x[k] < -hysteresis else 0.0)
+        if side == 0.0 or side == state:
+            continue
+        if state != 0.0:
+            j = k
+            while j > 0 and np.sign(x[j - 1]) == np.sign(x[k]):
+                j -= 1
+            frac = x[j - 1] / (x[j - 1] - x[j])
+            out.append(float(t[j - 1] + frac * (t[j] - t[j - 1])))
+        state = side
+    return np.asarray(out)
+
+
+def period(crossings: ArrayLike) -> float:
+    """Period from the crossing times: mean of ``c[k + 2] - c[k]`` (NaN for < 3 crossings).
+
+    A component crosses zero twice per period; pairing every other crossing makes the
+    estimate insensitive to unequal half periods.
+    """
+    c = np.asarray(crossings, dtype=float)
+    return float(np.mean(c[2:] - c[:-2])) if c.size >= 3 else math.nan
+
+
+def orientation_period(t: ArrayLike, p: ArrayLike) -> tuple[float, NDArray[np.float64]]:
+    """Period of a direction ``p(t)`` (shape ``(time, 3)``) from the zero crossings of p1, p3.
+
+    Returns the mean of every full-period estimate ``c[k + 2] - c[k]`` of both components
+    (NaN if neither has three crossings) and the estimates themselves, whose spread shows
+    how periodic the motion is.
+    """
+    p = np.asarray(p, dtype=float)
+    estimates = [np.asarray(c[2:] - c[:-2]) for c in
+                 (crossing_times(t, p[:, 0]), crossing_times(t, p[:, 2])) if c.size >= 3]
+    values = np.concatenate(estimates) if estimates else np.array([])
+    return (float(values.mean()) if values.size else math.nan), values
+
+
+def full_periods(crossings: ArrayLike) -> list[tuple[float, float]]:
+    """Consecutive windows ``[c[2k], c[2k + 2])``, each one full period."""
+    c = np.asarray(crossings, dtype=float)
+    return [(float(c[k]), float(c[k + 2])) for k in range(0, c.size - 2, 2)]
+
+
+# ------------------------------------------------------------------ verdicts
+def over_variants(holds: Mapping[str, bool]) -> Verdict:
+    """One verdict from the per-variant outcomes of the same criterion.
+
+    All hold: ``holds``; none: ``does not hold``; one variant only: ``holds only for the
+    thesis variant`` or ``holds only for the corrected variant``; any other mixture:
+    ``undecided``, with the per-variant outcome in the measured text.
+    """
+    values = list(holds.values())
+    if all(values):
+        return "holds"
+    if not any(values):
+        return "does not hold"
+    for only in ("thesis", "corrected"):
+        if holds.get(only) and not any(v for k, v in holds.items() if k != only):
+            return f"holds only for the {only} variant"  # type: ignore[return-value]
+    return "undecided"
+
+
+def per_variant(texts: Mapping[str, str]) -> str:
+    """``variant thesis: ...; variant corrected: ...`` (just the text for one variant)."""
+    if len(texts) == 1:
+        return next(iter(texts.values()))
+    return " ".join(f"Variant {k}: {v}" for k, v in texts.items())
+
+
+# ------------------------------------------------------------------ plotting
+VARIANT_STYLE = {"thesis": "-", "corrected": "--"}
+JEFFERY_CHAIN = {"color": "k", "ls": ":", "lw": 1.2}
+JEFFERY_EQ_2_8 = {"color": "C3", "ls": "--", "lw": 0.9}
+LABEL_CHAIN = r"Jeffery, chain's own $\lambda = 1 - 1/N_r^2$"
+LABEL_EQ_2_8 = r"Jeffery, Eq. 2.8 (cylinder of aspect ratio $N N_r$)"
+
+
+def variant_style(variant: str) -> str:
+    return VARIANT_STYLE.get(variant, "-")
+
+
+def draw_fibre(ax: Any, points: NDArray[np.float64], *, color: str = "C0",
+               end_marker: bool = True) -> None:
+    """Draw a fibre centreline (``(Nr + 1, 3)`` points) on a 3-D axes, with its
+    end-to-end vector (grey arrow, tail to head) and ``end 1`` (the tail) marked."""
+    centred = points - points.mean(axis=0)
+    ax.plot(centred[:, 0], centred[:, 1], centred[:, 2], color=color, lw=1.6)
+    tail, head = centred[0], centred[-1]
+    ax.quiver(*tail, *(head - tail), color="0.45", lw=0.8, arrow_length_ratio=0.12)
+    if end_marker:
+        ax.scatter(*tail, color="C3", s=10, depthshade=False)
+
+
+def fibre_axes(ax: Any, half: float, *, title: str = "", labels: bool = False) -> None:
+    """Common limits (a cube of half-width ``half``) and view of the fibre snapshots."""
+    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+        setter(-half, half)
+    ax.set_box_aspect((1.0, 1.0, 1.0), zoom=1.25)
+    ax.view_init(elev=18.0, azim=-70.0)
+    if labels:
+        ax.set_xlabel(r"$x_1$", labelpad=-12, fontsize=7)
+        ax.set_ylabel(r"$x_2$", labelpad=-12, fontsize=7)
+        ax.set_zlabel(r"$x_3$", labelpad=-12, fontsize=7)
+    ax.tick_params(labelsize=5, pad=-4)
+    ax.set_xticks([-half, 0, half])
+    ax.set_yticks([-half, 0, half])
+    ax.set_zticks([-half, 0, half])
+    ax.set_xticklabels([])
+    ax.set_yticklabels([])
+    ax.set_zticklabels([])
+    if title:
+        ax.set_title(title, fontsize=8, pad=0)
+
+
+def as_list(values: Sequence[Any]) -> list[float]:
+    return [float(v) for v in values]

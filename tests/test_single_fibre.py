@@ -1,0 +1,140 @@
+"""The single-fibre figures: shared helpers, and every module on a tiny configuration.
+
+The module checks run each figure's compute -> render -> findings on spans of a few flow
+units with every rod-chain variant the package has, so that the step the lead takes to
+add a variant to ``rod_chain.variants`` is covered before it is taken.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import pytest
+
+import fibrepro.figures.single_fibre as sf
+from fibrepro.config import validate_config
+from fibrepro.figures import figure_module
+from fibrepro.figures.fig_3_6 import fold_time
+from fibrepro.rodchain.parameters import VARIANTS
+
+VERDICTS = {"holds", "does not hold", "holds only for the thesis variant", "undecided"}
+
+
+# ------------------------------------------------------------------ helpers
+def test_crossings_and_period_of_a_cosine():
+    t = np.linspace(0.0, 30.0, 3001)
+    c = sf.crossing_times(t, np.cos(t))
+    np.testing.assert_allclose(c, np.pi / 2 + np.pi * np.arange(c.size), atol=1e-5)
+    assert sf.period(c) == pytest.approx(2 * np.pi, abs=1e-5)
+    assert sf.full_periods(c)[0] == pytest.approx((c[0], c[2]))
+    assert math.isnan(sf.period(c[:2]))
+
+
+def test_crossings_ignore_wobbles_inside_the_hysteresis():
+    t = np.linspace(0.0, 30.0, 3001)
+    x = np.cos(t) + 0.03 * np.sin(40 * t)  # extra zero crossings near each true one
+    raw = np.flatnonzero(np.sign(x[:-1]) != np.sign(x[1:])).size
+    c = sf.crossing_times(t, x)
+    assert raw > c.size
+    assert sf.period(c) == pytest.approx(2 * np.pi, abs=0.05)
+
+
+def test_orientation_period_of_a_jeffery_orbit():
+    """Jeffery's exact orbit at lambda = 0.99 (ae = sqrt(199)) has the period of Eq. 2.10."""
+    t = np.linspace(0.0, 300.0, 30001)
+    p = sf.jeffery([0.5, 0.5, 0.5**0.5], t, 0.99)
+    T, estimates = sf.orientation_period(t, p)
+    assert T == pytest.approx(2 * np.pi * (199**0.5 + 199**-0.5), rel=1e-5)
+    assert estimates.size >= 4
+
+
+def test_steps_per_save():
+    assert sf.steps_per_save(0.1, 1e-3) == 100
+    assert sf.steps_per_save(0.05, 1e-3) == 50
+    with pytest.raises(ValueError, match="whole number"):
+        sf.steps_per_save(0.1005, 1e-3)
+
+
+def test_over_variants():
+    assert sf.over_variants({"thesis": True}) == "holds"
+    assert sf.over_variants({"thesis": False}) == "does not hold"
+    assert sf.over_variants({"thesis": True, "corrected": False}) == (
+        "holds only for the thesis variant")
+    assert sf.over_variants({"thesis": False, "corrected": True}) == (
+        "holds only for the corrected variant")
+    assert sf.over_variants({"thesis": True, "corrected": True, "other": False}) == "undecided"
+    assert sf.per_variant({"thesis": "a"}) == "a"
+    assert sf.per_variant({"thesis": "a", "corrected": "b"}) == (
+        "Variant thesis: a Variant corrected: b")
+
+
+def test_fold_time_is_the_first_minimum_below_half_length():
+    t = np.linspace(0.0, 10.0, 101)
+    L = 60 - 40 * np.exp(-((t - 3.0) ** 2)) - 45 * np.exp(-((t - 7.0) ** 2))
+    assert fold_time(t, L, 60.0) == pytest.approx(3.0, abs=0.1)
+    assert math.isnan(fold_time(t, np.full_like(t, 60.0), 60.0))
+
+
+def test_jeffery_references_of_the_thesis_fibres():
+    refs = sf.reference_attrs(10, 10)
+    assert refs["period_chain"] == pytest.approx(89.08, abs=0.01)
+    assert refs["period_eq_2_8"] == pytest.approx(52.11, abs=0.01)
+    assert refs["lambda_chain"] == pytest.approx(0.99)
+
+
+# ------------------------------------------------------------------ every module, tiny
+def _tiny(thesis_config: dict) -> dict:
+    """The thesis configuration with spans of a few flow units and every variant."""
+    c = copy.deepcopy(thesis_config)
+    c["rod_chain"]["variants"] = list(VARIANTS)
+    c["fig_3_1"].update(alpha_deg=[30.0, 60.0], t_end=4.0)
+    c["fig_3_2"]["panel_a"]["t_end"] = 4.0
+    c["fig_3_2"]["panel_b"]["t_end"] = 4.0
+    c["fig_3_3"].update(t_end=4.0, times=[0.0, 2.0])
+    c["fig_3_4"].update(beads=[1, 3], t_end=3.0)
+    c["fig_3_6"].update(t_end=4.0, frames=3, frame_interval=0.5, lead_time=0.5)
+    c["fig_4_3"].update(t_end=4.0)
+    validate_config(c)
+    return c
+
+
+@pytest.fixture(scope="module")
+def tiny_artifacts():
+    from fibrepro.config import load_config
+    from tests.conftest import ROOT
+
+    config = _tiny(load_config(ROOT / "config" / "config.yaml"))
+    names = ("fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6", "fig_4_3")
+    return config, {name: figure_module(name).compute(config) for name in names}
+
+
+@pytest.mark.parametrize("name", ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6",
+                                  "fig_4_3", "fig_4_4"])
+def test_module_computes_renders_and_measures(tiny_artifacts, tmp_path, name):
+    _, artifacts = tiny_artifacts
+    module = figure_module(name)
+    ds = (module.derive(artifacts["fig_4_3"]) if name == "fig_4_4" else artifacts[name])
+    assert ds.attrs["title"].startswith("Thesis Fig.")
+    assert list(ds["variant"].values) == list(VARIANTS)
+    for var in ds.variables.values():
+        assert var.attrs["units"] and var.attrs["long_name"], var.name
+    paths = [str(tmp_path / f"{name}.png"), str(tmp_path / f"{name}.svg")]
+    module.render(ds, paths)
+    assert all((tmp_path / f"{name}.{ext}").stat().st_size > 1000 for ext in ("png", "svg"))
+    found = module.findings(ds)
+    assert found and all(f.verdict in VERDICTS for f in found)
+    assert all(f.claim and f.measured and f.criterion for f in found)
+    if len(VARIANTS) > 1:  # every variant is measured
+        assert any("Variant corrected" in f.measured for f in found)
+
+
+def test_fig_4_4_is_derived_not_simulated(tiny_artifacts):
+    """Fig. 4.4's artifact is Fig. 4.3's waviness, with the same runs and provenance."""
+    _, artifacts = tiny_artifacts
+    runs = artifacts["fig_4_3"]
+    ds = figure_module("fig_4_4").derive(runs)
+    np.testing.assert_array_equal(ds["A_over_L"].values, runs["A_over_L"].values)
+    assert ds.attrs["config_sha256"] == runs.attrs["config_sha256"]
+    assert "p_end_to_end" not in ds
