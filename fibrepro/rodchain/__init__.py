@@ -16,6 +16,12 @@ reference_numpy
 simulate
     :func:`simulate` and :func:`simulate_ensemble`: input checks, stability guard,
     saved frames as an xarray Dataset.
+ode
+    The corrected variant as a first-order ODE (rod directions, angular velocities, twist
+    angles, centre of mass), exact kinematic rod velocities, its Jacobian.
+integrators
+    :func:`~fibrepro.rodchain.integrators.integrate`: RK4, DOPRI5, Radau IIA (numba, with
+    a structured linear solve) and scipy's Radau/BDF/LSODA on that ODE, with work counts.
 shapes
     The unit end-to-end vector (Fig. 2.6).
 """
