@@ -113,7 +113,10 @@ def cpu_model() -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer steps and repeats")
+    parser.add_argument("--markdown", type=Path, default=None,
+                        help="also write the results as a markdown table (for the book)")
     args = parser.parse_args()
+    table: list[str] = []
     scale = 0.1 if args.quick else 1.0
     repeats = 3 if args.quick else 7
 
@@ -130,6 +133,7 @@ def main() -> None:
         corrected = numba_steps_per_second(Nr, n_fast, repeats, "corrected")
         slow = numpy_steps_per_second(Nr, max(int(2000 * scale * 10 / Nr), 20), repeats)
         print(f"{Nr:>5} {fast:>12.4g} {corrected:>12.4g} {slow:>12.4g} {fast / slow:>9.0f}")
+        table.append(f"| {Nr} | {fast:.3g} | {corrected:.3g} | {slow:.3g} | {fast / slow:.0f} |")
 
     print("\nsimulate_many (Nr = 30), fibre-steps/s")
     n_fibres, n_steps = 32, max(int(4000 * scale), 200)
@@ -142,13 +146,38 @@ def main() -> None:
         print(f"  {threads} thread(s): {rates[threads]:.4g}")
     if 1 in rates and 2 in rates:
         print(f"  2-thread / 1-thread: {rates[2] / rates[1]:.2f}x")
+    octave = None
 
     data = ROOT / "tests" / "data" / "rodchain_listing" / "a_rigid_nr10.npz"
     if data.exists():
         with np.load(data) as f:
-            print(f"\nOctave {f['octave_version']} running Appendix A (case a, Nr = 10), "
-                  f"recorded with the reference data: {float(f['octave_steps_per_second']):.4g}"
-                  " steps/s")
+            octave = (str(f["octave_version"]), float(f["octave_steps_per_second"]))
+            print(f"\nOctave {octave[0]} running Appendix A (case a, Nr = 10), "
+                  f"recorded with the reference data: {octave[1]:.4g} steps/s")
+    if args.markdown:
+        lines = [
+            f"Measured {time.strftime('%Y-%m-%d')} with `python benchmarks/rodchain_steps.py"
+            f"{' --quick' if args.quick else ''}` on {cpu_model()} ({os.cpu_count()} cores), "
+            f"numpy {np.__version__}, numba {numba.__version__}; medians of {repeats} "
+            "repeats after compilation; a flexible, tilted fibre (E/(eta gamma_dot) = 2e3).",
+            "",
+            "| Nr | thesis variant, steps/s | corrected variant, steps/s | plain numpy step, "
+            "steps/s | numba / numpy |",
+            "|---|---|---|---|---|",
+            *table,
+            "",
+        ]
+        if 1 in rates and 2 in rates:
+            lines.append(f"Many fibres at once (`simulate_many`, Nr = 30, {n_fibres} fibres): "
+                         f"{rates[1]:.3g} fibre-steps/s on 1 thread, {rates[2]:.3g} on 2 "
+                         f"({rates[2] / rates[1]:.2f}x).")
+        if octave:
+            lines.append("")
+            lines.append(f"The Appendix A listing itself under GNU Octave {octave[0]} ran "
+                         f"{octave[1]:.3g} steps/s at Nr = 10 on the same kind of machine "
+                         "(recorded when the reference data were made).")
+        args.markdown.parent.mkdir(parents=True, exist_ok=True)
+        args.markdown.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -80,8 +80,13 @@ def findings_table(name: str, ds: xr.Dataset) -> str:
     return "\n".join(lines)
 
 
-def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FIGURES) -> Path:
-    """Copy ``book`` to ``out`` and add figures, artifact-derived snippets and MathJax."""
+def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FIGURES,
+               benchmarks: Path | None = None) -> Path:
+    """Copy ``book`` to ``out`` and add figures, artifact-derived snippets and MathJax.
+
+    ``benchmarks`` (default: ``benchmarks/results`` beside ``book``) holds the markdown
+    tables the benchmark scripts write; they are copied to ``_generated/benchmarks``.
+    """
     book, results, out = Path(book), Path(results), Path(out)
     if out.exists():
         shutil.rmtree(out)
@@ -96,6 +101,11 @@ def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FI
         (generated / f"{name}_params.md").write_text(parameter_table(ds), encoding="utf-8")
         (generated / f"{name}_findings.md").write_text(findings_table(name, ds),
                                                          encoding="utf-8")
+    bench_out = generated / "benchmarks"
+    bench_out.mkdir()
+    bench_dir = Path(benchmarks) if benchmarks else book.parent / "benchmarks" / "results"
+    for table in sorted(bench_dir.glob("*.md")) if bench_dir.is_dir() else []:
+        shutil.copy2(table, bench_out / table.name)
     mathjax = out / "_extra" / "mathjax"
     src = mathjax_source()
     for part in MATHJAX_PARTS:

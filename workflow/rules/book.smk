@@ -2,7 +2,7 @@
 
 BOOK_SOURCES = sorted(
     str(p) for p in (ROOT / "book").rglob("*") if p.is_file() and "_build" not in p.parts
-)
+) + sorted(str(p) for p in (ROOT / "benchmarks" / "results").glob("*.md"))
 
 
 rule book:
