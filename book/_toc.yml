@@ -17,5 +17,6 @@ parts:
       - file: fig_4_8
   - caption: Reference
     chapters:
+      - file: claims
       - file: errata
       - file: performance

@@ -80,6 +80,17 @@ def findings_table(name: str, ds: xr.Dataset) -> str:
     return "\n".join(lines)
 
 
+def claims_table(datasets: Mapping[str, xr.Dataset]) -> str:
+    """Markdown table of every claim on every figure page, with its verdict and a link."""
+    rows = ["| figure | claim | verdict |", "|---|---|---|"]
+    for name, ds in datasets.items():
+        title = str(ds.attrs.get("title", name)).replace("|", "/")
+        for f in figure_module(name).findings(ds):
+            claim = f.claim.replace("|", "/")
+            rows.append(f"| [{title}]({name}.md) | {claim} | **{f.verdict}** |")
+    return "\n".join(rows) + "\n"
+
+
 def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FIGURES,
                benchmarks: Path | None = None) -> Path:
     """Copy ``book`` to ``out`` and add figures, artifact-derived snippets and MathJax.
@@ -93,14 +104,16 @@ def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FI
     shutil.copytree(book, out, ignore=shutil.ignore_patterns("_build", "__pycache__"))
     generated = out / "_generated"
     generated.mkdir()
+    datasets: dict[str, xr.Dataset] = {}
     for name in figures:
         folder = results / name
-        ds = read_dataset(folder / f"{name}.nc")
+        ds = datasets[name] = read_dataset(folder / f"{name}.nc")
         for suffix in (".png", ".svg", ".nc"):
             shutil.copy2(folder / f"{name}{suffix}", generated / f"{name}{suffix}")
         (generated / f"{name}_params.md").write_text(parameter_table(ds), encoding="utf-8")
         (generated / f"{name}_findings.md").write_text(findings_table(name, ds),
                                                          encoding="utf-8")
+    (generated / "claims.md").write_text(claims_table(datasets), encoding="utf-8")
     bench_out = generated / "benchmarks"
     bench_out.mkdir()
     bench_dir = Path(benchmarks) if benchmarks else book.parent / "benchmarks" / "results"

@@ -126,3 +126,21 @@ def test_editing_a_figure_module_reruns_that_figure_only(tmp_path):
     run = snakemake(work, "--dry-run", snakefile=tree / "Snakefile", env=env)
     assert run.returncode == 0, run.stderr[-3000:]
     assert "fig_4_8_artifact" in run.stdout and "fig_4_7_artifact" not in run.stdout, run.stdout
+
+
+def test_claims_page_lists_every_finding_with_its_verdict(build):
+    from fibrepro.figures import figure_module
+
+    html = (build / "results" / "book" / "_build" / "html" / "claims.html").read_text(
+        encoding="utf-8")
+    body = html[html.index("<tbody"):html.index("</tbody>")]
+    rows = body.count("<tr")
+    expected = 0
+    for name in FIGURES:
+        findings = figure_module(name).findings(
+            read_dataset(build / "results" / name / f"{name}.nc"))
+        expected += len(findings)
+        assert f'href="{name}.html"' in body, name
+        for f in findings:
+            assert f"<strong>{f.verdict}</strong>" in body
+    assert rows == expected
