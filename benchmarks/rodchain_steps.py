@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numba
 import numpy as np
+from machine import cpu_model  # benchmarks/machine.py (run from benchmarks/ or the root)
 
 from fibrepro.rodchain import RodChainParameters, kernels
 from fibrepro.rodchain import reference_numpy as ref
@@ -99,15 +100,6 @@ def many_fibre_steps_per_second(Nr: int, n_fibres: int, n_steps: int, threads: i
     return statistics.median(rates[1:])
 
 
-def cpu_model() -> str:
-    """The CPU model name from /proc/cpuinfo where there is one (Linux)."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return "unknown"
 
 
 def main() -> None:

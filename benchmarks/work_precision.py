@@ -59,6 +59,7 @@ from pathlib import Path
 import numba
 import numpy as np
 import scipy
+from machine import cpu_model  # benchmarks/machine.py
 from scipy.integrate import solve_ivp
 
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, kernels, ode
@@ -82,14 +83,6 @@ GRIDS: dict[str, tuple[float, ...]] = {
 BDF_MAX_STEPS = 5000
 
 
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return "unknown"
 
 
 def machine() -> dict[str, object]:

@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 
 from fibrepro.figures import fig_period_vs_stiffness as fig
+from fibrepro.figures.single_fibre import downward_crossings
 from fibrepro.rodchain.rigid_limit import chain_period
 
 
 def test_downward_crossings_of_a_cosine():
     t = np.linspace(0.0, 20.0, 2001)
-    crossings = fig.downward_crossings(t, np.cos(t))
+    crossings = downward_crossings(t, np.cos(t))
     np.testing.assert_allclose(crossings, [np.pi / 2, np.pi / 2 + 2 * np.pi,
                                            np.pi / 2 + 4 * np.pi], atol=1e-5)
 

@@ -15,6 +15,7 @@ within its span has no measured period (NaN, said so on the page).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from typing import Any
 
@@ -23,7 +24,7 @@ import xarray as xr
 
 from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
 from fibrepro.figures.common import Finding, log_grid, save
-from fibrepro.figures.single_fibre import over_variants
+from fibrepro.figures.single_fibre import downward_crossings, over_variants
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
@@ -44,12 +45,6 @@ PERIOD_RESOLUTION = 1e-4
 DEPARTURE = 0.01
 
 
-def downward_crossings(t: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """Times where ``x`` crosses zero from above, by linear interpolation."""
-    i = np.flatnonzero((x[:-1] > 0) & (x[1:] <= 0))
-    return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
-
-
 def step_size(dt: float, stiffness: float) -> float:
     """The configured ``dt``, shrunk as ``sqrt(2e5 / stiffness)`` for stiffer fibres.
 
@@ -66,18 +61,13 @@ def first_orbit_period(params: RodChainParameters, p0: np.ndarray) -> tuple[floa
             ds = simulate(params, p0)
             break
         except RodChainUnstable:
-            params = RodChainParameters(**{**_fields(params), "dt": params.dt / 2,
-                                           "save_every": params.save_every * 2})
+            params = dataclasses.replace(params, dt=params.dt / 2,
+                                         save_every=params.save_every * 2)
     else:
         return float("nan"), params.dt
     crossings = downward_crossings(ds["time"].values, ds["p_end_to_end"].values[:, 0])
     period = float(crossings[1] - crossings[0]) if crossings.size >= 2 else float("nan")
     return period, params.dt
-
-
-def _fields(params: RodChainParameters) -> dict[str, Any]:
-    names = ("Nr", "N", "Re", "stiffness", "nu", "dt", "t_end", "save_every", "variant")
-    return {k: getattr(params, k) for k in names}
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:

@@ -147,6 +147,18 @@ def crossing_times(t: ArrayLike, x: ArrayLike, hysteresis: float = CROSSING_HYST
     return np.asarray(out)
 
 
+def downward_crossings(t: ArrayLike, x: ArrayLike) -> NDArray[np.float64]:
+    """Times where ``x`` crosses zero from above, by linear interpolation (no hysteresis).
+
+    One per period for a component that turns once per orbit; used where the first
+    orbit's period is wanted exactly, before any drift or noise.
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    i = np.flatnonzero((x[:-1] > 0) & (x[1:] <= 0))
+    return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+
+
 def period(crossings: ArrayLike) -> float:
     """Period from the crossing times: mean of ``c[k + 2] - c[k]`` (NaN for < 3 crossings).
 

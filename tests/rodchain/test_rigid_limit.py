@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from fibrepro.figures.single_fibre import downward_crossings
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import (
     effective_aspect_ratio,
@@ -23,11 +24,6 @@ from fibrepro.rodchain.rigid_limit import (
     chain_period,
     chain_shape_factor,
 )
-
-
-def _downward_crossings(t: np.ndarray, x: np.ndarray) -> np.ndarray:
-    i = np.flatnonzero((x[:-1] > 0) & (x[1:] <= 0))
-    return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
 
 
 def _run(Nr: int, t_end: float, p0=(1.0, 0.0, 0.0)):
@@ -55,7 +51,7 @@ def test_simulated_period_is_the_chain_period(Nr):
     inertia and dt; the bound 2e-4 is far below the 42 % gap to Eq. 2.8's cylinder."""
     T = chain_period(Nr)
     ds = _run(Nr, 2.2 * T)
-    crossings = _downward_crossings(ds.time.values, ds.p_end_to_end.values[:, 0])
+    crossings = downward_crossings(ds.time.values, ds.p_end_to_end.values[:, 0])
     assert crossings.size >= 2
     measured = float(np.diff(crossings).mean())
     assert measured == pytest.approx(T, rel=2e-4)
