@@ -2,6 +2,8 @@
 #
 #   snakemake --cores 2                 everything (figures + book)
 #   snakemake --cores 2 fig_4_7         one figure (fig_3_1 ... fig_4_4: single fibres)
+#   snakemake --cores 2 fig_3_5         an ensemble figure (fig_3_5, fig_4_5, fig_4_10-12)
+#   snakemake --cores 2 ensembles       every merged ensemble, no figures
 #   snakemake --profile workflow/profiles/ci     the small CI profile
 #
 # The rules only wire files; the work is done by the fibrepro package.
@@ -21,8 +23,9 @@ except ConfigError as err:
 
 RESULTS = config["results"]
 ROOT = Path(workflow.basedir)
-FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6", "fig_4_3", "fig_4_4",
-           "fig_4_7", "fig_4_8", "fig_period_vs_stiffness"]
+FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_5", "fig_3_6", "fig_4_3",
+           "fig_4_4", "fig_4_5", "fig_4_7", "fig_4_8", "fig_4_10", "fig_4_11", "fig_4_12",
+           "fig_period_vs_stiffness"]
 IMAGE_FORMATS = ["png", "svg"]
 
 
@@ -37,6 +40,7 @@ def figure_code(name):
 
 include: "workflow/rules/single_fibre.smk"
 include: "workflow/rules/micromechanics.smk"
+include: "workflow/rules/ensembles.smk"
 include: "workflow/rules/render.smk"
 include: "workflow/rules/book.smk"
 

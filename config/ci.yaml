@@ -21,3 +21,17 @@ fig_period_vs_stiffness:
     start: 1.0e+2
     stop: 1.0e+6
     num: 3
+# Ensembles: 40 fibres over 60 flow units, two shards per ensemble; two stiffnesses of
+# Fig. 4.5 only. Checks the wiring and the statistics, not the physics.
+ensembles:
+  n_fibres: 40
+  shard_size: 10
+  t_end: 60.0
+  cases:
+    - {stiffness: 2.0e+3, thesis_dt: 1.0e-2}
+    - {stiffness: 5.0e+3, thesis_dt: 5.0e-3}
+    - {stiffness: 2.0e+5, thesis_dt: 1.0e-3, thesis_fibres: 8}
+fig_4_5:
+  stiffness: [2.0e+5, 5.0e+3]
+processed_part:
+  jackknife_groups: 4

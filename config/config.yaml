@@ -176,3 +176,59 @@ fig_period_vs_stiffness:
     p0: "chosen: the initial direction of Figs. 4.3-4.5"
     periods: "chosen: enough for two downward zero crossings of p1 at the rigid period"
     save_interval: "chosen: resolves the zero crossings; not a model parameter"
+
+# ---------------------------------------------------------------------------------------
+# Ensembles (thesis Secs. 3.3, 4.3 and 4.4.2; Figs. 3.5, 4.5, 4.10-4.12): initially
+# isotropic fibres, each run as a single rod chain, split into shards (one Snakemake job
+# each). One ensemble per stiffness and variant; figures pick the stiffnesses they plot.
+ensembles:
+  n_fibres: 1000            # fibres per ensemble (even: mirror pairs)
+  Nr: 30                    # rods per fibre (aspect ratio N Nr)
+  seed: 20061               # seed of the initial directions (numpy PCG64)
+  sampler: exact            # exact: theta = arccos(1 - 2u), phi = 2 pi v; accept_reject: Sec. 4.4.2's grid
+  mirror_pairs: true        # fibres n/2.. are the mirror images (x2 -> -x2) of the first n/2
+  shard_size: 50            # simulated fibres per shard (one job)
+  t_end: 400.0              # simulated time [1/gamma_dot]
+  save_interval: 1.0        # time between saved frames [1/gamma_dot]
+  cases:                    # one ensemble per stiffness
+    - {stiffness: 2.0e+3, thesis_dt: 1.0e-2}
+    - {stiffness: 5.0e+3, thesis_dt: 5.0e-3}
+    - {stiffness: 1.0e+4, thesis_dt: 2.0e-3}
+    - {stiffness: 2.0e+5, thesis_dt: 1.0e-3, thesis_fibres: 200}
+  corrected:                # integrator of the corrected variant (fibrepro.rodchain.integrate)
+    method: radau
+    rtol: 1.0e-4
+    atol: 1.0e-4
+  source:
+    n_fibres: "stated: Secs. 3.3 and 4.3 and Fig. 4.11 (1000 fibres)"
+    Nr: "stated: captions of Figs. 3.5 and 4.5 (Nr = 30, ar = 30)"
+    seed: "chosen: any fixed seed; the listing seeds from the clock, so its samples cannot be regenerated"
+    sampler: "chosen: the exact isotropic sampler; the thesis's accept-reject grid (Sec. 4.4.2) biases a11 by +1/(3 N_phi) (errata)"
+    mirror_pairs: "chosen: exact variance reduction for simple shear; the corrected variant simulates only the first half and mirrors it, the thesis variant (not mirror symmetric) simulates every fibre of the same sample"
+    shard_size: "chosen: a shard takes about 10-40 s, so two cores stay busy and a cluster gets many jobs"
+    t_end: "chosen: the thesis gives no span; three Jeffery periods (127) and 1.5 rigid-chain periods (267), long enough for the drift of Sec. 4.3"
+    save_interval: "chosen: resolves the flips (about 10 flow units); not a model parameter"
+    cases.stiffness: "stated: Fig. 3.5 (2e3), Sec. 4.3 and Fig. 4.5 (2e5 rigid, 1e4, 5e3)"
+    cases.thesis_dt: "chosen: the thesis variant's explicit scheme at its largest stable step over 200 flow units (2e3: 1e-2, 5e3: 5e-3, 1e4: 2e-3, 2e5: 1e-3, the thesis's own); a fibre that goes unstable is rerun at half the step, twice at most; its first-order error at these steps (<= 3.4e-3 in R/L over 50 units) is well below the Monte Carlo error of a_ij (~0.01)"
+    cases.thesis_fibres: "chosen: the rigid case costs 10x the flexible ones in the explicit scheme and its two variants agree to 5e-3 per fibre over 400 units, so the thesis variant runs 200 of its 1000 fibres (the first 100 and their mirror images)"
+    corrected: "chosen: the numba Radau IIA at rtol = atol = 1e-4 (error in R/L about 1e-5 over 50 units, 10x faster than the thesis scheme at equal error; benchmarks/work_precision.py)"
+
+# Figs. 3.5 and 4.5: orientation tensors of the ensembles against Jeffery's equation.
+fig_3_5:
+  stiffness: 2.0e+3
+  source:
+    stiffness: "stated: caption of Fig. 3.5 (rc = 4.75, E/(eta gamma_dot) = 2e3)"
+fig_4_5:
+  stiffness: [2.0e+5, 1.0e+4, 5.0e+3]
+  source:
+    stiffness: "stated: Sec. 4.3 (2e5 is the natural reading of the 'rigid' fibre)"
+
+# Figs. 4.10-4.12: the processed part cured at each moment of one ensemble.
+processed_part:
+  stiffness: 5.0e+3
+  aspect_ratio: 30.0        # fibre aspect ratio of the Tandon-Weng lamina (N Nr)
+  jackknife_groups: 20      # groups of the delete-one-group jackknife for the standard errors
+  source:
+    stiffness: "chosen: the thesis does not say which ensemble Figs. 4.10-4.12 use; 5e3, its most flexible fibre of Sec. 4.3, whose waviness matters most"
+    aspect_ratio: "stated: caption of Fig. 4.11 (ar = 30)"
+    jackknife_groups: "chosen: the engineering constants are non-linear in the mean stiffness; 20 groups of 50 fibres (25 mirror pairs)"

@@ -173,6 +173,53 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        f"be at least save_interval ({interval})")
 
 
+def _whole_multiple(value: float, unit: float) -> bool:
+    n = value / unit
+    return round(n) >= 1 and abs(n - round(n)) <= 1e-9 * max(1.0, n)
+
+
+def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """Cross-field checks of the ``ensembles`` section and the figures that read it."""
+    ens = config.get("ensembles")
+    if not isinstance(ens, Mapping):
+        return
+    n, paired = int(ens["n_fibres"]), bool(ens["mirror_pairs"])
+    if paired and n % 2:
+        yield (f"ensembles.n_fibres: {n!r} is invalid: with mirror_pairs it must be even "
+               "(each fibre has its mirror image)")
+    interval, t_end = float(ens["save_interval"]), float(ens["t_end"])
+    if not _whole_multiple(t_end, interval):
+        yield (f"ensembles.t_end: {t_end!r} is invalid: it must be a whole number (>= 1) of "
+               f"save intervals ({interval})")
+    stiffnesses = [float(case["stiffness"]) for case in ens["cases"]]
+    if len(set(stiffnesses)) != len(stiffnesses):
+        yield f"ensembles.cases: stiffnesses {stiffnesses} are invalid: each must be unique"
+    for k, case in enumerate(ens["cases"]):
+        dt = float(case["thesis_dt"])
+        if not _whole_multiple(interval, dt):
+            yield (f"ensembles.cases[{k}].thesis_dt: {dt!r} is invalid: save_interval "
+                   f"({interval}) must be a whole number of steps")
+        m = case.get("thesis_fibres")
+        if m is not None and (m > n or (paired and m % 2)):
+            yield (f"ensembles.cases[{k}].thesis_fibres: {m!r} is invalid: it must be at most "
+                   f"n_fibres ({n})" + (" and even (mirror pairs)" if paired else ""))
+    units = n // 2 if paired else n
+    part = config.get("processed_part")
+    if isinstance(part, Mapping):
+        groups = int(part["jackknife_groups"])
+        if groups > units or units % groups:
+            yield (f"processed_part.jackknife_groups: {groups!r} is invalid: it must divide the "
+                   f"{units} independent {'pairs' if paired else 'fibres'} of the ensemble")
+    wanted = {"fig_3_5.stiffness": [(config.get("fig_3_5") or {}).get("stiffness")],
+              "fig_4_5.stiffness": (config.get("fig_4_5") or {}).get("stiffness") or [],
+              "processed_part.stiffness": [(part or {}).get("stiffness")]}
+    for field, values in wanted.items():
+        for value in values:
+            if value is not None and float(value) not in stiffnesses:
+                yield (f"{field}: {value!r} is invalid: it must be the stiffness of one of "
+                       f"ensembles.cases {stiffnesses}")
+
+
 def validate_config(config: Mapping[str, Any]) -> None:
     """Check a merged configuration; raise :class:`ConfigError` listing every problem."""
     if not isinstance(config, Mapping):
@@ -181,6 +228,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
     problems += _schema_errors(config, load_schema())
     if not problems:  # cross-field checks assume the types are right
         problems += list(_grid_errors(config))
+        problems += list(_ensemble_errors(config))
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 

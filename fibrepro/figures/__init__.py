@@ -16,6 +16,10 @@ Each module exposes the same small contract:
 A figure whose data are another figure's runs (Fig. 4.4 uses Fig. 4.3's) also has
 ``derive(ds) -> xarray.Dataset``, which makes its artifact from the other artifact, and
 ``DERIVED_FROM``, the other figure's name; the workflow then simulates only once.
+
+An ensemble figure (3.5, 4.5, 4.10-4.12) reads merged ensembles instead
+(:mod:`fibrepro.figures.ensemble_common`): ``ensembles_needed(config)`` lists them and
+``compute(config, ensembles)`` takes them.
 """
 
 from __future__ import annotations
@@ -27,18 +31,23 @@ from fibrepro.figures import (
     fig_3_2,
     fig_3_3,
     fig_3_4,
+    fig_3_5,
     fig_3_6,
     fig_4_3,
     fig_4_4,
+    fig_4_5,
     fig_4_7,
     fig_4_8,
+    fig_4_10,
+    fig_4_11,
+    fig_4_12,
     fig_period_vs_stiffness,
 )
 
 #: every figure, in the thesis's order
 FIGURES: dict[str, ModuleType] = {m.NAME: m for m in (
-    fig_3_1, fig_3_2, fig_3_3, fig_3_4, fig_3_6, fig_4_3, fig_4_4, fig_4_7, fig_4_8,
-    fig_period_vs_stiffness)}
+    fig_3_1, fig_3_2, fig_3_3, fig_3_4, fig_3_5, fig_3_6, fig_4_3, fig_4_4, fig_4_5, fig_4_7,
+    fig_4_8, fig_4_10, fig_4_11, fig_4_12, fig_period_vs_stiffness)}
 
 
 def figure_module(name: str) -> ModuleType:

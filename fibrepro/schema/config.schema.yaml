@@ -6,7 +6,8 @@ title: fibrepro configuration
 type: object
 additionalProperties: false
 required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fig_3_3, fig_3_4,
-           fig_3_6, fig_4_3, fig_period_vs_stiffness]
+           fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
+           processed_part]
 
 $defs:
   source:
@@ -286,4 +287,103 @@ properties:
         exclusiveMinimum: 1
         maximum: 10
       save_interval: {$ref: "#/$defs/save_interval"}
+      source: {$ref: "#/$defs/source"}
+  ensembles:
+    description: the initially isotropic ensembles of Figs. 3.5, 4.5 and 4.10-4.12
+    type: object
+    additionalProperties: false
+    required: [n_fibres, Nr, seed, sampler, mirror_pairs, shard_size, t_end, save_interval,
+               cases, corrected]
+    properties:
+      n_fibres:
+        description: fibres per ensemble (even when mirror_pairs is true)
+        type: integer
+        minimum: 4
+        maximum: 1000000
+      Nr: {$ref: "#/$defs/rods"}
+      seed:
+        description: seed of the initial directions
+        type: integer
+        minimum: 0
+        maximum: 18446744073709551615
+      sampler:
+        description: how the initial directions are drawn
+        enum: [exact, accept_reject]
+      mirror_pairs:
+        description: second half of the sample = mirror images of the first half
+        type: boolean
+      shard_size:
+        description: simulated fibres per shard (one Snakemake job)
+        type: integer
+        minimum: 1
+        maximum: 100000
+      t_end: {$ref: "#/$defs/t_end"}
+      save_interval: {$ref: "#/$defs/save_interval"}
+      cases:
+        description: one ensemble per stiffness
+        type: array
+        minItems: 1
+        maxItems: 20
+        items:
+          type: object
+          additionalProperties: false
+          required: [stiffness, thesis_dt]
+          properties:
+            stiffness: {$ref: "#/$defs/stiffness"}
+            thesis_dt:
+              description: time step of the thesis variant's explicit scheme
+              type: number
+              exclusiveMinimum: 0
+              maximum: 0.1
+            thesis_fibres:
+              description: fibres the thesis variant runs (the first half-pairs of the sample)
+              type: integer
+              minimum: 2
+              maximum: 1000000
+      corrected:
+        description: integrator of the corrected variant
+        type: object
+        additionalProperties: false
+        required: [method, rtol, atol]
+        properties:
+          method:
+            description: an adaptive method of fibrepro.rodchain.integrate
+            enum: [radau, dopri5]
+          rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+          atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+      source: {$ref: "#/$defs/source"}
+  fig_3_5:
+    description: orientation tensor of one ensemble against Jeffery
+    type: object
+    additionalProperties: false
+    required: [stiffness]
+    properties:
+      stiffness: {$ref: "#/$defs/stiffness"}
+      source: {$ref: "#/$defs/source"}
+  fig_4_5:
+    description: orientation tensors of several ensembles against Jeffery
+    type: object
+    additionalProperties: false
+    required: [stiffness]
+    properties:
+      stiffness:
+        type: array
+        items: {$ref: "#/$defs/stiffness"}
+        minItems: 1
+        maxItems: 10
+        uniqueItems: true
+      source: {$ref: "#/$defs/source"}
+  processed_part:
+    description: the part cured at each moment of one ensemble (Figs. 4.10-4.12)
+    type: object
+    additionalProperties: false
+    required: [stiffness, aspect_ratio, jackknife_groups]
+    properties:
+      stiffness: {$ref: "#/$defs/stiffness"}
+      aspect_ratio: {$ref: "#/$defs/aspect_ratio"}
+      jackknife_groups:
+        description: groups of the delete-one-group jackknife (standard errors)
+        type: integer
+        minimum: 2
+        maximum: 1000
       source: {$ref: "#/$defs/source"}

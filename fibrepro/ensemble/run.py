@@ -1,0 +1,232 @@
+"""One shard of an ensemble: run its fibres, keep only what the figures read.
+
+Each fibre of the shard (:func:`fibrepro.ensemble.design.shard_fibres`) starts straight and
+at rest along its sampled direction (Appendix A, initial_condition, but with the sampled
+direction: the listing of App. B never passes its sample to the simulation, errata) and is
+run to ``ensembles.t_end``. Per saved frame the shard keeps the unit end-to-end vector,
+the end-to-end length, and the sine fit of the shape (Eqs. 4.1-4.4,
+:func:`fibrepro.shapes.fit_sine`): waviness ``A/L`` and plane angle ``beta``. The rod
+positions, body vectors and velocities (about 90 numbers per frame) are dropped: no figure
+reads them.
+
+Integrators (recorded in the artifact):
+
+* variant ``"thesis"``: the explicit scheme of Appendix A (:func:`fibrepro.rodchain.simulate`,
+  the listing's equations, the only form they have) at the case's ``thesis_dt``. A fibre
+  that goes unstable (:class:`~fibrepro.rodchain.simulate.RodChainUnstable`) is rerun from
+  its start at half the step, at most twice; the step each fibre used is stored. A fibre
+  still unstable at a quarter of the step stops the shard with that error.
+* variant ``"corrected"``: the same physics as an ODE (:mod:`fibrepro.rodchain.ode`) with the
+  adaptive integrator of ``ensembles.corrected`` (numba Radau IIA by default), whose error
+  and cost against the explicit scheme are measured by ``benchmarks/work_precision.py``.
+
+With ``threads > 1`` the thesis variant runs ``threads`` fibres at once
+(:func:`fibrepro.rodchain.simulate_ensemble`, numba's ``prange``); the result does not
+depend on it. A progress bar (tqdm, on a terminal only) counts the fibres.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Mapping
+from typing import Any
+
+import numba
+import numpy as np
+import xarray as xr
+from numpy.typing import NDArray
+from tqdm import tqdm
+
+from fibrepro.ensemble.design import EnsembleCase, initial_directions, shard_fibres
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain.integrators import integrate
+from fibrepro.rodchain.ode import Layout
+from fibrepro.rodchain.parameters import RodChainParameters
+from fibrepro.rodchain.simulate import RodChainUnstable, simulate, simulate_ensemble
+from fibrepro.shapes import fit_sine
+
+__all__ = ["FRAME_VARIABLES", "frame_times", "rod_centres", "run_shard", "shard_settings"]
+
+#: the per-frame variables of a shard artifact
+FRAME_VARIABLES = ("p_end_to_end", "end_to_end_length", "A_over_L", "beta")
+#: halvings of the thesis variant's step tried after an instability
+MAX_HALVINGS = 2
+
+
+def frame_times(config: Mapping[str, Any]) -> NDArray[np.float64]:
+    """Saved times ``0, s, 2 s, ..., t_end`` (``s = ensembles.save_interval``)."""
+    ens = config["ensembles"]
+    n = round(float(ens["t_end"]) / float(ens["save_interval"]))
+    return np.arange(n + 1) * float(ens["save_interval"])
+
+
+def _parameters(config: Mapping[str, Any], variant: str, case: EnsembleCase, dt: float
+                ) -> RodChainParameters:
+    rc, ens = config["rod_chain"], config["ensembles"]
+    interval = float(ens["save_interval"])
+    return RodChainParameters(
+        Nr=int(ens["Nr"]), N=int(rc["N"]), Re=float(rc["Re"]), stiffness=case.stiffness,
+        nu=float(rc["nu"]), dt=dt, t_end=float(ens["t_end"]),
+        save_every=round(interval / dt), variant=variant)
+
+
+def shard_settings(config: Mapping[str, Any], variant: str, case: EnsembleCase
+                   ) -> dict[str, Any]:
+    """The numerical settings a shard records (and that its merge checks agree)."""
+    if variant == "thesis":
+        return {"integrator": "explicit scheme of Appendix A (fibrepro.rodchain.simulate)",
+                "dt": case.thesis_dt, "max_halvings": MAX_HALVINGS}
+    c = config["ensembles"]["corrected"]
+    return {"integrator": f"{c['method']} on the ODE of fibrepro.rodchain.ode "
+                          "(fibrepro.rodchain.integrate)",
+            "rtol": float(c["rtol"]), "atol": float(c["atol"])}
+
+
+def rod_centres(p: NDArray[np.float64], N: float) -> NDArray[np.float64]:
+    """Rod centres of a chain with directions ``p`` (..., Nr, 3), first rod at the origin.
+
+    Consecutive rods share a joint (Eqs. 2.83-2.84): ``r_{i+1} = r_i + N (p_i + p_{i+1})``.
+    The shape measures do not depend on where the chain sits.
+    """
+    steps = N * (p[..., :-1, :] + p[..., 1:, :])
+    first = np.zeros_like(p[..., :1, :])
+    return np.concatenate([first, first + np.cumsum(steps, axis=-2)], axis=-2)
+
+
+def _features(r: NDArray[np.float64], p: NDArray[np.float64], N: float
+              ) -> dict[str, NDArray[np.float64]]:
+    fit = fit_sine(r, p, N)
+    return {"p_end_to_end": fit.direction, "end_to_end_length": fit.length,
+            "A_over_L": fit.A_over_L, "beta": fit.beta}
+
+
+def _thesis_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
+                  fibre: int) -> tuple[dict[str, NDArray[np.float64]], float]:
+    dt = case.thesis_dt
+    for halving in range(MAX_HALVINGS + 1):
+        params = _parameters(config, "thesis", case, dt)
+        try:
+            ds = simulate(params, p0)
+        except RodChainUnstable as error:
+            if halving == MAX_HALVINGS:
+                raise RodChainUnstable(error.time, error.dt, error.step, error.omega_bound,
+                                       fibre=fibre) from error
+            dt /= 2.0
+            continue
+        return _features(ds.r.values, ds.p.values, params.N), dt
+    raise AssertionError("unreachable")
+
+
+def _thesis_chunk(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
+                  fibres: NDArray[np.int64]) -> list[tuple[dict[str, Any], float]]:
+    if len(fibres) == 1:
+        return [_thesis_fibre(config, case, p0[0], int(fibres[0]))]
+    params = _parameters(config, "thesis", case, case.thesis_dt)
+    try:
+        ds = simulate_ensemble(params, p0)
+    except RodChainUnstable:  # rerun each fibre alone, with the halving
+        return [_thesis_fibre(config, case, p, int(f)) for p, f in zip(p0, fibres, strict=True)]
+    feats = _features(ds.r.values, ds.p.values, params.N)
+    return [({k: v[j] for k, v in feats.items()}, case.thesis_dt) for j in range(len(fibres))]
+
+
+def _corrected_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
+                     t: NDArray[np.float64], fibre: int
+                     ) -> tuple[dict[str, NDArray[np.float64]], dict[str, int]]:
+    c = config["ensembles"]["corrected"]
+    params = _parameters(config, "corrected", case, float(config["rod_chain"]["dt"]))
+    try:
+        Y, stats = integrate(params, p0, c["method"], t_eval=t, rtol=float(c["rtol"]),
+                             atol=float(c["atol"]))
+    except RodChainUnstable as error:
+        raise RodChainUnstable(error.time, error.dt, error.step, error.omega_bound,
+                               fibre=fibre) from error
+    p = Layout(params.Nr).unpack(Y)["p"]
+    work = {"n_steps": stats.n_steps, "n_rejected": int(stats.n_rejected or 0),
+            "total_rhs": stats.total_rhs}
+    return _features(rod_centres(p, params.N), p, params.N), work
+
+
+def run_shard(config: Mapping[str, Any], variant: str, case: EnsembleCase, shard: int, *,
+              threads: int = 1, progress: bool = True) -> xr.Dataset:
+    """Run one shard and return its artifact (dimensions ``fibre``, ``time``, ``xyz``)."""
+    if variant not in ("thesis", "corrected"):
+        raise ValueError(f"variant must be 'thesis' or 'corrected', got {variant!r}")
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise ValueError(f"threads must be an integer >= 1, got {threads!r}")
+    fibres = shard_fibres(config, variant, case, shard)
+    p_all = initial_directions(config)[fibres]
+    t = frame_times(config)
+    rows: list[dict[str, NDArray[np.float64]]] = []
+    per_fibre: dict[str, list[float]] = {}
+    bar = tqdm(total=fibres.size, desc=f"{variant} {case.name} shard {shard}", unit="fibre",
+               disable=None if progress else True, leave=False)
+    start = time.perf_counter()
+    if variant == "thesis":
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        for k in range(0, fibres.size, threads):
+            for feats, dt in _thesis_chunk(config, case, p_all[k:k + threads],
+                                           fibres[k:k + threads]):
+                rows.append(feats)
+                per_fibre.setdefault("dt", []).append(dt)
+            bar.update(min(threads, fibres.size - k))
+    else:
+        for p0, f in zip(p_all, fibres, strict=True):
+            feats, work = _corrected_fibre(config, case, p0, t, int(f))
+            rows.append(feats)
+            for key, value in work.items():
+                per_fibre.setdefault(key, []).append(value)
+            bar.update(1)
+    bar.close()
+    wall = time.perf_counter() - start
+    # the run time goes to the log, not into the artifact (same inputs, same file)
+    print(f"fibrepro: {variant} {case.name} shard {shard}: {fibres.size} fibres in "
+          f"{wall:.1f} s", file=sys.stderr)
+    return _dataset(config, variant, case, shard, fibres, p_all, t, rows, per_fibre)
+
+
+_PER_FIBRE_ATTRS = {
+    "dt": {"long_name": "time step used (explicit scheme)", "units": "1/gamma_dot"},
+    "n_steps": {"long_name": "accepted integrator steps", "units": "1"},
+    "n_rejected": {"long_name": "rejected integrator steps", "units": "1"},
+    "total_rhs": {"long_name": "right-hand side evaluations, Jacobians included", "units": "1"},
+}
+
+
+def frame_attrs() -> dict[str, dict[str, str]]:
+    """Units and long names of the per-frame variables."""
+    return {
+        "p_end_to_end": {"long_name": "unit end-to-end vector", "units": "1"},
+        "end_to_end_length": {"long_name": "end-to-end distance", "units": "fibre radius a"},
+        "A_over_L": {"long_name": "waviness A/L of the sine fit (Eqs. 4.1-4.4)", "units": "1"},
+        "beta": {"long_name": "plane angle beta of the wave about x' (Fig. 4.1, Eq. 4.7)",
+                 "units": "rad"},
+    }
+
+
+def _dataset(config: Mapping[str, Any], variant: str, case: EnsembleCase, shard: int,
+             fibres: NDArray[np.int64], p0: NDArray[np.float64], t: NDArray[np.float64],
+             rows: list[dict[str, NDArray[np.float64]]], per_fibre: dict[str, list[float]]
+             ) -> xr.Dataset:
+    attrs = frame_attrs()
+    data: dict[str, Any] = {}
+    for name in FRAME_VARIABLES:
+        stacked = np.stack([row[name] for row in rows])
+        dims = ("fibre", "time", "xyz") if stacked.ndim == 3 else ("fibre", "time")
+        data[name] = (dims, stacked, attrs[name])
+    for name, values in per_fibre.items():
+        data[name] = ("fibre", np.asarray(values), _PER_FIBRE_ATTRS[name])
+    data["p0"] = (("fibre", "xyz"), p0, {"long_name": "initial direction", "units": "1"})
+    ds = xr.Dataset(data, coords={
+        "fibre": ("fibre", fibres, {"long_name": "fibre index in the ensemble's sample",
+                                    "units": "1"}),
+        "time": ("time", t, {"long_name": "time", "units": "1/gamma_dot (flow-time units)"}),
+        "xyz": ("xyz", ["x1", "x2", "x3"], {"long_name": "Cartesian component (x1 flow, "
+                                            "x2 vorticity, x3 gradient)", "units": "1"}),
+    })
+    sections = {s: config[s] for s in ("rod_chain", "ensembles")}
+    ds.attrs.update(provenance_attrs(sections, **shard_settings(config, variant, case)))
+    ds.attrs.update(variant=variant, case=case.name, stiffness=case.stiffness, shard=shard,
+                    n_fibres=int(config["ensembles"]["n_fibres"]))
+    return ds

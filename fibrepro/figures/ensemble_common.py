@@ -1,0 +1,165 @@
+"""Shared pieces of the ensemble figures (3.5, 4.5, 4.10-4.12): inputs, a_ij, Jeffery, peaks.
+
+An ensemble figure module has, beside the contract of :mod:`fibrepro.figures`,
+``ensembles_needed(config) -> [(variant, case), ...]`` (the merged ensembles it reads) and
+``compute(config, ensembles)`` taking them as ``{(variant, case): Dataset}``.
+
+Jeffery's fibres. For each ensemble the same initial directions are run through Jeffery's
+exact solution (Eq. 2.8 integrated in closed form, :func:`fibrepro.jeffery.exact_orientation`),
+with two shape factors: Eq. 2.8's cylinder equivalent ``ae`` of the aspect ratio (the
+thesis's Jeffery curve) and the rod chain's own rigid limit ``lambda = 1 - 1/Nr^2``
+(:mod:`fibrepro.rodchain.rigid_limit`). Same fibres, so the differences between the curves
+are not sampling noise.
+
+Periods of ``a_ij``. A fibre's ``a_ij`` contribution ``p_i p_j`` repeats every half
+period of its orbit (``p`` and ``-p`` are one orientation), so for Jeffery's fibres, whose
+period does not depend on the orbit, ``a_ij(t)`` has period ``T/2``. Between flips the
+fibres lie near the flow axis (``a11`` near 1); a flip is a dip of ``a11``. The period of
+an ensemble curve is the mean spacing of its flips, the minima of ``a11`` of prominence
+above :data:`PEAK_PROMINENCE` standard errors (and :data:`PEAK_FLOOR`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from numpy.typing import NDArray
+from scipy.signal import find_peaks
+
+import fibrepro.figures.single_fibre as sf
+from fibrepro.ensemble.design import case_id
+from fibrepro.ensemble.statistics import orientation_moments
+from fibrepro.flow import simple_shear_gradient
+from fibrepro.jeffery import exact_orientation
+from fibrepro.rodchain.rigid_limit import chain_shape_factor
+
+#: components of a_ij plotted and stored (i <= j)
+COMPONENTS = ("11", "22", "33", "12", "13", "23")
+#: a peak of a11 counts when its prominence exceeds this many standard errors
+PEAK_PROMINENCE = 3.0
+#: smallest prominence of a peak in absolute terms (Jeffery curves have no error)
+PEAK_FLOOR = 0.01
+
+
+def needed(config: Mapping[str, Any], stiffnesses: list[float]) -> list[tuple[str, str]]:
+    """(variant, case) pairs for these stiffnesses and every configured variant."""
+    return [(v, case_id(s)) for s in stiffnesses for v in sf.variants(config)]
+
+
+def ensemble_settings(ensembles: Mapping[tuple[str, str], xr.Dataset]) -> dict[str, Any]:
+    """The integrator settings of each ensemble read, for the provenance."""
+    return {f"{v}_{c}": ds.attrs["numerical_settings"] for (v, c), ds in ensembles.items()}
+
+
+def component(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(..., 3, 3) -> (..., 6) in the order of :data:`COMPONENTS`."""
+    idx = [(int(c[0]) - 1, int(c[1]) - 1) for c in COMPONENTS]
+    return np.stack([a[..., i, j] for i, j in idx], axis=-1)
+
+
+def jeffery_a2(p0: NDArray[np.float64], t: NDArray[np.float64], lam: float
+               ) -> NDArray[np.float64]:
+    """``a_ij`` (time, 3, 3) of Jeffery's fibres started along ``p0`` (n, 3)."""
+    p = exact_orientation(p0, t, simple_shear_gradient(1.0), lam)
+    return np.einsum("tni,tnj->tij", p, p) / p.shape[1]
+
+
+def jeffery_models(Nr: int, N: int) -> dict[str, float]:
+    """Shape factors of the two Jeffery references: Eq. 2.8's ``ae`` and the chain's."""
+    return {"eq_2_8": sf.lambda_cylinder(N * Nr), "chain": float(chain_shape_factor(Nr))}
+
+
+def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: list[str],
+                      variants: list[str], config: Mapping[str, Any]) -> xr.Dataset:
+    """``a_ij`` with standard errors for every (case, variant), and Jeffery's for each case.
+
+    Variables ``a`` (case, variant, time, component), ``a_se`` (same), ``a_jeffery``
+    (case, jeffery, time, component); ``n_fibres`` (case, variant).
+    """
+    first = ensembles[(variants[0], cases[0])]
+    t = first.time.values
+    Nr, N = int(config["ensembles"]["Nr"]), int(config["rod_chain"]["N"])
+    models = jeffery_models(Nr, N)
+    a = np.full((len(cases), len(variants), t.size, 6), np.nan)
+    se = np.full_like(a, np.nan)
+    aj = np.empty((len(cases), len(models), t.size, 6))
+    n_fib = np.zeros((len(cases), len(variants)), dtype=np.int64)
+    for i, case in enumerate(cases):
+        for j, v in enumerate(variants):
+            ds = ensembles[(v, case)]
+            m = orientation_moments(ds)
+            a[i, j], se[i, j] = component(m["a2"]), component(m["a2_se"])
+            n_fib[i, j] = ds.sizes["fibre"]
+        full = max((ensembles[(v, case)] for v in variants), key=lambda d: d.sizes["fibre"])
+        for k, lam in enumerate(models.values()):
+            aj[i, k] = component(jeffery_a2(full.p0.values, t, lam))
+    unit = {"units": "1"}
+    return xr.Dataset(
+        {"a": (("case", "variant", "time", "component"), a,
+               {"long_name": "orientation tensor a_ij of the rod chains (Eq. 3.3)", **unit}),
+         "a_se": (("case", "variant", "time", "component"), se,
+                  {"long_name": "Monte Carlo standard error of a_ij", **unit}),
+         "a_jeffery": (("case", "jeffery", "time", "component"), aj,
+                       {"long_name": "a_ij of Jeffery's fibres from the same directions",
+                        **unit}),
+         "n_fibres": (("case", "variant"), n_fib, {"long_name": "fibres averaged", **unit})},
+        coords={"case": ("case", cases, {"long_name": "stiffness label", **unit}),
+                "stiffness": ("case", [float(ensembles[(variants[0], c)].attrs["stiffness"])
+                                       for c in cases],
+                              {"long_name": "fibre stiffness E/(eta gamma_dot)", **unit}),
+                "variant": ("variant", variants, sf.VARIANT),
+                "jeffery": ("jeffery", list(models),
+                            {"long_name": "Jeffery shape factor: eq_2_8 (cylinder ae of "
+                                          "Eq. 2.8) or chain (1 - 1/Nr^2)", **unit}),
+                "lambda": ("jeffery", list(models.values()),
+                           {"long_name": "Jeffery shape factor", **unit}),
+                "time": ("time", t, sf.TIME),
+                "component": ("component", list(COMPONENTS),
+                              {"long_name": "tensor component ij", **unit})})
+
+
+def peaks(x: NDArray[np.float64], se: NDArray[np.float64] | None = None) -> NDArray[np.int64]:
+    """Indices of the maxima of ``x`` whose prominence exceeds the noise (module docstring)."""
+    floor = PEAK_FLOOR if se is None else max(PEAK_FLOOR, PEAK_PROMINENCE * float(np.max(se)))
+    return find_peaks(x, prominence=floor)[0]
+
+
+def flips(t: NDArray[np.float64], a11: NDArray[np.float64],
+          se: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    """Times of the flips: significant minima of ``a11`` (fibres leaving the flow axis)."""
+    return t[peaks(-a11, se)]
+
+
+def flip_period(t: NDArray[np.float64], a11: NDArray[np.float64],
+                se: NDArray[np.float64] | None = None, merge_within: float = 0.0) -> float:
+    """Mean spacing of the flips, i.e. the period of ``a_ij`` (NaN with fewer than two).
+
+    A flip less than ``merge_within`` after the previous one is the second dip of a double
+    flip and does not start a new period.
+    """
+    times = flips(t, a11, se)
+    starts = [x for k, x in enumerate(times) if k == 0 or x - times[k - 1] >= merge_within]
+    return float(np.mean(np.diff(starts))) if len(starts) >= 2 else float("nan")
+
+
+def window_mean(t: NDArray[np.float64], x: NDArray[np.float64], start: float) -> float:
+    """Mean of ``x`` over ``t >= start``."""
+    return float(np.mean(x[t >= start]))
+
+
+def draw_components(ax: Any, t: NDArray[np.float64], a: NDArray[np.float64],
+                    se: NDArray[np.float64] | None, names: tuple[str, ...], *,
+                    style: str = "-", label: str = "", alpha: float = 0.25) -> None:
+    """Curves of the chosen components with +-2 SE bands (a: time x component)."""
+    for k, name in enumerate(COMPONENTS):
+        if name not in names:
+            continue
+        color = f"C{k}"
+        ax.plot(t, a[:, k], style, color=color, lw=1.2,
+                label=f"a{name} {label}".strip())
+        if se is not None:
+            ax.fill_between(t, a[:, k] - 2 * se[:, k], a[:, k] + 2 * se[:, k], color=color,
+                            alpha=alpha, lw=0)

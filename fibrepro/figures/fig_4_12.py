@@ -1,0 +1,94 @@
+"""Thesis Fig. 4.12: mean waviness of the fibres of the processed-part ensemble.
+
+The mean over the fibres of the sine-fit waviness ``A/L`` (Eqs. 4.1-4.4) at every frame,
+with its standard error. The thesis (Sec. 4.4.3) ties the times of large mean waviness to
+the largest gap between the straight- and wavy-fibre moduli of Fig. 4.11 (checked there).
+Measured here: where the waviness peaks, and whether the fibres straighten again between
+flips (the thesis's curve rises and falls).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.single_fibre as sf
+from fibrepro.ensemble.design import case_id
+from fibrepro.ensemble.statistics import waviness_mean
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_4_12"
+SECTIONS = ("rod_chain", "ensembles", "processed_part")
+TITLE = "mean fibre waviness of the processed-part ensemble"
+
+#: "rises and falls": the mean waviness has at least two maxima whose prominence exceeds
+#: this many standard errors
+PROMINENCE_SE = 3.0
+
+
+def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
+    return ec.needed(config, [float(config["processed_part"]["stiffness"])])
+
+
+def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
+            ) -> xr.Dataset:
+    case = case_id(float(config["processed_part"]["stiffness"]))
+    variants = sf.variants(config)
+    t = ensembles[(variants[0], case)].time.values
+    mean = np.empty((len(variants), t.size))
+    se = np.empty_like(mean)
+    for i, v in enumerate(variants):
+        mean[i], se[i] = waviness_mean(ensembles[(v, case)])
+    ds = xr.Dataset(
+        {"mean_A_over_L": (("variant", "time"), mean,
+                           {"long_name": "mean waviness A/L over the fibres", "units": "1"}),
+         "mean_A_over_L_se": (("variant", "time"), se,
+                              {"long_name": "standard error of the mean A/L", "units": "1"})},
+        coords={"variant": ("variant", variants, sf.VARIANT), "time": ("time", t, sf.TIME)})
+    ds.attrs.update(provenance_attrs({s: config[s] for s in SECTIONS},
+                                     **ec.ensemble_settings(ensembles)),
+                    figure=NAME, title=TITLE,
+                    stiffness=float(config["processed_part"]["stiffness"]))
+    return ds
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    holds, text = {}, {}
+    for v in ds.variant.values:
+        w = ds.mean_A_over_L.sel(variant=v).values
+        se = ds.mean_A_over_L_se.sel(variant=v).values
+        k = ec.find_peaks(w, prominence=PROMINENCE_SE * float(np.max(se)))[0]
+        holds[v] = k.size >= 2
+        text[v] = (f"{k.size} significant maxima of the mean A/L, at t = "
+                   f"{', '.join(f'{float(ds.time[i]):g}' for i in k[:6])}; largest "
+                   f"{w.max():.4f} +- {se[int(np.argmax(w))]:.4f}")
+    return [Finding(claim="The mean waviness rises and falls as the fibres flip and "
+                          "straighten (Fig. 4.12, Sec. 4.4.3).",
+                    measured=sf.per_variant(text),
+                    criterion=f"at least two maxima of prominence above {PROMINENCE_SE:g} "
+                              "times the largest standard error",
+                    verdict=sf.over_variants(holds))]
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    import matplotlib.pyplot as plt
+
+    t = ds.time.values
+    fig, ax = plt.subplots(figsize=(7.5, 3.0))
+    for i, v in enumerate(ds.variant.values):
+        y = ds.mean_A_over_L.sel(variant=v).values
+        se = ds.mean_A_over_L_se.sel(variant=v).values
+        ax.plot(t, y, color=f"C{i}", lw=1.2, label=f"{v} variant")
+        ax.fill_between(t, y - 2 * se, y + 2 * se, color=f"C{i}", alpha=0.25, lw=0)
+    ax.set_xlabel("time [1/gamma_dot]")
+    ax.set_ylabel("mean A/L")
+    ax.set_title(f"E/(eta gamma_dot) = {ds.attrs['stiffness']:g} (bands +-2 SE)", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, paths)
+    plt.close(fig)

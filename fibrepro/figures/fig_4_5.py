@@ -1,0 +1,145 @@
+"""Thesis Fig. 4.5: orientation tensors of 1000-fibre ensembles of several stiffnesses.
+
+Initially isotropic ensembles of rod chains (``Nr = 30``, aspect ratio 30, ``Re = 0.1``)
+at ``E / (eta gamma_dot) = 2e5`` (the rigid fibre), ``1e4`` and ``5e3``, and Jeffery's
+fibres from the same directions. The thesis (Sec. 4.3) says
+
+* the rigid rod chains and Jeffery's fibres follow the same pattern, not overlapping
+  perfectly only because the sample is finite;
+* at ``1e4`` the orbits drift toward ``C = 0``: ``a33`` and ``a13`` fall toward 0, ``a22``
+  rises slowly (the fibres turn toward the vorticity axis x2);
+* at ``5e3`` they drift toward ``C = infinity``: ``a22`` falls toward 0 (the fibres leave
+  the vorticity axis for the shear plane).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.single_fibre as sf
+from fibrepro.ensemble.design import case_id
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_4_5"
+SECTIONS = ("rod_chain", "ensembles", "fig_4_5")
+TITLE = "orientation tensors of ensembles of several stiffnesses"
+
+#: "the same pattern": largest |a_ij(rod chain) - a_ij(Jeffery)| over the run below this
+SAME_TOL = 0.1
+#: a drift toward C = 0 / infinity: over the last DRIFT_WINDOW flow units the mean of the
+#: component that must fall (a33 / a22) below DRIFT_FRACTION of Jeffery's, by 3 SE
+DRIFT_FRACTION, DRIFT_WINDOW = 0.5, 50.0
+#: the thesis's reading (Sec. 4.3): stiffness -> drift
+THESIS_DRIFT = {1.0e4: "C = 0", 5.0e3: "C = infinity"}
+
+
+def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
+    return ec.needed(config, [float(s) for s in config["fig_4_5"]["stiffness"]])
+
+
+def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
+            ) -> xr.Dataset:
+    cases = [case_id(float(s)) for s in config["fig_4_5"]["stiffness"]]
+    ds = ec.orientation_block(ensembles, cases, sf.variants(config), config)
+    sections = {s: config[s] for s in SECTIONS}
+    ds.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles)),
+                    figure=NAME, title=TITLE, Nr=int(config["ensembles"]["Nr"]),
+                    n_sample=int(config["ensembles"]["n_fibres"]),
+                    seed=int(config["ensembles"]["seed"]))
+    return ds
+
+
+def _drift(t: np.ndarray, a: np.ndarray, se: np.ndarray, jef: np.ndarray
+           ) -> tuple[str, str]:
+    """Direction of the drift from the last window: which of a22, a33 fell against Jeffery."""
+    start = t[-1] - DRIFT_WINDOW
+    out = []
+    for k, name in ((1, "a22"), (2, "a33")):
+        x, e, j = (ec.window_mean(t, y[:, k], start) for y in (a, se, jef))
+        fell = x < DRIFT_FRACTION * j and x < j - 3 * e
+        out.append((fell, f"{name} {x:.3f} +- {e:.3f} (Jeffery {j:.3f})"))
+    (a22_fell, a22_text), (a33_fell, a33_text) = out
+    drift = ("C = infinity" if a22_fell and not a33_fell else
+             "C = 0" if a33_fell and not a22_fell else
+             "both" if a22_fell else "none")
+    return drift, f"over t >= {start:g}: {a22_text}, {a33_text}: drift {drift}"
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    t = ds.time.values
+    out = []
+    rigid = ds.stiffness.values.max()
+    r = ds.sel(case=ds.case.values[int(np.argmax(ds.stiffness.values))])
+    same, text = {}, {}
+    for v in ds.variant.values:
+        gaps = {m: float(np.nanmax(np.abs(r.a.sel(variant=v).values -
+                                          r.a_jeffery.sel(jeffery=m).values)))
+                for m in r.jeffery.values}
+        same[v] = gaps["eq_2_8"] < SAME_TOL
+        text[v] = (f"max |a_ij - a_ij(Jeffery)| = {gaps['eq_2_8']:.3f} with Eq. 2.8's ae, "
+                   f"{gaps['chain']:.3f} with the chain's lambda ({int(r.n_fibres.sel(variant=v))} "
+                   "fibres, the same directions)")
+    out.append(Finding(
+        claim=f"The rigid rod chains (E/(eta gamma_dot) = {rigid:g}) and Jeffery's fibres "
+              "follow the same pattern, apart from finite-sample noise (Sec. 4.3).",
+        measured=sf.per_variant(text),
+        criterion=f"largest difference in any a_ij below {SAME_TOL:g} against the thesis's "
+                  "Jeffery curve (Eq. 2.8's ae); both use the same fibres, so the difference "
+                  "is not sampling noise",
+        verdict=sf.over_variants(same)))
+    for case in ds.case.values:
+        c = ds.sel(case=case)
+        stiffness = float(c.stiffness)
+        if stiffness not in THESIS_DRIFT:
+            continue
+        holds, text = {}, {}
+        for v in ds.variant.values:
+            drift, text[v] = _drift(t, c.a.sel(variant=v).values, c.a_se.sel(variant=v).values,
+                                    c.a_jeffery.sel(jeffery="chain").values)
+            holds[v] = drift == THESIS_DRIFT[stiffness]
+        out.append(Finding(
+            claim=f"At E/(eta gamma_dot) = {stiffness:g} the orbits drift toward "
+                  f"{THESIS_DRIFT[stiffness]} (Sec. 4.3).",
+            measured=sf.per_variant(text),
+            criterion=f"C = 0: a33 and not a22 below {DRIFT_FRACTION:g} x Jeffery's (chain "
+                      f"lambda) over the last {DRIFT_WINDOW:g} flow units and by 3 SE; "
+                      "C = infinity: a22 and not a33",
+            verdict=sf.over_variants(holds)))
+    return out
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    import matplotlib.pyplot as plt
+
+    t = ds.time.values
+    variants = list(ds.variant.values)
+    shown = ("11", "22", "33", "13")
+    n = ds.sizes["case"] + 1
+    fig, axes = plt.subplots(n, len(variants), figsize=(5.0 * len(variants), 2.6 * n),
+                             sharex=True, sharey=True, squeeze=False)
+    for j, v in enumerate(variants):
+        ax = axes[0, j]
+        ec.draw_components(ax, t, ds.a_jeffery.isel(case=0).sel(jeffery="eq_2_8").values,
+                           None, shown, label="Jeffery")
+        ax.set_title(f"Jeffery (Eq. 2.8's ae); column: {v} variant", fontsize=9)
+        for i, case in enumerate(ds.case.values, start=1):
+            c = ds.sel(case=case)
+            ec.draw_components(axes[i, j], t, c.a.sel(variant=v).values,
+                               c.a_se.sel(variant=v).values, shown)
+            axes[i, j].set_title(f"{v}: E/(eta gamma_dot) = {float(c.stiffness):g}, "
+                                 f"{int(c.n_fibres.sel(variant=v))} fibres", fontsize=9)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("a_ij")
+    for ax in axes[-1]:
+        ax.set_xlabel("time [1/gamma_dot]")
+    axes[0, 0].set_ylim(-0.4, 1.0)
+    axes[0, 0].legend(ncol=4, fontsize=7, loc="upper right")
+    fig.tight_layout()
+    save(fig, paths)
+    plt.close(fig)
