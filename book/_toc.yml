@@ -11,10 +11,18 @@ parts:
       - file: fig_4_3
       - file: fig_4_4
       - file: fig_period_vs_stiffness
-  - caption: Micromechanics
+  - caption: Ensembles
+    chapters:
+      - file: ensembles
+      - file: fig_3_5
+      - file: fig_4_5
+  - caption: Micromechanics and the processed part
     chapters:
       - file: fig_4_7
       - file: fig_4_8
+      - file: fig_4_10
+      - file: fig_4_11
+      - file: fig_4_12
   - caption: Reference
     chapters:
       - file: claims

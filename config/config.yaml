@@ -187,7 +187,7 @@ ensembles:
   seed: 20061               # seed of the initial directions (numpy PCG64)
   sampler: exact            # exact: theta = arccos(1 - 2u), phi = 2 pi v; accept_reject: Sec. 4.4.2's grid
   mirror_pairs: true        # fibres n/2.. are the mirror images (x2 -> -x2) of the first n/2
-  shard_size: 50            # simulated fibres per shard (one job)
+  shard_size: 100           # simulated fibres per shard (one job)
   t_end: 400.0              # simulated time [1/gamma_dot]
   save_interval: 1.0        # time between saved frames [1/gamma_dot]
   cases:                    # one ensemble per stiffness
@@ -205,7 +205,7 @@ ensembles:
     seed: "chosen: any fixed seed; the listing seeds from the clock, so its samples cannot be regenerated"
     sampler: "chosen: the exact isotropic sampler; the thesis's accept-reject grid (Sec. 4.4.2) biases a11 by +1/(3 N_phi) (errata)"
     mirror_pairs: "chosen: exact variance reduction for simple shear; the corrected variant simulates only the first half and mirrors it, the thesis variant (not mirror symmetric) simulates every fibre of the same sample"
-    shard_size: "chosen: a shard takes about 10-40 s, so two cores stay busy and a cluster gets many jobs"
+    shard_size: "chosen: a shard takes 15-150 s on one core, long against the 2-3 s start of a job, and 57 shards keep two cores (or a cluster) busy"
     t_end: "chosen: the thesis gives no span; three Jeffery periods (127) and 1.5 rigid-chain periods (267), long enough for the drift of Sec. 4.3"
     save_interval: "chosen: resolves the flips (about 10 flow units); not a model parameter"
     cases.stiffness: "stated: Fig. 3.5 (2e3), Sec. 4.3 and Fig. 4.5 (2e5 rigid, 1e4, 5e3)"

@@ -1,0 +1,111 @@
+"""Time the ensemble part of the DAG from scratch; not a test.
+
+Runs ``snakemake --cores N <targets>`` in an empty working directory (the repository's
+Snakefile, ``config/config.yaml`` plus any ``--configfile``), and reports
+
+* the wall time of the whole build;
+* per (variant, stiffness): shards, fibres, the summed run time of its shards (from the
+  line each shard logs) and fibre-steps per second of the explicit scheme (``t_end / dt``
+  steps per fibre at the step each fibre used);
+* the parallel efficiency: the summed shard times over ``N x`` the wall time (job start-up,
+  merging and the figures count as lost time);
+* the peak resident memory of any one job (``getrusage`` of the children) and the size of
+  the artifacts.
+
+Writes a markdown summary to ``--markdown``. Usage:
+``python -m benchmarks.ensemble_build [--cores 2] [--configfile config/ci.yaml]
+[--targets ensembles fig_3_5 ...] [--markdown benchmarks/results/ensemble_build.md]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import re
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from benchmarks.machine import cpu_model
+
+ROOT = Path(__file__).resolve().parent.parent
+SHARD_LINE = re.compile(r"fibrepro: (\w+) (\S+) shard (\d+): (\d+) fibres in ([0-9.]+) s")
+TARGETS = ["ensembles", "fig_3_5", "fig_4_5", "fig_4_10", "fig_4_11", "fig_4_12"]
+
+
+def _size(path: Path) -> int:
+    return sum(p.stat().st_size for p in path.rglob("*") if p.is_file())
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--configfile", type=Path, nargs="*", default=[])
+    ap.add_argument("--targets", nargs="+", default=TARGETS)
+    ap.add_argument("--workdir", type=Path)
+    ap.add_argument("--markdown", type=Path)
+    args = ap.parse_args()
+    workdir = args.workdir or Path(tempfile.mkdtemp(prefix="fibrepro_ensemble_build_"))
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(workdir),
+           "--cores", str(args.cores), *args.targets]
+    if args.configfile:
+        cmd += ["--configfile", *map(str, (p.resolve() for p in args.configfile))]
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    start = time.perf_counter()
+    run = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=workdir)
+    wall = time.perf_counter() - start
+    if run.returncode:
+        sys.exit(run.stderr[-4000:])
+    peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    shards: dict[tuple[str, str], list[tuple[int, float]]] = defaultdict(list)
+    for variant, case, _, n, seconds in SHARD_LINE.findall(run.stdout + run.stderr):
+        shards[(variant, case)].append((int(n), float(seconds)))
+    ens = workdir / "results" / "ensembles"
+    rows, busy = [], 0.0
+    for (variant, case), items in sorted(shards.items()):
+        seconds = sum(s for _, s in items)
+        busy += seconds
+        merged = xr.open_dataset(ens / variant / f"{case}.nc")
+        simulated = int(merged.simulated.sum())
+        t_end = float(merged.time[-1])
+        rate = ""
+        if "dt" in merged:
+            steps = float(np.sum(t_end / merged.dt.values[merged.simulated.values]))
+            rate = f"{steps / seconds:.3g}"
+        elif "n_steps" in merged:
+            rate = (f"Radau: {float(merged.n_steps[merged.simulated].mean()):.0f} steps, "
+                    f"{float(merged.total_rhs[merged.simulated].mean()):.0f} rhs per fibre")
+        merged.close()
+        rows.append((variant, case, len(items), simulated, seconds, seconds / simulated, rate))
+    efficiency = busy / (args.cores * wall)
+    lines = [
+        f"Measured {datetime.date.today()} with `python -m benchmarks.ensemble_build` on "
+        f"{cpu_model()} ({os.cpu_count()} cores), `snakemake --cores {args.cores} "
+        f"{' '.join(args.targets)}` from an empty results folder"
+        + (f" with `--configfile {' '.join(map(str, args.configfile))}`"
+           if args.configfile else " (config/config.yaml)") + ".", "",
+        f"Wall time **{wall / 60:.1f} min** ({wall:.0f} s); shards busy {busy:.0f} core-s: "
+        f"parallel efficiency {efficiency:.0%} of {args.cores} cores; peak memory of one job "
+        f"{peak_mb:.0f} MB; ensemble artifacts {_size(ens) / 1e6:.1f} MB.", "",
+        "| variant | stiffness | shards | simulated fibres | shard time, s | s per fibre "
+        "| explicit fibre-steps/s |", "|---|---|---|---|---|---|---|"]
+    for variant, case, n, fibres, seconds, per, rate in rows:
+        lines.append(f"| {variant} | {case} | {n} | {fibres} | {seconds:.0f} | {per:.3f} | "
+                     f"{rate} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if args.markdown:
+        args.markdown.write_text(text, encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
