@@ -47,8 +47,15 @@ def read_dataset(path: str | Path, variables: tuple[str, ...] = ()) -> xr.Datase
     """Load an artifact fully into memory, checking that it is complete.
 
     Raises :class:`ArtifactError` naming the file when it is missing, not netCDF, truncated,
-    lacks provenance or lacks one of ``variables``; the message says how to regenerate it.
+    lacks provenance (an attribute of ``REQUIRED_ATTRS`` absent or empty) or lacks one of
+    ``variables``; the message says how to regenerate it. ``TypeError`` for a ``path`` that
+    is not a path or ``variables`` given as a single string.
     """
+    if not isinstance(path, str | os.PathLike):
+        raise TypeError(f"path must be a str or os.PathLike, got {type(path).__name__}")
+    if isinstance(variables, str):
+        raise TypeError(f"variables must be a tuple of variable names, not the str "
+                        f"{variables!r}")
     path = Path(path)
     hint = "delete it and rerun snakemake to regenerate it"
     if not path.exists():
@@ -58,7 +65,7 @@ def read_dataset(path: str | Path, variables: tuple[str, ...] = ()) -> xr.Datase
             ds = ds.load()
     except Exception as err:  # netCDF4/HDF5 raise several unrelated types for damaged files
         raise ArtifactError(f"artifact {path} is corrupt or truncated ({err}); {hint}") from err
-    missing = [a for a in REQUIRED_ATTRS if a not in ds.attrs]
+    missing = [a for a in REQUIRED_ATTRS if not str(ds.attrs.get(a, "")).strip()]
     if missing:
         raise ArtifactError(f"artifact {path} lacks provenance {missing}; {hint}")
     absent = [v for v in variables if v not in ds.variables]

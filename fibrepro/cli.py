@@ -50,12 +50,17 @@ def main(argv: list[str] | None = None) -> int:
             if bad:
                 raise ValueError(f"out: unsupported image suffix in {bad} (accepted: .png, "
                                  ".svg, .pdf)")
-            figure_module(args.figure).render(read_dataset(args.artifact), args.out)
+            ds = read_dataset(args.artifact)
+            try:
+                figure_module(args.figure).render(ds, args.out)
+            except KeyError as err:  # xarray's lookup of a variable the artifact lacks
+                raise ArtifactError(f"artifact {args.artifact} is not a {args.figure} "
+                                    f"artifact: {err.args[0] if err.args else err}") from err
         elif args.command == "stage-book":
             from fibrepro.book import stage_book
 
             stage_book(args.book, args.results, args.out)
-    except (ConfigError, ArtifactError, ValueError) as err:
+    except (ConfigError, ArtifactError, ValueError, OSError) as err:
         print(f"fibrepro {args.command}: error: {err}", file=sys.stderr)
         return 2
     return 0

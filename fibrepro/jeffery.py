@@ -59,9 +59,20 @@ def _scalar_or_array(x: NDArray[np.float64]) -> float | NDArray[np.float64]:
     return float(x) if x.ndim == 0 else x
 
 
+def _real_array(x: ArrayLike, name: str) -> NDArray[np.float64]:
+    """``x`` as a float array; ValueError naming ``name`` for bools and non-numbers."""
+    try:
+        a = np.asarray(x)
+        if a.dtype == np.bool_:
+            raise TypeError("a bool is not a number here")
+        return np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be real number(s), got {x!r} ({error})") from None
+
+
 def _directions(p: ArrayLike, name: str = "p") -> NDArray[np.float64]:
     """Return ``p`` (shape (..., 3)) normalised; reject non-finite or zero vectors."""
-    p = np.asarray(p, dtype=float)
+    p = _real_array(p, f"direction vector(s) {name}")
     if p.ndim == 0 or p.shape[-1] != 3:
         raise ValueError(f"direction vector(s) {name} must have shape (..., 3), got {p.shape}")
     if not np.all(np.isfinite(p)):
@@ -73,14 +84,14 @@ def _directions(p: ArrayLike, name: str = "p") -> NDArray[np.float64]:
 
 
 def _shape_factor_value(lam: float) -> float:
-    lam_f = float(lam)
+    lam_f = float(_real_array(lam, "shape factor lam"))
     if not (np.isfinite(lam_f) and -1.0 <= lam_f <= 1.0):
         raise ValueError(f"shape factor lam must be finite and in [-1, 1], got {lam!r}")
     return lam_f
 
 
 def _positive(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    x = np.asarray(x, dtype=float)
+    x = _real_array(x, name)
     if not np.all(np.isfinite(x)) or np.any(x <= 0.0):
         raise ValueError(f"{name} must be finite and > 0, got {x}")
     return x
@@ -115,7 +126,7 @@ def effective_aspect_ratio(ar: ArrayLike) -> float | NDArray[np.float64]:
     ar : array_like
         Cylinder aspect ratio (length / diameter); finite and > 1.
     """
-    ar = np.asarray(ar, dtype=float)
+    ar = _real_array(ar, "aspect ratio ar")
     if not np.all(np.isfinite(ar)) or np.any(ar <= 1.0):
         raise ValueError(
             "aspect ratio ar must be finite and > 1 for the Cox effective aspect ratio "
@@ -153,6 +164,7 @@ def jeffery_rate(p: ArrayLike, kappa: ArrayLike, lam: float) -> NDArray[np.float
     ndarray, shape (..., 3)
     """
     p_hat = _directions(p)
+    kappa = _real_array(kappa, "velocity gradient kappa")
     return _rate(p_hat, vorticity_tensor(kappa), rate_of_strain(kappa),
                  _shape_factor_value(lam))
 
@@ -186,7 +198,8 @@ def exact_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike,
     p_hat = _directions(p0, "p0")
     if p_hat.ndim > 2:
         raise ValueError(f"p0 must have shape (3,) or (n, 3), got {p_hat.shape}")
-    t_arr = np.asarray(t, dtype=float)
+    t_arr = _real_array(t, "times t")
+    kappa = _real_array(kappa, "velocity gradient kappa")
     if t_arr.ndim > 1:
         raise ValueError(f"times t must be a scalar or 1-D, got shape {t_arr.shape}")
     if not np.all(np.isfinite(t_arr)):
@@ -223,7 +236,7 @@ def integrate_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: fl
     lam : float
         Shape factor in [-1, 1].
     rtol, atol : float
-        Tolerances passed to :func:`scipy.integrate.solve_ivp`.
+        Tolerances passed to :func:`scipy.integrate.solve_ivp`; finite and > 0.
     method : str
         Integrator passed to :func:`scipy.integrate.solve_ivp`.
 
@@ -234,7 +247,11 @@ def integrate_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: fl
     p_hat = _directions(p0, "p0")
     if p_hat.ndim > 2:
         raise ValueError(f"p0 must have shape (3,) or (n, 3), got {p_hat.shape}")
-    t_arr = np.asarray(t, dtype=float)
+    t_arr = _real_array(t, "times t")
+    kappa = _real_array(kappa, "velocity gradient kappa")
+    for name, tol in (("rtol", rtol), ("atol", atol)):
+        if not 0.0 < float(_real_array(tol, name)) < np.inf:
+            raise ValueError(f"{name} must be finite and > 0, got {tol!r}")
     tt = t_arr.reshape(-1)
     if t_arr.ndim > 1 or not np.all(np.isfinite(tt)) or np.any(tt < 0.0) or np.any(
             np.diff(tt) < 0.0):
@@ -345,8 +362,8 @@ def unit_vector(theta: ArrayLike, phi: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape ``broadcast(theta, phi).shape + (3,)``
     """
-    theta = np.asarray(theta, dtype=float)
-    phi = np.asarray(phi, dtype=float)
+    theta = _real_array(theta, "angle theta")
+    phi = _real_array(phi, "angle phi")
     if not (np.all(np.isfinite(theta)) and np.all(np.isfinite(phi))):
         raise ValueError("angles theta and phi must be finite")
     s = np.sin(theta)

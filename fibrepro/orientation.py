@@ -45,7 +45,11 @@ UNIT_TOLERANCE = 1e-8
 
 def _directions(p: ArrayLike, name: str = "p") -> NDArray[np.float64]:
     """Check a sample of unit vectors of shape (..., n, 3) with n >= 1."""
-    x = np.asarray(p, dtype=float)
+    try:
+        x = np.asarray(p, dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be an array of unit vectors, got {p!r} ({error})"
+                         ) from None
     if x.ndim < 2 or x.shape[-1] != 3:
         raise ValueError(f"{name} must have shape (..., n, 3), got {x.shape}")
     if x.shape[-2] == 0:
@@ -60,7 +64,11 @@ def _directions(p: ArrayLike, name: str = "p") -> NDArray[np.float64]:
 
 
 def _weights(weights: ArrayLike, shape: tuple[int, ...]) -> NDArray[np.float64]:
-    w = np.asarray(weights, dtype=float)
+    try:
+        w = np.asarray(weights, dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"weights must be non-negative numbers, got {weights!r} ({error})"
+                         ) from None
     try:
         w = np.broadcast_to(w, shape)
     except ValueError:
@@ -76,6 +84,8 @@ def _weights(weights: ArrayLike, shape: tuple[int, ...]) -> NDArray[np.float64]:
 
 
 def _check_pairing(paired: bool, weights: ArrayLike | None) -> None:
+    if not isinstance(paired, bool | np.bool_):
+        raise ValueError(f"paired must be a bool, got {paired!r}")
     if paired and weights is not None:
         raise ValueError("weights cannot be combined with paired=True")
 
@@ -197,5 +207,6 @@ def standard_error2(p: ArrayLike, paired: bool = False) -> NDArray[np.float64]:
         Symmetric, non-negative.
     """
     x = _directions(p)
+    _check_pairing(paired, None)
     f = x[..., :, None] * x[..., None, :]
     return _standard_error(f, axis=-3, paired=paired)

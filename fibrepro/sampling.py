@@ -102,7 +102,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fibrepro.jeffery import unit_vector
+from fibrepro.jeffery import _real_array, unit_vector
 
 __all__ = [
     "MIRROR",
@@ -172,7 +172,12 @@ def _density_on_grid(distribution: Density | None, theta: NDArray[np.float64],
     psi_fn = isotropic_density if distribution is None else distribution
     if not callable(psi_fn):
         raise ValueError("distribution must be a callable psi(theta, phi) or None")
-    psi = np.asarray(psi_fn(theta, phi), dtype=float)
+    value = psi_fn(theta, phi)
+    try:
+        psi = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"distribution(theta, phi) must return numbers, got {value!r} "
+                         f"({error})") from None
     try:
         psi = np.broadcast_to(psi, theta.shape)
     except ValueError:
@@ -241,7 +246,7 @@ def accept_reject_orientations(
     if normalisation == "listing":
         accepted = draws * psi_max / draws.mean() <= target
     elif normalisation == "text":
-        if not (np.isfinite(epsilon) and epsilon > 0.0):
+        if not (np.isfinite(_real_array(epsilon, "epsilon")) and epsilon > 0.0):
             raise ValueError(f"epsilon must be finite and > 0, got {epsilon!r}")
         accepted = psi_max * (1.0 + epsilon) * draws < target
     else:
@@ -293,7 +298,7 @@ def choose_fibres(
     Parameters
     ----------
     theta, phi : array_like, shape (k,)
-        Accepted angles (:func:`accept_reject_orientations`).
+        Accepted angles (:func:`accept_reject_orientations`); finite.
     n_fibres : int
         Ensemble size, ``1 <= n_fibres <= k``.
     rng : numpy.random.Generator
@@ -303,11 +308,13 @@ def choose_fibres(
     theta, phi : ndarray, shape (n_fibres,)
     """
     rng = _check_rng(rng)
-    th = np.asarray(theta, dtype=float)
-    ph = np.asarray(phi, dtype=float)
+    th = _real_array(theta, "theta")
+    ph = _real_array(phi, "phi")
     if th.ndim != 1 or th.shape != ph.shape:
         raise ValueError(f"theta and phi must be 1-D of one length, got {th.shape} and "
                          f"{ph.shape}")
+    if not (np.all(np.isfinite(th)) and np.all(np.isfinite(ph))):
+        raise ValueError("angles theta and phi must be finite")
     n_fibres = _positive_int(n_fibres, "n_fibres")
     if n_fibres > th.size:
         raise ValueError(f"n_fibres = {n_fibres} exceeds the {th.size} accepted nodes")
@@ -340,7 +347,7 @@ def isotropic_orientations(n: int, rng: np.random.Generator) -> NDArray[np.float
 
 
 def _vectors(v: ArrayLike, name: str) -> NDArray[np.float64]:
-    x = np.asarray(v, dtype=float)
+    x = _real_array(v, name)
     if x.ndim == 0 or x.shape[-1] != 3:
         raise ValueError(f"{name} must have shape (..., 3), got {x.shape}")
     if not np.all(np.isfinite(x)):
@@ -410,7 +417,13 @@ def mirror_angles(
     -------
     theta, phi, beta : ndarray
     """
-    th, ph, be = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (theta, phi, beta)))
+    angles = [_real_array(x, name) for x, name in ((theta, "theta"), (phi, "phi"),
+                                                   (beta, "beta"))]
+    try:
+        th, ph, be = np.broadcast_arrays(*angles)
+    except ValueError:
+        raise ValueError("angles theta, phi and beta must broadcast together, got shapes "
+                         f"{[a.shape for a in angles]}") from None
     if not (np.all(np.isfinite(th)) and np.all(np.isfinite(ph)) and np.all(np.isfinite(be))):
         raise ValueError("angles theta, phi and beta must be finite")
     if not wrap:

@@ -84,7 +84,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fibrepro.jeffery import spherical_angles
+from fibrepro.jeffery import _real_array, spherical_angles
 
 __all__ = [
     "LocalCoordinates",
@@ -118,6 +118,8 @@ _TWO_PI = 2.0 * np.pi
 
 def _half_length(N: float) -> float:
     try:
+        if isinstance(N, bool | np.bool_):
+            raise TypeError("a bool is not a number here")
         n = float(N)
     except (TypeError, ValueError):
         raise ValueError(f"N (rod half-length) must be a finite number > 0, got {N!r}") from None
@@ -127,7 +129,7 @@ def _half_length(N: float) -> float:
 
 
 def _rod_array(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    a = np.asarray(x, dtype=float)
+    a = _real_array(x, name)
     if a.ndim < 2 or a.shape[-1] != 3 or a.shape[-2] < 1:
         raise ValueError(f"{name} must have shape (..., Nr, 3) with Nr >= 1, got {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -279,7 +281,7 @@ def angles_from_direction(p: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np
 
 
 def _angle(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    a = np.asarray(x, dtype=float)
+    a = _real_array(x, f"angle {name}")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"angle {name} must be finite")
     return a
@@ -309,8 +311,12 @@ def rotation_matrix(theta: ArrayLike, phi: ArrayLike, beta: ArrayLike) -> NDArra
     -------
     ndarray, shape ``broadcast(theta, phi, beta).shape + (3, 3)``
     """
-    th, ph, be = np.broadcast_arrays(_angle(theta, "theta"), _angle(phi, "phi"),
-                                     _angle(beta, "beta"))
+    angles = (_angle(theta, "theta"), _angle(phi, "phi"), _angle(beta, "beta"))
+    try:
+        th, ph, be = np.broadcast_arrays(*angles)
+    except ValueError:
+        raise ValueError("angles theta, phi and beta must broadcast together, got shapes "
+                         f"{[a.shape for a in angles]}") from None
     st, ct = np.sin(th), np.cos(th)
     sp, cp = np.sin(ph), np.cos(ph)
     sb, cb = np.sin(be), np.cos(be)
@@ -417,12 +423,15 @@ def fit_sine(
     points : {"joints", "centres"}
         Which points are fitted (:func:`local_coordinates`); ``"joints"`` is the listing.
     straight_tol : float
-        ``A/L`` at or below which the fibre has no plane (``beta = 0``).
+        ``A/L`` at or below which the fibre has no plane (``beta = 0``); finite, >= 0.
 
     Returns
     -------
     SineFit
     """
+    tol = _real_array(straight_tol, "straight_tol")
+    if tol.ndim != 0 or not (np.isfinite(tol) and tol >= 0.0):
+        raise ValueError(f"straight_tol must be a finite number >= 0, got {straight_tol!r}")
     loc = local_coordinates(r, p, N, points=points)
     s = np.sin(_TWO_PI * loc.x / loc.length[..., None])
     sum_s2 = np.sum(s * s, axis=-1)
@@ -538,16 +547,18 @@ def listing_beta(direction: ArrayLike, u: ArrayLike) -> NDArray[np.float64]:
     Parameters
     ----------
     direction : array_like, shape (..., 3)
-        Unit end-to-end vector(s) (normalised before use).
+        Unit end-to-end vector(s) (non-zero, normalised before use).
     u : array_like, shape (..., 3)
-        Body-fixed vector of the last rod, ``u_Nr`` (normalised before use).
+        Body-fixed vector of the last rod, ``u_Nr`` (non-zero, normalised before use).
     """
-    e = np.asarray(direction, dtype=float)
-    u_a = np.asarray(u, dtype=float)
+    e = _real_array(direction, "direction")
+    u_a = _real_array(u, "u")
     if e.shape[-1:] != (3,) or u_a.shape[-1:] != (3,):
         raise ValueError(f"direction and u must have shape (..., 3), got {e.shape}, {u_a.shape}")
     if not (np.all(np.isfinite(e)) and np.all(np.isfinite(u_a))):
         raise ValueError("direction and u must be finite")
+    if np.any(np.linalg.norm(e, axis=-1) == 0.0) or np.any(np.linalg.norm(u_a, axis=-1) == 0.0):
+        raise ValueError("direction and u must be non-zero vectors (they are normalised)")
     e = e / np.linalg.norm(e, axis=-1, keepdims=True)
     u_a = u_a / np.linalg.norm(u_a, axis=-1, keepdims=True)
     plane_normal = np.cross(e, np.array([0.0, 0.0, 1.0]))

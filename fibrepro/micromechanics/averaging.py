@@ -70,7 +70,13 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .voigt import mandel_rotation, mandel_to_voigt, tensor_to_voigt, voigt_to_mandel
+from .voigt import (
+    _real_array,
+    mandel_rotation,
+    mandel_to_voigt,
+    tensor_to_voigt,
+    voigt_to_mandel,
+)
 
 __all__ = [
     "EngineeringConstants",
@@ -136,7 +142,7 @@ class EngineeringConstants:
 
 
 def _finite_array(x: ArrayLike, name: str, tail: tuple[int, ...]) -> NDArray[np.float64]:
-    a = np.asarray(x, dtype=float)
+    a = _real_array(x, name)
     if a.shape[a.ndim - len(tail):] != tail or a.ndim < len(tail):
         raise ValueError(f"{name} must have trailing shape {tail}, got {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -207,7 +213,8 @@ def sample_mean_stiffness(
     Parameters
     ----------
     C_local : array_like, shape (6, 6) or broadcastable to (..., n, 6, 6)
-        Voigt stiffness of each aggregate in its material axes (Eq. 4.14), e.g.
+        Symmetric, positive definite Voigt stiffness of each aggregate in its material
+        axes (Eq. 4.14), e.g.
         :func:`fibrepro.micromechanics.wavy_stiffness` of each fibre's ``A/L``; one
         ``(6, 6)`` is shared by all aggregates (straight fibres).
     Q : array_like, shape (..., n, 3, 3)
@@ -225,7 +232,14 @@ def sample_mean_stiffness(
         ``mean`` and ``standard_error`` of shape ``(..., 6, 6)`` (Voigt).
     """
     c = _symmetric_stiffness(C_local, "C_local")
+    try:
+        np.linalg.cholesky(c)  # batched; cheaper than eigenvalues
+    except np.linalg.LinAlgError:
+        raise ValueError("C_local must be positive definite (the stiffness of a stable solid)"
+                         ) from None
     q = _rotations(Q)
+    if not isinstance(paired, bool | np.bool_):
+        raise ValueError(f"paired must be a bool, got {paired!r}")
     shared = c.ndim == 2
     try:
         lead = q.shape[:-2] if shared else np.broadcast_shapes(q.shape[:-2], c.shape[:-2])
@@ -347,7 +361,8 @@ def advani_tucker_stiffness(
     a2 : array_like, shape (..., 3, 3)
         Second-order orientation tensor (symmetric, unit trace).
     a4 : array_like, shape (..., 3, 3, 3, 3)
-        Fourth-order orientation tensor (from the sample, or a closure).
+        Fourth-order orientation tensor (from the sample, or a closure) with
+        ``a4_ijkk = a2_ij`` (to 1e-8).
     coefficients : {"advani_tucker", "thesis_text"}
         Which ``b_i`` (:func:`advani_tucker_coefficients`).
 
@@ -364,6 +379,10 @@ def advani_tucker_stiffness(
         raise ValueError("a2 must be symmetric")
     if np.any(np.abs(np.trace(A2, axis1=-2, axis2=-1) - 1.0) > 1e-8):
         raise ValueError("a2 must have unit trace")
+    contraction = np.abs(np.trace(A4, axis1=-2, axis2=-1) - A2).max(initial=0.0)
+    if contraction > 1e-8:
+        raise ValueError("a4 must be consistent with a2: a4_ijkk = a2_ij (max deviation "
+                         f"{contraction:.3g} > 1e-8)")
     d = np.eye(3)
     term2 = (np.einsum("...ij,kl->...ijkl", A2, d) + np.einsum("ij,...kl->...ijkl", d, A2))
     term3 = (np.einsum("...ik,jl->...ijkl", A2, d) + np.einsum("...il,jk->...ijkl", A2, d)

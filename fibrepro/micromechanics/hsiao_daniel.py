@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .voigt import _real_array
+
 
 @dataclass(frozen=True)
 class WavinessIntegrals:
@@ -69,7 +71,7 @@ class WavyConstants:
 
 def waviness_from_amplitude(A_over_L: ArrayLike) -> NDArray[np.float64]:
     """Fibre waviness ``alpha = 2 pi A / L`` (thesis Eq. 4.2), validating ``A / L``."""
-    r = np.asarray(A_over_L, dtype=float)
+    r = _real_array(A_over_L, "waviness amplitude ratio A_over_L")
     if not np.all(np.isfinite(r)) or np.any(r < 0.0):
         raise ValueError(f"waviness amplitude ratio A_over_L must be finite and >= 0, got {r}")
     return 2.0 * np.pi * r
@@ -86,7 +88,7 @@ def waviness_integrals(alpha: ArrayLike) -> WavinessIntegrals:
     alpha : array_like
         Waviness ``2 pi A / L >= 0``.
     """
-    a = np.asarray(alpha, dtype=float)
+    a = _real_array(alpha, "waviness alpha")
     if not np.all(np.isfinite(a)) or np.any(a < 0.0):
         raise ValueError(f"waviness alpha must be finite and >= 0, got {a}")
     a2 = a * a
@@ -104,13 +106,16 @@ def waviness_integrals(alpha: ArrayLike) -> WavinessIntegrals:
 def check_transversely_isotropic(S_lamina: ArrayLike, rtol: float = 1e-8) -> NDArray[np.float64]:
     """Return ``S_lamina`` as an array after checking its transverse isotropy about slot 1.
 
-    Raises ``ValueError`` unless the trailing shape is (6, 6), the matrix is symmetric,
-    ``S13 = S12``, ``S33 = S22``, ``S55 = S66``, ``S44 = 2 (S22 - S23)`` and every other
-    off-diagonal entry vanishes (relative to ``max |S|``, within ``rtol``).
+    Raises ``ValueError`` unless the trailing shape is (6, 6), the entries are finite, the
+    matrix is symmetric, ``S13 = S12``, ``S33 = S22``, ``S55 = S66``,
+    ``S44 = 2 (S22 - S23)``, every other off-diagonal entry vanishes (relative to
+    ``max |S|``, within ``rtol``) and it is positive definite (a compliance).
     """
-    S = np.asarray(S_lamina, dtype=float)
+    S = _real_array(S_lamina, "S_lamina")
     if S.shape[-2:] != (6, 6):
         raise ValueError(f"S_lamina must have trailing shape (6, 6), got {S.shape}")
+    if not np.all(np.isfinite(S)):
+        raise ValueError("S_lamina must be finite")
     scale = np.max(np.abs(S), axis=(-2, -1))
     expected = np.zeros_like(S)
     idx = np.arange(6)
@@ -130,6 +135,9 @@ def check_transversely_isotropic(S_lamina: ArrayLike, rtol: float = 1e-8) -> NDA
             "S_lamina must be the Voigt compliance of a lamina transversely isotropic about "
             "axis 1 (S13 = S12, S33 = S22, S55 = S66, S44 = 2 (S22 - S23), no coupling)"
         )
+    if np.any(np.linalg.eigvalsh(S) <= 0.0):
+        raise ValueError("S_lamina must be positive definite (the compliance of a stable "
+                         "solid: positive moduli, Poisson ratios in range)")
     return S
 
 

@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .eshelby import eshelby_components
-from .voigt import lame
+from .voigt import _real_array, lame
 
 Nu12Form = Literal["tucker_liang", "thesis_listing"]
 
@@ -69,11 +69,17 @@ def _require(ok: NDArray[np.bool_] | bool, message: str) -> None:
 
 
 def validate_phase(E: NDArray[np.float64], nu: NDArray[np.float64], phase: str) -> None:
-    """Raise ``ValueError`` unless ``E > 0`` (finite) and ``nu`` lies in (-1, 0.5)."""
-    _require(np.isfinite(E) & (E > 0.0), f"{phase} Young's modulus must be finite and > 0")
+    """Raise ``ValueError`` unless ``E > 0`` (finite) and ``nu`` lies in (-1, 0.5).
+
+    The messages name the symbols ``E<x>``, ``nu_<x>`` with ``x`` the first letter of
+    ``phase`` (``Ef``, ``nu_f`` for the fibre, ``Em``, ``nu_m`` for the matrix).
+    """
+    x = phase[:1]
+    _require(np.isfinite(E) & (E > 0.0),
+             f"{phase} Young's modulus E{x} must be finite and > 0, got {E}")
     _require(
         np.isfinite(nu) & (nu > -1.0) & (nu < 0.5),
-        f"{phase} Poisson ratio must lie in (-1, 0.5)",
+        f"{phase} Poisson ratio nu_{x} must lie in (-1, 0.5), got {nu}",
     )
 
 
@@ -81,7 +87,8 @@ def validate_volume_fraction(Vf: NDArray[np.float64], upper_closed: bool = False
     """Raise ``ValueError`` unless ``Vf`` lies in [0, 1) (or [0, 1] if ``upper_closed``)."""
     upper = (Vf <= 1.0) if upper_closed else (Vf < 1.0)
     rng = "[0, 1]" if upper_closed else "[0, 1)"
-    _require(np.isfinite(Vf) & (Vf >= 0.0) & upper, f"volume fraction Vf must lie in {rng}")
+    _require(np.isfinite(Vf) & (Vf >= 0.0) & upper,
+             f"volume fraction Vf must lie in {rng}, got {Vf}")
 
 
 def tandon_weng_constants(
@@ -111,7 +118,7 @@ def tandon_weng_constants(
         of ``Vf``, as in App. B 2.3 (and Eq. 2.110) - not Mori-Tanaka, kept for
         reproducing the thesis.
 
-    All numeric arguments broadcast together.
+    All numeric arguments are real numbers (not bools) and broadcast together.
 
     Returns
     -------
@@ -119,11 +126,18 @@ def tandon_weng_constants(
         ``E11`` (Eq. 2.106), ``E22`` (2.107), ``G12`` (2.108), ``G23`` (2.109, with
         ``S2323``), ``nu12`` (2.110) and ``nu23 = E22 / (2 G23) - 1`` (2.111).
     """
-    Ef, nu_f, Em, nu_m, Vf, ar = (np.asarray(x, dtype=float) for x in (Ef, nu_f, Em, nu_m, Vf, ar))
+    names = ("Ef", "nu_f", "Em", "nu_m", "Vf", "ar")
+    Ef, nu_f, Em, nu_m, Vf, ar = (_real_array(x, name) for x, name in
+                                  zip((Ef, nu_f, Em, nu_m, Vf, ar), names, strict=True))
+    try:
+        np.broadcast_shapes(*(np.shape(x) for x in (Ef, nu_f, Em, nu_m, Vf, ar)))
+    except ValueError:
+        raise ValueError(f"{', '.join(names)} must broadcast together, got shapes "
+                         f"{[np.shape(x) for x in (Ef, nu_f, Em, nu_m, Vf, ar)]}") from None
     validate_phase(Ef, nu_f, "fibre")
     validate_phase(Em, nu_m, "matrix")
     validate_volume_fraction(Vf)
-    _require(np.isfinite(ar) & (ar > 1.0), "aspect ratio ar must be finite and > 1")
+    _require(np.isfinite(ar) & (ar > 1.0), f"aspect ratio ar must be finite and > 1, got {ar}")
     if nu12_form not in ("tucker_liang", "thesis_listing"):
         raise ValueError(f"nu12_form must be 'tucker_liang' or 'thesis_listing', got {nu12_form!r}")
 

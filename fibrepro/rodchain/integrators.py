@@ -66,6 +66,8 @@ OK, UNSTABLE, STEP_UNDERFLOW, MAX_STEPS = 0, 1, 2, 3
 NFEV, NJEV, NLU, NSTEPS, NREJECTED = range(5)
 
 EPS = float(np.finfo(np.float64).eps)
+#: largest accepted | |p_i| - 1 | of the rod directions of a given ``y0``
+Y0_UNIT_TOLERANCE = 1e-3
 
 
 @dataclass(frozen=True)
@@ -972,9 +974,12 @@ def _check_positive(name: str, value: object) -> float:
 
 def _check_t_eval(t_eval: ArrayLike) -> NDArray[np.float64]:
     try:
-        t = np.array(t_eval, dtype=np.float64).reshape(-1)
+        t = np.array(t_eval, dtype=np.float64)
     except (TypeError, ValueError) as error:
         raise ValueError(f"t_eval must be a 1-D array of times >= 0: {error}") from None
+    if t.ndim > 1:
+        raise ValueError(f"t_eval must be a 1-D array of times >= 0, got shape {t.shape}")
+    t = t.reshape(-1)
     if t.size == 0 or not np.all(np.isfinite(t)) or t[0] < 0.0 or np.any(np.diff(t) < 0.0):
         raise ValueError("t_eval must be a non-empty, non-decreasing 1-D array of finite "
                          f"times >= 0 (flow units from the start), got {t_eval!r}")
@@ -1017,7 +1022,8 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     method : {"rk4", "dopri5", "radau", "scipy-radau", "scipy-bdf", "scipy-lsoda"}
         See the module docstring.
     t_eval : array_like
-        Non-decreasing output times ``>= 0``; the integration runs from 0 to the last.
+        Non-decreasing output times ``>= 0`` (a scalar or 1-D); the integration runs from 0
+        to the last.
     dt : float, optional
         Step of ``"rk4"`` (> 0; default ``params.dt``); each output interval is split into
         equal steps no longer than ``dt``. Only for fixed-step methods.
@@ -1026,7 +1032,8 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
         error scaled as ``atol + rtol |y|`` in the RMS norm (scipy's convention). ``rtol``
         below ``100 eps`` is raised to it, as scipy does. Only for adaptive methods.
     y0 : array_like, optional
-        A full initial state (:class:`.ode.Layout`) instead of the straight fibre.
+        A full initial state (:class:`.ode.Layout`) instead of the straight fibre; finite,
+        its ``p_i`` unit vectors to within ``Y0_UNIT_TOLERANCE`` (1e-3).
     centre : array_like, shape (3,), optional
         Initial centre of mass (default the origin).
     project : bool
@@ -1047,8 +1054,8 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     ------
     ValueError
         Unknown ``method``; ``dt``, ``rtol`` or ``atol`` not finite and > 0, or given to
-        the wrong kind of method; bad ``t_eval``, ``p0``, ``y0``; a thesis-variant
-        ``params``.
+        the wrong kind of method; bad ``t_eval``, ``p0``, ``y0``; a non-bool ``project``;
+        a thesis-variant ``params``.
     RodChainUnstable
         The solution blew up (NaN, ``|omega| > omega_bound``, centre slip, or an adaptive
         step collapsing).
@@ -1061,6 +1068,8 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
         raise ValueError("params.variant must be 'corrected': the ODE is the corrected "
                          f"variant's physics, got {params.variant!r}")
     omega_bound = _check_positive("omega_bound", omega_bound)
+    if not isinstance(project, bool | np.bool_):
+        raise ValueError(f"project must be a bool, got {project!r}")
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or (
             max_steps < 1):
         raise ValueError(f"max_steps must be an integer >= 1, got {max_steps!r}")
@@ -1081,10 +1090,18 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     if y0 is None:
         y = ode.initial_state(params, p0, centre=centre)
     else:
-        y = np.array(y0, dtype=np.float64).reshape(-1)
+        try:
+            y = np.array(y0, dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError) as error:
+            raise ValueError(f"y0 must be a finite state vector of length {layout.size} "
+                             f"(7 Nr + 5): {error}") from None
         if y.shape != (layout.size,) or not np.all(np.isfinite(y)):
             raise ValueError(f"y0 must be a finite state vector of length {layout.size} "
                              f"(7 Nr + 5), got shape {np.shape(y0)}")
+        p_error = float(np.max(np.abs(np.linalg.norm(layout.unpack(y)["p"], axis=-1) - 1.0)))
+        if p_error > Y0_UNIT_TOLERANCE:
+            raise ValueError(f"y0 must hold unit rod directions p_i (| |p_i| - 1 | <= "
+                             f"{Y0_UNIT_TOLERANCE:g}), got a deviation of {p_error:.3g}")
     kappa, omega_inf = params.kappa_hat, params.omega_inf
     c = ode.ode_constants(params)
     ws = ode.workspace(Nr)

@@ -60,6 +60,10 @@ def check_fixes(fixes: object) -> frozenset[str]:
 SIMPLE_SHEAR: tuple[tuple[float, ...], ...] = ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
 
 
+#: bound on ``t_end / dt``: the kernels count steps in an int64
+MAX_STEPS: float = 2.0**63
+
+
 def _check_integer(name: str, value: object, minimum: int) -> None:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
@@ -106,7 +110,8 @@ class RodChainParameters:
         Time step in flow-time units; finite, > 0. The thesis's explicit scheme is stable
         up to about 1e-3 at ``stiffness = 2e5`` (Sec. 3.1).
     t_end : float
-        Length of the simulation in flow-time units; finite, > 0 and >= ``dt``.
+        Length of the simulation in flow-time units; finite, > 0 and >= ``dt``, with
+        ``t_end / dt`` (the number of steps) below ``2**63`` (the kernels' step counter).
     save_every : int
         Steps between saved frames (>= 1); Appendix A uses 100.
     variant : {"thesis", "corrected"}
@@ -142,6 +147,9 @@ class RodChainParameters:
         if self.t_end < self.dt:
             raise ValueError(f"t_end must be >= dt (one step at least), got t_end={self.t_end}"
                              f" and dt={self.dt}")
+        if not float(self.t_end) / float(self.dt) < MAX_STEPS:
+            raise ValueError(f"t_end / dt (the number of steps) must be below 2**63, got "
+                             f"t_end={self.t_end} and dt={self.dt}")
         if self.variant not in VARIANTS:
             raise ValueError(f"variant must be one of {VARIANTS}, got {self.variant!r}")
         try:
