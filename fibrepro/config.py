@@ -44,6 +44,8 @@ def load_config(*paths: str | Path) -> dict[str, Any]:
             raise ConfigError(f"config file not found: {path}") from err
         except yaml.YAMLError as err:
             raise ConfigError(f"config file {path} is not valid YAML: {err}") from err
+        except UnicodeDecodeError as err:
+            raise ConfigError(f"config file {path} is not UTF-8 text: {err}") from err
         if not isinstance(data, dict):
             raise ConfigError(f"config file {path} must hold a mapping, not {type(data).__name__}")
         merged = deep_merge(merged, data)
@@ -98,7 +100,7 @@ def _schema_errors(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list
         node = err.schema if isinstance(err.schema, Mapping) else {}
         field = _field(list(err.absolute_path))
         if err.validator == "additionalProperties":
-            unknown = sorted(set(err.instance) - set(node.get("properties", {})))
+            unknown = sorted(set(err.instance) - set(node.get("properties", {})), key=str)
             messages.append(
                 f"{field}: unknown key(s) {', '.join(map(repr, unknown))} "
                 f"(accepted keys: {', '.join(node.get('properties', {}))})"
@@ -111,6 +113,10 @@ def _schema_errors(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list
     return messages
 
 
+#: largest finite float: a YAML integer beyond it cannot be used as a number
+_FLOAT_MAX = 1.7976931348623157e308
+
+
 def _non_finite(node: Any, path: list[Any]) -> Iterator[str]:
     if isinstance(node, Mapping):
         for key, value in node.items():
@@ -120,6 +126,8 @@ def _non_finite(node: Any, path: list[Any]) -> Iterator[str]:
             yield from _non_finite(value, [*path, i])
     elif isinstance(node, float) and not math.isfinite(node):
         yield f"{_field(path)}: {node!r} is not a finite number"
+    elif isinstance(node, int) and not isinstance(node, bool) and abs(node) > _FLOAT_MAX:
+        yield f"{_field(path)}: {node!r} is not a finite number (beyond the float range)"
 
 
 #: the single-fibre sections: each has a save_interval and a t_end (Fig. 3.2: per panel)

@@ -48,8 +48,11 @@ from fibrepro.rodchain import RodChainParameters, simulate, simulate_ensemble
 from fibrepro.rodchain.integrators import integrate
 
 ROOT = Path(__file__).resolve().parent.parent
-#: seconds within which every bad input must be rejected (generous: checks are O(input))
-TIME_LIMIT = 1.0
+#: seconds within which every bad input must be rejected: checks are O(input) and take
+#: milliseconds; the bound leaves room for a loaded 2-core CI machine and the CLI's import
+#: of matplotlib, and is far below what a late check costs (the rod-chain rows ask for
+#: 1e18 steps)
+TIME_LIMIT = 5.0
 #: 1e18 steps: a run that started before rejecting its input would never end, and its
 #: 1e16 saved frames exceed any address space (an early MemoryError, never a swap storm)
 HUGE = {"dt": 1e-12, "t_end": 1e6}
@@ -244,33 +247,19 @@ CASES: list[Case] = [
       lambda f: simulate(huge(save_every=1), [1.0, 0, 0], listing_save_rows=True), ValueError,
       r"save_every must be >= 2 with listing_save_rows=True"),
     C("simulate-omega_bound-zero", lambda f: simulate(huge(), [1.0, 0, 0], omega_bound=0.0),
-      ValueError, r"omega_bound must be finite and > 0",
-      xfail=("fibrepro/rodchain/simulate.py: simulate() checks omega_bound (kernel_constants) "
-            "only after save_steps() has allocated one entry per saved frame, so a huge "
-            "t_end/dt gives MemoryError instead of the omega_bound error; check first")),
+      ValueError, r"omega_bound must be finite and > 0"),
     C("simulate-centre-nan", lambda f: simulate(huge(), [1.0, 0, 0], centre=[0.0, NAN, 0.0]),
-      ValueError, r"centre must be a 3-vector of finite numbers",
-      xfail=("fibrepro/rodchain/simulate.py: simulate() checks centre (_centre in "
-            "initialise) only after save_steps() has allocated the frames: MemoryError for a "
-            "huge t_end/dt; check first")),
+      ValueError, r"centre must be a 3-vector of finite numbers"),
     C("simulate-omega_bound-string",
       lambda f: simulate(RodChainParameters(Nr=2, dt=1e-3, t_end=1e-3), [1.0, 0, 0],
                          omega_bound="big"),
-      ValueError, r"omega_bound must be a finite .*> 0",
-      xfail=("fibrepro/rodchain/simulate.py: kernel_constants() applies np.isfinite to "
-            "omega_bound unchecked: a str gives numpy's TypeError 'ufunc isfinite not "
-            "supported', not naming omega_bound")),
+      ValueError, r"omega_bound must be a finite .*> 0"),
     C("simulate-omega_bound-bool",
       lambda f: simulate(RodChainParameters(Nr=2, dt=1e-3, t_end=1e-3), [1.0, 0, 0],
                          omega_bound=True),
-      ValueError, r"omega_bound must be a finite .*> 0",
-      xfail=("fibrepro/rodchain/simulate.py: kernel_constants() accepts omega_bound=True as "
-            "1.0 (bool where a number is expected); integrate() rejects it")),
+      ValueError, r"omega_bound must be a finite .*> 0"),
     C("simulate-params-dict", lambda f: simulate({"Nr": 3}, [1.0, 0, 0]), ValueError,
-      r"params must be a RodChainParameters",
-      xfail=("fibrepro/rodchain/simulate.py: simulate() does not check params; a dict gives "
-            "AttributeError \"'dict' object has no attribute 'fixes'\" (integrate() raises "
-            "ValueError 'params must be a RodChainParameters')")),
+      r"params must be a RodChainParameters"),
     # ---------------------------------------------------------- simulate_ensemble
     C("ensemble-zero-fibres", lambda f: simulate_ensemble(huge(), np.empty((0, 3))), ValueError,
       r"p0 must have shape \(n_fibres, 3\), got \(0, 3\)"),
@@ -288,14 +277,9 @@ CASES: list[Case] = [
       r"centre must be a 3-vector of finite numbers"),
     C("ensemble-omega_bound-negative",
       lambda f: simulate_ensemble(huge(), [[1.0, 0, 0]], omega_bound=-1.0), ValueError,
-      r"omega_bound must be finite and > 0",
-      xfail=("fibrepro/rodchain/simulate.py: simulate_ensemble() checks omega_bound only "
-            "after save_steps() has allocated the frames: MemoryError for a huge t_end/dt")),
+      r"omega_bound must be finite and > 0"),
     C("ensemble-p0-strings", lambda f: simulate_ensemble(huge(), [["a", "b", "c"]]),
-      ValueError, r"p0 must .*numbers",
-      xfail=("fibrepro/rodchain/simulate.py: simulate_ensemble() converts p0 with a bare "
-            "np.asarray: numpy's \"could not convert string to float: 'a'\" does not name "
-            "p0")),
+      ValueError, r"p0 must .*numbers"),
     # ------------------------------------------------------------------ integrate
     C("integrate-thesis-variant", lambda f: integrate(huge(), [1.0, 0, 0], t_eval=T_LONG),
       ValueError, r"params\.variant must be 'corrected'"),
@@ -626,16 +610,10 @@ CASES: list[Case] = [
       r"\(100\.0\) must be smaller than stop"),
     C("config-non-string-keys",
       lambda f: validate_config({**f.config, "colour": "blue", 7: "seven"}),
-      ConfigError, r"<top level>: unknown key\(s\) .*7",
-      xfail=("fibrepro/config.py: _schema_errors sorts the unknown keys; an int key beside a "
-            "str key raises TypeError \"'<' not supported between instances of 'str' and "
-            "'int'\" (sort by str(key))")),
+      ConfigError, r"<top level>: unknown key\(s\) .*7"),
     C("config-integer-beyond-float",
       lambda f: validate_config(f.set("materials.Em", 10**400)), ConfigError,
-      r"materials\.Em: .* is not a finite number",
-      xfail=("fibrepro/config.py: _non_finite checks floats only; an integer beyond the float "
-            "range (a 401-digit YAML integer) passes validation and fails later with "
-            "OverflowError 'int too large to convert to float'")),
+      r"materials\.Em: .* is not a finite number"),
     # --------------------------------------------------------------------------- CLI
     C("cli-config-missing", lambda f: cli("validate-config", f.path("absent.yaml")),
       CliFailed, r"exit 2: fibrepro validate-config: error: config file not found: "
@@ -660,10 +638,7 @@ CASES: list[Case] = [
       r"exit 2: fibrepro validate-config: error: .*Is a directory: .*"),
     C("cli-config-not-utf8",
       lambda f: cli("validate-config", CONFIG_YAML, f.path("latin1.yaml")), CliFailed,
-      r"latin1\.yaml.*(utf-8|UTF-8|decode)",
-      xfail=("fibrepro/config.py: load_config lets UnicodeDecodeError through; the CLI prints "
-            "\"'utf-8' codec can't decode byte 0xe9 ...\" without naming the file (catch it "
-            "like yaml.YAMLError)")),
+      r"latin1\.yaml.*(utf-8|UTF-8|decode)"),
     C("cli-no-config-given", lambda f: cli("validate-config"), CliFailed,
       r"exit 2: .*the following arguments are required: configs"),
     C("cli-unknown-command", lambda f: cli("frobnicate"), CliFailed,

@@ -156,8 +156,7 @@ def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUN
     ``FIX_TWIST``, ``FIX_CENTRE``, ``FIX_ANGLES``; ``"u0"`` acts on the initial vectors
     only (:func:`initial_vectors`).
     """
-    if not (np.isfinite(omega_bound) and omega_bound > 0):
-        raise ValueError(f"omega_bound must be finite and > 0, got {omega_bound!r}")
+    omega_bound = _check_omega_bound(omega_bound)
     chosen = resolve_fixes(params, fixes)
     c = np.empty(kernels.N_CONSTANTS)
     c[kernels.DT] = params.dt
@@ -282,6 +281,20 @@ def _dataset(params: RodChainParameters, steps: NDArray[np.int64], p: NDArray[np
     return ds
 
 
+def _check_omega_bound(omega_bound: object) -> float:
+    if isinstance(omega_bound, bool) or not isinstance(omega_bound, (int, float, np.floating,
+                                                                      np.integer)):
+        raise ValueError(f"omega_bound must be a finite number > 0, got {omega_bound!r}")
+    if not (np.isfinite(omega_bound) and omega_bound > 0):
+        raise ValueError(f"omega_bound must be finite and > 0, got {omega_bound!r}")
+    return float(omega_bound)
+
+
+def _check_params(params: object) -> None:
+    if not isinstance(params, RodChainParameters):
+        raise ValueError(f"params must be a RodChainParameters, got {type(params).__name__}")
+
+
 def _check_finite(*arrays: NDArray[np.float64]) -> bool:
     return all(bool(np.all(np.isfinite(a))) for a in arrays)
 
@@ -325,10 +338,13 @@ def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = N
     RodChainUnstable
         The integration blew up; carries the time and step reached and ``dt``.
     """
+    _check_params(params)
+    omega_bound = _check_omega_bound(omega_bound)
+    start = _centre(centre)
     chosen = resolve_fixes(params, fixes)
     p_init, u_init = initial_vectors(p0, u0, symmetric_u0="u0" in chosen)
     steps = save_steps(params, listing_save_rows)
-    arrays, constants = initialise(params, p_init, u_init, omega_bound, centre=centre,
+    arrays, constants = initialise(params, p_init, u_init, omega_bound, centre=start,
                                    fixes=chosen)
     n_frames, Nr = steps.size, params.Nr
     p_out, u_out, r_out = (np.empty((n_frames, Nr, 3)) for _ in range(3))
@@ -357,7 +373,13 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
     :class:`RodChainUnstable` for the first unstable fibre. The thread count is numba's
     (``numba.set_num_threads``).
     """
-    p0 = np.asarray(p0, dtype=np.float64)
+    _check_params(params)
+    omega_bound = _check_omega_bound(omega_bound)
+    try:
+        p0 = np.asarray(p0, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"p0 must be an (n_fibres, 3) array of finite numbers: {error}"
+                         ) from None
     if p0.ndim != 2 or p0.shape[1] != 3 or p0.shape[0] < 1:
         raise ValueError(f"p0 must have shape (n_fibres, 3), got {p0.shape}")
     if u0 is not None:
