@@ -44,7 +44,12 @@ def main(argv: list[str] | None = None) -> int:
         elif args.command == "compute":
             config = load_config(*args.config)
             validate_config(config)
-            write_dataset(figure_module(args.figure).compute(config), args.out)
+            module = figure_module(args.figure)
+            if hasattr(module, "ensembles_needed"):
+                raise ValueError(f"figure: {args.figure} is an ensemble figure, made from the "
+                                 "merged ensembles of the workflow: build it with "
+                                 f"'snakemake --cores 2 {args.figure}'")
+            write_dataset(module.compute(config), args.out)
         elif args.command == "render":
             bad = [o for o in args.out if Path(o).suffix not in {".png", ".svg", ".pdf"}]
             if bad:
