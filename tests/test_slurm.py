@@ -38,7 +38,7 @@ SLURM_TARGETS = ["fig_4_7", "fig_4_8"]
 LOCALHOST = ["--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5",
              "--retries", "0"]
 #: the SLURM run must end well within this (a hang on the status query would not)
-TIMEOUT_S = 420
+TIMEOUT_S = 600
 
 
 @pytest.fixture(scope="module")

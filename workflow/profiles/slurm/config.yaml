@@ -39,10 +39,10 @@ default-resources:
   cpus_per_task: 1       # every rule is single-threaded
 
 set-resources:
-  # One shard of an ensemble (one thread): tens of seconds on a laptop core.
+  # One shard of an ensemble (one thread): 15-150 s on one core (config.yaml note).
   ensemble_shard:
     mem_mb: 2000
-    runtime: 10 * attempt
+    runtime: 15 * attempt
   ensemble_merge:
     mem_mb: 2000
     runtime: 10 * attempt
