@@ -23,6 +23,10 @@ parts:
       - file: fig_4_10
       - file: fig_4_11
       - file: fig_4_12
+  - caption: How to
+    chapters:
+      - file: howto
+      - file: howto_cluster
   - caption: Reference
     chapters:
       - file: claims

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+import stat
 
 import numpy as np
 import pytest
@@ -87,3 +89,13 @@ def test_missing_truncated_and_foreign_files_are_named(tmp_path):
         read_dataset(plain)
     with pytest.raises(ArtifactError, match="lacks variables"):
         read_dataset(path, variables=("E11",))
+
+
+def test_artifacts_are_readable_by_the_group_like_any_file(tmp_path):
+    """Not the 0600 of the temporary file: a shared cluster folder needs group read."""
+    umask = os.umask(0o022)
+    try:
+        path = write_dataset(_dataset(), tmp_path / "a.nc")
+    finally:
+        os.umask(umask)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o644

@@ -31,7 +31,8 @@ from tests.slurm_cluster import SlurmUnavailable, local_slurm, processes_using
 pytestmark = pytest.mark.workflow
 
 #: what the SLURM run builds (and the local reference run too); its artifacts are compared
-SLURM_TARGETS = ["fig_4_7", "fig_4_8"]
+SLURM_TARGETS = ["results/ensembles/thesis/2e3.nc", "results/ensembles/corrected/2e3.nc",
+                 "fig_4_7", "fig_4_8"]
 #: settings for a one-node cluster on localhost, on top of the profile: status checks
 #: every few seconds instead of 40 s (MinJobAge stays 300 s, so squeue is still used),
 #: no wait for a network file system, no resubmission of a failed job.

@@ -42,6 +42,7 @@ rule ensemble_shard:
         f"{ENSEMBLES}/{{variant}}/{{case}}/shard_{{shard}}.nc",
     wildcard_constraints:
         variant="thesis|corrected",
+        case=r"[^/]+",
         shard=r"\d{4}",
     params:
         sections=lambda w: ensemble_sections(w.case),
@@ -61,6 +62,7 @@ rule ensemble_merge:
         f"{ENSEMBLES}/{{variant}}/{{case}}.nc",
     wildcard_constraints:
         variant="thesis|corrected",
+        case=r"[^/]+",  # else a shard path matches too (case = "2e3/shard_0000")
     params:
         sections=lambda w: ensemble_sections(w.case),
     resources:
