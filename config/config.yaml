@@ -188,13 +188,13 @@ ensembles:
   sampler: exact            # exact: theta = arccos(1 - 2u), phi = 2 pi v; accept_reject: Sec. 4.4.2's grid
   mirror_pairs: true        # fibres n/2.. are the mirror images (x2 -> -x2) of the first n/2
   shard_size: 100           # simulated fibres per shard (one job)
-  t_end: 400.0              # simulated time [1/gamma_dot]
+  t_end: 300.0              # simulated time [1/gamma_dot]
   save_interval: 1.0        # time between saved frames [1/gamma_dot]
   cases:                    # one ensemble per stiffness
     - {stiffness: 2.0e+3, thesis_dt: 1.0e-2}
     - {stiffness: 5.0e+3, thesis_dt: 5.0e-3}
     - {stiffness: 1.0e+4, thesis_dt: 2.0e-3}
-    - {stiffness: 2.0e+5, thesis_dt: 1.0e-3, thesis_fibres: 200}
+    - {stiffness: 2.0e+5, thesis_dt: 1.0e-3, thesis_fibres: 100}
   corrected:                # integrator of the corrected variant (fibrepro.rodchain.integrate)
     method: radau
     rtol: 1.0e-4
@@ -206,11 +206,11 @@ ensembles:
     sampler: "chosen: the exact isotropic sampler; the thesis's accept-reject grid (Sec. 4.4.2) biases a11 by +1/(3 N_phi) (errata)"
     mirror_pairs: "chosen: exact variance reduction for simple shear; the corrected variant simulates only the first half and mirrors it, the thesis variant (not mirror symmetric) simulates every fibre of the same sample"
     shard_size: "chosen: a shard takes 15-150 s on one core, long against the 2-3 s start of a job, and 57 shards keep two cores (or a cluster) busy"
-    t_end: "chosen: the thesis gives no span; three Jeffery periods (127) and 1.5 rigid-chain periods (267), long enough for the drift of Sec. 4.3"
+    t_end: "chosen: the thesis gives no span; 2.4 Jeffery periods (127 with Eq. 2.8's ae) and 1.1 rigid-chain periods (267): two flips of every ensemble; a 400-unit run gave the same verdicts with larger drifts (book, ensembles page), at 4/3 of the cost"
     save_interval: "chosen: resolves the flips (about 10 flow units); not a model parameter"
     cases.stiffness: "stated: Fig. 3.5 (2e3), Sec. 4.3 and Fig. 4.5 (2e5 rigid, 1e4, 5e3)"
     cases.thesis_dt: "chosen: the thesis variant's explicit scheme at its largest stable step over 200 flow units (2e3: 1e-2, 5e3: 5e-3, 1e4: 2e-3, 2e5: 1e-3, the thesis's own); a fibre that goes unstable is rerun at half the step, twice at most; its first-order error at these steps (<= 3.4e-3 in R/L over 50 units) is well below the Monte Carlo error of a_ij (~0.01)"
-    cases.thesis_fibres: "chosen: the rigid case costs 10x the flexible ones in the explicit scheme and its two variants agree to 5e-3 per fibre over 400 units, so the thesis variant runs 200 of its 1000 fibres (the first 100 and their mirror images)"
+    cases.thesis_fibres: "chosen: the rigid case costs 10x the flexible ones in the explicit scheme and its two variants agree to 5e-3 per fibre over 400 units, so the thesis variant runs 100 of its 1000 fibres (the first 50 and their mirror images)"
     corrected: "chosen: the numba Radau IIA at rtol = atol = 1e-4 (error in R/L about 1e-5 over 50 units, 10x faster than the thesis scheme at equal error; benchmarks/work_precision.py)"
 
 # Figs. 3.5 and 4.5: orientation tensors of the ensembles against Jeffery's equation.

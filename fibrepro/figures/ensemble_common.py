@@ -33,8 +33,8 @@ import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import orientation_moments
 from fibrepro.flow import simple_shear_gradient
-from fibrepro.jeffery import exact_orientation
-from fibrepro.rodchain.rigid_limit import chain_shape_factor
+from fibrepro.jeffery import exact_orientation, orbit_constant
+from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio, chain_shape_factor
 
 #: components of a_ij plotted and stored (i <= j)
 COMPONENTS = ("11", "22", "33", "12", "13", "23")
@@ -42,6 +42,8 @@ COMPONENTS = ("11", "22", "33", "12", "13", "23")
 PEAK_PROMINENCE = 3.0
 #: smallest prominence of a peak in absolute terms (Jeffery curves have no error)
 PEAK_FLOOR = 0.01
+#: the orbit drift is read over the last DRIFT_WINDOW flow units
+DRIFT_WINDOW = 100.0
 
 
 def needed(config: Mapping[str, Any], stiffnesses: list[float]) -> list[tuple[str, str]]:
@@ -60,16 +62,47 @@ def component(a: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.stack([a[..., i, j] for i, j in idx], axis=-1)
 
 
-def jeffery_a2(p0: NDArray[np.float64], t: NDArray[np.float64], lam: float
-               ) -> NDArray[np.float64]:
-    """``a_ij`` (time, 3, 3) of Jeffery's fibres started along ``p0`` (n, 3)."""
-    p = exact_orientation(p0, t, simple_shear_gradient(1.0), lam)
-    return np.einsum("tni,tnj->tij", p, p) / p.shape[1]
-
-
 def jeffery_models(Nr: int, N: int) -> dict[str, float]:
     """Shape factors of the two Jeffery references: Eq. 2.8's ``ae`` and the chain's."""
     return {"eq_2_8": sf.lambda_cylinder(N * Nr), "chain": float(chain_shape_factor(Nr))}
+
+
+def orbit_angle(p: NDArray[np.float64], Nr: int) -> NDArray[np.float64]:
+    """``psi = arctan C`` (Eq. 2.9, the chain's ``ae``) of unit vectors (..., 3), in [0, pi/2].
+
+    ``psi = 0``: along the vorticity axis (``C = 0``); ``pi/2``: in the shear plane
+    (``C = infinity``). Jeffery's fibres keep their ``psi``.
+    """
+    return np.arctan(orbit_constant(p, float(chain_effective_aspect_ratio(Nr))))
+
+
+#: a drift counts when the mean orbit-angle change exceeds this (radians) and 3 SE
+DRIFT_MIN = 0.1
+
+
+def drift_direction(mean: float, se: float) -> str:
+    """``"C = infinity"``, ``"C = 0"`` or ``"none"`` from an :func:`orbit_drift` result."""
+    if mean > DRIFT_MIN and mean > 3 * se:
+        return "C = infinity"
+    if mean < -DRIFT_MIN and mean < -3 * se:
+        return "C = 0"
+    return "none"
+
+
+def orbit_drift(t: NDArray[np.float64], p: NDArray[np.float64], Nr: int, paired: bool
+                ) -> tuple[float, float]:
+    """Mean over the fibres of the drift of their orbit angle, and its standard error.
+
+    Per fibre: the median of ``psi`` over the last :data:`DRIFT_WINDOW` flow units minus
+    its initial value (``p``: time x fibre x 3). A fibre's ``C`` wobbles within an orbit
+    and jumps when it folds; the median over a window longer than an orbit is its trend.
+    Positive: toward ``C = infinity`` (the shear plane); negative: toward ``C = 0``.
+    ``C`` is even in ``p2``, so mirror pairs have equal drifts: the error counts pairs.
+    """
+    psi = orbit_angle(p, Nr)
+    late = np.median(psi[t >= t[-1] - DRIFT_WINDOW], axis=0) - psi[0]
+    units = late[: late.size // 2] if paired else late
+    return float(units.mean()), float(units.std(ddof=1) / np.sqrt(units.size))
 
 
 def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: list[str],
@@ -86,6 +119,8 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
     a = np.full((len(cases), len(variants), t.size, 6), np.nan)
     se = np.full_like(a, np.nan)
     aj = np.empty((len(cases), len(models), t.size, 6))
+    drift = np.full((len(cases), len(variants), 2), np.nan)
+    drift_j = np.empty((len(cases), len(models), 2))
     n_fib = np.zeros((len(cases), len(variants)), dtype=np.int64)
     for i, case in enumerate(cases):
         for j, v in enumerate(variants):
@@ -93,9 +128,13 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
             m = orientation_moments(ds)
             a[i, j], se[i, j] = component(m["a2"]), component(m["a2_se"])
             n_fib[i, j] = ds.sizes["fibre"]
+            p = ds.p_end_to_end.transpose("time", "fibre", "xyz").values
+            drift[i, j] = orbit_drift(t, p, Nr, bool(ds.attrs["paired"]))
         full = max((ensembles[(v, case)] for v in variants), key=lambda d: d.sizes["fibre"])
         for k, lam in enumerate(models.values()):
-            aj[i, k] = component(jeffery_a2(full.p0.values, t, lam))
+            pj = exact_orientation(full.p0.values, t, simple_shear_gradient(1.0), lam)
+            aj[i, k] = component(np.einsum("tni,tnj->tij", pj, pj) / pj.shape[1])
+            drift_j[i, k] = orbit_drift(t, pj, Nr, bool(full.attrs["paired"]))
     unit = {"units": "1"}
     return xr.Dataset(
         {"a": (("case", "variant", "time", "component"), a,
@@ -105,6 +144,14 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
          "a_jeffery": (("case", "jeffery", "time", "component"), aj,
                        {"long_name": "a_ij of Jeffery's fibres from the same directions",
                         **unit}),
+         "orbit_drift": (("case", "variant", "estimate"), drift,
+                         {"long_name": "mean drift of the orbit angle arctan C (Eq. 2.9, the "
+                                       "chain's ae) over the last window, and its standard "
+                                       "error", "units": "rad"}),
+         "orbit_drift_jeffery": (("case", "jeffery", "estimate"), drift_j,
+                                 {"long_name": "the same for Jeffery's fibres (a control: "
+                                               "their orbits do not drift with the chain's "
+                                               "lambda)", "units": "rad"}),
          "n_fibres": (("case", "variant"), n_fib, {"long_name": "fibres averaged", **unit})},
         coords={"case": ("case", cases, {"long_name": "stiffness label", **unit}),
                 "stiffness": ("case", [float(ensembles[(variants[0], c)].attrs["stiffness"])
@@ -117,6 +164,8 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
                 "lambda": ("jeffery", list(models.values()),
                            {"long_name": "Jeffery shape factor", **unit}),
                 "time": ("time", t, sf.TIME),
+                "estimate": ("estimate", ["mean", "se"], {"long_name": "value, standard "
+                                                          "error", **unit}),
                 "component": ("component", list(COMPONENTS),
                               {"long_name": "tensor component ij", **unit})})
 

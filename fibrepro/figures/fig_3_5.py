@@ -35,10 +35,6 @@ TITLE = "orientation tensor of a flexible-fibre ensemble against Jeffery"
 #: "shorter period": the rod chains' flip spacing (a11 minima) at least this fraction
 #: shorter than Jeffery's
 PERIOD_STEP = 0.05
-#: "a22 decreases toward 0": its mean over the last DRIFT_WINDOW flow units below this
-#: fraction of Jeffery's (chain shape factor) mean over the whole run, by 3 SE; Jeffery's
-#: fibres keep their orbits, so that mean is what a22 averages to without drift
-DRIFT_FRACTION, DRIFT_WINDOW = 0.5, 100.0
 #: "double peaks": two significant extrema of one component (a11 minima, a22 and a33
 #: maxima) closer than this fraction of the flip spacing of Jeffery's fibres (chain shape
 #: factor), where Jeffery's curves have none
@@ -89,8 +85,8 @@ def findings(ds: xr.Dataset) -> list[Finding]:
     jeffery_doubles = _count(double_peaks(t, jef["chain"], None, t_j["chain"]))
     period, drift, double = {}, {}, {}
     p_text, d_text, dp_text = {}, {}, {}
-    start = t[-1] - DRIFT_WINDOW
-    a22_j = float(np.mean(jef["chain"][:, 1]))
+    start = t[-1] - ec.DRIFT_WINDOW
+    control = ds.orbit_drift_jeffery.sel(jeffery="chain").values
     for v in ds.variant.values:
         a, se = ds.a.sel(variant=v).values, ds.a_se.sel(variant=v).values
         tp = ec.flip_period(t, a[:, 0], se[:, 0], DOUBLE_FRACTION * t_j["chain"])
@@ -99,11 +95,14 @@ def findings(ds: xr.Dataset) -> list[Finding]:
                      f"{', '.join(f'{x:g}' for x in ec.flips(t, a[:, 0], se[:, 0]))}) against "
                      f"Jeffery's {t_j['eq_2_8']:.1f} with Eq. 2.8's ae and {t_j['chain']:.1f} "
                      "with the chain's lambda (the rigid rod chain)")
+        mean, err = ds.orbit_drift.sel(variant=v).values
+        direction = ec.drift_direction(mean, err)
+        drift[v] = direction == "C = infinity"
         a22 = ec.window_mean(t, a[:, 1], start)
-        a22_se = ec.window_mean(t, se[:, 1], start)
-        drift[v] = bool(a22 < DRIFT_FRACTION * a22_j and a22 < a22_j - 3 * a22_se)
-        d_text[v] = (f"a22 over t >= {start:g}: {a22:.3f} +- {a22_se:.3f}; Jeffery's "
-                     f"(chain lambda) mean over the run {a22_j:.3f}")
+        d_text[v] = (f"mean change of arctan C {mean:+.3f} +- {err:.3f} rad: drift "
+                     f"{direction} (Jeffery's fibres: {control[0]:+.3f}); a22 over t >= "
+                     f"{start:g}: {a22:.3f} against {float(np.mean(jef['chain'][:, 1])):.3f} "
+                     "for Jeffery's over the run")
         found = double_peaks(t, a, se, t_j["chain"])
         double[v] = _count(found) > jeffery_doubles
         dp_text[v] = "; ".join(f"a{k}: {len(x)} ({', '.join(f'{y:g}' for y in x)})"
@@ -121,9 +120,10 @@ def findings(ds: xr.Dataset) -> list[Finding]:
         Finding(claim="The orbits drift: a22 falls toward 0 while a11, a33 and a13 keep "
                       "oscillating (Sec. 3.3).",
                 measured=sf.per_variant(d_text),
-                criterion=f"mean a22 over the last {DRIFT_WINDOW:g} flow units below "
-                          f"{DRIFT_FRACTION:g} x Jeffery's mean (which has no drift) and "
-                          "by more than 3 SE",
+                criterion=f"a drift toward C = infinity (a22 -> 0): per fibre the median "
+                          f"of arctan C over the last {ec.DRIFT_WINDOW:g} flow units minus "
+                          f"its initial value, mean over the fibres above {ec.DRIFT_MIN:g} rad "
+                          "and 3 SE",
                 verdict=sf.over_variants(drift)),
         Finding(claim="The rod chains' a_ij show 'double peaks' (Sec. 3.3).",
                 measured=sf.per_variant(dp_text),

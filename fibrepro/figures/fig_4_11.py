@@ -14,7 +14,7 @@ The thesis (Sec. 4.4.3) says
 * ``E11`` follows ``a11`` (Fig. 4.10) and ``E22`` follows ``a22``;
 * the straight-fibre model over-predicts ``E11``, the more so the larger the mean
   waviness (Fig. 4.12);
-* the same holds for ``E22``;
+* it over-predicts ``E22`` as well;
 * ``nu12`` is only slightly affected by the waviness.
 """
 
@@ -44,10 +44,10 @@ TITLE = "stiffness of the processed part, straight against wavy fibres"
 
 #: "follows": Pearson correlation over the frames above this
 FOLLOWS = 0.9
-#: "over-predicts": straight - wavy positive by 3 jackknife SE of the difference at the
-#: frame of largest mean waviness; "the more so": correlation of the difference with the
-#: mean waviness above FOLLOWS
-SIGNIFICANT = 3.0
+#: "over-predicts": of the frames where straight - wavy differs from 0 by more than
+#: SIGNIFICANT jackknife SE of the difference, at least MOSTLY of them positive; "the more
+#: so": correlation of the difference with the mean waviness above FOLLOWS
+SIGNIFICANT, MOSTLY = 3.0, 0.9
 #: "slightly": the largest relative straight-wavy difference in nu12 below this fraction
 #: of that in E11
 SLIGHTLY = 0.2
@@ -134,6 +134,7 @@ def _corr(x: np.ndarray, y: np.ndarray) -> float:
 def findings(ds: xr.Dataset) -> list[Finding]:
     follows, f_text = {}, {}
     over11, o11_text, over22, o22_text = {}, {}, {}, {}
+    grows, g_text = {}, {}
     slight, s_text = {}, {}
     for v in ds.variant.values:
         d = ds.sel(variant=v)
@@ -148,10 +149,16 @@ def findings(ds: xr.Dataset) -> list[Finding]:
             diff = d[c].sel(model="straight").values - d[c].sel(model="wavy").values
             se = d[f"{c}_difference_se"].values
             r = _corr(diff, w)
-            holds[v] = bool(diff[k] > SIGNIFICANT * se[k] and r > FOLLOWS)
-            text[v] = (f"at the largest mean A/L ({w[k]:.4f}, t = {float(d.time[k]):g}) "
-                       f"straight - wavy = {diff[k]:.4g} +- {se[k]:.2g}; correlation of the "
-                       f"difference with the mean A/L {r:.3f}")
+            up, down = int(np.sum(diff > SIGNIFICANT * se)), int(np.sum(diff < -SIGNIFICANT * se))
+            holds[v] = bool(up >= MOSTLY * (up + down) and up > 0)
+            text[v] = (f"straight - wavy significant at {up + down} of {diff.size} frames: "
+                       f"positive at {up}, negative at {down}")
+            if c == "E11":
+                grows[v] = r > FOLLOWS
+                g_text[v] = (f"correlation of E11 (straight) - E11 (wavy) with the mean A/L "
+                             f"{r:.2f}; at the largest mean A/L ({w[k]:.3f}, t = "
+                             f"{float(d.time[k]):g}) the difference is {diff[k]:+.3g} +- "
+                             f"{se[k]:.2g}")
             rel[c] = float(np.max(np.abs(diff) / d[c].sel(model="straight").values))
         nu = d.nu12.values
         rel_nu = float(np.max(np.abs(nu[0] - nu[1]) / nu[0]))
@@ -164,14 +171,20 @@ def findings(ds: xr.Dataset) -> list[Finding]:
                 criterion=f"Pearson correlation over the frames above {FOLLOWS:g} "
                           "(straight fibres)",
                 verdict=sf.over_variants(follows)),
-        Finding(claim="Ignoring the waviness over-predicts E11, the more so the larger the "
-                      "mean waviness (Sec. 4.4.3).",
+        Finding(claim="Ignoring the waviness (straight fibres) over-predicts E11 "
+                      "(Sec. 4.4.3).",
                 measured=sf.per_variant(o11_text),
-                criterion=f"straight - wavy above {SIGNIFICANT:g} jackknife SE at the frame of "
-                          f"largest mean A/L, and its correlation with the mean A/L above "
-                          f"{FOLLOWS:g}",
+                criterion=f"of the frames where straight - wavy differs from 0 by more than "
+                          f"{SIGNIFICANT:g} jackknife SE of the difference, at least "
+                          f"{MOSTLY:.0%} positive",
                 verdict=sf.over_variants(over11)),
-        Finding(claim="The same holds for E22 (Sec. 4.4.3).",
+        Finding(claim="The over-prediction of E11 is largest where the mean waviness "
+                      "(Fig. 4.12) is large (Sec. 4.4.3).",
+                measured=sf.per_variant(g_text),
+                criterion=f"Pearson correlation of the difference with the mean A/L over the "
+                          f"frames above {FOLLOWS:g}",
+                verdict=sf.over_variants(grows)),
+        Finding(claim="Ignoring the waviness over-predicts E22 as well (Sec. 4.4.3).",
                 measured=sf.per_variant(o22_text),
                 criterion="as for E11",
                 verdict=sf.over_variants(over22)),

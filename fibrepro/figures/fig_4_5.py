@@ -32,9 +32,6 @@ TITLE = "orientation tensors of ensembles of several stiffnesses"
 
 #: "the same pattern": largest |a_ij(rod chain) - a_ij(Jeffery)| over the run below this
 SAME_TOL = 0.1
-#: a drift toward C = 0 / infinity: over the last DRIFT_WINDOW flow units the mean of the
-#: component that must fall (a33 / a22) below DRIFT_FRACTION of Jeffery's, by 3 SE
-DRIFT_FRACTION, DRIFT_WINDOW = 0.5, 50.0
 #: the thesis's reading (Sec. 4.3): stiffness -> drift
 THESIS_DRIFT = {1.0e4: "C = 0", 5.0e3: "C = infinity"}
 
@@ -55,25 +52,9 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     return ds
 
 
-def _drift(t: np.ndarray, a: np.ndarray, se: np.ndarray, jef: np.ndarray
-           ) -> tuple[str, str]:
-    """Direction of the drift from the last window: which of a22, a33 fell against Jeffery."""
-    start = t[-1] - DRIFT_WINDOW
-    out = []
-    for k, name in ((1, "a22"), (2, "a33")):
-        x, e, j = (ec.window_mean(t, y[:, k], start) for y in (a, se, jef))
-        fell = x < DRIFT_FRACTION * j and x < j - 3 * e
-        out.append((fell, f"{name} {x:.3f} +- {e:.3f} (Jeffery {j:.3f})"))
-    (a22_fell, a22_text), (a33_fell, a33_text) = out
-    drift = ("C = infinity" if a22_fell and not a33_fell else
-             "C = 0" if a33_fell and not a22_fell else
-             "both" if a22_fell else "none")
-    return drift, f"over t >= {start:g}: {a22_text}, {a33_text}: drift {drift}"
-
-
 def findings(ds: xr.Dataset) -> list[Finding]:
     t = ds.time.values
-    out = []
+    out: list[Finding] = []
     rigid = ds.stiffness.values.max()
     r = ds.sel(case=ds.case.values[int(np.argmax(ds.stiffness.values))])
     same, text = {}, {}
@@ -99,17 +80,25 @@ def findings(ds: xr.Dataset) -> list[Finding]:
         if stiffness not in THESIS_DRIFT:
             continue
         holds, text = {}, {}
+        control = c.orbit_drift_jeffery.sel(jeffery="chain").values
         for v in ds.variant.values:
-            drift, text[v] = _drift(t, c.a.sel(variant=v).values, c.a_se.sel(variant=v).values,
-                                    c.a_jeffery.sel(jeffery="chain").values)
+            mean, se = c.orbit_drift.sel(variant=v).values
+            drift = ec.drift_direction(mean, se)
             holds[v] = drift == THESIS_DRIFT[stiffness]
+            start = t[-1] - ec.DRIFT_WINDOW
+            a22 = ec.window_mean(t, c.a.sel(variant=v, component="22").values, start)
+            a33 = ec.window_mean(t, c.a.sel(variant=v, component="33").values, start)
+            text[v] = (f"mean change of arctan C {mean:+.3f} +- {se:.3f} rad: drift {drift} "
+                       f"(Jeffery's fibres, chain lambda: {control[0]:+.3f}); a22 {a22:.3f}, "
+                       f"a33 {a33:.3f} over t >= {start:g}")
         out.append(Finding(
             claim=f"At E/(eta gamma_dot) = {stiffness:g} the orbits drift toward "
                   f"{THESIS_DRIFT[stiffness]} (Sec. 4.3).",
             measured=sf.per_variant(text),
-            criterion=f"C = 0: a33 and not a22 below {DRIFT_FRACTION:g} x Jeffery's (chain "
-                      f"lambda) over the last {DRIFT_WINDOW:g} flow units and by 3 SE; "
-                      "C = infinity: a22 and not a33",
+            criterion=f"per fibre, the median of arctan C (Eq. 2.9, the chain's ae) over the "
+                      f"last {ec.DRIFT_WINDOW:g} flow units minus its initial value; its mean "
+                      f"over the fibres beyond +-{ec.DRIFT_MIN:g} rad and 3 SE: positive is "
+                      "C = infinity, negative C = 0",
             verdict=sf.over_variants(holds)))
     return out
 
