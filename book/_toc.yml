@@ -1,6 +1,10 @@
 format: jb-book
 root: intro
 parts:
+  - caption: Models
+    chapters:
+      - file: jeffery
+      - file: rodchain
   - caption: Single fibres
     chapters:
       - file: fig_3_1
@@ -32,3 +36,4 @@ parts:
       - file: claims
       - file: errata
       - file: performance
+        title: Numerics and performance

@@ -10,6 +10,7 @@ renamed).
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -28,7 +29,7 @@ pytestmark = pytest.mark.workflow
 def _command(workdir: Path, cores: int, *targets: str) -> list[str]:
     exe = Path(sys.executable).with_name("snakemake")
     return [str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(workdir),
-            "--cores", str(cores), "--configfile", str(ROOT / "config" / "ci.yaml"), *targets]
+            "--cores", str(cores), *targets, "--configfile", str(ROOT / "config" / "ci.yaml")]
 
 
 def _env() -> dict[str, str]:
@@ -96,3 +97,19 @@ def test_a_build_killed_mid_ensemble_resumes_and_matches(build, tmp_path):
     # the shards finished before the kill were not recomputed
     assert {p: p.stat().st_mtime_ns for p in survivors} == survivors
     _assert_same_as_build(tmp_path, build)
+
+
+def test_a_corrupt_shard_stops_the_merge_by_name_and_a_rerun_regenerates_it(build, tmp_path):
+    work = tmp_path / "copy"
+    shutil.copytree(build / "results" / "ensembles", work / "results" / "ensembles")
+    shard = next((work / "results" / "ensembles" / "thesis").rglob("shard_0001.nc"))
+    data = shard.read_bytes()
+    shard.write_bytes(data[: len(data) // 2])  # truncated, and newer than its merge
+    first = _run(work, 2, "ensembles")
+    assert first.returncode != 0
+    assert f"{shard.name} is corrupt or truncated" in first.stderr + first.stdout
+    assert "was deleted: rerun snakemake" in first.stderr + first.stdout
+    assert not shard.exists()
+    second = _run(work, 2, "ensembles")
+    assert second.returncode == 0, second.stderr[-3000:]
+    _assert_same_as_build(work, build)
