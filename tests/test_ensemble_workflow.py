@@ -92,10 +92,14 @@ def test_a_build_killed_mid_ensemble_resumes_and_matches(build, tmp_path):
         read_dataset(path)
     unlock = _run(tmp_path, 1, "--unlock")
     assert unlock.returncode == 0, unlock.stderr[-2000:]
-    rerun = _run(tmp_path, 2, "ensembles")
+    # the jobs running at the kill may have renamed their output without Snakemake
+    # recording it: it calls those incomplete, and --rerun-incomplete recomputes them
+    rerun = _run(tmp_path, 2, "ensembles", "--rerun-incomplete")
     assert rerun.returncode == 0, rerun.stderr[-3000:]
-    # the shards finished before the kill were not recomputed
-    assert {p: p.stat().st_mtime_ns for p in survivors} == survivors
+    # the shards finished before the kill were not recomputed: all but the (at most two)
+    # jobs that were running when it came
+    kept = [p for p, mtime in survivors.items() if p.stat().st_mtime_ns == mtime]
+    assert len(kept) >= len(survivors) - 2, (len(kept), len(survivors))
     _assert_same_as_build(tmp_path, build)
 
 
