@@ -108,7 +108,14 @@ class Browser:
     def wait_until(self, expression: str, timeout: float | None = None) -> Any:
         deadline = time.monotonic() + (timeout or self.timeout)
         while time.monotonic() < deadline:
-            value = self.evaluate(expression)
+            try:
+                value = self.evaluate(expression)
+            except RuntimeError as error:
+                # a page that redirects (index.html) replaces its JavaScript context while
+                # the expression runs: "Execution context was destroyed"; ask again
+                if "context" not in str(error).lower():
+                    raise
+                value = None
             if value:
                 return value
             time.sleep(0.2)

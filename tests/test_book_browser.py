@@ -45,8 +45,10 @@ def test_every_page_loads_with_images_and_math(site):
     assert browser.wait_until("location.pathname.endsWith('intro.html') && "
                               "document.readyState === 'complete'")
     for name in pages:
+        if name == "index.html":  # a redirect to intro.html, checked above
+            continue
         browser.navigate(base + name)
-        browser.wait_until("document.readyState === 'complete'")  # index.html redirects
+        browser.wait_until("document.readyState === 'complete'")
         assert "404" not in browser.evaluate("document.title"), name
         broken = browser.evaluate(
             "Array.from(document.images).filter(i => !(i.complete && i.naturalWidth > 0))"
