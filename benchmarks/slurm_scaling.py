@@ -1,0 +1,86 @@
+"""Wall time of the CI ensembles through SLURM against the number of concurrent jobs.
+
+Starts the private localhost cluster of ``tests/slurm_cluster.py`` (needs root and
+Debian's slurm-wlm and munge; it stops every daemon on exit), then builds the
+``ensembles`` target of ``config/ci.yaml`` through ``workflow/profiles/slurm`` in a fresh
+copy of the working tree once per ``--jobs`` value, and reports the wall time, the
+number of SLURM jobs and the summed run time of the shards (from their log lines). Not a
+test; writes a markdown table to ``--markdown``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from benchmarks.machine import cpu_model
+from tests.slurm_cluster import local_slurm
+
+ROOT = Path(__file__).resolve().parent.parent
+LOCALHOST = ["--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5",
+             "--retries", "0"]
+SHARD_LINE = re.compile(r"fibrepro: \w+ \S+ shard \d+: \d+ fibres in ([0-9.]+) s")
+
+
+def _copy_tree(target: Path) -> None:
+    files = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z", "--cached", "--others",
+                            "--exclude-standard"], capture_output=True, text=True,
+                           check=True).stdout
+    for name in filter(None, files.split("\0")):
+        if (ROOT / name).is_file():
+            (target / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, target / name)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--jobs", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--markdown", type=Path)
+    args = ap.parse_args()
+    exe = Path(sys.executable).with_name("snakemake")
+    rows = []
+    with local_slurm() as cluster:
+        for jobs in args.jobs:
+            tree = Path(tempfile.mkdtemp(prefix="fibrepro_slurm_scaling_"))
+            _copy_tree(tree)
+            env = {**os.environ, **cluster.env, "PYTHONPATH": str(tree), "MPLBACKEND": "Agg"}
+            cmd = [str(exe), "--profile", "workflow/profiles/slurm", "--configfile",
+                   "config/ci.yaml", *LOCALHOST, "--jobs", str(jobs), "ensembles"]
+            start = time.perf_counter()
+            run = subprocess.run(cmd, cwd=tree, capture_output=True, text=True, env=env,
+                                 timeout=1800)
+            wall = time.perf_counter() - start
+            if run.returncode:
+                sys.exit(run.stderr[-4000:])
+            out = run.stdout + run.stderr
+            submitted = len(re.findall(r"submitted with SLURM jobid", out))
+            logs = "".join(p.read_text(errors="replace")
+                           for p in (tree / ".snakemake" / "slurm_logs").rglob("*.log"))
+            busy = sum(float(s) for s in SHARD_LINE.findall(logs))
+            rows.append((jobs, wall, submitted, busy))
+            print(jobs, wall, submitted, busy, flush=True)
+            shutil.rmtree(tree, ignore_errors=True)
+    lines = [f"Measured {datetime.date.today()} with `python -m benchmarks.slurm_scaling` on a "
+             f"one-node localhost SLURM ({cpu_model()}, {os.cpu_count()} CPUs): the "
+             "`ensembles` target of `config/ci.yaml` through `workflow/profiles/slurm`.", "",
+             "| concurrent jobs | wall time, s | SLURM jobs | shard run time summed, s | "
+             "speed-up |", "|---|---|---|---|---|"]
+    for jobs, wall, submitted, busy in rows:
+        lines.append(f"| {jobs} | {wall:.0f} | {submitted} | {busy:.0f} | "
+                     f"{rows[0][1] / wall:.2f} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if args.markdown:
+        args.markdown.write_text(text, encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
