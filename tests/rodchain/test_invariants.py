@@ -18,7 +18,7 @@ shear rates with the same dimensionless stiffness must agree (tested).
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from fibrepro.flow import simple_shear_gradient
@@ -43,6 +43,9 @@ def _dt(E: float) -> float:
 @given(E=stiffness, Nr=st.integers(2, 12), p0=directions, variant=st.sampled_from(
     ["thesis", "corrected"]), shear_rate=st.floats(0.1, 10.0))
 def test_explicit_scheme_keeps_unit_rods_and_joined_joints(E, Nr, p0, variant, shear_rate):
+    # the listing's default body vector [1, 1, 1] x p0 does not exist along [1, 1, 1]
+    # (simulate says so, tests/test_bad_input.py); the corrected variant's always does
+    assume(variant == "corrected" or np.linalg.norm(np.cross(np.ones(3), p0)) > 1e-6)
     prm = RodChainParameters(Nr=Nr, stiffness=E, dt=_dt(E), t_end=4.0, save_every=400,
                              variant=variant, shear_rate=shear_rate,
                              kappa=tuple(tuple(shear_rate * x for x in row)
