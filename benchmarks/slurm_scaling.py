@@ -4,8 +4,7 @@ Starts the private localhost cluster of ``tests/slurm_cluster.py`` (needs root a
 Debian's slurm-wlm and munge; it stops every daemon on exit), then builds the
 ``ensembles`` target of ``config/ci.yaml`` through ``workflow/profiles/slurm`` in a fresh
 copy of the working tree once per ``--jobs`` value, and reports the wall time, the
-number of SLURM jobs and the summed run time of the shards (from their log lines). Not a
-test; writes a markdown table to ``--markdown``.
+number of SLURM jobs. Not a test; writes a markdown table to ``--markdown``.
 """
 
 from __future__ import annotations
@@ -27,7 +26,6 @@ from tests.slurm_cluster import local_slurm
 ROOT = Path(__file__).resolve().parent.parent
 LOCALHOST = ["--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5",
              "--retries", "0"]
-SHARD_LINE = re.compile(r"fibrepro: \w+ \S+ shard \d+: \d+ fibres in ([0-9.]+) s")
 
 
 def _copy_tree(target: Path) -> None:
@@ -62,20 +60,16 @@ def main() -> None:
                 sys.exit(run.stderr[-4000:])
             out = run.stdout + run.stderr
             submitted = len(re.findall(r"submitted with SLURM jobid", out))
-            logs = "".join(p.read_text(errors="replace")
-                           for p in (tree / ".snakemake" / "slurm_logs").rglob("*.log"))
-            busy = sum(float(s) for s in SHARD_LINE.findall(logs))
-            rows.append((jobs, wall, submitted, busy))
-            print(jobs, wall, submitted, busy, flush=True)
+            rows.append((jobs, wall, submitted))
+            print(jobs, wall, submitted, flush=True)
             shutil.rmtree(tree, ignore_errors=True)
     lines = [f"Measured {datetime.date.today()} with `python -m benchmarks.slurm_scaling` on a "
              f"one-node localhost SLURM ({cpu_model()}, {os.cpu_count()} CPUs): the "
              "`ensembles` target of `config/ci.yaml` through `workflow/profiles/slurm`.", "",
-             "| concurrent jobs | wall time, s | SLURM jobs | shard run time summed, s | "
-             "speed-up |", "|---|---|---|---|---|"]
-    for jobs, wall, submitted, busy in rows:
-        lines.append(f"| {jobs} | {wall:.0f} | {submitted} | {busy:.0f} | "
-                     f"{rows[0][1] / wall:.2f} |")
+             "| concurrent jobs | wall time, s | SLURM jobs | speed-up |",
+             "|---|---|---|---|"]
+    for jobs, wall, submitted in rows:
+        lines.append(f"| {jobs} | {wall:.0f} | {submitted} | {rows[0][1] / wall:.2f} |")
     text = "\n".join(lines) + "\n"
     print(text)
     if args.markdown:
