@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from benchmarks.machine import cpu_model
+from benchmarks.machine import cpu_model, report
 
 ROOT = Path(__file__).resolve().parent.parent
 SHARD_LINE = re.compile(r"fibrepro: (\w+) (\S+) shard (\d+): (\d+) fibres in ([0-9.]+) s")
@@ -101,10 +101,7 @@ def main() -> None:
     for variant, case, n, fibres, seconds, per, rate in rows:
         lines.append(f"| {variant} | {case} | {n} | {fibres} | {seconds:.0f} | {per:.3f} | "
                      f"{rate} |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if args.markdown:
-        args.markdown.write_text(text, encoding="utf-8")
+    report(lines, args.markdown)
 
 
 if __name__ == "__main__":

@@ -14,3 +14,11 @@ def cpu_model() -> str:
     except OSError:
         pass
     return "unknown"
+
+
+def report(lines: list[str], markdown: Path | None) -> None:
+    """Print a benchmark's markdown summary and write it to ``markdown`` when given."""
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if markdown:
+        markdown.write_text(text, encoding="utf-8")

@@ -20,7 +20,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from benchmarks.machine import cpu_model
+from benchmarks.machine import cpu_model, report
 from tests.slurm_cluster import local_slurm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -70,10 +70,7 @@ def main() -> None:
              "|---|---|---|---|"]
     for jobs, wall, submitted in rows:
         lines.append(f"| {jobs} | {wall:.0f} | {submitted} | {rows[0][1] / wall:.2f} |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if args.markdown:
-        args.markdown.write_text(text, encoding="utf-8")
+    report(lines, args.markdown)
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from benchmarks.machine import cpu_model
+from benchmarks.machine import cpu_model, report
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.ode import Layout
 from fibrepro.rodchain.parameters import RodChainParameters
@@ -89,10 +89,7 @@ def main() -> None:
         E, name, wall, steps, unit, p2, slip, xcm, end, low = row
         lines.append(f"| {E:g} | {name} | {wall:.1f} | {steps} | {unit:.1e} | {p2:.1e} | "
                      f"{slip:.1e} | {xcm:.2g} | {end:.4f} | {low:.4f} |")
-    text = "\n".join(lines) + "\n"
-    print(text)
-    if args.markdown:
-        args.markdown.write_text(text, encoding="utf-8")
+    report(lines, args.markdown)
 
 
 if __name__ == "__main__":

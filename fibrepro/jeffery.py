@@ -40,6 +40,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
+from fibrepro.checks import real_array as _real_array
 from fibrepro.flow import rate_of_strain, vorticity_tensor
 
 __all__ = [
@@ -57,17 +58,6 @@ __all__ = [
 
 def _scalar_or_array(x: NDArray[np.float64]) -> float | NDArray[np.float64]:
     return float(x) if x.ndim == 0 else x
-
-
-def _real_array(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    """``x`` as a float array; ValueError naming ``name`` for bools and non-numbers."""
-    try:
-        a = np.asarray(x)
-        if a.dtype == np.bool_:
-            raise TypeError("a bool is not a number here")
-        return np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be real number(s), got {x!r} ({error})") from None
 
 
 def _directions(p: ArrayLike, name: str = "p") -> NDArray[np.float64]:

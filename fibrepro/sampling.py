@@ -102,7 +102,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fibrepro.jeffery import _real_array, unit_vector
+from fibrepro.checks import real_array as _real_array
+from fibrepro.jeffery import unit_vector
 
 __all__ = [
     "MIRROR",

@@ -84,7 +84,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fibrepro.jeffery import _real_array, spherical_angles
+from fibrepro.checks import real_array as _real_array
+from fibrepro.jeffery import spherical_angles
 
 __all__ = [
     "LocalCoordinates",

@@ -70,8 +70,9 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from fibrepro.checks import real_array as _real_array
+
 from .voigt import (
-    _real_array,
     mandel_rotation,
     mandel_to_voigt,
     tensor_to_voigt,

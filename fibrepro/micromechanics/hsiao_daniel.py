@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .voigt import _real_array
+from fibrepro.checks import real_array as _real_array
 
 
 @dataclass(frozen=True)

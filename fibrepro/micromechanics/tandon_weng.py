@@ -36,8 +36,10 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from fibrepro.checks import real_array as _real_array
+
 from .eshelby import eshelby_components
-from .voigt import _real_array, lame
+from .voigt import lame
 
 Nu12Form = Literal["tucker_liang", "thesis_listing"]
 

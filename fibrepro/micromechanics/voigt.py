@@ -57,17 +57,6 @@ def _voigt_factors(kind: Kind) -> NDArray[np.float64]:
     return np.outer(n, n)
 
 
-def _real_array(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    """``x`` as a float array; ValueError naming ``name`` for bools and non-numbers."""
-    try:
-        a = np.asarray(x)
-        if a.dtype == np.bool_:
-            raise TypeError("a bool is not a number here")
-        return np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be real number(s), got {x!r} ({error})") from None
-
-
 def _check_shape(a: NDArray, tail: tuple[int, ...], name: str) -> None:
     if a.shape[a.ndim - len(tail) :] != tail:
         raise ValueError(f"{name} must have trailing shape {tail}, got {a.shape}")
