@@ -110,7 +110,9 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
     """``a_ij`` with standard errors for every (case, variant), and Jeffery's for each case.
 
     Variables ``a`` (case, variant, time, component), ``a_se`` (same), ``a_jeffery``
-    (case, jeffery, time, component); ``n_fibres`` (case, variant).
+    (case, jeffery, time, component: the whole sample), ``a_jeffery_same_fibres`` (case,
+    variant, jeffery, ...: the fibres that variant ran, where it ran a subsample),
+    ``orbit_drift``; ``n_fibres`` (case, variant).
     """
     first = ensembles[(variants[0], cases[0])]
     t = first.time.values
@@ -120,6 +122,7 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
     se = np.full_like(a, np.nan)
     aj = np.empty((len(cases), len(models), t.size, 6))
     drift = np.full((len(cases), len(variants), 2), np.nan)
+    aj_same = np.empty((len(cases), len(variants), len(models), t.size, 6))
     drift_j = np.empty((len(cases), len(models), 2))
     n_fib = np.zeros((len(cases), len(variants)), dtype=np.int64)
     for i, case in enumerate(cases):
@@ -130,6 +133,9 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
             n_fib[i, j] = ds.sizes["fibre"]
             p = ds.p_end_to_end.transpose("time", "fibre", "xyz").values
             drift[i, j] = orbit_drift(t, p, Nr, bool(ds.attrs["paired"]))
+            for k, lam in enumerate(models.values()):
+                pj = exact_orientation(ds.p0.values, t, simple_shear_gradient(1.0), lam)
+                aj_same[i, j, k] = component(np.einsum("tni,tnj->tij", pj, pj) / pj.shape[1])
         full = max((ensembles[(v, case)] for v in variants), key=lambda d: d.sizes["fibre"])
         for k, lam in enumerate(models.values()):
             pj = exact_orientation(full.p0.values, t, simple_shear_gradient(1.0), lam)
@@ -144,6 +150,9 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
          "a_jeffery": (("case", "jeffery", "time", "component"), aj,
                        {"long_name": "a_ij of Jeffery's fibres from the same directions",
                         **unit}),
+         "a_jeffery_same_fibres": (("case", "variant", "jeffery", "time", "component"),
+                                   aj_same, {"long_name": "a_ij of Jeffery's fibres from the "
+                                             "directions of the variant's own fibres", **unit}),
          "orbit_drift": (("case", "variant", "estimate"), drift,
                          {"long_name": "mean drift of the orbit angle arctan C (Eq. 2.9, the "
                                        "chain's ae) over the last window, and its standard "

@@ -59,8 +59,9 @@ def findings(ds: xr.Dataset) -> list[Finding]:
     r = ds.sel(case=ds.case.values[int(np.argmax(ds.stiffness.values))])
     same, text = {}, {}
     for v in ds.variant.values:
+        same_fibres = r.a_jeffery_same_fibres.sel(variant=v)
         gaps = {m: float(np.nanmax(np.abs(r.a.sel(variant=v).values -
-                                          r.a_jeffery.sel(jeffery=m).values)))
+                                          same_fibres.sel(jeffery=m).values)))
                 for m in r.jeffery.values}
         same[v] = gaps["eq_2_8"] < SAME_TOL
         text[v] = (f"max |a_ij - a_ij(Jeffery)| = {gaps['eq_2_8']:.3f} with Eq. 2.8's ae, "
