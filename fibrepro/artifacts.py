@@ -21,6 +21,10 @@ class ArtifactError(RuntimeError):
     """An artifact is missing, unreadable, truncated or lacks what the reader needs."""
 
 
+class CorruptArtifactError(ArtifactError):
+    """The file exists but cannot be read as netCDF (damaged or truncated)."""
+
+
 def write_dataset(ds: xr.Dataset, path: str | Path) -> Path:
     """Write ``ds`` to ``path`` as netCDF-4, atomically."""
     path = Path(path)
@@ -68,7 +72,8 @@ def read_dataset(path: str | Path, variables: tuple[str, ...] = ()) -> xr.Datase
         with xr.open_dataset(path, engine="netcdf4") as ds:
             ds = ds.load()
     except Exception as err:  # netCDF4/HDF5 raise several unrelated types for damaged files
-        raise ArtifactError(f"artifact {path} is corrupt or truncated ({err}); {hint}") from err
+        raise CorruptArtifactError(f"artifact {path} is corrupt or truncated ({err}); {hint}"
+                                   ) from err
     missing = [a for a in REQUIRED_ATTRS if not str(ds.attrs.get(a, "")).strip()]
     if missing:
         raise ArtifactError(f"artifact {path} lacks provenance {missing}; {hint}")

@@ -19,7 +19,6 @@ own; the reason says where the fix belongs.
 from __future__ import annotations
 
 import contextlib
-import copy
 import io
 import math
 import re
@@ -46,6 +45,8 @@ from fibrepro.micromechanics import (
 from fibrepro.micromechanics.averaging import advani_tucker_stiffness, sample_mean_stiffness
 from fibrepro.rodchain import RodChainParameters, simulate, simulate_ensemble
 from fibrepro.rodchain.integrators import integrate
+from tests.test_config import _DELETE as DELETE
+from tests.test_config import _set as set_field
 
 ROOT = Path(__file__).resolve().parent.parent
 #: seconds within which every bad input must be rejected: checks are O(input) and take
@@ -138,21 +139,7 @@ class Files:
 
     def set(self, dotted: str, value: Any) -> dict[str, Any]:
         """The thesis configuration with one field replaced (``DELETE``: removed)."""
-        out = copy.deepcopy(self.config)
-        *parents, leaf = dotted.split(".")
-        node: Any = out
-        for key in parents:
-            node = node[int(key)] if isinstance(node, list) else node[key]
-        if value is DELETE:
-            del node[leaf]
-        elif isinstance(node, list):
-            node[int(leaf)] = value
-        else:
-            node[leaf] = value
-        return out
-
-
-DELETE = object()
+        return set_field(self.config, dotted, value)
 
 
 class CliFailed(Exception):

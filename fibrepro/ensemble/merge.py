@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.artifacts import ArtifactError, read_dataset
+from fibrepro.artifacts import ArtifactError, CorruptArtifactError, read_dataset
 from fibrepro.config import section_hash
 from fibrepro.ensemble.design import EnsembleCase, shard_count, shard_fibres
 from fibrepro.ensemble.run import FRAME_VARIABLES, shard_settings
@@ -35,12 +35,10 @@ __all__ = ["merge_shards", "mirror_completion"]
 def _read_shard(path: Path) -> xr.Dataset:
     try:
         return read_dataset(path, FRAME_VARIABLES)
-    except ArtifactError as error:
-        if path.exists() and "corrupt or truncated" in str(error):
-            path.unlink()
-            raise ArtifactError(f"{error}; the damaged shard {path} was deleted: rerun "
-                                "snakemake to regenerate it") from error
-        raise
+    except CorruptArtifactError as error:
+        path.unlink(missing_ok=True)
+        raise ArtifactError(f"{error}; the damaged shard {path} was deleted: rerun "
+                            "snakemake to regenerate it") from error
 
 
 def _check_shard(ds: xr.Dataset, path: Path, expected: Mapping[str, Any]) -> None:

@@ -126,6 +126,9 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
     drift_j = np.empty((len(cases), len(models), 2))
     n_fib = np.zeros((len(cases), len(variants)), dtype=np.int64)
     for i, case in enumerate(cases):
+        # Jeffery's fibres of the whole sample are those of the variant that ran the most
+        largest = max(range(len(variants)),
+                      key=lambda j: ensembles[(variants[j], case)].sizes["fibre"])
         for j, v in enumerate(variants):
             ds = ensembles[(v, case)]
             m = orientation_moments(ds)
@@ -136,11 +139,9 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
             for k, lam in enumerate(models.values()):
                 pj = exact_orientation(ds.p0.values, t, simple_shear_gradient(1.0), lam)
                 aj_same[i, j, k] = component(np.einsum("tni,tnj->tij", pj, pj) / pj.shape[1])
-        full = max((ensembles[(v, case)] for v in variants), key=lambda d: d.sizes["fibre"])
-        for k, lam in enumerate(models.values()):
-            pj = exact_orientation(full.p0.values, t, simple_shear_gradient(1.0), lam)
-            aj[i, k] = component(np.einsum("tni,tnj->tij", pj, pj) / pj.shape[1])
-            drift_j[i, k] = orbit_drift(t, pj, Nr, bool(full.attrs["paired"]))
+                if j == largest:
+                    drift_j[i, k] = orbit_drift(t, pj, Nr, bool(ds.attrs["paired"]))
+        aj[i] = aj_same[i, largest]
     unit = {"units": "1"}
     return xr.Dataset(
         {"a": (("case", "variant", "time", "component"), a,
