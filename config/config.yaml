@@ -205,7 +205,7 @@ ensembles:
     seed: "chosen: any fixed seed; the listing seeds from the clock, so its samples cannot be regenerated"
     sampler: "chosen: the exact isotropic sampler; the thesis's accept-reject grid (Sec. 4.4.2) biases a11 by +1/(3 N_phi) (errata)"
     mirror_pairs: "chosen: exact variance reduction for simple shear; the corrected variant simulates only the first half and mirrors it, the thesis variant (not mirror symmetric) simulates every fibre of the same sample"
-    shard_size: "chosen: a shard takes 15-150 s on one core, long against the 2-3 s start of a job, and 57 shards keep two cores (or a cluster) busy"
+    shard_size: "chosen: a shard of 100 fibres takes 10-120 s on one core (benchmarks/ensemble_build.py), long against the 2-3 s start of a job, and the 51 shards keep two cores (or a cluster) busy"
     t_end: "chosen: the thesis gives no span; 2.4 Jeffery periods (127 with Eq. 2.8's ae) and 1.1 rigid-chain periods (267): two flips of every ensemble; a 400-unit run gave the same verdicts with larger drifts (book, ensembles page), at 4/3 of the cost"
     save_interval: "chosen: resolves the flips (about 10 flow units); not a model parameter"
     cases.stiffness: "stated: Fig. 3.5 (2e3), Sec. 4.3 and Fig. 4.5 (2e5 rigid, 1e4, 5e3)"

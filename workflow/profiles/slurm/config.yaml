@@ -39,7 +39,7 @@ default-resources:
   cpus_per_task: 1       # every rule is single-threaded
 
 set-resources:
-  # One shard of an ensemble (one thread): 15-150 s on one core (config.yaml note).
+  # One shard of an ensemble (one thread): 10-120 s on one core (benchmarks/ensemble_build.py).
   ensemble_shard:
     mem_mb: 2000
     runtime: 15 * attempt
