@@ -24,6 +24,9 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-back
                   "--disable-component-update", "--disable-sync", "--no-first-run",
                   "--disable-quic", "--disable-extensions", "--disable-default-apps"]
 
+# Chromium's answers to an evaluation that a navigation interrupted (a transient state)
+_NAVIGATION_ERRORS = ("context", "navigated")
+
 
 def find_chromium() -> str | None:
     for name in ("chromium", "chromium-browser", "google-chrome"):
@@ -112,8 +115,9 @@ class Browser:
                 value = self.evaluate(expression)
             except RuntimeError as error:
                 # a page that redirects (index.html) replaces its JavaScript context while
-                # the expression runs: "Execution context was destroyed"; ask again
-                if "context" not in str(error).lower():
+                # the expression runs: Chromium answers "Execution context was destroyed"
+                # or "Inspected target navigated or closed"; ask again
+                if not any(m in str(error).lower() for m in _NAVIGATION_ERRORS):
                     raise
                 value = None
             if value:
