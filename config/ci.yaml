@@ -35,3 +35,13 @@ fig_4_5:
   stiffness: [2.0e+5, 5.0e+3]
 processed_part:
   jackknife_groups: 4
+# Numerics: a 2 x 2 x 2 stability map over 50 flow units (the wiring, not the limits).
+numerics:
+  stability_map:
+    methods: [scheme-corrected, radau]
+    stiffness: [1.0e+2, 1.0e+4]
+    Nr: [2, 10]
+    orientations: [flow, oblique]
+    t_end: 50.0
+    long_t_end: 100.0
+    long_Nr: 10

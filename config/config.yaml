@@ -232,3 +232,35 @@ processed_part:
     stiffness: "chosen: the thesis does not say which ensemble Figs. 4.10-4.12 use; 5e3, its most flexible fibre of Sec. 4.3, whose waviness matters most"
     aspect_ratio: "stated: caption of Fig. 4.11 (ar = 30)"
     jackknife_groups: "chosen: the engineering constants are non-linear in the mean stiffness; 20 groups of 50 fibres (25 mirror pairs)"
+
+# ---------------------------------------------------------------------------------------
+# Numerics (book page "Numerics and performance"; not part of the default target: run
+# `snakemake --cores 2 numerics`, which publishes its tables to benchmarks/results/).
+numerics:
+  dt_check:                 # the thesis variant's ensembles again, at the thesis's own step
+    thesis_dt: 1.0e-3       # replaces ensembles.cases[*].thesis_dt in the check ensembles
+  stability_map:            # the largest stable step of each integrator
+    methods: [scheme-thesis, scheme-corrected, rk4, dopri5, radau]
+    stiffness: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5, 1.0e+6, 1.0e+7]
+    Nr: [2, 10, 30, 100]
+    orientations: [shear_plane, vorticity, flow, oblique]
+    t_end: 1000.0           # flow units of every run
+    long_t_end: 1.0e+4      # flow units of the rechecks at Nr = long_Nr
+    long_Nr: 30
+    largest_step: 0.5       # top of the 1-2-5 ladder of fixed steps
+    smallest_step: 1.0e-5   # bottom of the ladder
+    rtol: 1.0e-4            # tolerances of the adaptive methods (dopri5, radau)
+    atol: 1.0e-4
+    max_steps: 1000000      # step budget of the adaptive methods per run
+  source:
+    dt_check.thesis_dt: "stated: Sec. 3.1, the thesis's step for every run; checks that the larger steps of ensembles.cases[*].thesis_dt change no verdict"
+    stability_map.methods: "chosen: the explicit scheme of Appendix A for both variants, and three integrators of the corrected variant's ODE form (fibrepro.rodchain.integrators)"
+    stability_map.stiffness: "chosen: Issue 4's range, 1e2 to 1e7, one point per decade"
+    stability_map.Nr: "chosen: from the shortest chain to 100 rods (the thesis uses 10 and 30)"
+    stability_map.orientations: "chosen: a start in the shear plane at 45 degrees, along the vorticity, along the flow (buckles when flexible), and oblique (1, 1, 1)"
+    stability_map.t_end: "chosen: at least 1000 flow units (Issue 4; the thesis's longest runs)"
+    stability_map.long_t_end: "chosen: 1e4 flow units at the thesis's Nr = 30 to check that a step stable for 1000 units stays stable"
+    stability_map.largest_step: "chosen: above every stable step found"
+    stability_map.smallest_step: "chosen: a run below it would take over 1e8 steps"
+    stability_map.rtol: "chosen: the ensembles' setting (ensembles.corrected)"
+    stability_map.max_steps: "chosen: bounds the cost of an adaptive explicit method forced to tiny steps; the run then stops with a named error"

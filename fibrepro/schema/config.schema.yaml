@@ -7,7 +7,7 @@ type: object
 additionalProperties: false
 required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fig_3_3, fig_3_4,
            fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
-           processed_part]
+           processed_part, numerics]
 
 $defs:
   source:
@@ -386,4 +386,59 @@ properties:
         type: integer
         minimum: 2
         maximum: 1000
+      source: {$ref: "#/$defs/source"}
+  numerics:
+    description: numerical studies of the book's Numerics page (target numerics)
+    type: object
+    additionalProperties: false
+    required: [dt_check, stability_map]
+    properties:
+      dt_check:
+        description: the thesis variant's ensembles rerun at one step
+        type: object
+        additionalProperties: false
+        required: [thesis_dt]
+        properties:
+          thesis_dt:
+            description: step of the thesis variant's explicit scheme in the check
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.1
+      stability_map:
+        description: largest stable step of each integrator over a grid of fibres
+        type: object
+        additionalProperties: false
+        required: [methods, stiffness, Nr, orientations, t_end, long_t_end, long_Nr,
+                   largest_step, smallest_step, rtol, atol, max_steps]
+        properties:
+          methods:
+            type: array
+            items: {enum: [scheme-thesis, scheme-corrected, rk4, dopri5, radau]}
+            minItems: 1
+            uniqueItems: true
+          stiffness:
+            type: array
+            items: {$ref: "#/$defs/stiffness"}
+            minItems: 1
+            maxItems: 50
+            uniqueItems: true
+          Nr:
+            type: array
+            items: {type: integer, minimum: 2, maximum: 1000}
+            minItems: 1
+            maxItems: 50
+            uniqueItems: true
+          orientations:
+            type: array
+            items: {enum: [shear_plane, vorticity, flow, oblique]}
+            minItems: 1
+            uniqueItems: true
+          t_end: {$ref: "#/$defs/t_end"}
+          long_t_end: {$ref: "#/$defs/t_end"}
+          long_Nr: {type: integer, minimum: 2, maximum: 1000}
+          largest_step: {type: number, exclusiveMinimum: 0, maximum: 10}
+          smallest_step: {type: number, exclusiveMinimum: 0, maximum: 10}
+          rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+          atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+          max_steps: {type: integer, minimum: 1, maximum: 1000000000}
       source: {$ref: "#/$defs/source"}
