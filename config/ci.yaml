@@ -37,6 +37,7 @@ processed_part:
   jackknife_groups: 4
 # Numerics: a 2 x 2 x 2 stability map over 50 flow units (the wiring, not the limits).
 numerics:
+  publish: results/numerics-published   # never over the committed thesis-resolution results
   stability_map:
     methods: [scheme-corrected, radau]
     stiffness: [1.0e+2, 1.0e+4]

@@ -237,6 +237,7 @@ processed_part:
 # Numerics (book page "Numerics and performance"; not part of the default target: run
 # `snakemake --cores 2 numerics`, which publishes its tables to benchmarks/results/).
 numerics:
+  publish: benchmarks/results  # where `numerics` copies its tables (the book reads them there)
   dt_check:                 # the thesis variant's ensembles again, at the thesis's own step
     thesis_dt: 1.0e-3       # replaces ensembles.cases[*].thesis_dt in the check ensembles
   stability_map:            # the largest stable step of each integrator
@@ -251,8 +252,11 @@ numerics:
     smallest_step: 1.0e-5   # bottom of the ladder
     rtol: 1.0e-4            # tolerances of the adaptive methods (dopri5, radau)
     atol: 1.0e-4
-    max_steps: 1000000      # step budget of the adaptive methods per run
+    max_steps: 200000       # step budget of the adaptive methods per run
+    max_rod_steps: 5.0e+8   # cost bound of a fixed-step run: steps x stages x rods
+    long_max_rod_steps: 1.5e+9  # the same for the long rechecks
   source:
+    publish: "chosen: the committed results folder, so the book shows the latest measurement with its machine and date"
     dt_check.thesis_dt: "stated: Sec. 3.1, the thesis's step for every run; checks that the larger steps of ensembles.cases[*].thesis_dt change no verdict"
     stability_map.methods: "chosen: the explicit scheme of Appendix A for both variants, and three integrators of the corrected variant's ODE form (fibrepro.rodchain.integrators)"
     stability_map.stiffness: "chosen: Issue 4's range, 1e2 to 1e7, one point per decade"
@@ -264,3 +268,5 @@ numerics:
     stability_map.smallest_step: "chosen: a run below it would take over 1e8 steps"
     stability_map.rtol: "chosen: the ensembles' setting (ensembles.corrected)"
     stability_map.max_steps: "chosen: bounds the cost of an adaptive explicit method forced to tiny steps; the run then stops with a named error"
+    stability_map.max_rod_steps: "chosen: about a minute of one core (the explicit scheme does 7e6 rod-steps/s at Nr = 30); a step costing more is reported as an upper bound, not run"
+    stability_map.long_max_rod_steps: "chosen: about 3.5 minutes of one core per recheck"

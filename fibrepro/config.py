@@ -228,6 +228,17 @@ def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        f"ensembles.cases {stiffnesses}")
 
 
+def _numerics_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """Cross-field checks of ``numerics.stability_map``."""
+    smap = config["numerics"]["stability_map"]
+    if smap["smallest_step"] > smap["largest_step"]:
+        yield (f"numerics.stability_map.smallest_step: {smap['smallest_step']!r} is invalid: "
+               f"it must be at most largest_step ({smap['largest_step']!r})")
+    if smap["long_Nr"] not in smap["Nr"]:
+        yield (f"numerics.stability_map.long_Nr: {smap['long_Nr']!r} is invalid: it must be "
+               f"one of numerics.stability_map.Nr {smap['Nr']}")
+
+
 def validate_config(config: Mapping[str, Any]) -> None:
     """Check a merged configuration; raise :class:`ConfigError` listing every problem."""
     if not isinstance(config, Mapping):
@@ -237,6 +248,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
     if not problems:  # cross-field checks assume the types are right
         problems += list(_grid_errors(config))
         problems += list(_ensemble_errors(config))
+        problems += list(_numerics_errors(config))
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 

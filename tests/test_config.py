@@ -124,6 +124,20 @@ BAD = [
     ("fig_4_3.stiffness.1", 0.0, "> 0"),
     ("fig_4_3.save_interval", 1e-4, "whole number"),
     ("fig_4_3", _DELETE, "required"),
+    ("numerics.dt_check.thesis_dt", 0.0, "> 0"),
+    ("numerics.dt_check.thesis_dt", 0.5, "<= 0.1"),
+    ("numerics.stability_map.methods", ["euler"], "is not one of"),
+    ("numerics.stability_map.methods", [], "should be non-empty"),
+    ("numerics.stability_map.orientations", ["up"], "is not one of"),
+    ("numerics.stability_map.Nr", [1], ">= 2"),
+    ("numerics.stability_map.Nr", [10, 10], "non-unique"),
+    ("numerics.stability_map.stiffness.0", -1.0, "> 0"),
+    ("numerics.stability_map.smallest_step", 1.0, "at most largest_step"),
+    ("numerics.stability_map.long_Nr", 7, "one of numerics.stability_map.Nr"),
+    ("numerics.stability_map.max_steps", 0, ">= 1"),
+    ("numerics.stability_map.rtol", 1.0, "<= 0.1"),
+    ("numerics.publish", "", "should be non-empty"),
+    ("numerics", _DELETE, "required"),
 ]
 
 

@@ -391,8 +391,12 @@ properties:
     description: numerical studies of the book's Numerics page (target numerics)
     type: object
     additionalProperties: false
-    required: [dt_check, stability_map]
+    required: [publish, dt_check, stability_map]
     properties:
+      publish:
+        description: folder where the numerics target copies its results
+        type: string
+        minLength: 1
       dt_check:
         description: the thesis variant's ensembles rerun at one step
         type: object
@@ -409,7 +413,8 @@ properties:
         type: object
         additionalProperties: false
         required: [methods, stiffness, Nr, orientations, t_end, long_t_end, long_Nr,
-                   largest_step, smallest_step, rtol, atol, max_steps]
+                   largest_step, smallest_step, rtol, atol, max_steps, max_rod_steps,
+                   long_max_rod_steps]
         properties:
           methods:
             type: array
@@ -441,4 +446,6 @@ properties:
           rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
           atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
           max_steps: {type: integer, minimum: 1, maximum: 1000000000}
+          max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}
+          long_max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}
       source: {$ref: "#/$defs/source"}

@@ -1,0 +1,100 @@
+# Numerics (book page "Numerics and performance"): the stability map, outside `all`.
+#
+#   snakemake --cores 2 numerics      remeasure, then copy to numerics.publish
+#                                     (benchmarks/results/, committed; CI: under results/)
+#
+#   results/numerics/stability/<integrator>_Nr<Nr>.nc   one job per integrator and Nr
+#   results/numerics/stability/long_<integrator>.nc     the long rechecks (fixed steps)
+#   results/numerics/stability_map.{nc,md}              merged map and its tables
+#
+# The book draws its numerics figures from the published copies in benchmarks/results/
+# (rule numerics_figures, part of the book), so `all` never reruns the measurements.
+STABILITY = config["numerics"]["stability_map"]
+NUMERICS = f"{RESULTS}/numerics"
+PUBLISHED = ROOT / "benchmarks" / "results"   # what the book shows
+PUBLISH = config["numerics"]["publish"]        # where `numerics` copies a new measurement
+NUMERICS_FIGURES = [f"{NUMERICS}/{name}.{ext}" for name in ("stability_map", "work_precision")
+                    for ext in IMAGE_FORMATS]
+
+
+# the long rechecks: the thesis's explicit scheme (its claim that a stable step stays stable)
+LONG_METHODS = [m for m in STABILITY["methods"] if m.startswith("scheme-")]
+
+
+def stability_sections():
+    return {"settings": STABILITY,
+            "rod_chain": {k: config["rod_chain"][k] for k in ("N", "Re", "nu")}}
+
+
+rule stability_block:
+    input:
+        code=source_files("fibrepro.numerics.stability_map"),
+    output:
+        f"{NUMERICS}/stability/{{integrator}}_Nr{{Nr}}.nc",
+    wildcard_constraints:
+        integrator="|".join(STABILITY["methods"]),
+        Nr=r"\d+",
+    params:
+        sections=stability_sections(),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=120,
+    script:
+        "../scripts/stability_block.py"
+
+
+rule stability_long:
+    input:
+        block=f"{NUMERICS}/stability/{{integrator}}_Nr{STABILITY['long_Nr']}.nc",
+        code=source_files("fibrepro.numerics.stability_map"),
+    output:
+        f"{NUMERICS}/stability/long_{{integrator}}.nc",
+    wildcard_constraints:
+        integrator="|".join(LONG_METHODS) or "none",
+    params:
+        sections=stability_sections(),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=120,
+    script:
+        "../scripts/stability_long.py"
+
+
+rule stability_map:
+    input:
+        blocks=expand(f"{NUMERICS}/stability/{{integrator}}_Nr{{Nr}}.nc",
+                      integrator=STABILITY["methods"], Nr=STABILITY["Nr"]),
+        long=expand(f"{NUMERICS}/stability/long_{{integrator}}.nc", integrator=LONG_METHODS),
+    output:
+        nc=f"{NUMERICS}/stability_map.nc",
+        long=f"{NUMERICS}/stability_long.nc",
+        md=f"{NUMERICS}/stability_map.md",
+    params:
+        sections=stability_sections(),
+    script:
+        "../scripts/stability_merge.py"
+
+
+rule numerics:
+    """Remeasure the numerics and publish them to benchmarks/results/ (committed)."""
+    input:
+        nc=f"{NUMERICS}/stability_map.nc",
+        long=f"{NUMERICS}/stability_long.nc",
+        md=f"{NUMERICS}/stability_map.md",
+    output:
+        touch(f"{NUMERICS}/published"),
+    shell:
+        "mkdir -p {PUBLISH} && cp {input.nc} {input.long} {input.md} {PUBLISH}/"
+
+
+rule numerics_figures:
+    input:
+        stability=PUBLISHED / "stability_map.nc",
+        work_precision=PUBLISHED / "work_precision.csv",
+        code=source_files("fibrepro.numerics.plots"),
+    output:
+        NUMERICS_FIGURES,
+    script:
+        "../scripts/render_numerics.py"
