@@ -1,0 +1,36 @@
+"""Smoke test of benchmarks/skip_work.py: its quick mode runs, writes its files, and every
+saving gives the same answer as the work it skips. Timings are not checked."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+from tests.conftest import ROOT
+
+
+def test_skip_work_quick_mode_agrees_and_writes_its_files(tmp_path):
+    env = {**os.environ, "MPLBACKEND": "Agg", "PYTHONPATH": str(ROOT)}
+    run = subprocess.run([sys.executable, "-m", "benchmarks.skip_work", "--quick", "--out",
+                          str(tmp_path)], capture_output=True, text=True, cwd=ROOT, env=env,
+                         timeout=300)
+    assert run.returncode == 0, run.stderr[-4000:]
+    record = json.loads((tmp_path / "skip_work.json").read_text(encoding="utf-8"))
+    markdown = (tmp_path / "skip_work.md").read_text(encoding="utf-8")
+    assert record["quick"] is True
+    rows = record["rows"]
+    savings = {r["saving"].split(".")[0] for r in rows}
+    assert savings == {"1", "2", "3", "4", "5"}
+    for r in rows:
+        assert r["agrees"], r
+        for name, check in r["checks"].items():
+            assert check["max_difference"] <= check["tolerance"], (r["compared"], name)
+    # every saving but the shared ensembles (one file by construction) is checked numerically
+    assert sum(not r["checks"] for r in rows) <= 1
+    assert "| saving | what is compared | measure | with | without | ratio | agreement |" \
+        in markdown
+    assert "DISAGREES" not in markdown and "Quick mode" in markdown
+    assert len([line for line in markdown.splitlines() if line.startswith("| ")]) \
+        == len(rows) + 1
