@@ -261,7 +261,7 @@ numerics:
     stability_map.methods: "chosen: the explicit scheme of Appendix A for both variants, and three integrators of the corrected variant's ODE form (fibrepro.rodchain.integrators)"
     stability_map.stiffness: "chosen: Issue 4's range, 1e2 to 1e7, one point per decade"
     stability_map.Nr: "chosen: from the shortest chain to 100 rods (the thesis uses 10 and 30)"
-    stability_map.orientations: "chosen: a start in the shear plane at 45 degrees, along the vorticity, along the flow (buckles when flexible), and oblique (1, 1, 1)"
+    stability_map.orientations: "chosen: a start in the shear plane at 45 degrees, along the vorticity, along the flow (buckles when flexible), and oblique (1/2, 1/2, 1/sqrt 2), the start of the work-precision benchmark"
     stability_map.t_end: "chosen: at least 1000 flow units (Issue 4; the thesis's longest runs)"
     stability_map.long_t_end: "chosen: 1e4 flow units at the thesis's Nr = 30 to check that a step stable for 1000 units stays stable"
     stability_map.largest_step: "chosen: above every stable step found"

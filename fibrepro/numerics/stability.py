@@ -59,7 +59,9 @@ ORIENTATIONS: dict[str, tuple[float, float, float]] = {
     "shear_plane": (math.sqrt(0.5), 0.0, math.sqrt(0.5)),
     "vorticity": (0.0, 1.0, 0.0),
     "flow": (1.0, 0.0, 0.0),
-    "oblique": (1.0 / math.sqrt(3.0), 1.0 / math.sqrt(3.0), 1.0 / math.sqrt(3.0)),
+    # (1/2, 1/2, 1/sqrt 2), the start of benchmarks/work_precision.py; not (1, 1, 1), for
+    # which the listing's default body vector [1, 1, 1] x p0 of the thesis variant vanishes
+    "oblique": (0.5, 0.5, math.sqrt(0.5)),
 }
 STATUSES: tuple[str, ...] = ("stable", "unstable", "budget")
 
