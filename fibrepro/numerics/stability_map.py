@@ -4,7 +4,7 @@ One block is one method at one ``Nr`` over every stiffness and orientation
 (:func:`map_block`: one Snakemake job); :func:`long_recheck` reruns the fixed-step methods
 at ``long_Nr`` for ``long_t_end`` flow units at the largest step found for the worst
 orientation, walking further down the ladder if that step fails over the longer span.
-:func:`summary_markdown` turns the merged map into the table of the book's Numerics page.
+:mod:`.stability_tables` turns the merged map into the tables of the book's Numerics page.
 """
 
 from __future__ import annotations
@@ -175,63 +175,3 @@ def merge_blocks(blocks: Sequence[xr.Dataset], settings: Mapping[str, Any],
         if key in blocks[0].attrs:
             merged.attrs[key] = blocks[0].attrs[key]
     return merged
-
-
-def _step(x: float) -> str:
-    return "-" if not math.isfinite(x) else f"{x:.0e}".replace("e-0", "e-").replace("e+0", "e")
-
-
-def summary_markdown(stability: xr.Dataset, long: xr.Dataset | None = None) -> str:
-    """Tables of the largest stable step: methods x Nr rows, stiffness columns (the
-    smallest over orientations), the outcomes counted, and the long rechecks."""
-    stiffness = stability["stiffness"].values
-    header = "| method | Nr | " + " | ".join(_step(E) for E in stiffness) + " |"
-    lines = [header, "|" + "---|" * (2 + len(stiffness))]
-    for method in stability["integrator"].values:
-        for Nr in stability["Nr"].values:
-            cell = stability.sel(integrator=method, Nr=Nr)
-            entries = []
-            for E in stiffness:
-                c = cell.sel(stiffness=E)
-                status = [str(s) for s in c["status"].values]
-                if all(s == "stable" for s in status):
-                    entries.append(_step(float(c["step"].min())))
-                elif "budget" in status:
-                    entries.append(f"< {_step(float(np.nanmin(c['budget_step'].values)))}"
-                                   " (cost)")
-                else:
-                    entries.append("unstable")
-            lines.append(f"| {method} | {Nr} | " + " | ".join(entries) + " |")
-    counts = {s: int((stability["status"] == s).sum()) for s in ("stable", "unstable",
-                                                                  "budget")}
-    lines += ["", f"Cells: {counts['stable']} stable, {counts['unstable']} unstable at every "
-              f"rung, {counts['budget']} stopped by the cost bound; "
-              f"runs made: {int(stability['rungs_tried'].sum())}; none returned a NaN."]
-    finite = np.isfinite(stability["unit_error"].values)
-    lines.append(
-        "Invariants of the stable runs: max | |p_i| - 1 | = "
-        f"{float(np.nanmax(stability['unit_error'].values)) if finite.any() else math.nan:.1e}"
-        f", max joint gap = {float(np.nanmax(stability['joint_gap'].values)):.1e}, "
-        f"max centre drift = {float(np.nanmax(stability['centre_drift'].values)):.1e}.")
-    if long is not None:
-        t_end = long.attrs.get("long_t_end", "?")
-        lines += ["", f"Rechecks over {float(t_end):g} flow units at Nr = "
-                  f"{long.attrs.get('long_Nr', '?')} (the orientation with the smallest step):",
-                  "", "| method | " + " | ".join(_step(E) for E in long["stiffness"].values)
-                  + " |", "|" + "---|" * (1 + long.sizes["stiffness"])]
-        for method in long["integrator"].values:
-            row = long.sel(integrator=method)
-            entries = []
-            for k in range(row.sizes["stiffness"]):
-                short, step = float(row["short_step"][k]), float(row["step"][k])
-                status = str(row["status"].values[k])
-                if status == "stable":
-                    entries.append(_step(step) + (" (same)" if step == short else
-                                                  f" (was {_step(short)})"))
-                elif status == "budget":
-                    entries.append(f"< {_step(float(row['budget_step'][k]))} (cost)")
-                else:
-                    entries.append("unstable")
-            lines.append(f"| {method} | " + " | ".join(entries) + " |")
-    return "\n".join(lines) + "\n"
-

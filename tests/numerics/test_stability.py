@@ -21,7 +21,8 @@ from fibrepro.numerics.stability import (
     run_once,
     step_ladder,
 )
-from fibrepro.numerics.stability_map import long_recheck, map_block, summary_markdown
+from fibrepro.numerics.stability_map import long_recheck, map_block
+from fibrepro.numerics.stability_tables import summary_markdown
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, ode
 from fibrepro.rodchain.integrators import integrate
 

@@ -14,7 +14,7 @@ NUMERICS = f"{RESULTS}/numerics"
 PUBLISHED = ROOT / "benchmarks" / "results"   # what the book shows
 PUBLISH = config["numerics"]["publish"]        # where `numerics` copies a new measurement
 NUMERICS_FIGURES = [f"{NUMERICS}/{name}.{ext}" for name in ("stability_map", "work_precision")
-                    for ext in IMAGE_FORMATS]
+                    for ext in IMAGE_FORMATS] + [f"{NUMERICS}/work_precision.md"]
 
 
 # the long rechecks: the thesis's explicit scheme (its claim that a stable step stays stable)
@@ -67,6 +67,7 @@ rule stability_map:
         blocks=expand(f"{NUMERICS}/stability/{{integrator}}_Nr{{Nr}}.nc",
                       integrator=STABILITY["methods"], Nr=STABILITY["Nr"]),
         long=expand(f"{NUMERICS}/stability/long_{{integrator}}.nc", integrator=LONG_METHODS),
+        code=source_files("fibrepro.numerics.stability_tables"),
     output:
         nc=f"{NUMERICS}/stability_map.nc",
         long=f"{NUMERICS}/stability_long.nc",
@@ -93,6 +94,7 @@ rule numerics_figures:
     input:
         stability=PUBLISHED / "stability_map.nc",
         work_precision=PUBLISHED / "work_precision.csv",
+        summary=PUBLISHED / "work_precision.json",
         code=source_files("fibrepro.numerics.plots"),
     output:
         NUMERICS_FIGURES,

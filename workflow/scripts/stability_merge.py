@@ -3,7 +3,8 @@
 from pathlib import Path
 
 from fibrepro.artifacts import read_dataset, write_dataset
-from fibrepro.numerics.stability_map import merge_blocks, summary_markdown
+from fibrepro.numerics.stability_map import merge_blocks
+from fibrepro.numerics.stability_tables import summary_markdown
 
 s = snakemake.params.sections
 stability = merge_blocks([read_dataset(p) for p in snakemake.input.blocks], s["settings"],
