@@ -4,6 +4,7 @@
 #   snakemake --cores 2 fig_4_7         one figure (fig_3_1 ... fig_4_4: single fibres)
 #   snakemake --cores 2 fig_3_5         an ensemble figure (fig_3_5, fig_4_5, fig_4_10-12)
 #   snakemake --cores 2 ensembles       every merged ensemble, no figures
+#   snakemake --cores 2 dt_check        the thesis variant's ensembles at dt = 1e-3 (not in all)
 #   snakemake --profile workflow/profiles/ci     the small CI profile
 #
 # The rules only wire files; the work is done by the fibrepro package.
@@ -41,6 +42,7 @@ def figure_code(name):
 include: "workflow/rules/single_fibre.smk"
 include: "workflow/rules/micromechanics.smk"
 include: "workflow/rules/ensembles.smk"
+include: "workflow/rules/dt_check.smk"
 include: "workflow/rules/render.smk"
 include: "workflow/rules/book.smk"
 

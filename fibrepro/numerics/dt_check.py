@@ -1,0 +1,494 @@
+"""Does the thesis variant's larger step change a verdict? Its ensembles again at dt = 1e-3.
+
+The ensembles run the thesis variant with the explicit scheme of Appendix A at each case's
+``ensembles.cases[*].thesis_dt`` (up to 10x the thesis's own dt = 1e-3 of Sec. 3.1), to save
+time. The check reruns the thesis variant's ensembles of every case whose ``thesis_dt``
+differs from ``numerics.dt_check.thesis_dt`` at that step, from the same sample and with
+everything else unchanged (:func:`check_config`), then recomputes each ensemble figure
+(3.5, 4.5, 4.10-4.12) with the thesis variant's ensembles replaced by the check ones (the
+corrected variant's are the normal ones) and compares:
+
+* the verdicts, finding by finding (:func:`compare_findings`);
+* the key numbers of each figure's verdicts (:func:`key_numbers`): flip spacings, orbit
+  drifts, double peaks, the largest gap to Jeffery's fibres, correlations and significant
+  frames of the engineering constants, waviness maxima;
+* the curves of the thesis variant, variable by variable (:func:`curve_differences`): the
+  largest paired difference over time between the two steps (same fibres, so sampling
+  noise cancels) against the curve's Monte Carlo (or jackknife) standard error there. A
+  ratio well below 1 means the step moves the curve by much less than the sampling error
+  the figure shows.
+
+A case already at the check's step is not rerun: its normal ensemble stands for both.
+"""
+
+from __future__ import annotations
+
+import copy
+import filecmp
+import json
+import shutil
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.fig_3_5 as fig_3_5
+import fibrepro.figures.fig_4_5 as fig_4_5
+import fibrepro.figures.fig_4_10 as fig_4_10
+import fibrepro.figures.fig_4_11 as fig_4_11
+import fibrepro.figures.fig_4_12 as fig_4_12
+from fibrepro.ensemble.design import cases
+from fibrepro.figures.common import Finding
+from fibrepro.provenance import provenance_attrs
+
+__all__ = ["FIGURES", "STEPS", "check_config", "check_dt", "compare", "compare_findings",
+           "config_sections", "curve_differences", "fibre_differences", "key_numbers",
+           "markdown", "publish", "rerun_cases", "thesis_cases", "thesis_steps"]
+
+#: the ensemble figures whose verdicts are checked
+FIGURES = {m.NAME: m for m in (fig_3_5, fig_4_5, fig_4_10, fig_4_11, fig_4_12)}
+#: the two runs compared: the ensembles' steps and the check's step
+STEPS = ("ensembles", "check")
+#: the variant whose step is checked
+VARIANT = "thesis"
+#: the "figure" of the fibre-by-fibre rows of the key numbers
+FIBRES = "fibres"
+
+
+def check_dt(config: Mapping[str, Any]) -> float:
+    """The thesis variant's step in the check (``numerics.dt_check.thesis_dt``)."""
+    return float(config["numerics"]["dt_check"]["thesis_dt"])
+
+
+def check_config(config: Mapping[str, Any], dt: float | None = None) -> dict[str, Any]:
+    """A copy of ``config`` whose every ``ensembles.cases[*].thesis_dt`` is ``dt``.
+
+    ``dt`` defaults to :func:`check_dt` of ``config``; ``config`` may also be a part of the
+    configuration holding ``ensembles`` (the sections of one shard) when ``dt`` is given.
+    Nothing else changes, so the check ensembles have the same sample, fibres and shards.
+    """
+    dt = check_dt(config) if dt is None else float(dt)
+    out = copy.deepcopy(dict(config))
+    out["ensembles"]["cases"] = [{**c, "thesis_dt": dt} for c in out["ensembles"]["cases"]]
+    return out
+
+
+def thesis_cases(config: Mapping[str, Any], figures: Iterable[str] = tuple(FIGURES)
+                 ) -> list[str]:
+    """The cases whose thesis-variant ensembles ``figures`` read, in config order."""
+    needed = {c for name in figures for v, c in FIGURES[name].ensembles_needed(config)
+              if v == VARIANT}
+    return [c.name for c in cases(config) if c.name in needed]
+
+
+def rerun_cases(config: Mapping[str, Any], figures: Iterable[str] = tuple(FIGURES)
+                ) -> list[str]:
+    """The cases the check reruns: read by ``figures``, ``thesis_dt`` not the check's."""
+    dt = check_dt(config)
+    steps = thesis_steps(config)
+    return [c for c in thesis_cases(config, figures) if not np.isclose(steps[c], dt,
+                                                                       rtol=1e-12, atol=0)]
+
+
+def thesis_steps(config: Mapping[str, Any]) -> dict[str, float]:
+    """``{case: thesis_dt}`` of the configured cases."""
+    return {c.name: c.thesis_dt for c in cases(config)}
+
+
+def config_sections(config: Mapping[str, Any], figures: Iterable[str] = tuple(FIGURES)
+                    ) -> dict[str, Any]:
+    """The configuration the check depends on: the figures' sections and the check's step.
+
+    Enough to run :func:`compare` on (``numerics`` holds only ``dt_check``), so that editing
+    another numerical study does not rerun the check.
+    """
+    names = ["rod_chain", "ensembles"] + [s for f in figures for s in FIGURES[f].SECTIONS]
+    out = {s: config[s] for s in dict.fromkeys(names)}
+    out["numerics"] = {"dt_check": config["numerics"]["dt_check"]}
+    return out
+
+
+# ------------------------------------------------------------------ comparison
+def compare_findings(base: Sequence[Finding], check: Sequence[Finding]) -> list[dict[str, Any]]:
+    """Finding by finding: the claim, both verdicts and whether the verdict changed.
+
+    Both lists come from one figure's ``findings``; they must make the same claims in the
+    same order (a figure's claims do not depend on the data), else ValueError.
+    """
+    if [f.claim for f in base] != [f.claim for f in check]:
+        raise ValueError("the two runs make different claims: "
+                         f"{[f.claim for f in base]} against {[f.claim for f in check]}")
+    return [{"claim": b.claim, "verdict_ensembles": b.verdict, "verdict_check": c.verdict,
+             "changed": b.verdict != c.verdict, "measured_ensembles": b.measured,
+             "measured_check": c.measured} for b, c in zip(base, check, strict=True)]
+
+
+def _variant(da: xr.DataArray) -> xr.DataArray:
+    return da.sel(variant=VARIANT) if "variant" in da.dims else da
+
+
+def _case_label(ds: xr.Dataset) -> str:
+    return str(ds.case.values) if "case" in ds.coords and ds.case.ndim == 0 else ""
+
+
+def curve_differences(base: xr.Dataset, check: xr.Dataset, case: str = ""
+                      ) -> list[dict[str, Any]]:
+    """Per curve of the thesis variant with a standard error: the paired difference.
+
+    For every variable ``x`` of a figure artifact that has a ``variant`` and a ``time``
+    dimension and a companion ``x_se`` (Monte Carlo or jackknife standard error), per case
+    where there is a ``case`` dimension: the largest ``|x_check - x_ensembles|`` over time
+    and the other dimensions (the same fibres, so this is the effect of the step alone);
+    the standard error of ``x`` (the larger of the two runs') where that difference is
+    largest, and the ratio of the two; and, for scale, the largest standard error of ``x``.
+    ``case`` labels the rows of an artifact of one case without a ``case`` coordinate.
+    """
+    rows = []
+    for name, da in base.data_vars.items():
+        se_name = f"{name}_se"
+        if "variant" not in da.dims or "time" not in da.dims or se_name not in base:
+            continue
+        labels = list(base.case.values) if "case" in da.dims else [None]
+        for label in labels:
+            sel = {} if label is None else {"case": label}
+            x0, x1 = _variant(da.sel(sel)).values, _variant(check[name].sel(sel)).values
+            se = np.fmax(_variant(base[se_name].sel(sel)).values,
+                         _variant(check[se_name].sel(sel)).values)
+            diff = np.abs(x1 - x0)
+            if np.all(np.isnan(diff)):
+                continue
+            k = int(np.nanargmax(diff))
+            at = float(se.flat[k])
+            rows.append({"variable": name, "case": (_case_label(base) or case)
+                         if label is None else str(label), "max_difference": float(diff.flat[k]),
+                         "se_there": at, "max_se": float(np.nanmax(se)),
+                         "ratio": float(diff.flat[k]) / at if at > 0 else float("nan")})
+    return rows
+
+
+def fibre_differences(base: xr.Dataset, check: xr.Dataset
+                      ) -> dict[str, tuple[float, float]]:
+    """Fibre by fibre, one case: how far the two steps' trajectories move apart.
+
+    ``{quantity: (ensembles' run, check run)}``. Per fibre the largest
+    ``|p_check - p_ensembles|`` (unit end-to-end vectors, same fibre, same frames) over the
+    run: its median and largest value over the fibres and the fraction of fibres above
+    0.1 (paired: NaN for the first run); and how many fibres of each run needed a smaller
+    step than the case's (the scheme's instability halving, :mod:`fibrepro.ensemble.run`).
+    """
+    if not np.array_equal(base.fibre.values, check.fibre.values):
+        raise ValueError("the two ensembles hold different fibres")
+    gap = np.sqrt(((check.p_end_to_end - base.p_end_to_end) ** 2).sum("xyz")).max("time")
+    first = json.loads(base.attrs["numerical_settings"])["dt"]
+    second = json.loads(check.attrs["numerical_settings"])["dt"]
+    nan = float("nan")
+    return {"median over fibres of max_t abs(dp)": (nan, float(gap.median())),
+            "largest max_t abs(dp)": (nan, float(gap.max())),
+            "fraction of fibres with max_t abs(dp) > 0.1": (nan, float((gap > 0.1).mean())),
+            "fibres run at a halved step": (float((base.dt.values < first).sum()),
+                                            float((check.dt.values < second).sum()))}
+
+
+def _corr(x: np.ndarray, y: np.ndarray) -> float:
+    """Pearson correlation (NaN where either is constant), as Fig. 4.11 reads it."""
+    if np.std(x) == 0 or np.std(y) == 0:
+        return float("nan")
+    return float(np.corrcoef(x, y)[0, 1])
+
+
+def _orientation_numbers(ds: xr.Dataset, case: str) -> dict[str, float]:
+    """Flip spacing and orbit drift of the thesis variant in one orientation block.
+
+    The flip spacing as Fig. 3.5's verdict reads it: significant a11 minima, the second
+    dip of a double flip (within DOUBLE_FRACTION of Jeffery's chain spacing) not counted.
+    """
+    t = ds.time.values
+    a11 = ds.a.sel(variant=VARIANT, component="11").values
+    se = ds.a_se.sel(variant=VARIANT, component="11").values
+    chain = ec.flip_period(t, ds.a_jeffery.sel(jeffery="chain").values[:, 0])
+    mean, err = ds.orbit_drift.sel(variant=VARIANT).values
+    return {f"{case} flip spacing": ec.flip_period(t, a11, se,
+                                                   fig_3_5.DOUBLE_FRACTION * chain),
+            f"{case} orbit drift [rad]": float(mean),
+            f"{case} orbit drift SE [rad]": float(err)}
+
+
+def key_numbers(name: str, ds: xr.Dataset) -> dict[str, float]:
+    """The numbers a figure's verdicts rest on, for the thesis variant (figure artifact)."""
+    t = ds.time.values
+    if name == "fig_3_5":
+        case = _case_label(ds)
+        out = _orientation_numbers(ds, case)
+        a = ds.a.sel(variant=VARIANT).values
+        se = ds.a_se.sel(variant=VARIANT).values
+        chain = ec.flip_period(t, ds.a_jeffery.sel(jeffery="chain").values[:, 0])
+        doubles = fig_3_5.double_peaks(t, a, se, chain)
+        out[f"{case} double peaks (a11, a22, a33)"] = float(sum(map(len, doubles.values())))
+        out[f"{case} mean a22, last {ec.DRIFT_WINDOW:g} units"] = ec.window_mean(
+            t, a[:, 1], t[-1] - ec.DRIFT_WINDOW)
+        return out
+    if name == "fig_4_5":
+        out = {}
+        for case in ds.case.values:
+            c = ds.sel(case=case)
+            out.update(_orientation_numbers(c, str(case)))
+            same = c.a_jeffery_same_fibres.sel(variant=VARIANT, jeffery="eq_2_8").values
+            out[f"{case} max abs a_ij - a_ij(Jeffery, Eq. 2.8)"] = float(
+                np.nanmax(np.abs(c.a.sel(variant=VARIANT).values - same)))
+        return out
+    if name == "fig_4_10":
+        return {"a11(0)": float(ds.a.sel(variant=VARIANT, component="11")[0]),
+                "a11(0) SE": float(ds.a_se.sel(variant=VARIANT, component="11")[0])}
+    if name == "fig_4_11":
+        d = ds.sel(variant=VARIANT)
+        w = d.mean_A_over_L.values
+        out = {}
+        for c in ("E11", "E22"):
+            straight = d[c].sel(model="straight").values
+            diff = straight - d[c].sel(model="wavy").values
+            se = d[f"{c}_difference_se"].values
+            comp = d[f"a{c[1:]}"].values
+            out[f"correlation {c}-a{c[1:]}"] = _corr(straight, comp)
+            out[f"{c} straight - wavy: frames significantly > 0"] = float(
+                np.sum(diff > fig_4_11.SIGNIFICANT * se))
+            out[f"{c} straight - wavy: frames significantly < 0"] = float(
+                np.sum(diff < -fig_4_11.SIGNIFICANT * se))
+            out[f"largest relative {c} straight - wavy"] = float(np.max(np.abs(diff) /
+                                                                        straight))
+        diff = d.E11.sel(model="straight").values - d.E11.sel(model="wavy").values
+        out["correlation E11 straight - wavy with mean A/L"] = _corr(diff, w)
+        nu = d.nu12.values
+        out["largest relative nu12 straight - wavy"] = float(np.max(np.abs(nu[0] - nu[1])
+                                                                    / nu[0]))
+        return out
+    if name == "fig_4_12":
+        w = ds.mean_A_over_L.sel(variant=VARIANT).values
+        se = ds.mean_A_over_L_se.sel(variant=VARIANT).values
+        peaks = ec.find_peaks(w, prominence=fig_4_12.PROMINENCE_SE * float(np.max(se)))[0]
+        k = int(np.argmax(w))
+        return {"significant maxima of mean A/L": float(peaks.size),
+                "largest mean A/L": float(w[k]), "time of largest mean A/L": float(t[k])}
+    raise ValueError(f"no key numbers for figure {name!r}")
+
+
+def compare(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset],
+            check: Mapping[str, xr.Dataset], figures: Iterable[str] = tuple(FIGURES)
+            ) -> xr.Dataset:
+    """The dt check's artifact: verdicts, key numbers and curve differences per figure.
+
+    ``ensembles``: the normal merged ensembles ``{(variant, case): Dataset}``; ``check``:
+    the thesis variant's check ensembles ``{case: Dataset}`` of :func:`rerun_cases`. A
+    thesis case without a check ensemble must already be at the check's step.
+    """
+    figures = list(figures)
+    dt = check_dt(config)
+    steps = thesis_steps(config)
+    missing = [c for c in rerun_cases(config, figures) if c not in check]
+    if missing:
+        raise ValueError(f"check ensembles missing for cases {missing}")
+    for case, ds in check.items():
+        used = json.loads(ds.attrs["numerical_settings"]).get("dt")
+        if ds.attrs.get("variant") != VARIANT or ds.attrs.get("case") != case or used != dt:
+            raise ValueError(f"the check ensemble given for {case} is "
+                             f"{ds.attrs.get('variant')} {ds.attrs.get('case')} at dt = "
+                             f"{used}, expected {VARIANT} {case} at dt = {dt:g}")
+    swapped = {k: (check[k[1]] if k[0] == VARIANT and k[1] in check else v)
+               for k, v in ensembles.items()}
+    verdicts, numbers, curves = [], [], []
+    for name in figures:
+        module = FIGURES[name]
+        need = module.ensembles_needed(config)
+        base = module.compute(config, {k: ensembles[k] for k in need})
+        alt = module.compute(config, {k: swapped[k] for k in need})
+        for k, row in enumerate(compare_findings(module.findings(base), module.findings(alt))):
+            verdicts.append({"figure": name, "finding": k, **row})
+        b, a = key_numbers(name, base), key_numbers(name, alt)
+        numbers += [{"figure": name, "quantity": q, "ensembles": b[q], "check": a[q]}
+                    for q in b]
+        own = sorted({c for v, c in need if v == VARIANT})
+        curves += [{"figure": name, **row}
+                   for row in curve_differences(base, alt, own[0] if len(own) == 1 else "")]
+    for case in sorted(check, key=list(steps).index):
+        numbers += [{"figure": FIBRES, "quantity": f"{case} {q}", "ensembles": a,
+                     "check": b} for q, (a, b) in
+                    fibre_differences(ensembles[(VARIANT, case)], check[case]).items()]
+    return _dataset(config, figures, verdicts, numbers, curves, steps, dt, check)
+
+
+def _status(case: str, step: float, dt: float, check: Mapping[str, xr.Dataset],
+            read: list[str]) -> str:
+    if case in check:
+        return "rerun"
+    if case not in read:
+        return "not checked: no figure checked reads it"
+    if np.isclose(step, dt, rtol=1e-12, atol=0):
+        return "already at the check's step, not rerun"
+    raise ValueError(f"case {case} is read at dt = {step:g} but has no check ensemble")
+
+
+def _column(rows: list[dict[str, Any]], key: str, dims: str, attrs: dict[str, str]
+            ) -> tuple[str, list[Any], dict[str, str]]:
+    return (dims, [r[key] for r in rows], attrs)
+
+
+def _dataset(config: Mapping[str, Any], figures: list[str], verdicts: list[dict[str, Any]],
+             numbers: list[dict[str, Any]], curves: list[dict[str, Any]],
+             steps: Mapping[str, float], dt: float, check: Mapping[str, xr.Dataset]
+             ) -> xr.Dataset:
+    one = {"units": "1"}
+    text = {"units": "1 (text)"}
+    case_names = list(steps)
+    read = thesis_cases(config, figures)
+    ds = xr.Dataset(
+        {
+            "figure_of_finding": _column(verdicts, "figure", "finding",
+                                         {"long_name": "figure of the finding", **text}),
+            "finding_index": _column(verdicts, "finding", "finding",
+                                     {"long_name": "index of the finding in its figure",
+                                      **one}),
+            "claim": _column(verdicts, "claim", "finding",
+                             {"long_name": "the thesis's claim", **text}),
+            "verdict": (("finding", "step"),
+                        [[r["verdict_ensembles"], r["verdict_check"]] for r in verdicts],
+                        {"long_name": "verdict over the variants", **text}),
+            "measured": (("finding", "step"),
+                         [[r["measured_ensembles"], r["measured_check"]] for r in verdicts],
+                         {"long_name": "what the verdict rests on", **text}),
+            "verdict_changed": _column(verdicts, "changed", "finding",
+                                       {"long_name": "the verdicts of the two steps differ",
+                                        **one}),
+            "figure_of_quantity": _column(numbers, "figure", "quantity",
+                                          {"long_name": "figure of the key number", **text}),
+            "quantity_name": _column(numbers, "quantity", "quantity",
+                                     {"long_name": "key number (thesis variant)", **text}),
+            "value": (("quantity", "step"), [[r["ensembles"], r["check"]] for r in numbers],
+                      {"long_name": "key number of the thesis variant",
+                       "units": "1/gamma_dot for times and spacings, rad for drifts, Em for "
+                                "moduli, 1 otherwise (see quantity_name)"}),
+            "figure_of_curve": _column(curves, "figure", "curve",
+                                       {"long_name": "figure of the curve", **text}),
+            "curve_variable": _column(curves, "variable", "curve",
+                                      {"long_name": "variable of the figure artifact", **text}),
+            "curve_case": _column(curves, "case", "curve",
+                                  {"long_name": "ensemble case (stiffness label)", **text}),
+            "max_difference": _column(curves, "max_difference", "curve",
+                                      {"long_name": "largest |check - ensembles| over time of "
+                                                    "the thesis variant, same fibres",
+                                       "units": "units of the variable"}),
+            "se_there": _column(curves, "se_there", "curve",
+                                {"long_name": "standard error of the variable where the "
+                                              "difference is largest (the larger of the two "
+                                              "runs')", "units": "units of the variable"}),
+            "max_se": _column(curves, "max_se", "curve",
+                              {"long_name": "largest standard error of the variable over "
+                                            "time, either run", "units": "units of the "
+                                                                         "variable"}),
+            "difference_over_se": _column(curves, "ratio", "curve",
+                                          {"long_name": "max_difference / se_there", **one}),
+            "thesis_dt": ("case", [steps[c] for c in case_names],
+                          {"long_name": "the thesis variant's step in the ensembles",
+                           "units": "1/gamma_dot"}),
+            "rerun": ("case", [c in check for c in case_names],
+                      {"long_name": "rerun at the check's step", **one}),
+            "case_status": ("case", [_status(c, steps[c], dt, check, read) for c in case_names],
+                            {"long_name": "rerun, already at the check's step, or not read "
+                                          "by the figures checked", **text}),
+        },
+        coords={
+            "step": ("step", list(STEPS), {"long_name": "ensembles: each case's thesis_dt; "
+                                                        "check: numerics.dt_check.thesis_dt",
+                                           **text}),
+            "case": ("case", case_names, {"long_name": "ensemble case (stiffness label)",
+                                          **text}),
+            "finding": ("finding", np.arange(len(verdicts)),
+                        {"long_name": "finding (row)", **one}),
+            "quantity": ("quantity", np.arange(len(numbers)),
+                         {"long_name": "key number (row)", **one}),
+            "curve": ("curve", np.arange(len(curves)), {"long_name": "curve (row)", **one}),
+        })
+    for name in ("verdict_changed", "rerun"):
+        ds[name] = ds[name].astype(np.int8)
+    sections = config_sections(config, figures)
+    settings = {f"check_{c}": ds_c.attrs["numerical_settings"] for c, ds_c in check.items()}
+    ds.attrs.update(provenance_attrs(sections, check_dt=dt, **settings),
+                    title="thesis variant's ensembles: their steps against the thesis's dt",
+                    check_dt=dt, figures=",".join(figures),
+                    verdicts_changed=int(sum(r["changed"] for r in verdicts)))
+    return ds
+
+
+# ------------------------------------------------------------------ report
+def _g(x: float) -> str:
+    return "n/a" if not np.isfinite(x) else f"{x:.4g}"
+
+
+def markdown(ds: xr.Dataset) -> str:
+    """The book's tables of the check (deterministic: no times, no paths)."""
+    dt = float(ds.attrs["check_dt"])
+    steps = ", ".join(f"{c}: {float(s):g}" + ("" if r == "rerun" else f" ({r})")
+                      for c, s, r in zip(ds.case.values, ds.thesis_dt.values,
+                                         ds.case_status.values, strict=True))
+    n_changed = int(ds.verdict_changed.sum())
+    lines = [
+        f"The thesis variant's ensembles rerun at dt = {dt:g} (the thesis's own step) "
+        f"against the steps the ensembles use ({steps}); the corrected variant's ensembles "
+        "are the same in both. Target `snakemake --cores 2 dt_check` "
+        "(`fibrepro.numerics.dt_check`).",
+        "",
+        f"**{n_changed} of {ds.sizes['finding']} verdicts change.**",
+        "",
+        "| figure | claim | verdict at the ensembles' steps | verdict at dt = "
+        f"{dt:g} | changed |",
+        "|---|---|---|---|---|",
+    ]
+    for k in range(ds.sizes["finding"]):
+        row = ds.isel(finding=k)
+        v0, v1 = (str(x) for x in row.verdict.values)
+        lines.append(f"| {row.figure_of_finding.item()} | {row.claim.item()} | {v0} | {v1} | "
+                     f"{'**yes**' if int(row.verdict_changed) else 'no'} |")
+    lines += ["", "Key numbers of the thesis variant:", "",
+              f"| figure | quantity | ensembles' steps | dt = {dt:g} | difference |",
+              "|---|---|---|---|---|"]
+    fibre_rows = []
+    for k in range(ds.sizes["quantity"]):
+        row = ds.isel(quantity=k)
+        a, b = (float(x) for x in row.value.values)
+        if row.figure_of_quantity.item() == FIBRES:
+            fibre_rows.append((row.quantity_name.item(), a, b))
+            continue
+        lines.append(f"| {row.figure_of_quantity.item()} | {row.quantity_name.item()} | "
+                     f"{_g(a)} | {_g(b)} | {_g(b - a)} |")
+    lines += ["", "Fibre by fibre (dp: the change of a fibre's unit end-to-end vector between "
+              "the two steps, same frame):", "",
+              f"| case and quantity | ensembles' steps | dt = {dt:g} |", "|---|---|---|"]
+    lines += [f"| {q} | {'' if np.isnan(a) else _g(a)} | {_g(b)} |" for q, a, b in fibre_rows]
+    lines += ["", "Curves of the thesis variant: the largest paired difference over time "
+              "(same fibres, the step's effect alone) against the standard error of the curve "
+              "at that point (its Monte Carlo or jackknife error; the larger of the two runs'), "
+              "and the curve's largest standard error for scale:", "",
+              "| figure | variable | case | largest difference | SE there | ratio | "
+              "largest SE |",
+              "|---|---|---|---|---|---|---|"]
+    for k in range(ds.sizes["curve"]):
+        row = ds.isel(curve=k)
+        lines.append(f"| {row.figure_of_curve.item()} | {row.curve_variable.item()} | "
+                     f"{row.curve_case.item()} | {float(row.max_difference):.3g} | "
+                     f"{float(row.se_there):.3g} | {float(row.difference_over_se):.2f} | "
+                     f"{float(row.max_se):.3g} |")
+    return "\n".join(lines) + "\n"
+
+
+def publish(source: str | Path, dest: str | Path) -> bool:
+    """Copy ``source`` to ``dest`` unless they are equal already (True when copied).
+
+    An unchanged table keeps its time stamp, so the book is not rebuilt for nothing.
+    """
+    source, dest = Path(source), Path(dest)
+    if dest.exists() and filecmp.cmp(source, dest, shallow=False):
+        return False
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(source, dest)
+    return True

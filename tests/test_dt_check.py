@@ -1,0 +1,169 @@
+"""The dt check (fibrepro.numerics.dt_check, target dt_check) on the CI profile.
+
+The check reruns the thesis variant's ensembles at numerics.dt_check.thesis_dt and
+compares every ensemble figure's verdicts. Tested here: the check's configuration, which
+cases it reruns, the comparison on synthetic findings and curves, and the wiring of the
+target in a copy of the tree (the target publishes its table into the tree it runs from).
+"""
+
+from __future__ import annotations
+
+import ast
+import copy
+import os
+import subprocess
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from fibrepro.artifacts import read_dataset
+from fibrepro.figures.common import Finding
+from fibrepro.numerics import dt_check as dc
+from tests.conftest import ROOT, snakemake
+
+
+def _without_thesis_dt(config: dict) -> dict:
+    out = copy.deepcopy(config)
+    for case in out["ensembles"]["cases"]:
+        del case["thesis_dt"]
+    return out
+
+
+@pytest.mark.parametrize("profile", ["thesis_config", "ci_config"])
+def test_check_config_differs_only_in_thesis_dt(profile, request):
+    config = request.getfixturevalue(profile)
+    before = copy.deepcopy(config)
+    checked = dc.check_config(config)
+    assert config == before, "check_config changed its argument"
+    assert [c["thesis_dt"] for c in checked["ensembles"]["cases"]] == \
+        [1e-3] * len(config["ensembles"]["cases"])
+    assert _without_thesis_dt(checked) == _without_thesis_dt(config)
+    # the sections of one shard (no numerics section) with an explicit step
+    part = {"ensembles": config["ensembles"], "rod_chain": config["rod_chain"]}
+    assert dc.check_config(part, 2e-3)["ensembles"]["cases"][0]["thesis_dt"] == 2e-3
+
+
+def test_a_case_already_at_the_check_step_is_not_rerun(thesis_config, ci_config):
+    assert dc.rerun_cases(thesis_config) == ["2e3", "5e3", "1e4"]
+    assert dc.thesis_cases(thesis_config) == ["2e3", "5e3", "1e4", "2e5"]
+    assert dc.rerun_cases(ci_config) == ["2e3", "5e3"]  # 2e5 runs at 1e-3 already
+    everything_at_it = dc.check_config(ci_config)
+    assert dc.rerun_cases(everything_at_it) == []
+    # only the cases the given figures read
+    assert dc.rerun_cases(thesis_config, ["fig_3_5"]) == ["2e3"]
+
+
+def test_the_check_covers_every_ensemble_figure():
+    text = (ROOT / "workflow" / "rules" / "ensembles.smk").read_text(encoding="utf-8")
+    line = next(x for x in text.splitlines() if x.startswith("ENSEMBLE_FIGURES"))
+    assert ast.literal_eval(line.split("=", 1)[1].strip()) == list(dc.FIGURES)
+
+
+def test_compare_needs_a_check_ensemble_for_every_rerun_case(ci_config):
+    with pytest.raises(ValueError, match=r"missing for cases \['2e3', '5e3'\]"):
+        dc.compare(ci_config, {}, {})
+
+
+def _finding(claim: str, verdict: str) -> Finding:
+    return Finding(claim=claim, measured=f"numbers for {claim}", criterion="c",
+                   verdict=verdict)
+
+
+def test_compare_findings_flags_exactly_the_changed_verdicts():
+    base = [_finding("A", "holds"), _finding("B", "does not hold"),
+            _finding("C", "holds only for the corrected variant")]
+    check = [_finding("A", "holds"), _finding("B", "holds only for the thesis variant"),
+             _finding("C", "holds only for the corrected variant")]
+    rows = dc.compare_findings(base, check)
+    assert [r["changed"] for r in rows] == [False, True, False]
+    assert rows[1]["verdict_ensembles"] == "does not hold"
+    assert rows[1]["verdict_check"] == "holds only for the thesis variant"
+    assert all(r["changed"] is False for r in dc.compare_findings(base, base))
+    with pytest.raises(ValueError, match="different claims"):
+        dc.compare_findings(base, check[:2])
+    with pytest.raises(ValueError, match="different claims"):
+        dc.compare_findings(base, [_finding("X", "holds"), *check[1:]])
+
+
+def _curves(shift: float) -> xr.Dataset:
+    t = np.arange(5.0)
+    a = np.zeros((2, 2, 5))  # case, variant, time
+    a[:, 0] += shift * np.array([[0.0], [1.0]]) * t / 4  # the thesis variant of case 1e4
+    return xr.Dataset({"a": (("case", "variant", "time"), a),
+                       "a_se": (("case", "variant", "time"), np.full_like(a, 0.02)),
+                       "n": (("case", "variant"), np.ones((2, 2)))},  # no SE: not compared
+                      coords={"case": ["2e3", "1e4"], "variant": ["thesis", "corrected"],
+                              "time": t})
+
+
+def test_curve_differences_pair_the_thesis_variant_per_case():
+    rows = dc.curve_differences(_curves(0.0), _curves(0.01))
+    assert [(r["variable"], r["case"]) for r in rows] == [("a", "2e3"), ("a", "1e4")]
+    assert rows[0]["max_difference"] == 0.0
+    assert rows[1]["max_difference"] == pytest.approx(0.01)
+    assert rows[1]["max_se"] == 0.02 and rows[1]["ratio"] == pytest.approx(0.5)
+
+
+def test_publish_copies_only_a_changed_table(tmp_path):
+    source, dest = tmp_path / "dt_check.md", tmp_path / "benchmarks" / "dt_check.md"
+    source.write_text("| a |\n", encoding="utf-8")
+    assert dc.publish(source, dest) is True
+    assert dest.read_text(encoding="utf-8") == "| a |\n"
+    stamp = os.stat(dest).st_mtime_ns
+    assert dc.publish(source, dest) is False  # unchanged: the book is not rebuilt
+    assert os.stat(dest).st_mtime_ns == stamp
+    source.write_text("| b |\n", encoding="utf-8")
+    assert dc.publish(source, dest) is True
+    assert dest.read_text(encoding="utf-8") == "| b |\n"
+
+
+#: the CI profile made smaller still: two shards per thesis ensemble, 20 flow units
+SMALL = """
+ensembles:
+  n_fibres: 16
+  shard_size: 8
+  t_end: 20.0
+"""
+
+
+@pytest.mark.workflow
+def test_dt_check_target_on_the_ci_profile(tmp_path):
+    """The check's DAG on the CI profile, run up to its table (publishing is dry-run only:
+    the target copies the table into this checkout's benchmarks/results/)."""
+    small = tmp_path / "small.yaml"
+    small.write_text(SMALL, encoding="utf-8")
+    results = tmp_path / "results"
+    check = results / "numerics" / "dt_check"
+
+    def run_snakemake(*args: str) -> subprocess.CompletedProcess:
+        return snakemake(tmp_path / "work", *args, "--config", f"results={results}",
+                         extra_config=small)
+
+    # not part of the default target
+    dry = run_snakemake("--dry-run")
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    assert "dt_check" not in dry.stdout
+    run = run_snakemake(str(check / "dt_check.md"))
+    assert run.returncode == 0, run.stderr[-4000:]
+    # the CI profile's 2e5 case runs at 1e-3 already: only 2e3 and 5e3 are rerun, sharded
+    assert sorted(p.name for p in (check / "ensembles" / "thesis").glob("*.nc")) == \
+        ["2e3.nc", "5e3.nc"]
+    assert len(list((check / "ensembles" / "thesis" / "2e3").glob("shard_*.nc"))) == 2
+    merged = read_dataset(check / "ensembles" / "thesis" / "2e3.nc")
+    assert '"dt": 0.001' in merged.attrs["numerical_settings"]
+    normal = read_dataset(results / "ensembles" / "thesis" / "2e3.nc")
+    assert '"dt": 0.01' in normal.attrs["numerical_settings"]
+    np.testing.assert_array_equal(merged.p0.values, normal.p0.values)  # the same fibres
+    ds = read_dataset(check / "dt_check.nc")
+    assert set(ds.figure_of_finding.values) == set(dc.FIGURES)
+    assert list(ds.case.values) == ["2e3", "5e3", "2e5"]
+    assert list(ds.rerun.values) == [1, 1, 0]
+    assert ds.attrs["check_dt"] == 1e-3
+    assert ds.sizes["finding"] > 0 and ds.sizes["quantity"] > 0 and ds.sizes["curve"] > 0
+    table = (check / "dt_check.md").read_text(encoding="utf-8")
+    assert "| fig_4_11 |" in table and "verdicts change" in table
+    # the target: only the publishing job is left, into this checkout's benchmarks/results
+    dry = run_snakemake("--dry-run", "dt_check")
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    assert "dt_check_compare" not in dry.stdout and "rule dt_check:" in dry.stdout

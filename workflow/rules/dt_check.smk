@@ -1,0 +1,82 @@
+# The dt check (issue 4; book page "Numerics and performance"): the thesis variant's
+# ensembles again at numerics.dt_check.thesis_dt (the thesis's dt = 1e-3), and every
+# ensemble figure's verdicts recomputed with them. Not part of the default target:
+#
+#   snakemake --cores 2 dt_check
+#
+#   results/numerics/dt_check/ensembles/thesis/<case>/shard_NNNN.nc   (dt_check_shard)
+#   results/numerics/dt_check/ensembles/thesis/<case>.nc              (dt_check_merge)
+#   results/numerics/dt_check/dt_check.{nc,md}                        (dt_check_compare)
+#   benchmarks/results/dt_check.md                                    (dt_check: published)
+#
+# The shard and merge jobs are those of ensembles.smk with the check's sections: the
+# ensemble's own sections with thesis_dt replaced (fibrepro.numerics.dt_check.check_config).
+# Cases already at the check's step are not rerun. The published table is no rule's
+# output, so the book (which reads benchmarks/results/*.md) never pulls the check in.
+from fibrepro.numerics import dt_check as DT
+
+DT_CHECK = f"{RESULTS}/numerics/dt_check"
+DT_CHECK_CASES = DT.rerun_cases(config, ENSEMBLE_FIGURES)
+
+
+def dt_check_sections(case):
+    """One check ensemble's sections: the normal ensemble's, at the check's step."""
+    return DT.check_config(ensemble_sections(case), DT.check_dt(config))
+
+
+def dt_check_shards(case):
+    sections = dt_check_sections(case)
+    n = shard_count(sections, "thesis", case_for(sections, case))
+    return [f"{DT_CHECK}/ensembles/thesis/{case}/shard_{k:04d}.nc" for k in range(n)]
+
+
+use rule ensemble_shard as dt_check_shard with:
+    output:
+        f"{DT_CHECK}/ensembles/{{variant}}/{{case}}/shard_{{shard}}.nc",
+    wildcard_constraints:
+        variant="thesis",
+        case=r"[^/]+",
+        shard=r"\d{4}",
+    params:
+        sections=lambda w: dt_check_sections(w.case),
+
+
+use rule ensemble_merge as dt_check_merge with:
+    input:
+        shards=lambda w: dt_check_shards(w.case),
+        code=source_files("fibrepro.ensemble.merge"),
+    output:
+        f"{DT_CHECK}/ensembles/{{variant}}/{{case}}.nc",
+    wildcard_constraints:
+        variant="thesis",
+        case=r"[^/]+",
+    params:
+        sections=lambda w: dt_check_sections(w.case),
+
+
+rule dt_check_compare:
+    input:
+        ensembles=sorted({p for name in ENSEMBLE_FIGURES for p in ensemble_paths(name)}),
+        check=[f"{DT_CHECK}/ensembles/thesis/{c}.nc" for c in DT_CHECK_CASES],
+        code=source_files("fibrepro.numerics.dt_check"),
+    output:
+        nc=f"{DT_CHECK}/dt_check.nc",
+        md=f"{DT_CHECK}/dt_check.md",
+    params:
+        figures=ENSEMBLE_FIGURES,
+        sections=lambda w: DT.config_sections(config, ENSEMBLE_FIGURES),
+    resources:
+        mem_mb=4000,
+        runtime=20,
+    script:
+        "../scripts/dt_check.py"
+
+
+rule dt_check:
+    input:
+        rules.dt_check_compare.output.md,
+    params:
+        dest=ROOT / "benchmarks" / "results" / "dt_check.md",
+    localrule: True
+    script:
+        "../scripts/dt_check_publish.py"
