@@ -40,6 +40,7 @@ from tqdm import tqdm
 
 from fibrepro.ensemble.design import EnsembleCase, initial_directions, shard_fibres
 from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain.frames import rod_centres
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.ode import Layout
 from fibrepro.rodchain.parameters import RodChainParameters
@@ -81,17 +82,6 @@ def shard_settings(config: Mapping[str, Any], variant: str, case: EnsembleCase
     return {"integrator": f"{c['method']} on the ODE of fibrepro.rodchain.ode "
                           "(fibrepro.rodchain.integrate)",
             "rtol": float(c["rtol"]), "atol": float(c["atol"])}
-
-
-def rod_centres(p: NDArray[np.float64], N: float) -> NDArray[np.float64]:
-    """Rod centres of a chain with directions ``p`` (..., Nr, 3), first rod at the origin.
-
-    Consecutive rods share a joint (Eqs. 2.83-2.84): ``r_{i+1} = r_i + N (p_i + p_{i+1})``.
-    The shape measures do not depend on where the chain sits.
-    """
-    steps = N * (p[..., :-1, :] + p[..., 1:, :])
-    first = np.zeros_like(p[..., :1, :])
-    return np.concatenate([first, first + np.cumsum(steps, axis=-2)], axis=-2)
 
 
 def _features(r: NDArray[np.float64], p: NDArray[np.float64], N: float
