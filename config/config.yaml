@@ -50,12 +50,17 @@ rod_chain:
   nu: 0.3                   # fibre Poisson ratio (sets the torsion constant)
   dt: 1.0e-3                # time step [1/gamma_dot]
   variants: [thesis, corrected]  # rod-chain model variants to run and compare (fibrepro.rodchain)
+  corrected_integrator:     # how the single-fibre figures integrate the corrected variant
+    method: radau           # radau or dopri5 (fibrepro.rodchain.integrate), or scheme (explicit scheme at dt)
+    rtol: 1.0e-6
+    atol: 1.0e-6
   source:
     N: "stated: every rod-chain result of the thesis (Sec. 3.2, Figs. 3.1-4.4) uses N = 1"
     Re: "stated: captions of Figs. 4.3-4.5 and the Appendix A listing"
     nu: "stated: the Appendix A listing; the text gives no value"
     dt: "stated: Sec. 3.1, the largest stable step for runs up to 1000 flow units"
     variants: "chosen: 'thesis' is Appendix A as printed, 'corrected' fixes its twist, centre, angles and body vector (see the errata); each figure plots every variant listed"
+    corrected_integrator: "chosen: the integrator that keeps the error in R/L (end-to-end vector over contour length) at most 1e-4 over each single-fibre figure's window in the least time. The work-precision benchmark (benchmarks/results/work_precision.csv; Nr = 30, 50 flow units, 2e3-2e5) has Radau IIA (numba) at 1e-5 with rtol = atol = 1e-4, 3-35x faster than DOPRI5 and RK4 at equal error; over the figures' windows (30-800 flow units) the timing error of the flips grows, so every run of the eight figures (43 runs) was measured against Radau at 1e-10: the largest error is 3.5e-4 at rtol = atol = 1e-5, 1.1e-4 at 3e-6 and 3.8e-5 at 1e-6 (Fig. 4.3 at 2e5 over 800 units). 1e-6 is the loosest that meets the target on every run (tests/test_single_fibre_integrator.py checks Figs. 3.1, 3.2a, 3.6 against 1e-10 and the explicit scheme as dt -> 0). The explicit scheme at dt = 1e-3 has 2.8e-4 to 3.6e-3 on the same runs and took twice as long in all (105 s against 53 s); method: scheme restores it. The thesis variant has no ODE form and always runs the explicit scheme at dt"
 
 # Fig. 3.1: orbits of an effectively rigid fibre for several initial angles.
 fig_3_1:

@@ -181,6 +181,24 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        f"be at least save_interval ({interval})")
 
 
+def _integrator_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """``rod_chain.corrected_integrator``: an adaptive method needs both tolerances, the
+    explicit scheme (whose step is ``rod_chain.dt``) takes none."""
+    chosen = (config.get("rod_chain") or {}).get("corrected_integrator")
+    if not isinstance(chosen, Mapping):
+        return
+    field = "rod_chain.corrected_integrator"
+    method = chosen.get("method")
+    for key in ("rtol", "atol"):
+        if method == "scheme" and key in chosen:
+            yield (f"{field}.{key}: {chosen[key]!r} is invalid: {field}.method 'scheme' (the "
+                   "explicit scheme) takes no tolerance, its step is rod_chain.dt; give rtol "
+                   "and atol only with method radau or dopri5")
+        elif method != "scheme" and key not in chosen:
+            yield (f"{field}: '{key}' is a required property with method {method!r} "
+                   "(accepted: a number >= 1e-13 and <= 0.1)")
+
+
 def _whole_multiple(value: float, unit: float) -> bool:
     n = value / unit
     return round(n) >= 1 and abs(n - round(n)) <= 1e-9 * max(1.0, n)
@@ -247,6 +265,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
     problems += _schema_errors(config, load_schema())
     if not problems:  # cross-field checks assume the types are right
         problems += list(_grid_errors(config))
+        problems += list(_integrator_errors(config))
         problems += list(_ensemble_errors(config))
         problems += list(_numerics_errors(config))
     if problems:

@@ -90,6 +90,16 @@ BAD = [
     ("rod_chain.variants", "thesis", "not of type 'array'"),
     ("rod_chain.variants", _DELETE, "required"),
     ("rod_chain.tolerance", 1e-3, "unknown key"),
+    ("rod_chain.corrected_integrator", _DELETE, "required"),
+    ("rod_chain.corrected_integrator.method", "rk4", "is not one of"),
+    ("rod_chain.corrected_integrator.method", _DELETE, "required"),
+    ("rod_chain.corrected_integrator.method", "scheme", "takes no tolerance"),
+    ("rod_chain.corrected_integrator.rtol", 0.0, ">= 1e-13"),
+    ("rod_chain.corrected_integrator.rtol", "1e-6", "not of type 'number'"),
+    ("rod_chain.corrected_integrator.rtol", _DELETE, "required"),
+    ("rod_chain.corrected_integrator.atol", 1.0, "<= 0.1"),
+    ("rod_chain.corrected_integrator.atol", _DELETE, "required"),
+    ("rod_chain.corrected_integrator.order", 5, "unknown key"),
     # single fibres: the figures
     ("fig_3_1.Nr", 0, ">= 1"),
     ("fig_3_1.stiffness", 0.0, "> 0"),
@@ -184,3 +194,9 @@ def test_deep_merge_is_recursive_and_pure():
     merged = deep_merge(base, {"a": {"c": 20}, "e": 5})
     assert merged == {"a": {"b": 1, "c": 20}, "d": 3, "e": 5}
     assert base == {"a": {"b": 1, "c": 2}, "d": 3}
+
+
+def test_the_corrected_variant_may_run_the_explicit_scheme(thesis_config):
+    """``method: scheme`` (the explicit scheme at rod_chain.dt) needs no tolerances."""
+    config = _set(thesis_config, "rod_chain.corrected_integrator", {"method": "scheme"})
+    validate_config(config)

@@ -127,7 +127,7 @@ properties:
     description: settings shared by every rod-chain run (thesis Sec. 2.3.4, Appendix A)
     type: object
     additionalProperties: false
-    required: [N, Re, nu, dt, variants]
+    required: [N, Re, nu, dt, variants, corrected_integrator]
     properties:
       N: {$ref: "#/$defs/beads"}
       Re:
@@ -151,6 +151,18 @@ properties:
         items: {type: string, enum: [thesis, corrected]}
         minItems: 1
         uniqueItems: true
+      corrected_integrator:
+        description: >-
+          integrator of the corrected variant in the single-fibre figures: an adaptive
+          method of fibrepro.rodchain.integrate with its tolerances, or the explicit scheme
+          at dt (no tolerances)
+        type: object
+        additionalProperties: false
+        required: [method]
+        properties:
+          method: {enum: [radau, dopri5, scheme]}
+          rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+          atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
       source: {$ref: "#/$defs/source"}
   fig_3_1:
     type: object
