@@ -8,6 +8,7 @@ add a variant to ``rod_chain.variants`` is covered before it is taken.
 from __future__ import annotations
 
 import copy
+import json
 import math
 
 import numpy as np
@@ -123,6 +124,9 @@ def test_module_computes_renders_and_measures(tiny_artifacts, tmp_path, name):
     paths = [str(tmp_path / f"{name}.png"), str(tmp_path / f"{name}.svg")]
     module.render(ds, paths)
     assert all((tmp_path / f"{name}.{ext}").stat().st_size > 1000 for ext in ("png", "svg"))
+    integrators = json.loads(ds.attrs["numerical_settings"])["integrators"]
+    assert set(integrators) == set(VARIANTS)
+    assert integrators["thesis"]["method"] == "scheme"
     found = module.findings(ds)
     assert found and all(f.verdict in VERDICTS for f in found)
     assert all(f.claim and f.measured and f.criterion for f in found)

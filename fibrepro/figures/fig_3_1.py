@@ -27,7 +27,6 @@ from fibrepro.buckling import critical_aspect_ratio
 from fibrepro.figures.common import Finding, save
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
-from fibrepro.rodchain import simulate_ensemble
 
 NAME = "fig_3_1"
 SECTIONS = ("rod_chain", "fig_3_1")
@@ -55,11 +54,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     ar = int(config["rod_chain"]["N"]) * Nr
     alpha = sf.as_list(sec["alpha_deg"])
     p0 = initial_directions(alpha)
-    runs = []
-    for variant in sf.variants(config):
-        params = sf.parameters(config, Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
-                               save_interval=sec["save_interval"], variant=variant)
-        runs.append(simulate_ensemble(params, p0))
+    runs = [sf.run_many(config, p0, Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
+                        save_interval=sec["save_interval"], variant=variant)
+            for variant in sf.variants(config)]
     time = runs[0]["time"].values
     refs = sf.reference_attrs(Nr, ar)
     chain = np.swapaxes(sf.jeffery(p0, time, refs["lambda_chain"]), 0, 1)

@@ -5,7 +5,11 @@ The runs are those of Fig. 4.3 (``Nr = 30``, ``p0 = [1/2, 1/2, 1/sqrt(2)]``, sti
 (:func:`derive`), so the fibres are simulated once. Two waviness measures are plotted:
 the sine fit of Eqs. 4.1-4.4 to the fibre's shape (:func:`fibrepro.shapes.waviness`) and
 the same fit as the Appendix B listing computes it, which signs each joint's distance by
-the rod's body-fixed vector ``u`` (:func:`fibrepro.shapes.listing_waviness`).
+the rod's body-fixed vector ``u`` (:func:`fibrepro.shapes.listing_waviness`). The ODE of
+the corrected variant does not carry ``u`` (only the twist enters its loads): on an
+adaptive integrator its body vectors are rebuilt from the twist and rod 1's carried over
+the dense output (:func:`fibrepro.rodchain.frames.body_vectors`), to 6e-5 on these runs,
+which leaves the listing's waviness unchanged.
 
 The thesis (Sec. 4.3) says the rigid fibre's waviness stays zero, the largest waviness
 grows as the stiffness falls, and the semi-rigid fibre (1e4) spends more time in flexure

@@ -11,6 +11,13 @@ stiffness at which Eq. 3.1 puts the onset of buckling for each aspect ratio.
 The period is the time between the first two downward zero crossings of the end-to-end
 vector's p1 (linear interpolation between saved frames). A run that has not crossed twice
 within its span has no measured period (NaN, said so on the page).
+
+Integrators: the thesis variant (and the corrected one with
+``rod_chain.corrected_integrator.method: scheme``) runs the explicit scheme at
+:func:`step_size`, halved on instability; the corrected variant by default runs the
+adaptive integrator of ``rod_chain.corrected_integrator``
+(:func:`fibrepro.figures.single_fibre.integrator`), which has no step to choose: its ``dt``
+entry is NaN and its frames are every ``save_interval`` exactly.
 """
 
 from __future__ import annotations
@@ -24,7 +31,14 @@ import xarray as xr
 
 from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
 from fibrepro.figures.common import Finding, log_grid, save
-from fibrepro.figures.single_fibre import downward_crossings, over_variants
+from fibrepro.figures.single_fibre import (
+    SCHEME,
+    downward_crossings,
+    integrator,
+    integrator_settings,
+    over_variants,
+    simulate_variant,
+)
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
@@ -54,8 +68,19 @@ def step_size(dt: float, stiffness: float) -> float:
     return min(dt, dt * np.sqrt(DT_REFERENCE_STIFFNESS / stiffness))
 
 
-def first_orbit_period(params: RodChainParameters, p0: np.ndarray) -> tuple[float, float]:
-    """Period of the first orbit and the step size used (halved on instability)."""
+def first_orbit_period(params: RodChainParameters, p0: np.ndarray,
+                       config: Mapping[str, Any] | None = None) -> tuple[float, float]:
+    """Period of the first orbit and the step size used (halved on instability).
+
+    With ``config``, the variant's integrator of ``config`` (:func:`integrator`); an
+    adaptive one has no step (NaN) and is not retried. Without, the explicit scheme.
+    """
+    if config is not None and integrator(config, params.variant)["method"] != SCHEME:
+        try:
+            ds = simulate_variant(config, params, p0)
+        except RodChainUnstable:
+            return float("nan"), float("nan")
+        return _period(ds), float("nan")
     for _ in range(MAX_HALVINGS + 1):
         try:
             ds = simulate(params, p0)
@@ -65,9 +90,12 @@ def first_orbit_period(params: RodChainParameters, p0: np.ndarray) -> tuple[floa
                                          save_every=params.save_every * 2)
     else:
         return float("nan"), params.dt
+    return _period(ds), params.dt
+
+
+def _period(ds: xr.Dataset) -> float:
     crossings = downward_crossings(ds["time"].values, ds["p_end_to_end"].values[:, 0])
-    period = float(crossings[1] - crossings[0]) if crossings.size >= 2 else float("nan")
-    return period, params.dt
+    return float(crossings[1] - crossings[0]) if crossings.size >= 2 else float("nan")
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
@@ -87,13 +115,16 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         for ia, Nr in enumerate(rods):
             t_end = float(section["periods"]) * chain_period(Nr)
             for ie, E in enumerate(stiffness):
-                dt = step_size(float(chain["dt"]), E)
+                dt = (step_size(float(chain["dt"]), E)
+                      if integrator(config, variant)["method"] == SCHEME
+                      else float(chain["dt"]))  # adaptive: dt only places the frames
                 params = RodChainParameters(
                     Nr=int(Nr), N=N, Re=float(chain["Re"]), stiffness=float(E),
                     nu=float(chain["nu"]), dt=dt, t_end=t_end,
                     save_every=max(1, round(float(section["save_interval"]) / dt)),
                     variant=variant)
-                period[iv, ia, ie], dt_used[iv, ia, ie] = first_orbit_period(params, p0)
+                period[iv, ia, ie], dt_used[iv, ia, ie] = first_orbit_period(params, p0,
+                                                                             config)
     ae = effective_aspect_ratio(ars.astype(float))
     onset = np.where(ars >= 4, critical_stiffness(np.maximum(ars, 4.0)), np.nan)
     dims = ("variant", "aspect_ratio", "stiffness")
@@ -101,7 +132,8 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         {
             "period": (dims, period, {"long_name": "period of the first orbit of the "
                                       "end-to-end vector", "units": "1/gamma_dot"}),
-            "dt": (dims, dt_used, {"long_name": "time step used", "units": "1/gamma_dot"}),
+            "dt": (dims, dt_used, {"long_name": "time step used by the explicit scheme (NaN: "
+                                   "an adaptive integrator)", "units": "1/gamma_dot"}),
             "period_jeffery_eq_2_10": ("aspect_ratio", jeffery_period(ae), {
                 "long_name": "Eq. 2.10 at Eq. 2.8's ae = 1.24 ar / sqrt(ln ar)",
                 "units": "1/gamma_dot"}),
@@ -124,9 +156,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         attrs={
             "title": f"{TITLE} (not in the thesis)",
             **provenance_attrs({s: config[s] for s in SECTIONS},
-                               integrator="thesis explicit scheme (Appendix A)",
-                               dt_rule="min(dt, dt sqrt(2e5 / stiffness)), halved on "
-                                       "instability up to 3 times",
+                               **integrator_settings(config),
+                               dt_rule="explicit scheme: min(dt, dt sqrt(2e5 / stiffness)), "
+                                       "halved on instability up to 3 times",
                                minimum_buckling_stiffness=MIN_STIFFNESS_RATIO),
         },
     )

@@ -1,13 +1,27 @@
 """Shared pieces of the single-fibre figures (thesis Secs. 3.2 and 4.3): runs, periods, plots.
 
 Every single-fibre figure reads the ``rod_chain`` section (beads per rod, Reynolds
-number, fibre Poisson ratio, time step, and the model variants to run) and its own
-section, runs the rod chain once per variant, and compares with Jeffery's equation twice:
+number, fibre Poisson ratio, time step, the model variants to run and the integrator of
+the corrected one) and its own section, runs the rod chain once per variant, and
+compares with Jeffery's equation twice:
 
 * with the shape factor of the straight chain itself, ``lambda = 1 - 1/Nr^2``
   (:mod:`fibrepro.rodchain.rigid_limit`), the rigid limit of the model;
 * with the shape factor the thesis uses, Eq. 2.8's equivalent ellipsoid of a cylinder of
   aspect ratio ``ar = N Nr``, ``ae = 1.24 ar / sqrt(ln ar)``.
+
+Integrators (:func:`integrator`, recorded in every artifact by :func:`numerical_settings`):
+
+* variant ``"thesis"``: the explicit scheme of Appendix A (:func:`fibrepro.rodchain.simulate`)
+  at ``rod_chain.dt``, the only form its equations have (:mod:`fibrepro.rodchain.ode`): the
+  faithful reproduction;
+* variant ``"corrected"``: ``rod_chain.corrected_integrator``, by default the numba Radau
+  IIA on the ODE of :mod:`fibrepro.rodchain.ode` at tolerances chosen for an error of at
+  most 1e-4 in the end-to-end vector over the contour length ``R/L`` over each figure's
+  window (the configuration's ``source`` note gives the measurement), its states turned
+  into :func:`simulate`'s frames by :func:`fibrepro.rodchain.frames.ode_run`; or, with
+  ``method: scheme``, the explicit scheme at ``rod_chain.dt`` as for the thesis variant.
+  Either way the frames are saved at the same times.
 """
 
 from __future__ import annotations
@@ -28,7 +42,8 @@ from fibrepro.jeffery import (
     jeffery_period,
     shape_factor,
 )
-from fibrepro.rodchain import RodChainParameters, simulate
+from fibrepro.rodchain import RodChainParameters, simulate, simulate_ensemble
+from fibrepro.rodchain.frames import BODY_INTERVAL, ode_run
 from fibrepro.rodchain.rigid_limit import (
     chain_effective_aspect_ratio,
     chain_period,
@@ -77,18 +92,92 @@ def parameters(config: Mapping[str, Any], *, Nr: int, stiffness: float, t_end: f
         save_every=steps_per_save(float(save_interval), dt), variant=variant)
 
 
+#: the integrators ``rod_chain.corrected_integrator.method`` may name: the adaptive
+#: methods of :func:`fibrepro.rodchain.integrators.integrate`, or the explicit scheme
+ADAPTIVE_METHODS = ("radau", "dopri5")
+SCHEME = "scheme"
+SCHEME_TEXT = "explicit scheme of Appendix A (fibrepro.rodchain.simulate) at rod_chain.dt"
+
+
+def integrator(config: Mapping[str, Any], variant: str) -> dict[str, Any]:
+    """How ``variant`` is integrated: ``{"method": "scheme"}`` or an adaptive method with
+    its ``rtol`` and ``atol`` (the corrected variant's ``rod_chain.corrected_integrator``;
+    the thesis variant always runs the explicit scheme, it has no ODE form)."""
+    if variant != "corrected":
+        return {"method": SCHEME}
+    try:
+        chosen = config["rod_chain"]["corrected_integrator"]
+    except KeyError:
+        raise ValueError("rod_chain.corrected_integrator is missing: it says how the "
+                         "corrected variant is integrated (method radau, dopri5 or scheme)"
+                         ) from None
+    method = str(chosen["method"])
+    if method == SCHEME:
+        return {"method": SCHEME}
+    if method not in ADAPTIVE_METHODS:
+        raise ValueError(f"rod_chain.corrected_integrator.method must be one of "
+                         f"{(*ADAPTIVE_METHODS, SCHEME)}, got {method!r}")
+    return {"method": method, "rtol": float(chosen["rtol"]), "atol": float(chosen["atol"])}
+
+
+def simulate_variant(config: Mapping[str, Any], params: RodChainParameters, p0: ArrayLike
+                     ) -> xr.Dataset:
+    """One run of ``params`` (its variant) from the unit vector ``p0`` with that variant's
+    :func:`integrator`.
+
+    The Dataset of :func:`fibrepro.rodchain.simulate` either way, with frames at the same
+    times; from an adaptive integrator it lacks the ``step`` coordinate.
+    """
+    how = integrator(config, params.variant)
+    if how["method"] == SCHEME:
+        return simulate(params, p0)
+    ds, _ = ode_run(params, p0, how["method"], rtol=how["rtol"], atol=how["atol"])
+    return ds
+
+
 def run(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Dataset:
-    """One rod-chain run (see :func:`parameters` for the keywords)."""
-    return simulate(parameters(config, **kwargs), unit(p0))
+    """One rod-chain run (see :func:`parameters` for the keywords) with the variant's
+    :func:`integrator`."""
+    return simulate_variant(config, parameters(config, **kwargs), unit(p0))
+
+
+def run_many(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Dataset:
+    """Runs from each row of ``p0`` (``(n, 3)`` unit vectors) with the same parameters:
+    the Dataset of :func:`fibrepro.rodchain.simulate_ensemble`, leading dimension
+    ``fibre``."""
+    params = parameters(config, **kwargs)
+    starts = np.asarray(p0, dtype=float)
+    if integrator(config, params.variant)["method"] == SCHEME:
+        return simulate_ensemble(params, starts)
+    runs = [simulate_variant(config, params, p) for p in starts]
+    return xr.concat(runs, dim="fibre", combine_attrs="drop_conflicts")
+
+
+def integrator_settings(config: Mapping[str, Any]) -> dict[str, Any]:
+    """Per configured variant, the integrator and its step or tolerances, and ``dt``
+    (the explicit scheme's step; the frames are saved at multiples of it either way)."""
+    integrators: dict[str, dict[str, Any]] = {}
+    for v in variants(config):
+        how = integrator(config, v)
+        if how["method"] == SCHEME:
+            integrators[v] = {**how, "description": SCHEME_TEXT,
+                              "dt": float(config["rod_chain"]["dt"])}
+        else:
+            integrators[v] = {
+                **how, "description": f"{how['method']} on the ODE of fibrepro.rodchain.ode "
+                "(fibrepro.rodchain.integrate), frames by fibrepro.rodchain.frames.ode_run",
+                "body_vectors": "rod 1's carried over the dense output every "
+                                f"{BODY_INTERVAL:g} flow units, the others from the twist"}
+    return {"integrators": integrators, "dt": float(config["rod_chain"]["dt"])}
 
 
 def numerical_settings(config: Mapping[str, Any]) -> dict[str, Any]:
-    """What the artifacts record beside the configuration."""
+    """What the artifacts record beside the configuration: :func:`integrator_settings`,
+    the Jeffery solution and the zero-crossing detector."""
     return {
-        "integrator": "rod chain, explicit scheme of Appendix A (fibrepro.rodchain.simulate)",
+        **integrator_settings(config),
         "jeffery": "exact solution exp(M t) p0 / |exp(M t) p0| (fibrepro.jeffery)",
         "crossing_hysteresis": CROSSING_HYSTERESIS,
-        "dt": float(config["rod_chain"]["dt"]),
     }
 
 
