@@ -46,3 +46,6 @@ numerics:
     t_end: 50.0
     long_t_end: 100.0
     long_Nr: 10
+    thesis_cases:
+      stiffness: [2.0e+5]
+      Nr: [10]

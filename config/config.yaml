@@ -260,6 +260,9 @@ numerics:
     max_steps: 200000       # step budget of the adaptive methods per run
     max_rod_steps: 5.0e+8   # cost bound of a fixed-step run: steps x stages x rods
     long_max_rod_steps: 1.5e+9  # the same for the long rechecks
+    thesis_cases:           # the thesis's own fibres, for its claim on dt (Sec. 3.1)
+      stiffness: [2.0e+3, 5.0e+3, 1.0e+4, 2.0e+5]
+      Nr: [10, 30]
   source:
     publish: "chosen: the committed results folder, so the book shows the latest measurement with its machine and date"
     dt_check.thesis_dt: "stated: Sec. 3.1, the thesis's step for every run; checks that the larger steps of ensembles.cases[*].thesis_dt change no verdict"
@@ -275,3 +278,4 @@ numerics:
     stability_map.max_steps: "chosen: bounds the cost of an adaptive explicit method forced to tiny steps; the run then stops with a named error"
     stability_map.max_rod_steps: "chosen: about a minute of one core (the explicit scheme does 7e6 rod-steps/s at Nr = 30); a step costing more is reported as an upper bound, not run"
     stability_map.long_max_rod_steps: "chosen: about 3.5 minutes of one core per recheck"
+    stability_map.thesis_cases: "stated: the stiffnesses and rod counts of the thesis's single-fibre and ensemble runs (Secs. 3.2-4.3)"

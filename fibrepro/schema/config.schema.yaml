@@ -426,7 +426,7 @@ properties:
         additionalProperties: false
         required: [methods, stiffness, Nr, orientations, t_end, long_t_end, long_Nr,
                    largest_step, smallest_step, rtol, atol, max_steps, max_rod_steps,
-                   long_max_rod_steps]
+                   long_max_rod_steps, thesis_cases]
         properties:
           methods:
             type: array
@@ -460,4 +460,22 @@ properties:
           max_steps: {type: integer, minimum: 1, maximum: 1000000000}
           max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}
           long_max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}
+          thesis_cases:
+            description: the thesis's fibres, mapped for its claim on the time step
+            type: object
+            additionalProperties: false
+            required: [stiffness, Nr]
+            properties:
+              stiffness:
+                type: array
+                items: {$ref: "#/$defs/stiffness"}
+                minItems: 1
+                maxItems: 50
+                uniqueItems: true
+              Nr:
+                type: array
+                items: {type: integer, minimum: 2, maximum: 1000}
+                minItems: 1
+                maxItems: 50
+                uniqueItems: true
       source: {$ref: "#/$defs/source"}

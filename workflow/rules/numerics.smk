@@ -78,16 +78,32 @@ rule stability_map:
         "../scripts/stability_merge.py"
 
 
+rule stability_thesis_cases:
+    input:
+        code=source_files("fibrepro.numerics.stability_findings"),
+    output:
+        f"{NUMERICS}/stability_thesis_cases.nc",
+    params:
+        sections=stability_sections(),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    script:
+        "../scripts/stability_thesis_cases.py"
+
+
 rule numerics:
     """Remeasure the numerics and publish them to benchmarks/results/ (committed)."""
     input:
+        cases=f"{NUMERICS}/stability_thesis_cases.nc",
         nc=f"{NUMERICS}/stability_map.nc",
         long=f"{NUMERICS}/stability_long.nc",
         md=f"{NUMERICS}/stability_map.md",
     output:
         touch(f"{NUMERICS}/published"),
     shell:
-        "mkdir -p {PUBLISH} && cp {input.nc} {input.long} {input.md} {PUBLISH}/"
+        "mkdir -p {PUBLISH} && cp {input.nc} {input.long} {input.md} {input.cases} {PUBLISH}/"
 
 
 rule numerics_figures:
