@@ -176,7 +176,10 @@ def fibre_differences(base: xr.Dataset, check: xr.Dataset
     ``{quantity: (ensembles' run, check run)}``. Per fibre the largest
     ``|p_check - p_ensembles|`` (unit end-to-end vectors, same fibre, same frames) over the
     run: its median and largest value over the fibres and the fraction of fibres above
-    0.1 (paired: NaN for the first run); and how many fibres of each run needed a smaller
+    0.1; the change of ``a_ij`` (the mean over the fibres of the change of ``p_i p_j``)
+    against its own standard error over the fibres (mirror-pair units where paired): the
+    largest ratio over the frames and components, and the fraction above 3 (these paired
+    rows are NaN for the first run); and how many fibres of each run needed a smaller
     step than the case's (the scheme's instability halving, :mod:`fibrepro.ensemble.run`).
     """
     if not np.array_equal(base.fibre.values, check.fibre.values):
@@ -184,8 +187,24 @@ def fibre_differences(base: xr.Dataset, check: xr.Dataset
     gap = np.sqrt(((check.p_end_to_end - base.p_end_to_end) ** 2).sum("xyz")).max("time")
     first = json.loads(base.attrs["numerical_settings"])["dt"]
     second = json.loads(check.attrs["numerical_settings"])["dt"]
+    # a_ij fibre by fibre: the paired difference of p_i p_j, its mean (the change of a_ij)
+    # over the standard error of that mean (over mirror-pair units where paired)
+    p0 = base.p_end_to_end.transpose("time", "fibre", "xyz").values
+    p1 = check.p_end_to_end.transpose("time", "fibre", "xyz").values
+    iu = np.triu_indices(3)
+    d = (p1[..., :, None] * p1[..., None, :] - p0[..., :, None] * p0[..., None, :])[..., *iu]
+    if bool(base.attrs.get("paired")):
+        half = d.shape[1] // 2
+        d = 0.5 * (d[:, :half] + d[:, half:])
+    mean = d.mean(axis=1)
+    se = d.std(axis=1, ddof=1) / np.sqrt(d.shape[1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = np.where(se > 0, np.abs(mean) / se, 0.0)
     nan = float("nan")
-    return {"median over fibres of max_t abs(dp)": (nan, float(gap.median())),
+    return {"largest abs(da_ij) / its paired SE": (nan, float(z.max())),
+            "fraction of frames and components with abs(da_ij) > 3 paired SE":
+                (nan, float((z > 3).mean())),
+            "median over fibres of max_t abs(dp)": (nan, float(gap.median())),
             "largest max_t abs(dp)": (nan, float(gap.max())),
             "fraction of fibres with max_t abs(dp) > 0.1": (nan, float((gap > 0.1).mean())),
             "fibres run at a halved step": (float((base.dt.values < first).sum()),
