@@ -342,7 +342,7 @@ def _status(case: str, step: float, dt: float, check: Mapping[str, xr.Dataset],
     if case in check:
         return "rerun"
     if case not in read:
-        return "not checked: no figure checked reads it"
+        return "not checked in this run: no figure checked reads it"
     if np.isclose(step, dt, rtol=1e-12, atol=0):
         return "already at the check's step, not rerun"
     raise ValueError(f"case {case} is read at dt = {step:g} but has no check ensemble")
@@ -454,8 +454,8 @@ def markdown(ds: xr.Dataset) -> str:
     lines = [
         f"The thesis variant's ensembles rerun at dt = {dt:g} (the thesis's own step) "
         f"against the steps the ensembles use ({steps}); the corrected variant's ensembles "
-        "are the same in both. Target `snakemake --cores 2 dt_check` "
-        "(`fibrepro.numerics.dt_check`).",
+        f"are the same in both. Figures checked: {ds.attrs['figures'].replace(',', ', ')}. "
+        "Target `snakemake --cores 2 dt_check` (`fibrepro.numerics.dt_check`).",
         "",
         f"**{n_changed} of {ds.sizes['finding']} verdicts change.**",
         "",
