@@ -23,7 +23,7 @@ from fibrepro.numerics.stability import (
 )
 from fibrepro.numerics.stability_map import long_recheck, map_block
 from fibrepro.numerics.stability_tables import summary_markdown
-from fibrepro.rodchain import RodChainParameters, RodChainUnstable, ode
+from fibrepro.rodchain import RodChainParameters, RodChainUnstable, ode, simulate
 from fibrepro.rodchain.integrators import integrate
 
 
@@ -150,3 +150,21 @@ def test_map_block_and_tables_on_the_ci_grid():
     text = summary_markdown(block, long)
     assert "| scheme-corrected | 4 |" in text and "none returned a NaN" in text
     assert "numerical_settings" in block.attrs and "config_sha256" in block.attrs
+
+
+def test_listing_twist_blows_up_a_long_stiff_fibre_at_any_step():
+    """The book's finding on the map's thesis-variant holes (Nr = 100, E = 1e5): the
+    listing's equations blow up when the fibre starts to buckle, at the same flow time for
+    steps a factor of two apart (so not a step-size instability), and the twist fix alone
+    removes it."""
+    times = []
+    for dt in (1e-3, 5e-4):
+        params = RodChainParameters(Nr=100, stiffness=1e5, dt=dt, t_end=120.0,
+                                    save_every=round(120.0 / dt), variant="thesis")
+        with pytest.raises(RodChainUnstable) as error:
+            simulate(params, [1.0, 0.0, 0.0])
+        times.append(error.value.time)
+    assert 90.0 < times[0] < 120.0 and abs(times[0] - times[1]) < 2.0
+    params = RodChainParameters(Nr=100, stiffness=1e5, dt=1e-3, t_end=120.0, save_every=120000,
+                                variant="thesis")
+    assert np.all(np.isfinite(simulate(params, [1.0, 0.0, 0.0], fixes={"twist"})["p"].values))
