@@ -57,7 +57,8 @@ def render_stability_map(ds: xr.Dataset, paths: Sequence[str | Path]) -> None:
         ax.set_xlabel(r"$E/(\eta\dot\gamma)$")
         ax.grid(True, which="major", alpha=0.3)
     axes[0][0].set_ylabel("largest stable step (adaptive: mean step)")
-    axes[0][-1].legend(fontsize=7, loc="lower left")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
     _save(fig, paths)
 
 
@@ -93,5 +94,10 @@ def render_work_precision(rows: Sequence[dict[str, str]], paths: Sequence[str | 
         ax.set_xlabel("run time (s)")
         ax.grid(True, which="major", alpha=0.3)
     axes[0][0].set_ylabel(r"max error in $R/L$")
-    axes[0][-1].legend(fontsize=6, loc="lower left")
+    handles: dict[str, object] = {}
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(label, handle)
+    fig.legend(list(handles.values()), list(handles), fontsize=8, loc="center left",
+               bbox_to_anchor=(1.0, 0.5))
     _save(fig, paths)

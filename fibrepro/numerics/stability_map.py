@@ -169,6 +169,10 @@ def merge_blocks(blocks: Sequence[xr.Dataset], settings: Mapping[str, Any],
     provenance of the whole map."""
     merged = xr.combine_by_coords(list(blocks), combine_attrs="override")
     merged.attrs = {}
+    for variable in merged.variables.values():
+        # a block read from disk carries its own string width (say '<U6' for "radau"),
+        # which would truncate the other blocks' longer names when written
+        variable.encoding = {}
     merged.attrs.update(block_attrs(settings, rod_chain, ",".join(
         str(m) for m in merged["integrator"].values)))
     for key in ("long_t_end", "long_Nr"):

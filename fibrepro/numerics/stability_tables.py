@@ -49,12 +49,14 @@ def summary_markdown(stability: xr.Dataset, long: xr.Dataset | None = None) -> s
     lines += ["", f"Cells: {counts['stable']} stable, {counts['unstable']} unstable at every "
               f"rung, {counts['budget']} stopped by the cost bound; "
               f"runs made: {int(stability['rungs_tried'].sum())}; none returned a NaN."]
-    finite = np.isfinite(stability["unit_error"].values)
-    lines.append(
-        "Invariants of the stable runs: max | |p_i| - 1 | = "
-        f"{float(np.nanmax(stability['unit_error'].values)) if finite.any() else math.nan:.1e}"
-        f", max joint gap = {float(np.nanmax(stability['joint_gap'].values)):.1e}, "
-        f"max centre drift = {float(np.nanmax(stability['centre_drift'].values)):.1e}.")
+    lines += ["", "Invariants at the end of the stable runs (largest over the cells):", "",
+              "| method | max abs(abs(p_i) - 1) | max joint gap | max centre drift |",
+              "|---|---|---|---|"]
+    for method in stability["integrator"].values:
+        cell = stability.sel(integrator=method)
+        values = [float(cell[v].max(skipna=True)) for v in ("unit_error", "joint_gap",
+                                                             "centre_drift")]
+        lines.append(f"| {method} | " + " | ".join(f"{v:.1e}" for v in values) + " |")
     if long is not None:
         t_end = long.attrs.get("long_t_end", "?")
         lines += ["", f"Rechecks over {float(t_end):g} flow units at Nr = "

@@ -168,3 +168,22 @@ def test_listing_twist_blows_up_a_long_stiff_fibre_at_any_step():
     params = RodChainParameters(Nr=100, stiffness=1e5, dt=1e-3, t_end=120.0, save_every=120000,
                                 variant="thesis")
     assert np.all(np.isfinite(simulate(params, [1.0, 0.0, 0.0], fixes={"twist"})["p"].values))
+
+
+def test_merged_blocks_read_from_disk_keep_every_name(tmp_path):
+    """Blocks written and read back carry a string width each; the merge must not cut the
+    longer names ("scheme-corrected") or statuses ("unstable") to the first block's."""
+    from fibrepro.artifacts import read_dataset, write_dataset
+    from fibrepro.numerics.stability_map import merge_blocks
+
+    config = load_config("config/config.yaml", "config/ci.yaml")
+    settings_ = {**config["numerics"]["stability_map"], "stiffness": [1e3], "Nr": [3],
+                 "orientations": ["flow"], "t_end": 2.0, "largest_step": 0.5}
+    paths = []
+    for method in ("radau", "scheme-corrected"):
+        block = map_block(settings_, config["rod_chain"], method, 3)
+        paths.append(write_dataset(block, tmp_path / f"{method}.nc"))
+    merged = merge_blocks([read_dataset(p) for p in paths], settings_, config["rod_chain"])
+    again = read_dataset(write_dataset(merged, tmp_path / "merged.nc"))
+    assert list(again["integrator"].values) == ["radau", "scheme-corrected"]
+    assert set(again["status"].values.ravel()) <= {"stable", "unstable", "budget"}
