@@ -178,8 +178,9 @@ def fibre_differences(base: xr.Dataset, check: xr.Dataset
     run: its median and largest value over the fibres and the fraction of fibres above
     0.1; the change of ``a_ij`` (the mean over the fibres of the change of ``p_i p_j``)
     against its own standard error over the fibres (mirror-pair units where paired): the
-    largest ratio over the frames and components, and the fraction above 3 (these paired
-    rows are NaN for the first run); and how many fibres of each run needed a smaller
+    largest ratio over the frames and components, and the fraction above 3; the change of
+    the orbit drift of Figs. 3.5 and 4.5 over all fibres with its paired standard error
+    (these paired rows are NaN for the first run); and how many fibres of each run needed a smaller
     step than the case's (the scheme's instability halving, :mod:`fibrepro.ensemble.run`).
     """
     if not np.array_equal(base.fibre.values, check.fibre.values):
@@ -200,8 +201,19 @@ def fibre_differences(base: xr.Dataset, check: xr.Dataset
     se = d.std(axis=1, ddof=1) / np.sqrt(d.shape[1])
     with np.errstate(divide="ignore", invalid="ignore"):
         z = np.where(se > 0, np.abs(mean) / se, 0.0)
+    # the orbit drift of Figs. 3.5 and 4.5 fibre by fibre (ensemble_common.orbit_drift),
+    # its change between the steps over all fibres (mirror-pair units where paired)
+    t = base.time.values
+    Nr = int(json.loads(base.attrs["config"])["ensembles"]["Nr"])
+    late = [np.median(psi[t >= t[-1] - ec.DRIFT_WINDOW], axis=0) - psi[0]
+            for psi in (ec.orbit_angle(p0, Nr), ec.orbit_angle(p1, Nr))]
+    change = late[1] - late[0]
+    if bool(base.attrs.get("paired")):
+        change = 0.5 * (change[: change.size // 2] + change[change.size // 2:])
     nan = float("nan")
-    return {"largest abs(da_ij) / its paired SE": (nan, float(z.max())),
+    return {"change of the mean orbit drift, all fibres [rad]": (nan, float(change.mean())),
+            "its paired SE [rad]": (nan, float(change.std(ddof=1) / np.sqrt(change.size))),
+            "largest abs(da_ij) / its paired SE": (nan, float(z.max())),
             "fraction of frames and components with abs(da_ij) > 3 paired SE":
                 (nan, float((z > 3).mean())),
             "median over fibres of max_t abs(dp)": (nan, float(gap.median())),
