@@ -143,7 +143,7 @@ def test_dt_check_target_on_the_ci_profile(tmp_path):
     # not part of the default target
     dry = run_snakemake("--dry-run")
     assert dry.returncode == 0, dry.stderr[-3000:]
-    assert "dt_check" not in dry.stdout
+    assert "rule dt_check" not in dry.stdout  # nor dt_check_shard, _merge, _compare
     run = run_snakemake(str(check / "dt_check.md"))
     assert run.returncode == 0, run.stderr[-4000:]
     # the CI profile's 2e5 case runs at 1e-3 already: only 2e3 and 5e3 are rerun, sharded
