@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import copy
+import json
 import os
 import subprocess
 
@@ -45,13 +46,17 @@ def test_check_config_differs_only_in_thesis_dt(profile, request):
 
 
 def test_a_case_already_at_the_check_step_is_not_rerun(thesis_config, ci_config):
-    assert dc.rerun_cases(thesis_config) == ["2e3", "5e3", "1e4"]
-    assert dc.thesis_cases(thesis_config) == ["2e3", "5e3", "1e4", "2e5"]
+    config = copy.deepcopy(thesis_config)  # whatever steps config.yaml has now
+    steps = {2.0e3: 1e-2, 5.0e3: 5e-3, 1.0e4: 1e-3, 2.0e5: 1e-3}
+    for case in config["ensembles"]["cases"]:
+        case["thesis_dt"] = steps[float(case["stiffness"])]
+    assert dc.thesis_cases(config) == ["2e3", "5e3", "1e4", "2e5"]
+    assert dc.rerun_cases(config) == ["2e3", "5e3"]
     assert dc.rerun_cases(ci_config) == ["2e3", "5e3"]  # 2e5 runs at 1e-3 already
-    everything_at_it = dc.check_config(ci_config)
-    assert dc.rerun_cases(everything_at_it) == []
+    assert dc.rerun_cases(dc.check_config(config)) == []
     # only the cases the given figures read
-    assert dc.rerun_cases(thesis_config, ["fig_3_5"]) == ["2e3"]
+    assert dc.rerun_cases(config, ["fig_3_5"]) == ["2e3"]
+    assert dc.rerun_cases(config, ["fig_4_12"]) == ["5e3"]
 
 
 def test_the_check_covers_every_ensemble_figure():
@@ -63,6 +68,23 @@ def test_the_check_covers_every_ensemble_figure():
 def test_compare_needs_a_check_ensemble_for_every_rerun_case(ci_config):
     with pytest.raises(ValueError, match=r"missing for cases \['2e3', '5e3'\]"):
         dc.compare(ci_config, {}, {})
+
+
+def _ensemble(case: str, dt: float) -> xr.Dataset:
+    return xr.Dataset(attrs={"variant": "thesis", "case": case,
+                             "numerical_settings": json.dumps({"dt": dt})})
+
+
+def test_compare_refuses_ensembles_at_other_steps(ci_config):
+    """Each run must be at its step: the ensembles at thesis_dt, the check at the check's."""
+    right = {c: _ensemble(c, dt) for c, dt in (("2e3", 1e-2), ("5e3", 5e-3))}
+    check = {c: _ensemble(c, 1e-3) for c in ("2e3", "5e3")}
+    ensembles = {("thesis", c): ds for c, ds in right.items()}
+    with pytest.raises(ValueError, match=r"ensembles ensemble given for thesis 2e3 .* at dt "
+                                         r"= 0.001, expected dt = 0.01"):
+        dc.compare(ci_config, {**ensembles, ("thesis", "2e3"): check["2e3"]}, check)
+    with pytest.raises(ValueError, match="check ensemble given for thesis 5e3"):
+        dc.compare(ci_config, ensembles, {**check, "5e3": right["5e3"]})
 
 
 def _finding(claim: str, verdict: str) -> Finding:

@@ -320,12 +320,14 @@ def compare(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     missing = [c for c in rerun_cases(config, figures) if c not in check]
     if missing:
         raise ValueError(f"check ensembles missing for cases {missing}")
-    for case, ds in check.items():
+    given = [("ensembles", case, ds, steps[case]) for (v, case), ds in ensembles.items()
+             if v == VARIANT and case in steps]
+    for label, case, ds, want in given + [("check", c, d, dt) for c, d in check.items()]:
         used = json.loads(ds.attrs["numerical_settings"]).get("dt")
-        if ds.attrs.get("variant") != VARIANT or ds.attrs.get("case") != case or used != dt:
-            raise ValueError(f"the check ensemble given for {case} is "
+        if ds.attrs.get("variant") != VARIANT or ds.attrs.get("case") != case or used != want:
+            raise ValueError(f"the {label} ensemble given for {VARIANT} {case} is "
                              f"{ds.attrs.get('variant')} {ds.attrs.get('case')} at dt = "
-                             f"{used}, expected {VARIANT} {case} at dt = {dt:g}")
+                             f"{used}, expected dt = {want:g}")
     swapped = {k: (check[k[1]] if k[0] == VARIANT and k[1] in check else v)
                for k, v in ensembles.items()}
     verdicts, numbers, curves = [], [], []
@@ -469,7 +471,9 @@ def markdown(ds: xr.Dataset) -> str:
         f"are the same in both. Figures checked: {ds.attrs['figures'].replace(',', ', ')}. "
         "Target `snakemake --cores 2 dt_check` (`fibrepro.numerics.dt_check`).",
         "",
-        f"**{n_changed} of {ds.sizes['finding']} verdicts change.**",
+        f"**{n_changed} of {ds.sizes['finding']} verdicts change.**" if int(ds.rerun.sum()) else
+        f"**No case runs the thesis variant at another step than dt = {dt:g}: there is "
+        "nothing to compare, both columns are the ensembles' verdicts.**",
         "",
         "| figure | claim | verdict at the ensembles' steps | verdict at dt = "
         f"{dt:g} | changed |",
