@@ -5,6 +5,7 @@
 #   snakemake --cores 2 fig_3_5         an ensemble figure (fig_3_5, fig_4_5, fig_4_10-12)
 #   snakemake --cores 2 ensembles       every merged ensemble, no figures
 #   snakemake --cores 2 dt_check        the thesis variant's ensembles at dt = 1e-3 (not in all)
+#   snakemake --cores 2 numerics        remeasure the stability map (slow; not in `all`)
 #   snakemake --profile workflow/profiles/ci     the small CI profile
 #
 # The rules only wire files; the work is done by the fibrepro package.
@@ -44,6 +45,7 @@ include: "workflow/rules/micromechanics.smk"
 include: "workflow/rules/ensembles.smk"
 include: "workflow/rules/dt_check.smk"
 include: "workflow/rules/render.smk"
+include: "workflow/rules/numerics.smk"
 include: "workflow/rules/book.smk"
 
 

@@ -35,5 +35,5 @@ parts:
     chapters:
       - file: claims
       - file: errata
+      - file: numerics
       - file: performance
-        title: Numerics and performance

@@ -18,6 +18,8 @@ import xarray as xr
 
 from fibrepro.artifacts import read_dataset
 from fibrepro.figures import FIGURES, figure_module
+from fibrepro.figures.common import Finding
+from fibrepro.numerics import stability_findings
 
 #: MathJax 3 files copied next to the site so that math renders offline
 MATHJAX_PARTS = ("tex-chtml.js", "input", "output", "ui", "a11y", "adaptors")
@@ -73,22 +75,39 @@ def parameter_table(ds: xr.Dataset) -> str:
 
 def findings_table(name: str, ds: xr.Dataset) -> str:
     """Markdown list of the thesis's claims about a figure with the measured verdicts."""
+    return _findings_list(figure_module(name).findings(ds))
+
+
+def claims_table(datasets: Mapping[str, xr.Dataset],
+                 other: Iterable[tuple[str, str, list[Finding]]] = ()) -> str:
+    """Markdown table of every claim on every figure page, with its verdict and a link;
+    ``other`` adds ``(title, page, findings)`` of pages that are not figures."""
+    rows = ["| figure | claim | verdict |", "|---|---|---|"]
+    pages = [(str(ds.attrs.get("title", name)), name, figure_module(name).findings(ds))
+             for name, ds in datasets.items()]
+    for title, page, found in [*pages, *other]:
+        for f in found:
+            claim = f.claim.replace("|", "/")
+            rows.append(f"| [{title.replace('|', '/')}]({page}.md) | {claim} | "
+                        f"**{f.verdict}** |")
+    return "\n".join(rows) + "\n"
+
+
+def numerics_findings(bench_dir: Path) -> list[Finding]:
+    """The Numerics page's verdicts, from the published stability map of the thesis's
+    fibres (none if it has not been published)."""
+    path = bench_dir / "stability_thesis_cases.nc"
+    if not path.exists():
+        return []
+    return stability_findings.findings(read_dataset(path))
+
+
+def _findings_list(found: Iterable[Finding]) -> str:
     lines = []
-    for f in figure_module(name).findings(ds):
+    for f in found:
         lines += [f"- **{f.verdict}**: {f.claim}", f"  Measured: {f.measured}",
                   f"  Criterion: {f.criterion}.", ""]
     return "\n".join(lines)
-
-
-def claims_table(datasets: Mapping[str, xr.Dataset]) -> str:
-    """Markdown table of every claim on every figure page, with its verdict and a link."""
-    rows = ["| figure | claim | verdict |", "|---|---|---|"]
-    for name, ds in datasets.items():
-        title = str(ds.attrs.get("title", name)).replace("|", "/")
-        for f in figure_module(name).findings(ds):
-            claim = f.claim.replace("|", "/")
-            rows.append(f"| [{title}]({name}.md) | {claim} | **{f.verdict}** |")
-    return "\n".join(rows) + "\n"
 
 
 def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FIGURES,
@@ -113,10 +132,19 @@ def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FI
         (generated / f"{name}_params.md").write_text(parameter_table(ds), encoding="utf-8")
         (generated / f"{name}_findings.md").write_text(findings_table(name, ds),
                                                          encoding="utf-8")
-    (generated / "claims.md").write_text(claims_table(datasets), encoding="utf-8")
+    bench_dir = Path(benchmarks) if benchmarks else book.parent / "benchmarks" / "results"
+    numerics_found = numerics_findings(bench_dir)
+    (generated / "claims.md").write_text(
+        claims_table(datasets, [("Numerics", "numerics", numerics_found)]), encoding="utf-8")
+    (generated / "numerics_findings.md").write_text(_findings_list(numerics_found),
+                                                    encoding="utf-8")
+    numerics = results / "numerics"
+    for image in sorted(numerics.glob("*.png")) + sorted(numerics.glob("*.svg")) + sorted(
+            numerics.glob("work_precision.md")) if numerics.is_dir() else []:
+        (generated / "numerics").mkdir(exist_ok=True)
+        shutil.copy2(image, generated / "numerics" / image.name)
     bench_out = generated / "benchmarks"
     bench_out.mkdir()
-    bench_dir = Path(benchmarks) if benchmarks else book.parent / "benchmarks" / "results"
     for table in sorted(bench_dir.glob("*.md")) if bench_dir.is_dir() else []:
         shutil.copy2(table, bench_out / table.name)
     mathjax = out / "_extra" / "mathjax"

@@ -9,6 +9,8 @@ rule book:
     input:
         sources=BOOK_SOURCES,
         figures=[figure_files(name) for name in FIGURES],
+        numerics=NUMERICS_FIGURES,
+        numerics_claims=PUBLISHED / "stability_thesis_cases.nc",
         artifacts=[f"{RESULTS}/{name}/{name}.nc" for name in FIGURES],
         code=sorted({f for name in FIGURES for f in figure_code(name)}
                     | set(source_files("fibrepro.book"))),

@@ -116,3 +116,43 @@ rule numerics_figures:
         NUMERICS_FIGURES,
     script:
         "../scripts/render_numerics.py"
+
+
+# The timed benchmarks of the Numerics and Performance pages. Each takes every core
+# (threads: workflow.cores), so Snakemake runs it alone: a timing is never taken beside
+# another job. `snakemake --cores 2 numerics_benchmarks` reruns them all and publishes.
+BENCHMARKS = {
+    "work_precision": ["work_precision.csv", "work_precision.json"],
+    "work_precision_figures": ["work_precision_figures.csv", "work_precision_figures.md"],
+    "skip_work": ["skip_work.md", "skip_work.json"],
+}
+
+
+rule benchmark:
+    input:
+        code="benchmarks/{name}.py",
+    output:
+        touch(f"{NUMERICS}/benchmarks/{{name}}/stamp"),
+    wildcard_constraints:
+        name="|".join(BENCHMARKS),
+    threads: workflow.cores
+    params:
+        out=lambda w: f"{NUMERICS}/benchmarks/{w.name}",
+        python=sys.executable,
+    shell:
+        "{params.python} -m benchmarks.{wildcards.name} --out {params.out}"
+
+
+rule numerics_benchmarks:
+    """Rerun every timed benchmark of the Numerics page and publish its results."""
+    input:
+        [f"{NUMERICS}/benchmarks/{name}/stamp" for name in BENCHMARKS],
+    output:
+        touch(f"{NUMERICS}/benchmarks/published"),
+    run:
+        import shutil
+
+        Path(PUBLISH).mkdir(parents=True, exist_ok=True)
+        for name, files in BENCHMARKS.items():
+            for f in files:
+                shutil.copy(f"{NUMERICS}/benchmarks/{name}/{f}", f"{PUBLISH}/{f}")
