@@ -196,9 +196,9 @@ ensembles:
   t_end: 300.0              # simulated time [1/gamma_dot]
   save_interval: 1.0        # time between saved frames [1/gamma_dot]
   cases:                    # one ensemble per stiffness
-    - {stiffness: 2.0e+3, thesis_dt: 1.0e-2}
-    - {stiffness: 5.0e+3, thesis_dt: 5.0e-3}
-    - {stiffness: 1.0e+4, thesis_dt: 2.0e-3}
+    - {stiffness: 2.0e+3, thesis_dt: 1.0e-3}
+    - {stiffness: 5.0e+3, thesis_dt: 1.0e-3}
+    - {stiffness: 1.0e+4, thesis_dt: 1.0e-3}
     - {stiffness: 2.0e+5, thesis_dt: 1.0e-3, thesis_fibres: 100}
   corrected:                # integrator of the corrected variant (fibrepro.rodchain.integrate)
     method: radau
@@ -214,7 +214,7 @@ ensembles:
     t_end: "chosen: the thesis gives no span; 2.4 Jeffery periods (127 with Eq. 2.8's ae) and 1.1 rigid-chain periods (267): two flips of every ensemble; a 400-unit run gave the same verdicts with larger drifts (book, ensembles page), at 4/3 of the cost"
     save_interval: "chosen: resolves the flips (about 10 flow units); not a model parameter"
     cases.stiffness: "stated: Fig. 3.5 (2e3), Sec. 4.3 and Fig. 4.5 (2e5 rigid, 1e4, 5e3)"
-    cases.thesis_dt: "chosen: the thesis variant's explicit scheme at its largest stable step over 200 flow units (2e3: 1e-2, 5e3: 5e-3, 1e4: 2e-3, 2e5: 1e-3, the thesis's own); a fibre that goes unstable is rerun at half the step, twice at most; its first-order error at these steps (<= 3.4e-3 in R/L over 50 units) is well below the Monte Carlo error of a_ij (~0.01)"
+    cases.thesis_dt: "stated: the thesis's dt = 1e-3 (Sec. 3.1). The larger stable steps used before (1e-2 at 2e3, 5e-3 at 5e3, 2e-3 at 1e4) change the thesis variant's curves by up to 13 Monte Carlo standard errors and one verdict (benchmarks/results/dt_check.md, target dt_check): its equations do not converge as dt falls once fibres fold, so only the thesis's own step reproduces what the thesis computed. A larger step here makes the build about three times faster, at that price. A fibre that goes unstable is rerun at half the step, twice at most"
     cases.thesis_fibres: "chosen: the rigid case costs 10x the flexible ones in the explicit scheme and its two variants agree to 5e-3 per fibre over 400 units, so the thesis variant runs 100 of its 1000 fibres (the first 50 and their mirror images)"
     corrected: "chosen: the numba Radau IIA at rtol = atol = 1e-4 (error in R/L about 1e-5 over 50 units, 10x faster than the thesis scheme at equal error; benchmarks/work_precision.py)"
 
