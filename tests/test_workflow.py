@@ -143,4 +143,12 @@ def test_claims_page_lists_every_finding_with_its_verdict(build):
         assert f'href="{name}.html"' in body, name
         for f in findings:
             assert f"<strong>{f.verdict}</strong>" in body
-    assert rows == expected
+    # the Numerics page's verdicts, from the committed stability map
+    from fibrepro.book import numerics_findings
+
+    numerics = numerics_findings(ROOT / "benchmarks" / "results")
+    assert numerics, "benchmarks/results/stability_thesis_cases.nc is committed"
+    assert 'href="numerics.html"' in body
+    for f in numerics:
+        assert f"<strong>{f.verdict}</strong>" in body
+    assert rows == expected + len(numerics)

@@ -72,11 +72,25 @@ rule dt_check_compare:
         "../scripts/dt_check.py"
 
 
-rule dt_check:
-    input:
-        rules.dt_check_compare.output.md,
-    params:
-        dest=ROOT / "benchmarks" / "results" / "dt_check.md",
-    localrule: True
-    script:
-        "../scripts/dt_check_publish.py"
+if DT_CHECK_CASES:
+
+    rule dt_check:
+        input:
+            rules.dt_check_compare.output.md,
+        params:
+            dest=ROOT / "benchmarks" / "results" / "dt_check.md",
+        localrule: True
+        script:
+            "../scripts/dt_check_publish.py"
+
+else:  # every case already at the check's step: refuse rather than publish a void table
+
+    rule dt_check:
+        localrule: True
+        run:
+            raise WorkflowError(
+                "dt_check: every ensemble case already runs the thesis variant at "
+                f"numerics.dt_check.thesis_dt = {DT.check_dt(config):g}; nothing to compare "
+                "(the published benchmarks/results/dt_check.md is left as it is). Give "
+                "ensembles.cases[*].thesis_dt other steps in a --configfile overlay, or "
+                "another numerics.dt_check.thesis_dt, to check them.")

@@ -119,8 +119,12 @@ rule numerics_figures:
 
 
 # The timed benchmarks of the Numerics and Performance pages. Each takes every core
-# (threads: workflow.cores), so Snakemake runs it alone: a timing is never taken beside
+# (threads: ALL_CORES), so Snakemake runs it alone: a timing is never taken beside
 # another job. `snakemake --cores 2 numerics_benchmarks` reruns them all and publishes.
+try:  # every core of this run; an executor without a core count (SLURM) gets one
+    ALL_CORES = int(workflow.cores)
+except Exception:
+    ALL_CORES = 1
 BENCHMARKS = {
     "work_precision": ["work_precision.csv", "work_precision.json"],
     "work_precision_figures": ["work_precision_figures.csv", "work_precision_figures.md"],
@@ -135,7 +139,7 @@ rule benchmark:
         touch(f"{NUMERICS}/benchmarks/{{name}}/stamp"),
     wildcard_constraints:
         name="|".join(BENCHMARKS),
-    threads: workflow.cores
+    threads: ALL_CORES
     params:
         out=lambda w: f"{NUMERICS}/benchmarks/{w.name}",
         python=sys.executable,
