@@ -1,8 +1,12 @@
-"""What the benchmark scripts print and record about the machine they ran on."""
+"""What the benchmark scripts share: the machine they ran on, their timing, their report."""
 
 from __future__ import annotations
 
+import statistics
+import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 
 def cpu_model() -> str:
@@ -22,3 +26,16 @@ def report(lines: list[str], markdown: Path | None) -> None:
     print(text)
     if markdown:
         markdown.write_text(text, encoding="utf-8")
+
+
+def timed(run: Callable[[], Any], single_above: float) -> tuple[Any, float, int]:
+    """(result, median time, repeats) of ``run``: 3 repeats, or 1 if the first takes more
+    than ``single_above`` seconds."""
+    times, result = [], None
+    for _ in range(3):
+        start = time.perf_counter()
+        result = run()
+        times.append(time.perf_counter() - start)
+        if times[0] > single_above:
+            break
+    return result, statistics.median(times), len(times)

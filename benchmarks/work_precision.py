@@ -51,7 +51,6 @@ import csv
 import dataclasses
 import json
 import platform
-import statistics
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -59,7 +58,7 @@ from pathlib import Path
 import numba
 import numpy as np
 import scipy
-from machine import cpu_model  # benchmarks/machine.py
+from machine import cpu_model, timed  # benchmarks/machine.py
 from scipy.integrate import solve_ivp
 
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, kernels, ode
@@ -96,18 +95,6 @@ def machine() -> dict[str, object]:
 def error(a: np.ndarray, b: np.ndarray) -> float:
     """max over the outputs of |R/L(a) - R/L(b)| (Euclidean)."""
     return float(np.linalg.norm(a - b, axis=-1).max())
-
-
-def timed(run: Callable[[], object], single_above: float) -> tuple[object, float, int]:
-    """(result, median time, repeats): 3 repeats, or 1 if the first is slow."""
-    times, result = [], None
-    for _ in range(3):
-        start = time.perf_counter()
-        result = run()
-        times.append(time.perf_counter() - start)
-        if times[0] > single_above:
-            break
-    return result, statistics.median(times), len(times)
 
 
 def scheme(params: RodChainParameters, p0: list[float]) -> np.ndarray:

@@ -87,7 +87,6 @@ import csv
 import dataclasses
 import datetime
 import math
-import statistics
 import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -100,7 +99,7 @@ from numpy.typing import NDArray
 
 import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.single_fibre as sf
-from benchmarks.machine import cpu_model, report
+from benchmarks.machine import cpu_model, report, timed
 from fibrepro.config import load_config
 from fibrepro.ensemble.design import EnsembleCase, case_for, initial_directions, simulated_fibres
 from fibrepro.ensemble.run import rod_centres
@@ -159,18 +158,6 @@ MEASURE_NAMES = {"error_RL": "R/L", "error_period": "first period (rel.)",
 
 
 # --------------------------------------------------------------------------- helpers
-def timed(run: Callable[[], Any], single_above: float) -> tuple[Any, float, int]:
-    """(result, median time, repeats): 3 repeats, or 1 if the first takes > single_above."""
-    times, result = [], None
-    for _ in range(3):
-        start = time.perf_counter()
-        result = run()
-        times.append(time.perf_counter() - start)
-        if times[0] > single_above:
-            break
-    return result, statistics.median(times), len(times)
-
-
 def with_step(params: RodChainParameters, dt: float, interval: float) -> RodChainParameters:
     """``params`` at step ``dt``, saving every ``interval`` (a whole number of steps)."""
     return dataclasses.replace(params, dt=dt, save_every=sf.steps_per_save(interval, dt))
