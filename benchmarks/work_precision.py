@@ -36,7 +36,7 @@ fibre rotates to alignment almost straight (``|R/L| > 0.9998``); a fibre that bu
 
 Writes ``benchmarks/results/work_precision.csv`` (one row per run) and
 ``work_precision.json`` (machine, references, speed-ups). Usage:
-``python benchmarks/work_precision.py [--quick] [--t-end 50] [--stiffness 2e3 ...]
+``python -m benchmarks.work_precision [--quick] [--t-end 50] [--stiffness 2e3 ...]
 [--p0 x y z] [--out DIR]``.
 """
 
@@ -58,9 +58,9 @@ from pathlib import Path
 import numba
 import numpy as np
 import scipy
-from machine import cpu_model, timed  # benchmarks/machine.py
 from scipy.integrate import solve_ivp
 
+from benchmarks.machine import cpu_model, timed
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, kernels, ode
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.simulate import initial_vectors, initialise
