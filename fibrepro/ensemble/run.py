@@ -20,9 +20,11 @@ Integrators (recorded in the artifact):
   adaptive integrator of ``ensembles.corrected`` (numba Radau IIA by default), whose error
   and cost against the explicit scheme are measured by ``benchmarks/work_precision.py``.
 
-With ``threads > 1`` the thesis variant runs ``threads`` fibres at once
-(:func:`fibrepro.rodchain.simulate_ensemble`, numba's ``prange``); the result does not
-depend on it. A progress bar (tqdm, on a terminal only) counts the fibres.
+The thesis variant runs the whole shard at once (:func:`fibrepro.rodchain.simulate_ensemble`:
+lockstep batches of 20 fibres, bit-identical to one fibre at a time and about twice as
+fast); with ``threads > 1`` numba's ``prange`` spreads the batches over the threads. The
+result does not depend on either. A progress bar (tqdm, on a terminal only) counts the
+fibres (for the thesis variant it moves once, when the shard is done).
 """
 
 from __future__ import annotations
@@ -76,7 +78,8 @@ def shard_settings(config: Mapping[str, Any], variant: str, case: EnsembleCase
                    ) -> dict[str, Any]:
     """The numerical settings a shard records (and that its merge checks agree)."""
     if variant == "thesis":
-        return {"integrator": "explicit scheme of Appendix A (fibrepro.rodchain.simulate)",
+        return {"integrator": "explicit scheme of Appendix A (fibrepro.rodchain.simulate; "
+                              "lockstep batches, fibrepro.rodchain.lockstep)",
                 "dt": case.thesis_dt, "max_halvings": MAX_HALVINGS}
     c = config["ensembles"]["corrected"]
     return {"integrator": f"{c['method']} on the ODE of fibrepro.rodchain.ode "
@@ -92,9 +95,10 @@ def _features(r: NDArray[np.float64], p: NDArray[np.float64], N: float
 
 
 def _thesis_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
-                  fibre: int) -> tuple[dict[str, NDArray[np.float64]], float]:
-    dt = case.thesis_dt
-    for halving in range(MAX_HALVINGS + 1):
+                  fibre: int, halvings: int = 0) -> tuple[dict[str, NDArray[np.float64]], float]:
+    """One fibre alone at ``thesis_dt / 2**halvings``, halving the step after an instability."""
+    dt = case.thesis_dt / 2.0**halvings
+    for halving in range(halvings, MAX_HALVINGS + 1):
         params = _parameters(config, "thesis", case, dt)
         try:
             ds = simulate(params, p0)
@@ -108,17 +112,21 @@ def _thesis_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.
     raise AssertionError("unreachable")
 
 
-def _thesis_chunk(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
-                  fibres: NDArray[np.int64]) -> list[tuple[dict[str, Any], float]]:
-    if len(fibres) == 1:
-        return [_thesis_fibre(config, case, p0[0], int(fibres[0]))]
+def _thesis_fibres(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
+                   fibres: NDArray[np.int64]) -> list[tuple[dict[str, Any], float]]:
+    """All fibres of a shard at ``thesis_dt`` in lockstep batches; unstable ones rerun alone.
+
+    A fibre that goes unstable in the batch run is rerun from its start at half the step
+    (:func:`_thesis_fibre`), exactly as if it had been run alone from the beginning: the
+    lockstep kernel gives every fibre the one-fibre kernel's numbers.
+    """
     params = _parameters(config, "thesis", case, case.thesis_dt)
-    try:
-        ds = simulate_ensemble(params, p0)
-    except RodChainUnstable:  # rerun each fibre alone, with the halving
-        return [_thesis_fibre(config, case, p, int(f)) for p, f in zip(p0, fibres, strict=True)]
+    ds = simulate_ensemble(params, p0, unstable="mark")
     feats = _features(ds.r.values, ds.p.values, params.N)
-    return [({k: v[j] for k, v in feats.items()}, case.thesis_dt) for j in range(len(fibres))]
+    rows = {int(j): ({k: v[n] for k, v in feats.items()}, case.thesis_dt)
+            for n, j in enumerate(ds.fibre.values)}
+    return [rows[j] if j in rows else _thesis_fibre(config, case, p0[j], int(f), halvings=1)
+            for j, f in enumerate(fibres)]
 
 
 def _corrected_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
@@ -155,12 +163,10 @@ def run_shard(config: Mapping[str, Any], variant: str, case: EnsembleCase, shard
     start = time.perf_counter()
     if variant == "thesis":
         numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
-        for k in range(0, fibres.size, threads):
-            for feats, dt in _thesis_chunk(config, case, p_all[k:k + threads],
-                                           fibres[k:k + threads]):
-                rows.append(feats)
-                per_fibre.setdefault("dt", []).append(dt)
-            bar.update(min(threads, fibres.size - k))
+        for feats, dt in _thesis_fibres(config, case, p_all, fibres):
+            rows.append(feats)
+            per_fibre.setdefault("dt", []).append(dt)
+        bar.update(fibres.size)
     else:
         for p0, f in zip(p_all, fibres, strict=True):
             feats, work = _corrected_fibre(config, case, p0, t, int(f))

@@ -2,7 +2,8 @@
 
 ``simulate`` advances one fibre with the numba kernels of
 :mod:`fibrepro.rodchain.kernels`; ``simulate_ensemble`` advances many fibres with the
-same parameters in parallel (:func:`fibrepro.rodchain.kernels.simulate_many`). Both start
+same parameters in parallel (:func:`fibrepro.rodchain.kernels.simulate_many`, or for the
+thesis variant the lockstep batches of :mod:`fibrepro.rodchain.lockstep`). Both start
 from a straight fibre at rest, by default at the origin (Appendix A, initial_condition).
 The variant (``params.variant``) selects the listing's equations or the corrected ones;
 ``fixes=`` applies a chosen subset of the corrections instead (ablation runs).
@@ -32,7 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from fibrepro.shapes import end_to_end
 
-from . import kernels
+from . import kernels, lockstep
 from .parameters import RodChainParameters, check_fixes
 
 #: tolerance on |p0| - 1 (and on |u0| - 1, u0 . p0) before an input is rejected
@@ -364,15 +365,27 @@ def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = N
 def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = None,
                       *, listing_save_rows: bool = False,
                       omega_bound: float = OMEGA_BOUND, centre: ArrayLike | None = None,
-                      fixes: object = None) -> xr.Dataset:
+                      fixes: object = None, unstable: str = "raise") -> xr.Dataset:
     """Simulate many fibres with the same parameters, in parallel over fibres.
 
     ``p0`` has shape ``(n_fibres, 3)`` (``u0`` and ``centre`` likewise, or None); each row
     is checked as in :func:`initial_vectors`; ``fixes`` as in :func:`simulate`. Returns the
-    Dataset of :func:`simulate` with a leading ``fibre`` dimension; raises
-    :class:`RodChainUnstable` for the first unstable fibre. The thread count is numba's
-    (``numba.set_num_threads``).
+    Dataset of :func:`simulate` with a leading ``fibre`` dimension. The thread count is
+    numba's (``numba.set_num_threads``).
+
+    With no fixes (the thesis variant) the fibres run in lockstep batches
+    (:func:`fibrepro.rodchain.lockstep.simulate_lockstep`, about twice as fast per core,
+    bit-identical to the one-fibre kernel); otherwise one fibre per thread
+    (:func:`fibrepro.rodchain.kernels.simulate_many`).
+
+    ``unstable="raise"`` raises :class:`RodChainUnstable` for the first unstable fibre;
+    ``unstable="mark"`` returns the stable fibres only (coordinate ``fibre``: their rows of
+    ``p0``) and names the others in the attributes ``unstable_fibres`` and
+    ``unstable_steps`` (the step at which each went unstable), so that the caller can rerun
+    only those.
     """
+    if unstable not in ("raise", "mark"):
+        raise ValueError(f"unstable must be 'raise' or 'mark', got {unstable!r}")
     _check_params(params)
     omega_bound = _check_omega_bound(omega_bound)
     try:
@@ -405,15 +418,23 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
     p_out, u_out, r_out = (np.empty((n_fibres, n_frames, Nr, 3)) for _ in range(3))
     rm_out = np.empty((n_fibres, n_frames, 3))
     failed = np.full(n_fibres, -1, dtype=np.int64)
-    kernels.simulate_many(p_init, u_init, centres, params.kappa_hat, params.omega_inf,
-                          constants, Nr, params.n_steps, steps, p_out, u_out, r_out, rm_out, failed)
+    many = lockstep.simulate_lockstep if not (chosen - {"u0"}) else kernels.simulate_many
+    many(p_init, u_init, centres, params.kappa_hat, params.omega_inf, constants, Nr,
+         params.n_steps, steps, p_out, u_out, r_out, rm_out, failed)
+    # a fibre with a non-finite frame counts as unstable at the last step, as in simulate
+    finite = np.array([_check_finite(p_out[f], u_out[f], r_out[f], rm_out[f])
+                       for f in range(n_fibres)])
+    failed[(failed < 0) & ~finite] = params.n_steps
     bad = np.flatnonzero(failed >= 0)
-    if bad.size:
+    if bad.size and unstable == "raise":
         f = int(bad[0])
         raise RodChainUnstable(failed[f] * params.dt, params.dt, int(failed[f]), omega_bound,
                                fibre=f)
-    if not _check_finite(p_out, u_out, r_out, rm_out):
-        raise RodChainUnstable(params.n_steps * params.dt, params.dt, params.n_steps,
-                               omega_bound)
-    return _dataset(params, steps, p_out, u_out, r_out, rm_out, listing_save_rows, omega_bound,
-                    chosen, fibre_dim=True)
+    keep = np.flatnonzero(failed < 0)
+    ds = _dataset(params, steps, p_out[keep], u_out[keep], r_out[keep], rm_out[keep],
+                  listing_save_rows, omega_bound, chosen, fibre_dim=True)
+    if unstable == "mark":
+        ds = ds.assign_coords(fibre=("fibre", keep, {"long_name": "row of p0"}))
+        ds.attrs.update(unstable_fibres=[int(f) for f in bad],
+                        unstable_steps=[int(failed[f]) for f in bad])
+    return ds
