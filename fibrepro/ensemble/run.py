@@ -20,11 +20,11 @@ Integrators (recorded in the artifact):
   adaptive integrator of ``ensembles.corrected`` (numba Radau IIA by default), whose error
   and cost against the explicit scheme are measured by ``benchmarks/work_precision.py``.
 
-The thesis variant runs the whole shard at once (:func:`fibrepro.rodchain.simulate_ensemble`:
-lockstep batches of 20 fibres, bit-identical to one fibre at a time and about twice as
-fast); with ``threads > 1`` numba's ``prange`` spreads the batches over the threads. The
-result does not depend on either. A progress bar (tqdm, on a terminal only) counts the
-fibres (for the thesis variant it moves once, when the shard is done).
+The thesis variant runs its fibres in lockstep batches of
+:data:`~fibrepro.rodchain.lockstep.BATCH` (:func:`fibrepro.rodchain.simulate_ensemble`,
+bit-identical to one fibre at a time and about twice as fast), ``threads`` batches at a
+time (numba's ``prange``); the result does not depend on either. A progress bar (tqdm, on
+a terminal only) counts the fibres.
 """
 
 from __future__ import annotations
@@ -44,6 +44,7 @@ from fibrepro.ensemble.design import EnsembleCase, initial_directions, shard_fib
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.frames import rod_centres
 from fibrepro.rodchain.integrators import integrate
+from fibrepro.rodchain.lockstep import BATCH
 from fibrepro.rodchain.ode import Layout
 from fibrepro.rodchain.parameters import RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable, simulate, simulate_ensemble
@@ -163,10 +164,13 @@ def run_shard(config: Mapping[str, Any], variant: str, case: EnsembleCase, shard
     start = time.perf_counter()
     if variant == "thesis":
         numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
-        for feats, dt in _thesis_fibres(config, case, p_all, fibres):
-            rows.append(feats)
-            per_fibre.setdefault("dt", []).append(dt)
-        bar.update(fibres.size)
+        chunk = BATCH * threads  # one lockstep batch per thread at a time
+        for k in range(0, fibres.size, chunk):
+            for feats, dt in _thesis_fibres(config, case, p_all[k:k + chunk],
+                                            fibres[k:k + chunk]):
+                rows.append(feats)
+                per_fibre.setdefault("dt", []).append(dt)
+            bar.update(min(chunk, fibres.size - k))
     else:
         for p0, f in zip(p_all, fibres, strict=True):
             feats, work = _corrected_fibre(config, case, p0, t, int(f))

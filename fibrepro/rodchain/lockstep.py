@@ -53,7 +53,6 @@ from .kernels import (
     N_BEADS,
     OMEGA_BOUND,
     RE,
-    norm3,
 )
 
 #: fibres per batch, a compile-time constant (so that the compiler sees every array's
@@ -63,6 +62,40 @@ from .kernels import (
 BATCH = 20
 
 _fast = {"cache": True, "error_model": "numpy", "inline": "always"}
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _accumulate_lanes(scale: float, total: float, x: float) -> tuple[float, float]:
+    """One step of Octave's scaled sum of squares, with one division instead of two.
+
+    :func:`fibrepro.rodchain.kernels._accumulate` divides ``scale / t`` when ``t`` is the
+    new largest magnitude and ``t / scale`` otherwise; here the smaller is divided by the
+    larger, the same quotient in both cases (1 when they are equal, where the scalar code
+    adds 1), so a vector lane that evaluates both sides of the branch pays for one
+    division. NaN and infinite components give what the scalar code gives.
+    """
+    t = math.fabs(x)
+    if t != t:  # NaN: the scalar code adds NaN to the total
+        return scale, t
+    ratio = 1.0 if scale == t else min(scale, t) / max(scale, t)
+    grows = scale < t
+    new_total = total * (ratio * ratio) + 1.0 if grows else total + ratio * ratio
+    return (max(scale, t), new_total) if t != 0.0 else (scale, total)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def norm3_lanes(x0: float, x1: float, x2: float) -> float:
+    """:func:`fibrepro.rodchain.kernels.norm3` (Octave's ``norm``), bit for bit, fewer divisions.
+
+    The first nonzero component sets ``scale = |x|`` and ``total = 1`` (the scalar code's
+    ``0 / t = 0`` changes nothing, so no division is needed); the other two use
+    :func:`_accumulate_lanes`. Checked against ``norm3`` in ``tests/rodchain/test_lockstep.py``.
+    """
+    t0 = math.fabs(x0)
+    scale, total = (t0, 1.0) if t0 != 0.0 else (0.0, 0.0)
+    scale, total = _accumulate_lanes(scale, total, x1)
+    scale, total = _accumulate_lanes(scale, total, x2)
+    return scale * math.sqrt(total)
 
 
 @njit(**_fast)
@@ -131,7 +164,7 @@ def _rotate_row(x, omega, i, dt) -> None:
         n0 = a0 + (-w2 * a1 + w1 * a2) * dt
         n1 = a1 + (w2 * a0 - w0 * a2) * dt
         n2 = a2 + (-w1 * a0 + w0 * a1) * dt
-        norm = norm3(n0, n1, n2)
+        norm = norm3_lanes(n0, n1, n2)
         x[i, 0, b] = n0 / norm
         x[i, 1, b] = n1 / norm
         x[i, 2, b] = n2 / norm
@@ -213,7 +246,7 @@ def _loads(p, u, omega, r, v, kappa, omega_inf, N, k_b, k_t, Fh, Th, Tb, Tt, cos
             n0 = -a2 * b1 + a1 * b2
             n1 = a2 * b0 - a0 * b2
             n2 = -a1 * b0 + a0 * b1
-            norm_n = norm3(n0, n1, n2)
+            norm_n = norm3_lanes(n0, n1, n2)
             f = -k_b * angle[i, b]
             Tb[i, 0, b] = f * (n0 / norm_n)
             Tb[i, 1, b] = f * (n1 / norm_n)
@@ -228,7 +261,7 @@ def _loads(p, u, omega, r, v, kappa, omega_inf, N, k_b, k_t, Fh, Th, Tb, Tt, cos
             w0 = q0 - qp * b0
             w1 = q1 - qp * b1
             w2 = q2 - qp * b2
-            cosine[i, b] = (q0 * w0 + q1 * w1 + q2 * w2) / norm3(w0, w1, w2)
+            cosine[i, b] = (q0 * w0 + q1 * w1 + q2 * w2) / norm3_lanes(w0, w1, w2)
     _acos(cosine, angle, Nr)
     for i in range(1, Nr):
         for b in range(B):

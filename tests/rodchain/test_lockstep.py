@@ -107,3 +107,21 @@ def test_the_lockstep_kernel_refuses_the_corrected_equations():
         lockstep.simulate_lockstep(p0, p0, np.zeros((2, 3)), params.kappa_hat,
                                    params.omega_inf, constants, 4, 10,
                                    sim.save_steps(params), *arrays)
+
+
+_component = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True, width=64),
+    st.sampled_from([0.0, -0.0, 1.0, -1.0, 5e-324, 1e308, 0.5]),
+)
+
+
+@settings(max_examples=400, deadline=None)
+@given(x0=_component, x1=_component, x2=_component)
+def test_norm3_lanes_is_octaves_norm_bit_for_bit(x0, x1, x2):
+    """Zeros, equal magnitudes, subnormals, overflow, NaN and infinity included."""
+    expected = kernels.norm3(x0, x1, x2)
+    got = lockstep.norm3_lanes(x0, x1, x2)
+    assert (np.isnan(expected) and np.isnan(got)) or got == expected
+    for perm in ((x1, x2, x0), (x2, x0, x1), (x0, x0, x0)):
+        e, g = kernels.norm3(*perm), lockstep.norm3_lanes(*perm)
+        assert (np.isnan(e) and np.isnan(g)) or (g == e and np.signbit(g) == np.signbit(e))
