@@ -23,9 +23,11 @@ computed both ways. So a fibre's frames are bit-identical to :func:`simulate`'s
 thesis variant has this path: the corrected variant runs on the adaptive integrators of
 :mod:`fibrepro.rodchain.integrators`.
 
-Two more savings, neither changing a bit: the constraint system (Eqs. 2.79-2.80,
-:func:`~fibrepro.rodchain.kernels.constraint_system`) is assembled inside the block
-elimination instead of being stored first, and divisions use numba's ``error_model =
+More savings, none changing a bit: the constraint system (Eqs. 2.79-2.80,
+:func:`~fibrepro.rodchain.kernels.constraint_system`) is assembled row by row inside the
+block elimination instead of being stored first; the torque sums that Eq. 2.78 and the
+constraint system both read are formed once per step; Octave's norm takes one division per
+component instead of two (:func:`norm3_lanes`); and divisions use numba's ``error_model =
 "numpy"`` (no zero-divisor test per division; a zero divisor gives ``inf`` or NaN, which
 the stability check then reports, where the scalar kernel raises ``ZeroDivisionError``).
 
@@ -296,70 +298,54 @@ def _acos(cosine, angle, Nr) -> None:
 
 
 @njit(**_fast)
-def _constraint_rows(p, omega, T, Fh, N, Re, W) -> None:
-    """Diagonal blocks and right-hand sides of the constraint system, every lane.
-
-    :func:`fibrepro.rodchain.kernels.constraint_system`'s ``diag[j]`` (its six distinct
-    entries) and ``rhs[j]``, to ``W[j, 0:9]`` in the order ``00 11 22 01 02 12`` then
-    ``rhs``. ``T`` holds the torque sums (:func:`_torque_sums`).
-    """
-    m, B = W.shape[0], W.shape[2]
-    c1 = 0.75 / N
-    c2 = 2.0 * Re * N**2 / math.pi
-    for j in range(m):
-        for b in range(B):
-            a0, a1, a2 = p[j, 0, b], p[j, 1, b], p[j, 2, b]
-            b0, b1, b2 = p[j + 1, 0, b], p[j + 1, 1, b], p[j + 1, 2, b]
-            W[j, 0, b] = (-2.0 - 0.75 * (a1 * a1) - 0.75 * (a2 * a2) - 0.75 * (b1 * b1)
-                          - 0.75 * (b2 * b2))
-            W[j, 1, b] = (-2.0 - 0.75 * (a0 * a0) - 0.75 * (a2 * a2) - 0.75 * (b0 * b0)
-                          - 0.75 * (b2 * b2))
-            W[j, 2, b] = (-2.0 - 0.75 * (a0 * a0) - 0.75 * (a1 * a1) - 0.75 * (b0 * b0)
-                          - 0.75 * (b1 * b1))
-            W[j, 3, b] = 0.75 * a0 * a1 + 0.75 * b0 * b1
-            W[j, 4, b] = 0.75 * a0 * a2 + 0.75 * b0 * b2
-            W[j, 5, b] = 0.75 * a1 * a2 + 0.75 * b1 * b2
-            s0, s1, s2 = T[j, 0, b], T[j, 1, b], T[j, 2, b]
-            t0, t1, t2 = T[j + 1, 0, b], T[j + 1, 1, b], T[j + 1, 2, b]
-            x0 = (-s2 * a1 + s1 * a2) + (-t2 * b1 + t1 * b2)
-            x1 = (s2 * a0 - s0 * a2) + (t2 * b0 - t0 * b2)
-            x2 = (-s1 * a0 + s0 * a1) + (-t1 * b0 + t0 * b1)
-            w0, w1, w2 = omega[j, 0, b], omega[j, 1, b], omega[j, 2, b]
-            z0, z1, z2 = omega[j + 1, 0, b], omega[j + 1, 1, b], omega[j + 1, 2, b]
-            y0 = (-(w1 * w1) * a0 - (w2 * w2) * a0 + w0 * w1 * a1 + w0 * w2 * a2) + (
-                -(z1 * z1) * b0 - (z2 * z2) * b0 + z0 * z1 * b1 + z0 * z2 * b2
-            )
-            y1 = (w0 * w1 * a0 - (w0 * w0) * a1 - (w2 * w2) * a1 + w1 * w2 * a2) + (
-                z0 * z1 * b0 - (z0 * z0) * b1 - (z2 * z2) * b1 + z1 * z2 * b2
-            )
-            y2 = (w0 * w2 * a0 + w1 * w2 * a1 - (w0 * w0) * a2 - (w1 * w1) * a2) + (
-                z0 * z2 * b0 + z1 * z2 * b1 - (z0 * z0) * b2 - (z1 * z1) * b2
-            )
-            W[j, 6, b] = (Fh[j + 1, 0, b] - Fh[j, 0, b]) - c1 * x0 - c2 * y0
-            W[j, 7, b] = (Fh[j + 1, 1, b] - Fh[j, 1, b]) - c1 * x1 - c2 * y1
-            W[j, 8, b] = (Fh[j + 1, 2, b] - Fh[j, 2, b]) - c1 * x2 - c2 * y2
-
-
-@njit(**_fast)
-def _eliminate_row(p, W, j, CD) -> None:
+def _eliminate_row(p, omega, T, Fh, N, Re, j, CD) -> None:
     """Row ``j`` of the forward sweep of :func:`fibrepro.rodchain.kernels.block_thomas_solve`.
 
+    The row's blocks and right-hand side are those of
+    :func:`fibrepro.rodchain.kernels.constraint_system` (``diag[j]``, ``rhs[j]``, formed
+    here in the same order, ``T`` holding the torque sums of :func:`_torque_sums`); then
     ``S = diag[j] - lower[j] C_{j-1}``, ``d_j = S^{-1} (rhs[j] - lower[j] d_{j-1})``,
     ``C_j = S^{-1} upper[j]`` with ``lower[j] = B(p_j)``, ``upper[j] = B(p_{j+1})``
     (:func:`fibrepro.rodchain.kernels._coupling_block`); ``CD[j]`` gets ``C_j``
     (row-major) and ``d_j`` in row ``j + 1``. Row 0 has no lower block: it reads the row
-    ``CD[0]`` of zeros
-    (``x - 0.0 = x``, so the result is the scalar kernel's). The last row's ``C_j`` is
-    formed with the last rod's block and never read. No branch, so that every lane does
-    the same instructions.
+    ``CD[0]`` of zeros (``x - 0.0 = x``, so the result is the scalar kernel's). The last
+    row's ``C_j`` is formed with the last rod's block and never read. No branch, so that
+    every lane does the same instructions.
     """
-    for b in range(W.shape[2]):
-        s00, s11, s22 = W[j, 0, b], W[j, 1, b], W[j, 2, b]
-        s01 = s10 = W[j, 3, b]
-        s02 = s20 = W[j, 4, b]
-        s12 = s21 = W[j, 5, b]
-        g0, g1, g2 = W[j, 6, b], W[j, 7, b], W[j, 8, b]
+    c1 = 0.75 / N
+    c2 = 2.0 * Re * N**2 / math.pi
+    for b in range(CD.shape[2]):
         a0, a1, a2 = p[j, 0, b], p[j, 1, b], p[j, 2, b]
+        b0, b1, b2 = p[j + 1, 0, b], p[j + 1, 1, b], p[j + 1, 2, b]
+        s00 = (-2.0 - 0.75 * (a1 * a1) - 0.75 * (a2 * a2) - 0.75 * (b1 * b1)
+               - 0.75 * (b2 * b2))
+        s11 = (-2.0 - 0.75 * (a0 * a0) - 0.75 * (a2 * a2) - 0.75 * (b0 * b0)
+               - 0.75 * (b2 * b2))
+        s22 = (-2.0 - 0.75 * (a0 * a0) - 0.75 * (a1 * a1) - 0.75 * (b0 * b0)
+               - 0.75 * (b1 * b1))
+        s01 = 0.75 * a0 * a1 + 0.75 * b0 * b1
+        s02 = 0.75 * a0 * a2 + 0.75 * b0 * b2
+        s12 = 0.75 * a1 * a2 + 0.75 * b1 * b2
+        s0, s1, s2 = T[j, 0, b], T[j, 1, b], T[j, 2, b]
+        t0, t1, t2 = T[j + 1, 0, b], T[j + 1, 1, b], T[j + 1, 2, b]
+        x0 = (-s2 * a1 + s1 * a2) + (-t2 * b1 + t1 * b2)
+        x1 = (s2 * a0 - s0 * a2) + (t2 * b0 - t0 * b2)
+        x2 = (-s1 * a0 + s0 * a1) + (-t1 * b0 + t0 * b1)
+        w0, w1, w2 = omega[j, 0, b], omega[j, 1, b], omega[j, 2, b]
+        z0, z1, z2 = omega[j + 1, 0, b], omega[j + 1, 1, b], omega[j + 1, 2, b]
+        y0 = (-(w1 * w1) * a0 - (w2 * w2) * a0 + w0 * w1 * a1 + w0 * w2 * a2) + (
+            -(z1 * z1) * b0 - (z2 * z2) * b0 + z0 * z1 * b1 + z0 * z2 * b2
+        )
+        y1 = (w0 * w1 * a0 - (w0 * w0) * a1 - (w2 * w2) * a1 + w1 * w2 * a2) + (
+            z0 * z1 * b0 - (z0 * z0) * b1 - (z2 * z2) * b1 + z1 * z2 * b2
+        )
+        y2 = (w0 * w2 * a0 + w1 * w2 * a1 - (w0 * w0) * a2 - (w1 * w1) * a2) + (
+            z0 * z2 * b0 + z1 * z2 * b1 - (z0 * z0) * b2 - (z1 * z1) * b2
+        )
+        g0 = (Fh[j + 1, 0, b] - Fh[j, 0, b]) - c1 * x0 - c2 * y0
+        g1 = (Fh[j + 1, 1, b] - Fh[j, 1, b]) - c1 * x1 - c2 * y1
+        g2 = (Fh[j + 1, 2, b] - Fh[j, 2, b]) - c1 * x2 - c2 * y2
+        s10, s20, s21 = s01, s02, s12
         l00 = 1.0 - 0.75 * (a1 * a1) - 0.75 * (a2 * a2)
         l11 = 1.0 - 0.75 * (a0 * a0) - 0.75 * (a2 * a2)
         l22 = 1.0 - 0.75 * (a0 * a0) - 0.75 * (a1 * a1)
@@ -423,12 +409,12 @@ def _eliminate_row(p, W, j, CD) -> None:
 
 
 @njit(**_fast)
-def _constraint_forces(p, omega, T, Fh, N, Re, X, W, CD) -> None:
+def _constraint_forces(p, omega, T, Fh, N, Re, X, CD) -> None:
     """Step 7: the constraint forces ``X`` (Eqs. 2.79-2.80), every lane.
 
     The system of :func:`fibrepro.rodchain.kernels.constraint_system` solved by the block
     elimination of :func:`fibrepro.rodchain.kernels.block_thomas_solve`, with the same
-    arithmetic; ``W`` (m, 9, B) and ``CD`` (m + 1, 12, B) are scratch.
+    arithmetic; ``CD`` (m + 1, 12, B) is scratch.
     """
     Nr, B = p.shape[0], p.shape[2]
     for c in range(3):
@@ -438,10 +424,9 @@ def _constraint_forces(p, omega, T, Fh, N, Re, X, W, CD) -> None:
     if Nr < 2:
         return
     m = Nr - 1
-    _constraint_rows(p, omega, T, Fh, N, Re, W)
     # CD row j + 1 holds C_j, d_j; row 0 stays zero (module docstring)
     for j in range(m):
-        _eliminate_row(p, W, j, CD)
+        _eliminate_row(p, omega, T, Fh, N, Re, j, CD)
     for c in range(3):
         for b in range(B):
             X[m, c, b] = CD[m, 9 + c, b]
@@ -473,7 +458,7 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
     Tb, Tt, X = np.empty((Nr + 1, 3, B)), np.empty((Nr + 1, 3, B)), np.empty((Nr + 1, 3, B))
     rm = np.empty((3, B))
     T, base = np.empty(rods), np.empty((2, 3, B))
-    W, CD = np.empty((m, 9, B)), np.zeros((m + 1, 12, B))
+    CD = np.zeros((m + 1, 12, B))
     cosine, angle = np.zeros((Nr, B)), np.zeros((Nr, B))
     sums, omega_max2, chain = np.empty(B), np.empty(B), np.empty((Nr, B))
     # the one-fibre initialisation (kernels.initialise), copied into the lanes
@@ -515,7 +500,7 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
         _velocities(r, r_old, dt, v)
         _loads(p, u, omega, r, v, kappa, omega_inf, N, k_b, k_t, Fh, Th, Tb, Tt, cosine, angle)
         _torque_sums(Th, Tb, Tt, T)
-        _constraint_forces(p, omega, T, Fh, N, Re, X, W, CD)
+        _constraint_forces(p, omega, T, Fh, N, Re, X, CD)
         for b in range(lanes):
             if failed_at[first + b] < 0 and not (omega_max2[b] <= bound2):
                 failed_at[first + b] = n

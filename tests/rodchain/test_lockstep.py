@@ -115,13 +115,19 @@ _component = st.one_of(
 )
 
 
+def _same_norm(x0: float, x1: float, x2: float) -> bool:
+    try:
+        expected = kernels.norm3(x0, x1, x2)
+    except ZeroDivisionError:  # NaN / 0 in the scalar code (python error model): NaN here
+        return bool(np.isnan(lockstep.norm3_lanes(x0, x1, x2)))
+    got = lockstep.norm3_lanes(x0, x1, x2)
+    return bool(np.isnan(expected) and np.isnan(got)) or (
+        got == expected and np.signbit(got) == np.signbit(expected))
+
+
 @settings(max_examples=400, deadline=None)
 @given(x0=_component, x1=_component, x2=_component)
 def test_norm3_lanes_is_octaves_norm_bit_for_bit(x0, x1, x2):
     """Zeros, equal magnitudes, subnormals, overflow, NaN and infinity included."""
-    expected = kernels.norm3(x0, x1, x2)
-    got = lockstep.norm3_lanes(x0, x1, x2)
-    assert (np.isnan(expected) and np.isnan(got)) or got == expected
-    for perm in ((x1, x2, x0), (x2, x0, x1), (x0, x0, x0)):
-        e, g = kernels.norm3(*perm), lockstep.norm3_lanes(*perm)
-        assert (np.isnan(e) and np.isnan(g)) or (g == e and np.signbit(g) == np.signbit(e))
+    for args in ((x0, x1, x2), (x1, x2, x0), (x2, x0, x1), (x0, x0, x0)):
+        assert _same_norm(*args), args
