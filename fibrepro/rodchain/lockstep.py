@@ -23,7 +23,10 @@ computed both ways. So a fibre's frames are bit-identical to :func:`simulate`'s
 thesis variant has this path: the corrected variant runs on the adaptive integrators of
 :mod:`fibrepro.rodchain.integrators`.
 
-More savings, none changing a bit: the constraint system (Eqs. 2.79-2.80,
+More savings, none changing a bit: work that the listing does rod by rod in separate
+passes is done in one pass where it touches the same rod (the torque balance and the
+rotation; the velocities and the drag; both joint cosines); the constraint system
+(Eqs. 2.79-2.80,
 :func:`~fibrepro.rodchain.kernels.constraint_system`) is assembled row by row inside the
 block elimination instead of being stored first; the torque sums that Eq. 2.78 and the
 constraint system both read are formed once per step; Octave's norm takes one division per
@@ -58,9 +61,9 @@ from .kernels import (
 )
 
 #: fibres per batch, a compile-time constant (so that the compiler sees every array's
-#: shape): 20 was the fastest of 8, 16, 20, 25, 32 at Nr = 30 on the 2-core Xeon
-#: (2.3x the one-fibre kernel; 8 gave 1.35x) and divides the ensembles' 100-fibre shards.
-#: A shorter last batch repeats its last fibre in the spare lanes.
+#: shape): 20 was the fastest of 8, 16, 20, 25, 32 at Nr = 30 on the 2-core Xeon (when
+#: 20 gave 2.3x the one-fibre kernel, 8 gave 1.35x), and it divides the ensembles'
+#: 100-fibre shards. A shorter last batch repeats its last fibre in the spare lanes.
 BATCH = 20
 
 _fast = {"cache": True, "error_model": "numpy", "inline": "always"}
@@ -115,8 +118,15 @@ def _torque_sums(Th, Tb, Tt, T) -> None:
 
 
 @njit(**_fast)
-def _angular_velocities(p, X, T, omega, dt, prefactor, N, omega_max2) -> None:
-    """Step 1 (Eq. 2.78, the listing's constant); ``omega_max2[b]`` = the largest ``|omega|^2``."""
+def _spin_and_turn(p, u, X, T, omega, dt, prefactor, N, omega_max2) -> None:
+    """Steps 1 and 3: ``omega`` from Eq. 2.78, then ``p`` and ``u`` rotated by it (Eq. 2.82).
+
+    Rod by rod: the torque balance of rod ``i`` reads its old ``p[i]``, which is then
+    turned, with ``u[i]``, by the new ``omega[i]`` (the listing's ``omega x p dt`` and
+    Octave-style normalisation, :func:`norm3_lanes`); the rods do not interact in either
+    step, so doing both per rod is the listing's order. ``omega_max2[b]`` gets the largest
+    ``|omega_i|^2`` of lane ``b`` (NaN propagates).
+    """
     Nr, B = p.shape[0], p.shape[2]
     for i in range(Nr):
         for b in range(B):
@@ -127,9 +137,27 @@ def _angular_velocities(p, X, T, omega, dt, prefactor, N, omega_max2) -> None:
             m0 = T[i, 0, b] - N * (-a2 * f1 + a1 * f2)
             m1 = T[i, 1, b] - N * (a2 * f0 - a0 * f2)
             m2 = T[i, 2, b] - N * (-a1 * f0 + a0 * f1)
-            omega[i, 0, b] = omega[i, 0, b] + dt * (prefactor * m0)
-            omega[i, 1, b] = omega[i, 1, b] + dt * (prefactor * m1)
-            omega[i, 2, b] = omega[i, 2, b] + dt * (prefactor * m2)
+            w0 = omega[i, 0, b] + dt * (prefactor * m0)
+            w1 = omega[i, 1, b] + dt * (prefactor * m1)
+            w2 = omega[i, 2, b] + dt * (prefactor * m2)
+            omega[i, 0, b] = w0
+            omega[i, 1, b] = w1
+            omega[i, 2, b] = w2
+            n0 = a0 + (-w2 * a1 + w1 * a2) * dt
+            n1 = a1 + (w2 * a0 - w0 * a2) * dt
+            n2 = a2 + (-w1 * a0 + w0 * a1) * dt
+            norm = norm3_lanes(n0, n1, n2)
+            p[i, 0, b] = n0 / norm
+            p[i, 1, b] = n1 / norm
+            p[i, 2, b] = n2 / norm
+            a0, a1, a2 = u[i, 0, b], u[i, 1, b], u[i, 2, b]
+            n0 = a0 + (-w2 * a1 + w1 * a2) * dt
+            n1 = a1 + (w2 * a0 - w0 * a2) * dt
+            n2 = a2 + (-w1 * a0 + w0 * a1) * dt
+            norm = norm3_lanes(n0, n1, n2)
+            u[i, 0, b] = n0 / norm
+            u[i, 1, b] = n1 / norm
+            u[i, 2, b] = n2 / norm
     for b in range(B):
         omega_max2[b] = 0.0
     for i in range(Nr):
@@ -141,9 +169,9 @@ def _angular_velocities(p, X, T, omega, dt, prefactor, N, omega_max2) -> None:
 
 
 @njit(**_fast)
-def _centre_and_rotation(p, u, omega, v, rm, dt, sums) -> None:
-    """Steps 2-3: centre from the mean rod velocity (Eq. 2.81); ``p``, ``u`` rotated (Eq. 2.82)."""
-    Nr, B = p.shape[0], p.shape[2]
+def _centre(v, rm, dt, sums) -> None:
+    """Step 2: the fibre centre from the mean of the rod velocities (Eq. 2.81)."""
+    Nr, B = v.shape[0], v.shape[2]
     for c in range(3):
         for b in range(B):
             sums[b] = 0.0
@@ -152,24 +180,6 @@ def _centre_and_rotation(p, u, omega, v, rm, dt, sums) -> None:
                 sums[b] = sums[b] + v[i, c, b]
         for b in range(B):
             rm[c, b] = rm[c, b] + dt * sums[b] / Nr
-    for i in range(Nr):
-        _rotate_row(p, omega, i, dt)
-        _rotate_row(u, omega, i, dt)
-
-
-@njit(**_fast)
-def _rotate_row(x, omega, i, dt) -> None:
-    """``x[i] <- (x[i] + omega x x[i] dt) / |...|`` (Eq. 2.82), Octave-style norm, every lane."""
-    for b in range(x.shape[2]):
-        w0, w1, w2 = omega[i, 0, b], omega[i, 1, b], omega[i, 2, b]
-        a0, a1, a2 = x[i, 0, b], x[i, 1, b], x[i, 2, b]
-        n0 = a0 + (-w2 * a1 + w1 * a2) * dt
-        n1 = a1 + (w2 * a0 - w0 * a2) * dt
-        n2 = a2 + (-w1 * a0 + w0 * a1) * dt
-        norm = norm3_lanes(n0, n1, n2)
-        x[i, 0, b] = n0 / norm
-        x[i, 1, b] = n1 / norm
-        x[i, 2, b] = n2 / norm
 
 
 @njit(**_fast)
@@ -213,88 +223,79 @@ def _rod_centres(rm, p, N, r, sums, base) -> None:
 
 
 @njit(**_fast)
-def _velocities(r, r_old, dt, v) -> None:
-    """Step 5: ``v = (r - r_old) / dt`` (Eq. 2.85), one flat loop."""
-    n = r.size
-    rf, rof, vf = r.reshape(n), r_old.reshape(n), v.reshape(n)
-    for k in range(n):
-        vf[k] = (rf[k] - rof[k]) / dt
+def _velocities_and_drag(r, r_old, omega, kappa, omega_inf, N, dt, v, Fh, Th) -> None:
+    """Step 5 and the drag of step 6, rod by rod (Eqs. 2.85, 2.73, 2.74).
 
-
-@njit(**_fast)
-def _loads(p, u, omega, r, v, kappa, omega_inf, N, k_b, k_t, Fh, Th, Tb, Tt, cosine, angle
-           ) -> None:
-    """Step 6: :func:`fibrepro.rodchain.kernels.rod_loads` (Eqs. 2.73-2.76), lane by lane."""
-    Nr, B = p.shape[0], p.shape[2]
+    ``v = (r - r_old) / dt``, then ``Fh = 6 N (kappa . r - v)`` and
+    ``Th = -2 N^3 (omega - omega_inf)`` (:func:`fibrepro.rodchain.kernels.hydrodynamic_loads`).
+    """
+    Nr, B = r.shape[0], r.shape[2]
     six_N = 6.0 * N
     minus_two_N3 = -2.0 * N**3
     for i in range(Nr):
-        for c in range(3):
-            k0, k1, k2, w_inf = kappa[c, 0], kappa[c, 1], kappa[c, 2], omega_inf[c]
-            for b in range(B):
-                flow = k0 * r[i, 0, b] + k1 * r[i, 1, b] + k2 * r[i, 2, b]
-                Fh[i, c, b] = six_N * (flow - v[i, c, b])
-                Th[i, c, b] = minus_two_N3 * (omega[i, c, b] - w_inf)
-    # bending (Eq. 2.75, the listing's acos angle and guard): cosines, acos, torques
+        for b in range(B):
+            r0, r1, r2 = r[i, 0, b], r[i, 1, b], r[i, 2, b]
+            for c in range(3):
+                vc = (r[i, c, b] - r_old[i, c, b]) / dt
+                v[i, c, b] = vc
+                flow = kappa[c, 0] * r0 + kappa[c, 1] * r1 + kappa[c, 2] * r2
+                Fh[i, c, b] = six_N * (flow - vc)
+                Th[i, c, b] = minus_two_N3 * (omega[i, c, b] - omega_inf[c])
+
+
+@njit(**_fast)
+def _joint_torques(p, u, k_b, k_t, Tb, Tt, cosine, angle) -> None:
+    """Step 6, the bending and twisting torques of :func:`fibrepro.rodchain.kernels.rod_loads`
+    (Eqs. 2.75-2.76, the listing's angles and guards), lane by lane."""
+    Nr, B = p.shape[0], p.shape[2]
+    # the listing's cosines: bending (p[i-1] . p[i]) in row 0, twist (u[i-1] . w / |w|,
+    # w = u[i-1] projected normal to p[i]) in row 1; then their acos; then the torques
     for i in range(1, Nr):
         for b in range(B):
-            cosine[i, b] = (p[i - 1, 0, b] * p[i, 0, b] + p[i - 1, 1, b] * p[i, 1, b]
-                            + p[i - 1, 2, b] * p[i, 2, b])
-    _acos(cosine, angle, Nr)
-    for i in range(1, Nr):
-        for b in range(B):
-            a0, a1, a2 = p[i - 1, 0, b], p[i - 1, 1, b], p[i - 1, 2, b]
-            b0, b1, b2 = p[i, 0, b], p[i, 1, b], p[i, 2, b]
-            n0 = -a2 * b1 + a1 * b2
-            n1 = a2 * b0 - a0 * b2
-            n2 = -a1 * b0 + a0 * b1
-            norm_n = norm3_lanes(n0, n1, n2)
-            f = -k_b * angle[i, b]
-            Tb[i, 0, b] = f * (n0 / norm_n)
-            Tb[i, 1, b] = f * (n1 / norm_n)
-            Tb[i, 2, b] = f * (n2 / norm_n)
-    _guard(cosine, Tb)
-    # twist (Eq. 2.76, the listing's angle between u[i-1] and its projection normal to p[i])
-    for i in range(1, Nr):
-        for b in range(B):
+            cosine[0, i, b] = (p[i - 1, 0, b] * p[i, 0, b] + p[i - 1, 1, b] * p[i, 1, b]
+                               + p[i - 1, 2, b] * p[i, 2, b])
             q0, q1, q2 = u[i - 1, 0, b], u[i - 1, 1, b], u[i - 1, 2, b]
             b0, b1, b2 = p[i, 0, b], p[i, 1, b], p[i, 2, b]
             qp = q0 * b0 + q1 * b1 + q2 * b2
             w0 = q0 - qp * b0
             w1 = q1 - qp * b1
             w2 = q2 - qp * b2
-            cosine[i, b] = (q0 * w0 + q1 * w1 + q2 * w2) / norm3_lanes(w0, w1, w2)
+            cosine[1, i, b] = (q0 * w0 + q1 * w1 + q2 * w2) / norm3_lanes(w0, w1, w2)
     _acos(cosine, angle, Nr)
     for i in range(1, Nr):
         for b in range(B):
-            f = -k_t * angle[i, b]
-            Tt[i, 0, b] = f * p[i, 0, b]
-            Tt[i, 1, b] = f * p[i, 1, b]
-            Tt[i, 2, b] = f * p[i, 2, b]
-    _guard(cosine, Tt)
-
-
-@njit(**_fast)
-def _guard(cosine, torque) -> None:
-    """The listing's guard: a torque is zero where ``|1 - cos| < 10 eps`` (rows ``1 .. Nr - 1``)."""
-    for i in range(1, cosine.shape[0]):
-        for b in range(cosine.shape[1]):
-            keep = not (math.fabs(1.0 - cosine[i, b]) < GUARD)  # a NaN cosine keeps its NaN
-            torque[i, 0, b] = torque[i, 0, b] if keep else 0.0
-            torque[i, 1, b] = torque[i, 1, b] if keep else 0.0
-            torque[i, 2, b] = torque[i, 2, b] if keep else 0.0
+            # bending, Eq. 2.75: -k_b theta_b n_b, zero where |1 - cos| < 10 eps
+            a0, a1, a2 = p[i - 1, 0, b], p[i - 1, 1, b], p[i - 1, 2, b]
+            b0, b1, b2 = p[i, 0, b], p[i, 1, b], p[i, 2, b]
+            n0 = -a2 * b1 + a1 * b2
+            n1 = a2 * b0 - a0 * b2
+            n2 = -a1 * b0 + a0 * b1
+            norm_n = norm3_lanes(n0, n1, n2)
+            f = -k_b * angle[0, i, b]
+            bent = not (math.fabs(1.0 - cosine[0, i, b]) < GUARD)  # NaN keeps its NaN
+            Tb[i, 0, b] = f * (n0 / norm_n) if bent else 0.0
+            Tb[i, 1, b] = f * (n1 / norm_n) if bent else 0.0
+            Tb[i, 2, b] = f * (n2 / norm_n) if bent else 0.0
+            # twist, Eq. 2.76: -k_t theta_t p[i], the same guard
+            f = -k_t * angle[1, i, b]
+            twisted = not (math.fabs(1.0 - cosine[1, i, b]) < GUARD)
+            Tt[i, 0, b] = f * b0 if twisted else 0.0
+            Tt[i, 1, b] = f * b1 if twisted else 0.0
+            Tt[i, 2, b] = f * b2 if twisted else 0.0
 
 
 @njit(cache=True)
 def _acos(cosine, angle, Nr) -> None:
-    """``angle = acos(cosine)`` for rows ``1 .. Nr - 1`` (libm, as the scalar kernel calls it).
+    """``angle = acos(cosine)``, rows ``1 .. Nr - 1`` of both kinds (libm, as the scalar
+    kernel calls it).
 
     Guarded entries (``|1 - cos| < 10 eps``, possibly just above 1) get a NaN here that the
     caller never selects.
     """
-    for i in range(1, Nr):
-        for b in range(cosine.shape[1]):
-            angle[i, b] = math.acos(cosine[i, b])
+    for k in range(2):
+        for i in range(1, Nr):
+            for b in range(cosine.shape[2]):
+                angle[k, i, b] = math.acos(cosine[k, i, b])
 
 
 @njit(**_fast)
@@ -459,7 +460,7 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
     rm = np.empty((3, B))
     T, base = np.empty(rods), np.empty((2, 3, B))
     CD = np.zeros((m + 1, 12, B))
-    cosine, angle = np.zeros((Nr, B)), np.zeros((Nr, B))
+    cosine, angle = np.zeros((2, Nr, B)), np.zeros((2, Nr, B))
     sums, omega_max2, chain = np.empty(B), np.empty(B), np.empty((Nr, B))
     # the one-fibre initialisation (kernels.initialise), copied into the lanes
     sp, su, somega, sr, sv = (np.empty((Nr, 3)), np.empty((Nr, 3)), np.empty((Nr, 3)),
@@ -493,12 +494,12 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
         k = 1
     alive = lanes
     for n in range(1, n_steps + 1):
-        _angular_velocities(p, X, T, omega, dt, prefactor, N, omega_max2)
-        _centre_and_rotation(p, u, omega, v, rm, dt, sums)
+        _spin_and_turn(p, u, X, T, omega, dt, prefactor, N, omega_max2)
+        _centre(v, rm, dt, sums)
         r, r_old = r_old, r  # the new centres overwrite the oldest ones
         _rod_centres(rm, p, N, r, chain, base)
-        _velocities(r, r_old, dt, v)
-        _loads(p, u, omega, r, v, kappa, omega_inf, N, k_b, k_t, Fh, Th, Tb, Tt, cosine, angle)
+        _velocities_and_drag(r, r_old, omega, kappa, omega_inf, N, dt, v, Fh, Th)
+        _joint_torques(p, u, k_b, k_t, Tb, Tt, cosine, angle)
         _torque_sums(Th, Tb, Tt, T)
         _constraint_forces(p, omega, T, Fh, N, Re, X, CD)
         for b in range(lanes):
