@@ -37,8 +37,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import solve_ivp
-from scipy.linalg import expm
 
 from fibrepro.checks import real_array as _real_array
 from fibrepro.flow import rate_of_strain, vorticity_tensor
@@ -199,6 +197,8 @@ def exact_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike,
     tt = t_arr.reshape(-1)
     shift = np.where(tt >= 0.0, re_eig.max(), re_eig.min())
     generators = (m[None, :, :] - shift[:, None, None] * np.eye(3)) * tt[:, None, None]
+    from scipy.linalg import expm  # here, not at the top: shard jobs import this module
+
     propagators = expm(generators)  # (m, 3, 3)
     q = p_hat @ propagators.transpose(0, 2, 1)  # (m, 3) or (m, n, 3)
     norm = np.linalg.norm(q, axis=-1, keepdims=True)
@@ -258,7 +258,7 @@ def integrate_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: fl
     if t_end == 0.0:
         out = np.broadcast_to(p_hat, (tt.size, *shape)).copy()
     else:
-        sol = solve_ivp(rhs, (0.0, t_end), p_hat.reshape(-1), method=method, t_eval=tt,
+        sol = _solve_ivp()(rhs, (0.0, t_end), p_hat.reshape(-1), method=method, t_eval=tt,
                         rtol=rtol, atol=atol)
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed: {sol.message}")
@@ -359,3 +359,9 @@ def unit_vector(theta: ArrayLike, phi: ArrayLike) -> NDArray[np.float64]:
     s = np.sin(theta)
     return np.stack(np.broadcast_arrays(s * np.cos(phi), s * np.sin(phi), np.cos(theta)),
                     axis=-1)
+
+
+def _solve_ivp():  # imported when used: scipy.integrate costs a shard job 0.2 s to import
+    from scipy.integrate import solve_ivp
+
+    return solve_ivp

@@ -46,7 +46,6 @@ from typing import Literal
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import BDF, LSODA, Radau
 
 from . import ode
 from .parameters import RodChainParameters
@@ -58,7 +57,7 @@ FIXED_STEP: tuple[str, ...] = ("rk4",)
 #: adaptive methods (take ``rtol``, ``atol``)
 ADAPTIVE: tuple[str, ...] = ("dopri5", "radau", "scipy-radau", "scipy-bdf", "scipy-lsoda")
 METHODS: tuple[str, ...] = FIXED_STEP + ADAPTIVE
-_SCIPY = {"scipy-radau": Radau, "scipy-bdf": BDF, "scipy-lsoda": LSODA}
+_SCIPY = {"scipy-radau": "Radau", "scipy-bdf": "BDF", "scipy-lsoda": "LSODA"}
 
 #: status codes of the numba loops
 OK, UNSTABLE, STEP_UNDERFLOW, MAX_STEPS = 0, 1, 2, 3
@@ -1166,7 +1165,10 @@ def _integrate_scipy(method, y, t, rtol, atol, kappa, omega_inf, c, ws, bound2, 
     n_steps = 0
     solver = None
     if k < t.size:
-        solver = _SCIPY[method](fun, 0.0, y, t[-1], rtol=rtol, atol=atol, jac=jac)
+        import scipy.integrate  # here: a shard job would pay 0.2 s to import it
+
+        solver = getattr(scipy.integrate, _SCIPY[method])(fun, 0.0, y, t[-1], rtol=rtol,
+                                                          atol=atol, jac=jac)
         while solver.status == "running":
             message = solver.step()
             if solver.status == "failed":

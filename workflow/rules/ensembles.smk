@@ -47,6 +47,10 @@ rule ensemble_shard:
     params:
         sections=lambda w: ensemble_sections(w.case),
     threads: 1
+    # the thesis variant's shards are the long ones: start them first, so that the short
+    # corrected shards fill the cores at the end of the build (measured: the last long
+    # shard otherwise ran alone for about 30 s)
+    priority: lambda w: 1 if w.variant == "thesis" else 0
     resources:
         mem_mb=1000,
         runtime=30,
