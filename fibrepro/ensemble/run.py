@@ -22,7 +22,7 @@ Integrators (recorded in the artifact):
 
 The thesis variant runs its fibres in lockstep batches of
 :data:`~fibrepro.rodchain.lockstep.BATCH` (:func:`fibrepro.rodchain.simulate_ensemble`,
-bit-identical to one fibre at a time and about twice as fast), ``threads`` batches at a
+bit-identical to one fibre at a time and about 2.9 times as fast), ``threads`` batches at a
 time (numba's ``prange``); the result does not depend on either. A progress bar (tqdm, on
 a terminal only) counts the fibres.
 """
@@ -115,7 +115,7 @@ def _thesis_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.
 
 def _thesis_fibres(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
                    fibres: NDArray[np.int64]) -> list[tuple[dict[str, Any], float]]:
-    """All fibres of a shard at ``thesis_dt`` in lockstep batches; unstable ones rerun alone.
+    """These fibres at ``thesis_dt`` in lockstep batches; the unstable ones rerun alone.
 
     A fibre that goes unstable in the batch run is rerun from its start at half the step
     (:func:`_thesis_fibre`), exactly as if it had been run alone from the beginning: the

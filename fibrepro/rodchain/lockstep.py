@@ -118,6 +118,19 @@ def _torque_sums(Th, Tb, Tt, T) -> None:
 
 
 @njit(**_fast)
+def _turn(x, i, b, w0, w1, w2, dt) -> None:
+    """``x[i] <- (x[i] + omega x x[i] dt) / |...|`` in lane ``b`` (Eq. 2.82, Octave's norm)."""
+    a0, a1, a2 = x[i, 0, b], x[i, 1, b], x[i, 2, b]
+    n0 = a0 + (-w2 * a1 + w1 * a2) * dt
+    n1 = a1 + (w2 * a0 - w0 * a2) * dt
+    n2 = a2 + (-w1 * a0 + w0 * a1) * dt
+    norm = norm3_lanes(n0, n1, n2)
+    x[i, 0, b] = n0 / norm
+    x[i, 1, b] = n1 / norm
+    x[i, 2, b] = n2 / norm
+
+
+@njit(**_fast)
 def _spin_and_turn(p, u, X, T, omega, dt, prefactor, N, omega_max2) -> None:
     """Steps 1 and 3: ``omega`` from Eq. 2.78, then ``p`` and ``u`` rotated by it (Eq. 2.82).
 
@@ -143,21 +156,8 @@ def _spin_and_turn(p, u, X, T, omega, dt, prefactor, N, omega_max2) -> None:
             omega[i, 0, b] = w0
             omega[i, 1, b] = w1
             omega[i, 2, b] = w2
-            n0 = a0 + (-w2 * a1 + w1 * a2) * dt
-            n1 = a1 + (w2 * a0 - w0 * a2) * dt
-            n2 = a2 + (-w1 * a0 + w0 * a1) * dt
-            norm = norm3_lanes(n0, n1, n2)
-            p[i, 0, b] = n0 / norm
-            p[i, 1, b] = n1 / norm
-            p[i, 2, b] = n2 / norm
-            a0, a1, a2 = u[i, 0, b], u[i, 1, b], u[i, 2, b]
-            n0 = a0 + (-w2 * a1 + w1 * a2) * dt
-            n1 = a1 + (w2 * a0 - w0 * a2) * dt
-            n2 = a2 + (-w1 * a0 + w0 * a1) * dt
-            norm = norm3_lanes(n0, n1, n2)
-            u[i, 0, b] = n0 / norm
-            u[i, 1, b] = n1 / norm
-            u[i, 2, b] = n2 / norm
+            _turn(p, i, b, w0, w1, w2, dt)
+            _turn(u, i, b, w0, w1, w2, dt)
     for b in range(B):
         omega_max2[b] = 0.0
     for i in range(Nr):

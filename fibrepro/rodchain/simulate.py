@@ -374,7 +374,7 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
     numba's (``numba.set_num_threads``).
 
     With no fixes (the thesis variant) the fibres run in lockstep batches
-    (:func:`fibrepro.rodchain.lockstep.simulate_lockstep`, about twice as fast per core,
+    (:func:`fibrepro.rodchain.lockstep.simulate_lockstep`, about 2.9 times as fast per core,
     bit-identical to the one-fibre kernel); otherwise one fibre per thread
     (:func:`fibrepro.rodchain.kernels.simulate_many`).
 
