@@ -299,6 +299,20 @@ def _acos(cosine, angle, Nr) -> None:
 
 
 @njit(**_fast)
+def _coupling(q0: float, q1: float, q2: float
+              ) -> tuple[float, float, float, float, float, float]:
+    """Entries ``00 11 22 01 02 12`` of ``B(q) = I - 0.75 (|q|^2 I - q q^T)``, symmetric.
+
+    :func:`fibrepro.rodchain.kernels._coupling_block` in the same order of operations: the
+    lower (``q = p_j``) and upper (``q = p_{j+1}``) blocks of row ``j``.
+    """
+    return (1.0 - 0.75 * (q1 * q1) - 0.75 * (q2 * q2),
+            1.0 - 0.75 * (q0 * q0) - 0.75 * (q2 * q2),
+            1.0 - 0.75 * (q0 * q0) - 0.75 * (q1 * q1),
+            0.75 * q0 * q1, 0.75 * q0 * q2, 0.75 * q1 * q2)
+
+
+@njit(**_fast)
 def _eliminate_row(p, omega, T, Fh, N, Re, j, CD) -> None:
     """Row ``j`` of the forward sweep of :func:`fibrepro.rodchain.kernels.block_thomas_solve`.
 
@@ -347,12 +361,8 @@ def _eliminate_row(p, omega, T, Fh, N, Re, j, CD) -> None:
         g1 = (Fh[j + 1, 1, b] - Fh[j, 1, b]) - c1 * x1 - c2 * y1
         g2 = (Fh[j + 1, 2, b] - Fh[j, 2, b]) - c1 * x2 - c2 * y2
         s10, s20, s21 = s01, s02, s12
-        l00 = 1.0 - 0.75 * (a1 * a1) - 0.75 * (a2 * a2)
-        l11 = 1.0 - 0.75 * (a0 * a0) - 0.75 * (a2 * a2)
-        l22 = 1.0 - 0.75 * (a0 * a0) - 0.75 * (a1 * a1)
-        l01 = l10 = 0.75 * a0 * a1
-        l02 = l20 = 0.75 * a0 * a2
-        l12 = l21 = 0.75 * a1 * a2
+        l00, l11, l22, l01, l02, l12 = _coupling(a0, a1, a2)
+        l10, l20, l21 = l01, l02, l12
         c00, c01, c02 = CD[j, 0, b], CD[j, 1, b], CD[j, 2, b]
         c10, c11, c12 = CD[j, 3, b], CD[j, 4, b], CD[j, 5, b]
         c20, c21, c22 = CD[j, 6, b], CD[j, 7, b], CD[j, 8, b]
@@ -392,12 +402,8 @@ def _eliminate_row(p, omega, T, Fh, N, Re, j, CD) -> None:
         CD[j + 1, 10, b] = i10 * g0 + i11 * g1 + i12 * g2
         CD[j + 1, 11, b] = i20 * g0 + i21 * g1 + i22 * g2
         q0, q1, q2 = p[j + 1, 0, b], p[j + 1, 1, b], p[j + 1, 2, b]
-        u00 = 1.0 - 0.75 * (q1 * q1) - 0.75 * (q2 * q2)
-        u11 = 1.0 - 0.75 * (q0 * q0) - 0.75 * (q2 * q2)
-        u22 = 1.0 - 0.75 * (q0 * q0) - 0.75 * (q1 * q1)
-        u01 = u10 = 0.75 * q0 * q1
-        u02 = u20 = 0.75 * q0 * q2
-        u12 = u21 = 0.75 * q1 * q2
+        u00, u11, u22, u01, u02, u12 = _coupling(q0, q1, q2)
+        u10, u20, u21 = u01, u02, u12
         CD[j + 1, 0, b] = i00 * u00 + i01 * u10 + i02 * u20
         CD[j + 1, 1, b] = i00 * u01 + i01 * u11 + i02 * u21
         CD[j + 1, 2, b] = i00 * u02 + i01 * u12 + i02 * u22
@@ -485,14 +491,13 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
         for c in range(3):
             rm[c, b] = srm[c]
         failed_at[f] = -1
-    lanes = size
     _torque_sums(Th, Tb, Tt, T)
     n_save = save_steps.shape[0]
     k = 0
     if n_save > 0 and save_steps[0] == 0:
-        _write_frames(p, u, r, rm, 0, first, lanes, p_out, u_out, r_out, rm_out)
+        _write_frames(p, u, r, rm, 0, first, size, p_out, u_out, r_out, rm_out)
         k = 1
-    alive = lanes
+    alive = size
     for n in range(1, n_steps + 1):
         _spin_and_turn(p, u, X, T, omega, dt, prefactor, N, omega_max2)
         _centre(v, rm, dt, sums)
@@ -502,21 +507,21 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
         _joint_torques(p, u, k_b, k_t, Tb, Tt, cosine, angle)
         _torque_sums(Th, Tb, Tt, T)
         _constraint_forces(p, omega, T, Fh, N, Re, X, CD)
-        for b in range(lanes):
+        for b in range(size):
             if failed_at[first + b] < 0 and not (omega_max2[b] <= bound2):
                 failed_at[first + b] = n
                 alive -= 1
         if alive == 0:
             return
         if k < n_save and save_steps[k] == n:
-            _write_frames(p, u, r, rm, k, first, lanes, p_out, u_out, r_out, rm_out)
+            _write_frames(p, u, r, rm, k, first, size, p_out, u_out, r_out, rm_out)
             k += 1
 
 
 @njit(cache=True)
-def _write_frames(p, u, r, rm, k, first, lanes, p_out, u_out, r_out, rm_out) -> None:
+def _write_frames(p, u, r, rm, k, first, size, p_out, u_out, r_out, rm_out) -> None:
     Nr = p.shape[0]
-    for b in range(lanes):
+    for b in range(size):
         for i in range(Nr):
             for c in range(3):
                 p_out[first + b, k, i, c] = p[i, c, b]
