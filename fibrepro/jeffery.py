@@ -258,7 +258,9 @@ def integrate_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: fl
     if t_end == 0.0:
         out = np.broadcast_to(p_hat, (tt.size, *shape)).copy()
     else:
-        sol = _solve_ivp()(rhs, (0.0, t_end), p_hat.reshape(-1), method=method, t_eval=tt,
+        from scipy.integrate import solve_ivp  # here: shard jobs import this module
+
+        sol = solve_ivp(rhs, (0.0, t_end), p_hat.reshape(-1), method=method, t_eval=tt,
                         rtol=rtol, atol=atol)
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed: {sol.message}")
@@ -359,9 +361,3 @@ def unit_vector(theta: ArrayLike, phi: ArrayLike) -> NDArray[np.float64]:
     s = np.sin(theta)
     return np.stack(np.broadcast_arrays(s * np.cos(phi), s * np.sin(phi), np.cos(theta)),
                     axis=-1)
-
-
-def _solve_ivp():  # imported when used: scipy.integrate costs a shard job 0.2 s to import
-    from scipy.integrate import solve_ivp
-
-    return solve_ivp
