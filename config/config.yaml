@@ -275,6 +275,8 @@ numerics:
     stability_map.largest_step: "chosen: above every stable step found"
     stability_map.smallest_step: "chosen: a run below it would take over 1e8 steps"
     stability_map.rtol: "chosen: the ensembles' setting (ensembles.corrected)"
+    stability_map.atol: "chosen: the ensembles' setting (ensembles.corrected)"
+    stability_map.long_Nr: "stated: the thesis's Nr = 30 for its ensembles and Figs. 3.2-4.4"
     stability_map.max_steps: "chosen: bounds the cost of an adaptive explicit method forced to tiny steps; the run then stops with a named error"
     stability_map.max_rod_steps: "chosen: about a minute of one core (the explicit scheme does 7e6 rod-steps/s at Nr = 30); a step costing more is reported as an upper bound, not run"
     stability_map.long_max_rod_steps: "chosen: about 3.5 minutes of one core per recheck"

@@ -37,12 +37,28 @@ def mathjax_source() -> Path:
 
 
 def _flatten(node: Any, prefix: str = "") -> Iterable[tuple[str, Any]]:
+    """``(dotted name, value)`` leaves of a config section; a list of mappings (such as
+    ``ensembles.cases``) becomes one leaf per field holding the list of its values."""
     if isinstance(node, Mapping) and not {"start", "stop", "num"} <= node.keys():
         for key, value in node.items():
             if key != "source":
                 yield from _flatten(value, f"{prefix}{key}.")
+    elif (isinstance(node, list) and node and all(isinstance(x, Mapping) for x in node)):
+        for key in dict.fromkeys(k for item in node for k in item):
+            yield f"{prefix}{key}", [item.get(key) for item in node]
     else:
         yield prefix.rstrip("."), node
+
+
+def source_note(sources: Mapping[str, str], name: str) -> str:
+    """The source note of the dotted parameter ``name``: its own, else that of the nearest
+    enclosing key (``corrected_integrator`` covers ``corrected_integrator.rtol``)."""
+    parts = name.split(".")
+    for k in range(len(parts), 0, -1):
+        note = sources.get(".".join(parts[:k]))
+        if note:
+            return note
+    return ""
 
 
 def _format(value: Any) -> str:
@@ -50,6 +66,8 @@ def _format(value: Any) -> str:
         return f"{value['start']:g} to {value['stop']:g}, {value['num']} points"
     if isinstance(value, float):
         return f"{value:g}"
+    if isinstance(value, list):
+        return ", ".join(_format(v) for v in value)
     return str(value)
 
 
@@ -60,7 +78,7 @@ def parameter_table(ds: xr.Dataset) -> str:
     for section, values in config.items():
         sources = values.get("source", {}) if isinstance(values, Mapping) else {}
         for name, value in _flatten(values):
-            source = sources.get(name, "")
+            source = source_note(sources, name)
             rows.append(f"| `{section}.{name}` | {_format(value)} | {source} |")
     settings = json.loads(ds.attrs.get("numerical_settings", "{}"))
     lines = [*rows, ""]
