@@ -37,5 +37,8 @@ sphinx:
     mathjax_path: ../mathjax/tex-chtml.js
     html_extra_path: ["_extra"]
     html_show_sourcelink: false
+    # captions carry the thesis's figure numbers ("Regenerated Fig. 3.5"); Sphinx's own
+    # running numbers would print a second one in front of them
+    numfig: false
     suppress_warnings: ["myst.header"]
     exclude_patterns: ["_generated/*.md", "errata_*.md"]

@@ -102,3 +102,14 @@ def test_search_finds_a_term_offline(site):
     assert "errata" in browser.evaluate(
         "Array.from(document.querySelectorAll('#search-results a')).map(a => a.href)"
         ".join(' ')")
+
+
+def test_captions_carry_one_figure_number(site):
+    """A caption's only number is the thesis's, in its text: Sphinx adds none."""
+    html, _, _ = site
+    doubled = []
+    for page in html.glob("*.html"):
+        text = page.read_text(encoding="utf-8")
+        numbers = re.findall(r'<span class="caption-number">([^<]*)<', text)
+        doubled += [(page.name, number) for number in numbers]
+    assert doubled == []
