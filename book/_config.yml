@@ -38,7 +38,8 @@ sphinx:
     html_extra_path: ["_extra"]
     html_show_sourcelink: false
     # captions carry the thesis's figure numbers ("Regenerated Fig. 3.5"); Sphinx's own
-    # running numbers would print a second one in front of them
-    numfig: false
+    # running numbers would print a second one in front of them. A string: Sphinx 7.4
+    # reads a bool override as a command-line string and turns False into True
+    numfig: "0"
     suppress_warnings: ["myst.header"]
     exclude_patterns: ["_generated/*.md", "errata_*.md"]
