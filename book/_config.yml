@@ -16,6 +16,9 @@ html:
   use_multitoc_numbering: false
   home_page_in_navbar: true
 
+latex:
+  use_jupyterbook_latex: false  # the book is published as HTML only
+
 launch_buttons:
   notebook_interface: classic
   thebe: false
@@ -38,8 +41,8 @@ sphinx:
     html_extra_path: ["_extra"]
     html_show_sourcelink: false
     # captions carry the thesis's figure numbers ("Regenerated Fig. 3.5"); Sphinx's own
-    # running numbers would print a second one in front of them. A string: Sphinx 7.4
-    # reads a bool override as a command-line string and turns False into True
-    numfig: "0"
+    # running numbers would print a second one in front of them (and the LaTeX extension,
+    # off below, would switch them back on: it sets numfig for every builder)
+    numfig: false
     suppress_warnings: ["myst.header"]
     exclude_patterns: ["_generated/*.md", "errata_*.md"]
