@@ -1,0 +1,282 @@
+"""Closure approximations: the fourth-order orientation tensor ``a4`` from ``a2``.
+
+A tensor model of orientation (:mod:`fibrepro.orientation_models.tensor_models`) evolves
+``a2`` but its rate needs ``a4`` (thesis Eq. 2.6 defines both moments); a closure supplies
+it. Every closure here takes ``a2`` of shape (..., 3, 3) and returns (..., 3, 3, 3, 3).
+
+* :func:`linear_closure` (Hand 1962; Advani & Tucker 1987, Eq. 18): exact for the
+  isotropic state.
+* :func:`quadratic_closure` ``a_ij a_kl`` (Doi 1981): exact for aligned fibres.
+* :func:`hybrid_closure` (Advani & Tucker 1987; 1990): ``(1 - f) linear + f quadratic``
+  with ``f = 1 - 27 det a2``, exact in both limits.
+* :func:`ibof_closure`, the invariant-based optimal fitting closure of Chung & Kwon (2002,
+  J. Rheol. 46:169, Eqs. 23-28 and Appendix): ``a4 = S(b1 d d + b2 d a + b3 a a + b4 d a.a
+  + b5 a a.a + b6 a.a a.a)`` (``S`` the full symmetric part), ``b3, b4, b6`` quintic
+  polynomials in the invariants ``II = (1 - a:a)/2`` and ``III = det a`` with the
+  published coefficients (:data:`IBOF_COEFFICIENTS`), ``b1, b2, b5`` fixed by
+  ``a_ijkk = a_ij`` and full symmetry.
+* :func:`exact_closure`, the exact closure for Jeffery's equation (Montgomery-Smith, He,
+  Jack & Smith 2011, J. Fluid Mech. 680:321): Jeffery's equation maps an isotropic
+  sample to the angular central Gaussian distribution ``p = B x / |B x|`` (``x``
+  isotropic), so every ``a2`` reached from the isotropic state fixes the distribution and
+  its ``a4``. In the principal axes of ``a2``, with ``y ~ N(0, diag c)`` and ``x_i = 1/c_i``,
+
+      a_ii   = E[y_i^2 / |y|^2] = sqrt(x1 x2 x3) R_D(x_j, x_k, x_i) / 3,
+      a_iijj = E[y_i^2 y_j^2 / |y|^4]
+             = (1 + 2 d_ij) sqrt(x1 x2 x3) / 4  int_0^inf s ds
+               / [(s + x_i)^(3/2) (s + x_j)^(3/2) (s + x_k)^(1/2)]   (i != j != k),
+
+  (``R_D`` Carlson's elliptic integral; the integral by the trapezoidal rule in
+  ``log s``, which converges exponentially); :func:`exact_closure` solves the first line
+  for ``x`` by Newton's method and evaluates the second.
+
+The book page "Macroscopic models: closures" compares them with sampled ``a4``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .states import check_a2, symmetrize4
+
+__all__ = ["CLOSURES", "IBOF_COEFFICIENTS", "Closure", "closure", "exact_closure",
+           "hybrid_closure", "ibof_closure", "linear_closure", "quadratic_closure"]
+
+Closure = Callable[[NDArray[np.float64]], NDArray[np.float64]]
+
+_D = np.eye(3)
+
+
+def _outer(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    return np.einsum("...ij,...kl->...ijkl", a, b)
+
+
+def linear_closure(a2: ArrayLike) -> NDArray[np.float64]:
+    """Hand's linear closure (Advani & Tucker 1987, Eq. 18), exact for isotropy.
+
+    ``a_ijkl = -(d_ij d_kl + d_ik d_jl + d_il d_jk)/35 + (a_ij d_kl + a_ik d_jl + a_il d_jk
+    + a_kl d_ij + a_jl d_ik + a_jk d_il)/7``.
+    """
+    return _linear(check_a2(a2))
+
+
+def _linear(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    dd = _outer(_D, _D)
+    six = (np.einsum("...ij,kl->...ijkl", a, _D) + np.einsum("...ik,jl->...ijkl", a, _D)
+           + np.einsum("...il,jk->...ijkl", a, _D) + np.einsum("...kl,ij->...ijkl", a, _D)
+           + np.einsum("...jl,ik->...ijkl", a, _D) + np.einsum("...jk,il->...ijkl", a, _D))
+    three = dd + np.einsum("ik,jl->ijkl", _D, _D) + np.einsum("il,jk->ijkl", _D, _D)
+    return -three / 35.0 + six / 7.0
+
+
+def quadratic_closure(a2: ArrayLike) -> NDArray[np.float64]:
+    """Doi's quadratic closure ``a_ijkl = a_ij a_kl``, exact for aligned fibres."""
+    return _quadratic(check_a2(a2))
+
+
+def _quadratic(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    return _outer(a, a)
+
+
+def hybrid_closure(a2: ArrayLike) -> NDArray[np.float64]:
+    """Advani & Tucker's hybrid closure: ``(1 - f) linear + f quadratic``, ``f = 1 - 27 det a``.
+
+    ``f = 0`` at isotropy (``det = 1/27``) and ``1`` for any ``a2`` with a zero eigenvalue
+    (aligned or planar), so it is exact for the isotropic and the aligned states.
+    """
+    return _hybrid(check_a2(a2))
+
+
+def _hybrid(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    f = (1.0 - 27.0 * np.linalg.det(a))[..., None, None, None, None]
+    return (1.0 - f) * _linear(a) + f * _quadratic(a)
+
+
+#: Chung & Kwon (2002), Appendix: rows b3, b4, b6; column m multiplies the m-th monomial
+#: of :func:`_ibof_monomials` (1, II, II^2, III, III^2, II III, II^2 III, II III^2, II^3,
+#: III^3, II^3 III, II^2 III^2, II III^3, II^4, III^4, II^4 III, II^3 III^2, II^2 III^3,
+#: II III^4, II^5, III^5)
+IBOF_COEFFICIENTS = np.array([
+    [0.217774509809788e+02, -0.297570854171128e+03, 0.188686077307885e+04,
+     -0.272941724578513e+03, 0.417148493642195e+03, 0.152038182241196e+04,
+     -0.137643852992708e+04, -0.628895857556395e+03, -0.526081007711996e+04,
+     -0.266096234984017e+03, -0.196278098216953e+04, -0.505266963449819e+03,
+     -0.110483041928547e+03, 0.430488193758786e+04, -0.139197970442470e+02,
+     -0.144351781922013e+04, -0.265701301773249e+03, -0.428821699139210e+02,
+     -0.443236656693991e+01, 0.309742340203200e+04, 0.386473912295113e+00],
+    [-0.514850598717222e+00, 0.213316362570669e+02, -0.302865564916568e+03,
+     -0.198569416607029e+02, -0.460306750911640e+02, 0.270825710321281e+01,
+     0.184510695601404e+03, 0.156537424620061e+03, 0.190613131168980e+04,
+     0.277006550460850e+03, -0.568117055198608e+02, 0.428921546783467e+03,
+     0.142494945404341e+03, -0.541945228489881e+04, 0.233351898912768e+02,
+     0.104183218654671e+04, 0.331489412844667e+03, 0.660002154209991e+02,
+     0.997500770521877e+01, 0.560508628472486e+04, 0.209909225990756e+01],
+    [0.203814051719994e+02, -0.283958093739548e+03, 0.173908241235198e+04,
+     -0.195566197110461e+03, -0.138012943339611e+03, 0.523629892715050e+03,
+     0.859266451736379e+03, -0.805606471979730e+02, -0.468711180560599e+04,
+     0.889580760829066e+01, -0.782994158054881e+02, -0.437214580089117e+02,
+     0.112996386047623e+01, 0.401746416262936e+04, 0.104927789918320e+01,
+     -0.139340154288711e+03, -0.170995948015951e+02, 0.545784716783902e+00,
+     0.971126767581517e+00, 0.141909512967882e+04, 0.994142892628410e+00],
+])
+
+
+def _ibof_monomials(II: NDArray[np.float64], III: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The 21 monomials of degree <= 5 in the order of :data:`IBOF_COEFFICIENTS`."""
+    powers = [(0, 0), (1, 0), (2, 0), (0, 1), (0, 2), (1, 1), (2, 1), (1, 2), (3, 0),
+              (0, 3), (3, 1), (2, 2), (1, 3), (4, 0), (0, 4), (4, 1), (3, 2), (2, 3),
+              (1, 4), (5, 0), (0, 5)]
+    return np.stack([II**i * III**j for i, j in powers], axis=-1)
+
+
+def ibof_coefficients(II: NDArray[np.float64], III: NDArray[np.float64]
+                      ) -> tuple[NDArray[np.float64], ...]:
+    """``b1 .. b6`` of the IBOF closure (Chung & Kwon 2002, Eqs. 26-28 and Appendix)."""
+    b3, b4, b6 = np.moveaxis(_ibof_monomials(II, III) @ IBOF_COEFFICIENTS.T, -1, 0)
+    b1 = 3.0 / 5.0 * (-1.0 / 7.0 + b3 / 5.0 * (1.0 / 7.0 + 4.0 / 7.0 * II + 8.0 / 3.0 * III)
+                      - b4 * (1.0 / 5.0 - 8.0 / 15.0 * II - 14.0 / 15.0 * III)
+                      - b6 * (1.0 / 35.0 - 24.0 / 105.0 * III - 4.0 / 35.0 * II
+                              + 16.0 / 15.0 * II * III + 8.0 / 35.0 * II**2))
+    b2 = 6.0 / 7.0 * (1.0 - b3 / 5.0 * (1.0 + 4.0 * II) + 7.0 / 5.0 * b4 * (1.0 / 6.0 - II)
+                      - b6 * (-1.0 / 5.0 + 2.0 / 3.0 * III + 4.0 / 5.0 * II
+                              - 8.0 / 5.0 * II**2))
+    b5 = -4.0 / 5.0 * b3 - 7.0 / 5.0 * b4 - 6.0 / 5.0 * b6 * (1.0 - 4.0 / 3.0 * II)
+    return b1, b2, b3, b4, b5, b6
+
+
+def ibof_closure(a2: ArrayLike) -> NDArray[np.float64]:
+    """Chung & Kwon's (2002) IBOF closure (module notes); fully symmetric, ``a_ijkk = a_ij``."""
+    return _ibof(check_a2(a2))
+
+
+def _ibof(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    II = 0.5 * (1.0 - np.einsum("...ij,...ij->...", a, a))
+    III = np.linalg.det(a)
+    b = [x[..., None, None, None, None] for x in ibof_coefficients(II, III)]
+    aa = a @ a
+    d = np.broadcast_to(_D, a.shape)
+    terms = (_outer(d, d), _outer(d, a), _outer(a, a), _outer(d, aa), _outer(a, aa),
+             _outer(aa, aa))
+    return symmetrize4(sum(bk * t for bk, t in zip(b, terms, strict=True)))
+
+
+# ---- exact closure for Jeffery's equation (Montgomery-Smith et al. 2011) -------------
+
+#: nodes of the trapezoidal rule in v = log(s / scale): the integrands decay like
+#: exp(2 v) and exp(-3 v / 2), so [-40, 40] at step 0.05 is converged to round-off
+_V = np.linspace(-40.0, 40.0, 1601)
+#: eigenvalues of a2 below this are raised to it (the exact closure's x_i diverges at 0)
+EXACT_FLOOR = 1e-10
+_NEWTON_TOL = 1e-13
+
+
+def acg_a2_eigenvalues(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``a_ii`` of the angular central Gaussian with ``x_i = 1/c_i`` (module notes, R_D)."""
+    from scipy.special import elliprd
+
+    x1, x2, x3 = np.moveaxis(x, -1, 0)
+    root = np.sqrt(x1 * x2 * x3)[..., None]
+    return root * np.stack([elliprd(x2, x3, x1), elliprd(x1, x3, x2),
+                            elliprd(x1, x2, x3)], axis=-1) / 3.0
+
+
+def acg_a4_principal(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``a_iijj`` (3 x 3) of the angular central Gaussian with ``x_i = 1/c_i`` (notes)."""
+    x = np.asarray(x, dtype=float)
+    scale = np.exp(np.mean(np.log(x)))
+    xs = x / scale                                  # the integral is scale free
+    s = np.exp(_V)
+    f = (s[:, None] + xs[None, :]) ** -0.5          # (nodes, 3)
+    g = f**3
+    prod = f.prod(axis=1)                           # prod_k (s + x_k)^(-1/2)
+    # integrand s * ds = s^2 dv; the (s + x_i)^-3/2 (s + x_j)^-3/2 (s + x_k)^-1/2 term
+    w = s**2 * prod
+    m = np.einsum("n,ni,nj->ij", w, g / f, g / f)   # (s+x_i)^-1 (s+x_j)^-1 times prod
+    h = _V[1] - _V[0]
+    out = np.sqrt(xs.prod()) / 4.0 * h * m
+    return out * (1.0 + 2.0 * np.eye(3))
+
+
+def _solve_x(mu: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``x`` (with ``x1 x2 x3 = 1``) whose ACG eigenvalues are ``mu`` (Newton in log x)."""
+    mu = np.maximum(mu, EXACT_FLOOR)
+    mu = mu / mu.sum()
+    z = np.log(1.0 / mu)                            # a good start: x_i ~ 1 / mu_i
+    z -= z.mean()
+    for _ in range(60):
+        r = acg_a2_eigenvalues(np.exp(z))[:2] - mu[:2]
+        if np.max(np.abs(r)) < _NEWTON_TOL:
+            break
+        J = np.empty((2, 2))
+        for k in range(2):
+            dz = np.zeros(3)
+            dz[k], dz[2] = 1e-7, -1e-7              # keep sum z = 0
+            J[:, k] = (acg_a2_eigenvalues(np.exp(z + dz))[:2] - mu[:2] - r) / 1e-7
+        step = np.linalg.solve(J, -r)
+        step = np.clip(step, -2.0, 2.0)
+        z[:2] += step
+        z[2] = -z[0] - z[1]
+    else:
+        raise ValueError(f"exact closure: no angular central Gaussian matches the "
+                         f"eigenvalues {mu} of a2")
+    return np.exp(z)
+
+
+def exact_closure(a2: ArrayLike) -> NDArray[np.float64]:
+    """Exact closure for Jeffery's equation from an isotropic start (module notes).
+
+    Parameters
+    ----------
+    a2 : array_like, shape (..., 3, 3)
+        Orientation tensor; eigenvalues below :data:`EXACT_FLOOR` are raised to it.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3, 3, 3)
+        The ``a4`` of the angular central Gaussian distribution with this ``a2``: fully
+        symmetric, ``a_ijkk = a_ij`` to the quadrature's round-off.
+    """
+    return _exact(check_a2(a2))
+
+
+def _exact(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    flat = a.reshape(-1, 3, 3)
+    out = np.empty((flat.shape[0], 3, 3, 3, 3))
+    for n, an in enumerate(flat):
+        mu, R = np.linalg.eigh(an)
+        a4p = acg_a4_principal(_solve_x(mu))
+        t = np.zeros((3, 3, 3, 3))
+        for i in range(3):
+            for j in range(3):
+                if i == j:
+                    t[i, i, i, i] = a4p[i, i]
+                else:
+                    t[i, i, j, j] = t[i, j, i, j] = t[i, j, j, i] = a4p[i, j]
+        out[n] = np.einsum("ip,jq,kr,ls,pqrs->ijkl", R, R, R, R, t)
+    return out.reshape(*a.shape[:-2], 3, 3, 3, 3)
+
+
+#: every closure by name (the figures loop over these)
+CLOSURES: dict[str, Closure] = {"linear": linear_closure, "quadratic": quadratic_closure,
+                                "hybrid": hybrid_closure, "ibof": ibof_closure,
+                                "exact": exact_closure}
+
+
+#: the same without the input check, for the right-hand sides of the tensor models (whose
+#: intermediate Runge-Kutta stages may leave the set of orientation tensors slightly)
+UNCHECKED: dict[str, Closure] = {"linear": _linear, "quadratic": _quadratic,
+                                 "hybrid": _hybrid, "ibof": _ibof, "exact": _exact}
+
+
+def closure(name: str, checked: bool = True) -> Closure:
+    """The closure called ``name`` (one of :data:`CLOSURES`); a clear error otherwise.
+
+    ``checked=False`` returns the version without the input check (:data:`UNCHECKED`).
+    """
+    try:
+        return CLOSURES[name] if checked else UNCHECKED[name]
+    except KeyError:
+        raise ValueError(f"unknown closure {name!r}; known: {', '.join(CLOSURES)}") from None
