@@ -181,22 +181,27 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        f"be at least save_interval ({interval})")
 
 
+#: the sections that pick an integrator (the schema's ``$defs/integrator``)
+INTEGRATOR_FIELDS = ("rod_chain.corrected_integrator", "ensembles.corrected")
+
+
 def _integrator_errors(config: Mapping[str, Any]) -> Iterator[str]:
-    """``rod_chain.corrected_integrator``: an adaptive method needs both tolerances, the
-    explicit scheme (whose step is ``rod_chain.dt``) takes none."""
-    chosen = (config.get("rod_chain") or {}).get("corrected_integrator")
-    if not isinstance(chosen, Mapping):
-        return
-    field = "rod_chain.corrected_integrator"
-    method = chosen.get("method")
-    for key in ("rtol", "atol"):
-        if method == "scheme" and key in chosen:
-            yield (f"{field}.{key}: {chosen[key]!r} is invalid: {field}.method 'scheme' (the "
-                   "explicit scheme) takes no tolerance, its step is rod_chain.dt; give rtol "
-                   "and atol only with method radau or dopri5")
-        elif method != "scheme" and key not in chosen:
-            yield (f"{field}: '{key}' is a required property with method {method!r} "
-                   "(accepted: a number >= 1e-13 and <= 0.1)")
+    """Every integrator (:data:`INTEGRATOR_FIELDS`): an adaptive method needs both
+    tolerances, the explicit scheme (its step is rod_chain.dt) takes none."""
+    for field in INTEGRATOR_FIELDS:
+        section, key_name = field.split(".")
+        chosen = (config.get(section) or {}).get(key_name)
+        if not isinstance(chosen, Mapping):
+            continue
+        method = chosen.get("method")
+        for key in ("rtol", "atol"):
+            if method == "scheme" and key in chosen:
+                yield (f"{field}.{key}: {chosen[key]!r} is invalid: {field}.method 'scheme' "
+                       "(the explicit scheme) takes no tolerance, its step is rod_chain.dt; "
+                       "give rtol and atol only with method radau or dopri5")
+            elif method != "scheme" and key not in chosen:
+                yield (f"{field}: '{key}' is a required property with method {method!r} "
+                       "(accepted: a number >= 1e-13 and <= 0.1)")
 
 
 def _whole_multiple(value: float, unit: float) -> bool:

@@ -100,6 +100,15 @@ BAD = [
     ("rod_chain.corrected_integrator.atol", 1.0, "<= 0.1"),
     ("rod_chain.corrected_integrator.atol", _DELETE, "required"),
     ("rod_chain.corrected_integrator.order", 5, "unknown key"),
+    # ensembles.corrected: the same integrator definition, adaptive methods only
+    ("ensembles.corrected.method", "scheme", "is not one of"),
+    ("ensembles.corrected.method", "rk4", "is not one of"),
+    ("ensembles.corrected.method", _DELETE, "required"),
+    ("ensembles.corrected.rtol", 0.0, ">= 1e-13"),
+    ("ensembles.corrected.rtol", _DELETE, "required"),
+    ("ensembles.corrected.atol", "1e-4", "not of type 'number'"),
+    ("ensembles.corrected.atol", _DELETE, "required"),
+    ("ensembles.corrected.order", 5, "unknown key"),
     # single fibres: the figures
     ("fig_3_1.Nr", 0, ">= 1"),
     ("fig_3_1.stiffness", 0.0, "> 0"),
@@ -146,6 +155,7 @@ BAD = [
     ("numerics.stability_map.long_Nr", 7, "one of numerics.stability_map.Nr"),
     ("numerics.stability_map.max_steps", 0, ">= 1"),
     ("numerics.stability_map.rtol", 1.0, "<= 0.1"),
+    ("numerics.stability_map.atol", 0.0, ">= 1e-13"),
     ("numerics.publish", "", "should be non-empty"),
     ("numerics", _DELETE, "required"),
 ]

@@ -28,7 +28,7 @@ import pytest
 
 import fibrepro.figures.single_fibre as sf
 from fibrepro.figures.fig_3_1 import initial_directions
-from fibrepro.rodchain import simulate
+from fibrepro.rodchain import Integrator, simulate
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.ode import Layout, end_to_end_ratio
 
@@ -50,9 +50,9 @@ def _error(ds, ref):
 
 
 def test_the_shipped_configuration_runs_the_corrected_variant_on_radau(thesis_config):
-    assert sf.integrator(thesis_config, "thesis") == {"method": "scheme"}
+    assert sf.integrator(thesis_config, "thesis") == Integrator("scheme")
     how = sf.integrator(thesis_config, "corrected")
-    assert how["method"] == "radau" and how["rtol"] <= 1e-6 and how["atol"] <= 1e-6
+    assert how.method == "radau" and how.rtol <= 1e-6 and how.atol <= 1e-6
 
 
 @pytest.mark.parametrize("case", ["fig_3_1", "fig_3_2a", "fig_3_6"])

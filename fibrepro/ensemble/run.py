@@ -43,11 +43,10 @@ from tqdm import tqdm
 from fibrepro.ensemble.design import EnsembleCase, initial_directions, shard_fibres
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.frames import rod_centres
-from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.lockstep import BATCH
-from fibrepro.rodchain.ode import Layout
 from fibrepro.rodchain.parameters import RodChainParameters
-from fibrepro.rodchain.simulate import RodChainUnstable, simulate, simulate_ensemble
+from fibrepro.rodchain.simulate import RodChainUnstable
+from fibrepro.rodchain.solver import SCHEME, Integrator, solve, solve_many
 from fibrepro.shapes import fit_sine
 
 __all__ = ["FRAME_VARIABLES", "frame_times", "rod_centres", "run_shard", "shard_settings"]
@@ -56,6 +55,8 @@ __all__ = ["FRAME_VARIABLES", "frame_times", "rod_centres", "run_shard", "shard_
 FRAME_VARIABLES = ("p_end_to_end", "end_to_end_length", "A_over_L", "beta")
 #: halvings of the thesis variant's step tried after an instability
 MAX_HALVINGS = 2
+#: the thesis variant's integrator: the explicit scheme at the case's thesis_dt
+THESIS = Integrator(SCHEME)
 
 
 def frame_times(config: Mapping[str, Any]) -> NDArray[np.float64]:
@@ -82,10 +83,15 @@ def shard_settings(config: Mapping[str, Any], variant: str, case: EnsembleCase
         return {"integrator": "explicit scheme of Appendix A (fibrepro.rodchain.simulate; "
                               "lockstep batches, fibrepro.rodchain.lockstep)",
                 "dt": case.thesis_dt, "max_halvings": MAX_HALVINGS}
-    c = config["ensembles"]["corrected"]
-    return {"integrator": f"{c['method']} on the ODE of fibrepro.rodchain.ode "
+    c = corrected_integrator(config)
+    return {"integrator": f"{c.method} on the ODE of fibrepro.rodchain.ode "
                           "(fibrepro.rodchain.integrate)",
-            "rtol": float(c["rtol"]), "atol": float(c["atol"])}
+            "rtol": c.rtol, "atol": c.atol}
+
+
+def corrected_integrator(config: Mapping[str, Any]) -> Integrator:
+    """The corrected variant's integrator, ``ensembles.corrected``."""
+    return Integrator.from_config(config["ensembles"]["corrected"], "ensembles.corrected")
 
 
 def _features(r: NDArray[np.float64], p: NDArray[np.float64], N: float
@@ -102,7 +108,7 @@ def _thesis_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.
     for halving in range(halvings, MAX_HALVINGS + 1):
         params = _parameters(config, "thesis", case, dt)
         try:
-            ds = simulate(params, p0)
+            ds, _ = solve(params, p0, THESIS)
         except RodChainUnstable as error:
             if halving == MAX_HALVINGS:
                 raise RodChainUnstable(error.time, error.dt, error.step, error.omega_bound,
@@ -122,7 +128,7 @@ def _thesis_fibres(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np
     lockstep kernel gives every fibre the one-fibre kernel's numbers.
     """
     params = _parameters(config, "thesis", case, case.thesis_dt)
-    ds = simulate_ensemble(params, p0, unstable="mark")
+    ds, _ = solve_many(params, p0, THESIS, unstable="mark")
     feats = _features(ds.r.values, ds.p.values, params.N)
     rows = {int(j): ({k: v[n] for k, v in feats.items()}, case.thesis_dt)
             for n, j in enumerate(ds.fibre.values)}
@@ -133,15 +139,14 @@ def _thesis_fibres(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np
 def _corrected_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
                      t: NDArray[np.float64], fibre: int
                      ) -> tuple[dict[str, NDArray[np.float64]], dict[str, int]]:
-    c = config["ensembles"]["corrected"]
     params = _parameters(config, "corrected", case, float(config["rod_chain"]["dt"]))
     try:
-        Y, stats = integrate(params, p0, c["method"], t_eval=t, rtol=float(c["rtol"]),
-                             atol=float(c["atol"]))
+        ds, stats = solve(params, p0, corrected_integrator(config), t_save=t,
+                          body_vectors=False)
     except RodChainUnstable as error:
         raise RodChainUnstable(error.time, error.dt, error.step, error.omega_bound,
                                fibre=fibre) from error
-    p = Layout(params.Nr).unpack(Y)["p"]
+    p = ds["p"].values
     work = {"n_steps": stats.n_steps, "n_rejected": int(stats.n_rejected or 0),
             "total_rhs": stats.total_rhs}
     return _features(rod_centres(p, params.N), p, params.N), work

@@ -75,7 +75,7 @@ def first_orbit_period(params: RodChainParameters, p0: np.ndarray,
     With ``config``, the variant's integrator of ``config`` (:func:`integrator`); an
     adaptive one has no step (NaN) and is not retried. Without, the explicit scheme.
     """
-    if config is not None and integrator(config, params.variant)["method"] != SCHEME:
+    if config is not None and integrator(config, params.variant).method != SCHEME:
         try:
             ds = simulate_variant(config, params, p0)
         except RodChainUnstable:
@@ -116,7 +116,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             t_end = float(section["periods"]) * chain_period(Nr)
             for ie, E in enumerate(stiffness):
                 dt = (step_size(float(chain["dt"]), E)
-                      if integrator(config, variant)["method"] == SCHEME
+                      if integrator(config, variant).method == SCHEME
                       else float(chain["dt"]))  # adaptive: dt only places the frames
                 params = RodChainParameters(
                     Nr=int(Nr), N=N, Re=float(chain["Re"]), stiffness=float(E),

@@ -42,13 +42,14 @@ from fibrepro.jeffery import (
     jeffery_period,
     shape_factor,
 )
-from fibrepro.rodchain import RodChainParameters, simulate, simulate_ensemble
-from fibrepro.rodchain.frames import BODY_INTERVAL, ode_run
+from fibrepro.rodchain import Integrator, RodChainParameters, solve, solve_many
+from fibrepro.rodchain.frames import BODY_INTERVAL
 from fibrepro.rodchain.rigid_limit import (
     chain_effective_aspect_ratio,
     chain_period,
     chain_shape_factor,
 )
+from fibrepro.rodchain.solver import SCHEME
 
 #: tolerance on save_interval / dt being a whole number of steps
 STEP_TOL = 1.0e-9
@@ -92,47 +93,39 @@ def parameters(config: Mapping[str, Any], *, Nr: int, stiffness: float, t_end: f
         save_every=steps_per_save(float(save_interval), dt), variant=variant)
 
 
-#: the integrators ``rod_chain.corrected_integrator.method`` may name: the adaptive
-#: methods of :func:`fibrepro.rodchain.integrators.integrate`, or the explicit scheme
-ADAPTIVE_METHODS = ("radau", "dopri5")
-SCHEME = "scheme"
+#: the methods ``rod_chain.corrected_integrator.method`` may name (the schema's
+#: ``$defs/integrator``)
+CONFIG_METHODS = ("radau", "dopri5", SCHEME)
 SCHEME_TEXT = "explicit scheme of Appendix A (fibrepro.rodchain.simulate) at rod_chain.dt"
+FIELD = "rod_chain.corrected_integrator"
 
 
-def integrator(config: Mapping[str, Any], variant: str) -> dict[str, Any]:
-    """How ``variant`` is integrated: ``{"method": "scheme"}`` or an adaptive method with
-    its ``rtol`` and ``atol`` (the corrected variant's ``rod_chain.corrected_integrator``;
-    the thesis variant always runs the explicit scheme, it has no ODE form)."""
+def integrator(config: Mapping[str, Any], variant: str) -> Integrator:
+    """How ``variant`` is integrated: the corrected variant by ``rod_chain.corrected_integrator``
+    (:meth:`fibrepro.rodchain.Integrator.from_config`), the thesis variant always by the
+    explicit scheme (it has no ODE form)."""
     if variant != "corrected":
-        return {"method": SCHEME}
+        return Integrator(SCHEME)
     try:
         chosen = config["rod_chain"]["corrected_integrator"]
     except KeyError:
-        raise ValueError("rod_chain.corrected_integrator is missing: it says how the "
-                         "corrected variant is integrated (method radau, dopri5 or scheme)"
-                         ) from None
-    method = str(chosen["method"])
-    if method == SCHEME:
-        return {"method": SCHEME}
-    if method not in ADAPTIVE_METHODS:
-        raise ValueError(f"rod_chain.corrected_integrator.method must be one of "
-                         f"{(*ADAPTIVE_METHODS, SCHEME)}, got {method!r}")
-    return {"method": method, "rtol": float(chosen["rtol"]), "atol": float(chosen["atol"])}
+        raise ValueError(f"{FIELD} is missing: it says how the corrected variant is "
+                         f"integrated (method {', '.join(CONFIG_METHODS)})") from None
+    if chosen.get("method") not in CONFIG_METHODS:
+        raise ValueError(f"{FIELD}.method must be one of {CONFIG_METHODS}, got "
+                         f"{chosen.get('method')!r}")
+    return Integrator.from_config(chosen, FIELD)
 
 
 def simulate_variant(config: Mapping[str, Any], params: RodChainParameters, p0: ArrayLike
                      ) -> xr.Dataset:
     """One run of ``params`` (its variant) from the unit vector ``p0`` with that variant's
-    :func:`integrator`.
+    :func:`integrator` (:func:`fibrepro.rodchain.solve`).
 
     The Dataset of :func:`fibrepro.rodchain.simulate` either way, with frames at the same
     times; from an adaptive integrator it lacks the ``step`` coordinate.
     """
-    how = integrator(config, params.variant)
-    if how["method"] == SCHEME:
-        return simulate(params, p0)
-    ds, _ = ode_run(params, p0, how["method"], rtol=how["rtol"], atol=how["atol"])
-    return ds
+    return solve(params, p0, integrator(config, params.variant))[0]
 
 
 def run(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Dataset:
@@ -142,15 +135,12 @@ def run(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Dataset:
 
 
 def run_many(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Dataset:
-    """Runs from each row of ``p0`` (``(n, 3)`` unit vectors) with the same parameters:
-    the Dataset of :func:`fibrepro.rodchain.simulate_ensemble`, leading dimension
-    ``fibre``."""
+    """Runs from each row of ``p0`` (``(n, 3)`` unit vectors) with the same parameters
+    (:func:`fibrepro.rodchain.solve_many`): the Dataset of
+    :func:`fibrepro.rodchain.simulate_ensemble`, leading dimension ``fibre``."""
     params = parameters(config, **kwargs)
     starts = np.asarray(p0, dtype=float)
-    if integrator(config, params.variant)["method"] == SCHEME:
-        return simulate_ensemble(params, starts)
-    runs = [simulate_variant(config, params, p) for p in starts]
-    return xr.concat(runs, dim="fibre", combine_attrs="drop_conflicts")
+    return solve_many(params, starts, integrator(config, params.variant))[0]
 
 
 def integrator_settings(config: Mapping[str, Any]) -> dict[str, Any]:
@@ -159,12 +149,13 @@ def integrator_settings(config: Mapping[str, Any]) -> dict[str, Any]:
     integrators: dict[str, dict[str, Any]] = {}
     for v in variants(config):
         how = integrator(config, v)
-        if how["method"] == SCHEME:
-            integrators[v] = {**how, "description": SCHEME_TEXT,
+        if how.method == SCHEME:
+            integrators[v] = {**how.settings(), "description": SCHEME_TEXT,
                               "dt": float(config["rod_chain"]["dt"])}
         else:
             integrators[v] = {
-                **how, "description": f"{how['method']} on the ODE of fibrepro.rodchain.ode "
+                **how.settings(),
+                "description": f"{how.method} on the ODE of fibrepro.rodchain.ode "
                 "(fibrepro.rodchain.integrate), frames by fibrepro.rodchain.frames.ode_run",
                 "body_vectors": "rod 1's carried over the dense output every "
                                 f"{BODY_INTERVAL:g} flow units, the others from the twist"}

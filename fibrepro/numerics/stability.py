@@ -42,9 +42,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
-from fibrepro.rodchain.integrators import integrate
-from fibrepro.rodchain.ode import Layout
+from fibrepro.rodchain import Integrator, RodChainParameters, RodChainUnstable, solve
 
 #: the integrators of the map: the explicit scheme of Appendix A for each model variant,
 #: and fibrepro.rodchain.integrate's methods on the corrected variant's ODE form
@@ -140,37 +138,33 @@ def _unit_error(p: NDArray[np.float64]) -> float:
     return float(np.max(np.abs(np.linalg.norm(p, axis=-1) - 1.0)))
 
 
-def _scheme_run(fibre: Fibre, variant: str, dt: float, t_end: float, method: str) -> Run:
-    params = fibre.parameters(variant, dt, t_end)
-    start = time.perf_counter()
-    try:
-        ds = simulate(params, fibre.p0)
-    except RodChainUnstable as error:
-        return Run(method, "unstable", dt, float(error.time), int(error.step), int(error.step),
-                   math.nan, math.nan, math.nan, time.perf_counter() - start)
-    wall = time.perf_counter() - start
-    p, r, rm = (ds[name].values[-1] for name in ("p", "r", "rm"))
-    if not (np.all(np.isfinite(p)) and np.all(np.isfinite(r)) and np.all(np.isfinite(rm))):
-        raise SilentNaN(f"{method} returned a non-finite state without an error: {fibre}, "
-                        f"dt = {dt}")
-    drift = float(np.linalg.norm(rm - ds["rm"].values[0]))
-    return Run(method, "stable", dt, float(ds["time"].values[-1]), params.n_steps,
-               params.n_steps, _unit_error(p), _joint_gap(p, r, fibre.N), drift, wall)
+def integrator_of(method: str, dt: float | None = None, rtol: float | None = None,
+                  atol: float | None = None) -> tuple[str, Integrator]:
+    """The model variant and the :class:`~fibrepro.rodchain.Integrator` of a map method:
+    ``scheme-<variant>`` is the explicit scheme (its step goes into the parameters),
+    every other method runs on the corrected variant's ODE form."""
+    if method.startswith("scheme-"):
+        return method.removeprefix("scheme-"), Integrator("scheme")
+    if method in FIXED_STEP:
+        return "corrected", Integrator(method, dt=dt)
+    return "corrected", Integrator(method, rtol=rtol, atol=atol)
 
 
-def _ode_run(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None,
-             rtol: float | None = None, atol: float | None = None,
-             max_steps: int = 10_000_000) -> Run:
-    params = fibre.parameters("corrected", 1e-3, t_end)
-    layout = Layout(fibre.Nr)
-    kwargs = {"dt": dt} if dt is not None else {"rtol": rtol, "atol": atol,
-                                                "max_steps": max_steps}
+def _run(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None,
+         rtol: float | None = None, atol: float | None = None,
+         max_steps: int = 10_000_000) -> Run:
+    """One run through :func:`fibrepro.rodchain.solve`, saving the start and the end."""
+    variant, how = integrator_of(method, dt, rtol, atol)
+    scheme = how.method == "scheme"
+    params = fibre.parameters(variant, dt if scheme else 1e-3, t_end)
+    step = math.nan if dt is None else dt
     start = time.perf_counter()
     try:
-        Y, stats = integrate(params, fibre.p0, method, t_eval=[0.0, t_end], **kwargs)
+        ds, stats = solve(params, fibre.p0, how, t_save=None if scheme else [0.0, t_end],
+                          body_vectors=False, max_steps=max_steps)
     except RodChainUnstable as error:
-        return Run(method, "unstable", math.nan if dt is None else dt, float(error.time),
-                   int(error.step), 0, math.nan, math.nan, math.nan,
+        return Run(method, "unstable", step, float(error.time), int(error.step),
+                   int(error.step) if scheme else 0, math.nan, math.nan, math.nan,
                    time.perf_counter() - start)
     except RuntimeError as error:  # the step budget (integrate's max_steps)
         if "max_steps" not in str(error):
@@ -178,13 +172,17 @@ def _ode_run(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None
         return Run(method, "budget", math.nan, math.nan, max_steps, 0, math.nan, math.nan,
                    math.nan, time.perf_counter() - start)
     wall = time.perf_counter() - start
-    if not np.all(np.isfinite(Y)):
-        raise SilentNaN(f"{method} returned a non-finite state without an error: {fibre}")
-    first, last = layout.unpack(Y[0]), layout.unpack(Y[-1])
-    step = t_end / stats.n_steps if dt is None else dt
-    drift = float(np.linalg.norm(last["x_cm"] - first["x_cm"]))
-    return Run(method, "stable", step, t_end, stats.n_steps, stats.nfev,
-               float(stats.max_unit_error), 0.0, drift, wall)
+    p, r, rm = (ds[name].values[-1] for name in ("p", "r", "rm"))
+    if not (np.all(np.isfinite(p)) and np.all(np.isfinite(r)) and np.all(np.isfinite(rm))):
+        raise SilentNaN(f"{method} returned a non-finite state without an error: {fibre}"
+                        + ("" if dt is None else f", dt = {dt}"))
+    drift = float(np.linalg.norm(rm - ds["rm"].values[0]))
+    if scheme:
+        return Run(method, "stable", step, float(ds["time"].values[-1]), stats.n_steps,
+                   stats.nfev, _unit_error(p), _joint_gap(p, r, fibre.N), drift, wall)
+    # the ODE form places the rods from their directions: no joint gap by construction
+    return Run(method, "stable", t_end / stats.n_steps if dt is None else dt, t_end,
+               stats.n_steps, stats.nfev, float(stats.max_unit_error), 0.0, drift, wall)
 
 
 def run_once(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None,
@@ -195,10 +193,8 @@ def run_once(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None
     if method in FIXED_STEP:
         if dt is None:
             raise ValueError(f"{method} is a fixed-step method: give dt")
-        if method.startswith("scheme-"):
-            return _scheme_run(fibre, method.removeprefix("scheme-"), dt, t_end, method)
-        return _ode_run(fibre, method, t_end, dt=dt)
-    return _ode_run(fibre, method, t_end, rtol=rtol, atol=atol, max_steps=max_steps)
+        return _run(fibre, method, t_end, dt=dt)
+    return _run(fibre, method, t_end, rtol=rtol, atol=atol, max_steps=max_steps)
 
 
 def largest_stable_step(run: Callable[[float], Run], ladder: Sequence[float],

@@ -19,6 +19,9 @@ simulate
 ode
     The corrected variant as a first-order ODE (rod directions, angular velocities, twist
     angles, centre of mass), exact kinematic rod velocities, its Jacobian.
+solver
+    :func:`solve` and :func:`solve_many`, the one entry point: an :class:`Integrator`
+    (the explicit scheme or an ODE integrator) to frames and an ``IntegrationStats``.
 integrators
     :func:`~fibrepro.rodchain.integrators.integrate`: RK4, DOPRI5, Radau IIA (numba, with
     a structured linear solve) and scipy's Radau/BDF/LSODA on that ODE, with work counts.
@@ -37,8 +40,10 @@ from .simulate import (
     simulate_ensemble,
     symmetric_body_vector,
 )
+from .solver import Integrator, solve, solve_many
 
 __all__ = [
+    "Integrator",
     "RodChainParameters",
     "RodChainUnstable",
     "end_to_end",
@@ -46,5 +51,7 @@ __all__ = [
     "save_steps",
     "simulate",
     "simulate_ensemble",
+    "solve",
+    "solve_many",
     "symmetric_body_vector",
 ]

@@ -31,7 +31,6 @@ first into the second, so that the figures and the ensembles read either the sam
 from __future__ import annotations
 
 import math
-from typing import Any
 
 import numpy as np
 import xarray as xr
@@ -39,7 +38,7 @@ from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from . import kernels
-from .integrators import integrate
+from .integrators import IntegrationStats, check_t_eval, integrate
 from .ode import Layout
 from .parameters import RodChainParameters
 from .simulate import OMEGA_BOUND, _dataset, initial_vectors, save_steps
@@ -168,41 +167,47 @@ def _sub_frames(t: NDArray[np.float64], interval: float) -> tuple[NDArray[np.flo
 
 
 def ode_run(params: RodChainParameters, p0: ArrayLike, method: str = "radau", *,
-            rtol: float, atol: float, omega_bound: float = OMEGA_BOUND,
-            body_interval: float = BODY_INTERVAL) -> tuple[xr.Dataset, dict[str, Any]]:
-    """The corrected rod chain by an adaptive integrator, as :func:`simulate`'s Dataset.
+            rtol: float | None = None, atol: float | None = None, dt: float | None = None,
+            t_save: ArrayLike | None = None, body_vectors: bool = True,
+            omega_bound: float = OMEGA_BOUND, max_steps: int = 10_000_000,
+            body_interval: float = BODY_INTERVAL) -> tuple[xr.Dataset, IntegrationStats]:
+    """The corrected rod chain by an ODE integrator, as :func:`simulate`'s Dataset.
 
     ``params``: as for :func:`simulate` (variant ``"corrected"``); the saved times are
-    those of :func:`~.simulate.save_steps` times ``params.dt``, the times of
-    :func:`simulate`'s frames (``dt`` sets only them). ``method``, ``rtol``, ``atol``:
-    of :func:`~.integrators.integrate`. The Dataset has :func:`simulate`'s variables
-    ``p``, ``u`` (:func:`body_vectors`, carried over the dense output every
-    ``body_interval`` at most), ``r`` (:func:`chain_centres`), ``rm`` (the centre of
-    mass), ``p_end_to_end`` and ``end_to_end_length``, without the ``step`` coordinate
-    (no step of the explicit scheme is taken); its attributes add the integrator, its
-    tolerances and its work. Also returns the work counts (accepted and rejected steps,
-    right-hand sides).
+    ``t_save``, by default those of :func:`~.simulate.save_steps` times ``params.dt``, the
+    times of :func:`simulate`'s frames (``dt`` sets only them). ``method``, ``rtol``,
+    ``atol``, ``dt``, ``max_steps``: of :func:`~.integrators.integrate`. The Dataset has
+    :func:`simulate`'s variables ``p``, ``u`` (:func:`body_vectors`, carried over the dense
+    output every ``body_interval`` at most; with ``body_vectors=False`` not computed and
+    absent), ``r`` (:func:`chain_centres`), ``rm`` (the centre of mass), ``p_end_to_end``
+    and ``end_to_end_length``, without the ``step`` coordinate (no step of the explicit
+    scheme is taken); its attributes add the integrator, its tolerances and its work
+    (accepted and rejected steps, right-hand sides). Also returns the integrator's stats.
     """
     steps = save_steps(params)
-    t = steps * params.dt
-    t_fine, m = _sub_frames(t, float(body_interval))
+    t = steps * params.dt if t_save is None else check_t_eval(t_save)
+    t_fine, m = _sub_frames(t, float(body_interval)) if body_vectors else (t, 1)
+    tolerances = {"rtol": rtol, "atol": atol} if dt is None else {"dt": dt}
     Y, stats = integrate(params, p0, method, t_eval=t_fine,  # type: ignore[arg-type]
-                         rtol=rtol, atol=atol, omega_bound=omega_bound)
-    # rod 1's body vector over the fine frames, the others from the twist at the saved ones
-    _, u_start = initial_vectors(p0, symmetric_u0=True)
-    u1 = np.empty((t_fine.size, 3))
-    _carry_first_rod(t_fine, *_first_rod(Y, params.Nr), u_start, u1)
+                         omega_bound=omega_bound, max_steps=max_steps, **tolerances)
     saved = Layout(params.Nr).unpack(Y[::m])
     p = np.ascontiguousarray(saved["p"])
-    u = np.empty_like(p)
-    u[:, 0] = u1[::m]
-    _twisted_rods(p, np.ascontiguousarray(saved["theta"]), u)
+    u = np.full_like(p, np.nan)
+    if body_vectors:
+        # rod 1's body vector over the fine frames, the others from the twist at the saved
+        _, u_start = initial_vectors(p0, symmetric_u0=True)
+        u1 = np.empty((t_fine.size, 3))
+        _carry_first_rod(t_fine, *_first_rod(Y, params.Nr), u_start, u1)
+        u[:, 0] = u1[::m]
+        _twisted_rods(p, np.ascontiguousarray(saved["theta"]), u)
     r = chain_centres(saved["x_cm"], p, params.N)
-    ds = _dataset(params, steps, p, u, r, np.ascontiguousarray(saved["x_cm"]), False,
-                  omega_bound, params.fixes)
-    ds = ds.drop_vars("step")
+    ds = _dataset(params, steps if t_save is None else np.zeros(t.size, np.int64), p, u, r,
+                  np.ascontiguousarray(saved["x_cm"]), False, omega_bound, params.fixes)
+    ds = ds.drop_vars("step").assign_coords(time=("time", t, ds["time"].attrs))
+    if not body_vectors:
+        ds = ds.drop_vars("u")
     work = {"n_steps": int(stats.n_steps), "n_rejected": int(stats.n_rejected or 0),
             "total_rhs": int(stats.total_rhs)}
-    ds.attrs.update(integrator=method, rtol=float(rtol), atol=float(atol),
-                    body_interval=float(body_interval), **work)
-    return ds, work
+    given = {k: float(v) for k, v in tolerances.items() if v is not None}
+    ds.attrs.update(integrator=method, **given, body_interval=float(body_interval), **work)
+    return ds, stats

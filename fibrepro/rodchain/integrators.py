@@ -962,7 +962,7 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
 
 
 # ======================================================================== interface
-def _check_positive(name: str, value: object) -> float:
+def check_positive(name: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
         raise ValueError(f"{name} must be a finite real number > 0, got {value!r}")
     x = float(value)
@@ -971,7 +971,7 @@ def _check_positive(name: str, value: object) -> float:
     return x
 
 
-def _check_t_eval(t_eval: ArrayLike) -> NDArray[np.float64]:
+def check_t_eval(t_eval: ArrayLike) -> NDArray[np.float64]:
     try:
         t = np.array(t_eval, dtype=np.float64)
     except (TypeError, ValueError) as error:
@@ -1066,7 +1066,7 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     if params.variant != "corrected":
         raise ValueError("params.variant must be 'corrected': the ODE is the corrected "
                          f"variant's physics, got {params.variant!r}")
-    omega_bound = _check_positive("omega_bound", omega_bound)
+    omega_bound = check_positive("omega_bound", omega_bound)
     if not isinstance(project, bool | np.bool_):
         raise ValueError(f"project must be a bool, got {project!r}")
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or (
@@ -1076,14 +1076,14 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
         if rtol is not None or atol is not None:
             raise ValueError(f"rtol/atol apply to the adaptive methods {ADAPTIVE}, not to "
                              f"{method!r} (give dt)")
-        step = _check_positive("dt", params.dt if dt is None else dt)
+        step = check_positive("dt", params.dt if dt is None else dt)
     else:
         if dt is not None:
             raise ValueError(f"dt applies to the fixed-step methods {FIXED_STEP}, not to "
                              f"{method!r} (give rtol/atol)")
-        rtol = max(_check_positive("rtol", 1e-6 if rtol is None else rtol), 100 * EPS)
-        atol = _check_positive("atol", 1e-9 if atol is None else atol)
-    t = _check_t_eval(t_eval)
+        rtol = max(check_positive("rtol", 1e-6 if rtol is None else rtol), 100 * EPS)
+        atol = check_positive("atol", 1e-9 if atol is None else atol)
+    t = check_t_eval(t_eval)
     Nr = params.Nr
     layout = ode.Layout(Nr)
     if y0 is None:

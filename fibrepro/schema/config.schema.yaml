@@ -10,6 +10,23 @@ required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fi
            processed_part, numerics]
 
 $defs:
+  tolerance:
+    description: relative or absolute tolerance of an adaptive integrator
+    type: number
+    minimum: 1.0e-13
+    maximum: 0.1
+  integrator:
+    description: >-
+      how a rod chain is integrated (fibrepro.rodchain.Integrator): an adaptive method of
+      fibrepro.rodchain.integrate with both tolerances, or the explicit scheme of Appendix A
+      at the section's step (no tolerances; checked in fibrepro.config)
+    type: object
+    additionalProperties: false
+    required: [method]
+    properties:
+      method: {enum: [radau, dopri5, scheme]}
+      rtol: {$ref: "#/$defs/tolerance"}
+      atol: {$ref: "#/$defs/tolerance"}
   source:
     description: where each value of the section comes from (stated by the thesis, or chosen)
     type: object
@@ -153,16 +170,9 @@ properties:
         uniqueItems: true
       corrected_integrator:
         description: >-
-          integrator of the corrected variant in the single-fibre figures: an adaptive
-          method of fibrepro.rodchain.integrate with its tolerances, or the explicit scheme
-          at dt (no tolerances)
-        type: object
-        additionalProperties: false
-        required: [method]
-        properties:
-          method: {enum: [radau, dopri5, scheme]}
-          rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
-          atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+          integrator of the corrected variant in the single-fibre figures (the explicit
+          scheme's step is dt)
+        $ref: "#/$defs/integrator"
       source: {$ref: "#/$defs/source"}
   fig_3_1:
     type: object
@@ -353,16 +363,11 @@ properties:
               minimum: 2
               maximum: 1000000
       corrected:
-        description: integrator of the corrected variant
-        type: object
-        additionalProperties: false
-        required: [method, rtol, atol]
-        properties:
-          method:
-            description: an adaptive method of fibrepro.rodchain.integrate
-            enum: [radau, dopri5]
-          rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
-          atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+        description: integrator of the corrected variant, an adaptive method
+        allOf:
+          - $ref: "#/$defs/integrator"
+          - properties:
+              method: {enum: [radau, dopri5]}
       source: {$ref: "#/$defs/source"}
   fig_3_5:
     description: orientation tensor of one ensemble against Jeffery
@@ -455,8 +460,8 @@ properties:
           long_Nr: {type: integer, minimum: 2, maximum: 1000}
           largest_step: {type: number, exclusiveMinimum: 0, maximum: 10}
           smallest_step: {type: number, exclusiveMinimum: 0, maximum: 10}
-          rtol: {type: number, minimum: 1.0e-13, maximum: 0.1}
-          atol: {type: number, minimum: 1.0e-13, maximum: 0.1}
+          rtol: {$ref: "#/$defs/tolerance"}
+          atol: {$ref: "#/$defs/tolerance"}
           max_steps: {type: integer, minimum: 1, maximum: 1000000000}
           max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}
           long_max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}

@@ -32,9 +32,10 @@ def test_the_frames_are_those_of_the_scheme():
             "variant": "corrected"}
     p0 = np.array([0.5, 0.5, 2**-0.5])
     params = RodChainParameters(dt=1e-3, save_every=100, **base)
-    ds, work = ode_run(params, p0, "radau", rtol=1e-8, atol=1e-8)
+    ds, stats = ode_run(params, p0, "radau", rtol=1e-8, atol=1e-8)
     scheme = simulate(RodChainParameters(dt=1e-4, save_every=1000, **base), p0)
-    assert work["n_steps"] > 0 and ds.attrs["integrator"] == "radau"
+    assert stats.n_steps > 0 and ds.attrs["integrator"] == "radau"
+    assert ds.attrs["n_steps"] == stats.n_steps and ds.attrs["total_rhs"] == stats.total_rhs
     assert set(ds.data_vars) == set(scheme.data_vars)
     np.testing.assert_allclose(ds["time"].values, scheme["time"].values, atol=1e-12)
     for name, tol in (("p", 2e-4), ("u", 2e-4), ("r", 2e-3), ("rm", 1e-12),
