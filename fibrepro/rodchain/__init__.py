@@ -22,11 +22,19 @@ ode
 solver
     :func:`solve` and :func:`solve_many`, the one entry point: an :class:`Integrator`
     (the explicit scheme or an ODE integrator) to frames and an ``IntegrationStats``.
+lockstep
+    The thesis variant's many-fibre kernel: fibres in SIMD lanes, bit-identical to
+    :mod:`.kernels`.
 integrators
     :func:`~fibrepro.rodchain.integrators.integrate`: RK4, DOPRI5, Radau IIA (numba, with
-    a structured linear solve) and scipy's Radau/BDF/LSODA on that ODE, with work counts.
-shapes
-    The unit end-to-end vector (Fig. 2.6).
+    a structured linear solve) and scipy's Radau/BDF/LSODA on that ODE, with work counts;
+    one module per method.
+frames
+    ODE states turned into :func:`simulate`'s frames (rod centres, body vectors).
+rigid_limit
+    The straight chain's Jeffery shape factor and period.
+
+The unit end-to-end vector (Fig. 2.6) is :func:`fibrepro.shapes.end_to_end`, re-exported.
 """
 
 from fibrepro.shapes import end_to_end

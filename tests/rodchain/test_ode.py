@@ -17,8 +17,7 @@ import numpy as np
 import pytest
 
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, kernels, ode, simulate
-from fibrepro.rodchain import integrators as integ
-from fibrepro.rodchain.integrators import METHODS, integrate
+from fibrepro.rodchain.integrators import METHODS, integrate, linalg
 from fibrepro.rodchain.rigid_limit import chain_period
 from fibrepro.rodchain.simulate import initial_vectors, initialise
 
@@ -213,19 +212,19 @@ def test_structured_factorisation_solves_the_shifted_system(sigma):
     ode.jacobian(y, f0, prm.kappa_hat, prm.omega_inf, ode.ode_constants(prm), ws, J,
                  np.empty(n), np.empty(n))
     cplx = isinstance(sigma, complex)
-    arrays = integ.factor_arrays(Nr, np.complex128 if cplx else np.float64)
-    assert integ.structured_factor(J, sigma, *arrays) == 0
+    arrays = linalg.factor_arrays(Nr, np.complex128 if cplx else np.float64)
+    assert linalg.structured_factor(J, sigma, *arrays) == 0
     r = rng.normal(size=n) + (1j * rng.normal(size=n) if cplx else 0)
     z = np.empty(n, dtype=r.dtype)
-    integ.structured_solve(J, sigma, *arrays, r, z)
+    linalg.structured_solve(J, sigma, *arrays, r, z)
     dense = np.linalg.solve(sigma * np.eye(n) - J, r)
     np.testing.assert_allclose(z, dense, rtol=0, atol=1e-12 * np.abs(dense).max())
     A = rng.normal(size=(20, 20)) + 5 * np.eye(20) + (0j if cplx else 0)
     a_loop, piv_loop = A.copy(), np.empty(20, arrays[4].dtype)
-    assert integ._getrf_loop(a_loop, piv_loop) == 0
+    assert linalg.getrf_loop(a_loop, piv_loop) == 0
     b = rng.normal(size=20) + (1j if cplx else 0)
     x = b.copy()
-    integ._lu_solve(a_loop, piv_loop, x, 0)
+    linalg.lu_solve(a_loop, piv_loop, x, 0)
     np.testing.assert_allclose(A @ x, b, rtol=0, atol=1e-12)
 
 
