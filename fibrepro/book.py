@@ -150,6 +150,8 @@ def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FI
         (generated / f"{name}_params.md").write_text(parameter_table(ds), encoding="utf-8")
         (generated / f"{name}_findings.md").write_text(findings_table(name, ds),
                                                          encoding="utf-8")
+        for key, make in getattr(figure_module(name), "SNIPPETS", {}).items():
+            (generated / f"{name}_{key}.md").write_text(make(ds), encoding="utf-8")
     bench_dir = Path(benchmarks) if benchmarks else book.parent / "benchmarks" / "results"
     numerics_found = numerics_findings(bench_dir)
     (generated / "claims.md").write_text(

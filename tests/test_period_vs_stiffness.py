@@ -34,3 +34,21 @@ def test_stiff_and_flexible_chains():
     assert stiff == pytest.approx(chain_period(10), rel=2e-4)  # the derived rigid limit
     assert flexible < 0.99 * stiff
     assert ds["period_rigid_chain"].values[0] == pytest.approx(chain_period(10))
+
+
+def test_refinement_leaves_a_rigid_chain_in_place_and_marks_only_moving_points():
+    config = {
+        "rod_chain": {"N": 1, "Re": 0.1, "nu": 0.3, "dt": 1e-3, "variants": ["thesis"]},
+        fig.NAME: {"Nr": [4], "stiffness": {"start": 1e5, "stop": 2e5, "num": 2},
+                   "p0": [0.5, 0.5, 0.5**0.5], "periods": 2.3, "save_interval": 0.05},
+    }
+    ds = fig.compute(config)
+    # the explicit scheme is first order: halving dt moves a rigid period by ~dt
+    np.testing.assert_allclose(ds["period_refined"].values, ds["period"].values, rtol=1e-3)
+    assert not fig.step_moves(ds).any()
+    moved = ds.copy(deep=True)
+    moved["period_refined"].values[0, 0, 0] *= 1.0 + 2 * fig.STEP_MOVE
+    moved["period_refined"].values[0, 0, 1] = np.nan   # the refined run lost its period
+    assert fig.step_moves(moved)[0, 0].tolist() == [True, True]
+    moved["period"].values[0, 0, 1] = np.nan           # no period at all: not marked
+    assert fig.step_moves(moved)[0, 0].tolist() == [True, False]

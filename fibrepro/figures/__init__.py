@@ -12,6 +12,9 @@ Each module exposes the same small contract:
     draws the figure from the artifact alone, into each of ``paths`` (PNG, SVG);
 ``findings(ds) -> list[Finding]``
     the thesis's claims about the figure, measured on the artifact.
+``SNIPPETS`` (optional)
+    ``{key: make(ds) -> str}``: markdown the book includes as
+    ``_generated/<NAME>_<key>.md``, so that numbers in prose come from the artifact.
 
 A figure whose data are another figure's runs (Fig. 4.4 uses Fig. 4.3's) also has
 ``derive(ds) -> xarray.Dataset``, which makes its artifact from the other artifact, and

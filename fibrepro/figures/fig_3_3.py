@@ -115,7 +115,7 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
             title = f"t = {float(ds['snapshot_time'][k]):g}"
             if n_var > 1 and k == 0:
                 title = f"{v}: {title}"
-            sf.fibre_axes(ax, half, title=title, labels=(k == 0))
+            sf.fibre_axes(ax, half, title=title)
     top.suptitle(f"Fig. 3.3 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
                  f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e}); grey arrow: "
                  "end-to-end vector, red dot: end 1", fontsize=10)

@@ -145,13 +145,12 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     for ax, v in zip(axes[:, 0], variants, strict=True):
         ec.draw_components(ax, t, ds.a.sel(variant=v).values, ds.a_se.sel(variant=v).values,
                            shown, label="rod chain")
-        ec.draw_components(ax, t, ds.a_jeffery.sel(jeffery="eq_2_8").values, None, shown,
-                           style=":", label="Jeffery")
+        ec.draw_jeffery(ax, t, ds.a_jeffery, shown, label=v == variants[0])
         ax.set_ylabel("a_ij")
         ax.set_title(f"{v} variant, E/(eta gamma_dot) = {float(ds.stiffness):g}, "
                      f"{int(ds.n_fibres.sel(variant=v))} fibres (bands +-2 SE)", fontsize=9)
         ax.set_ylim(-0.4, 1.0)
-    axes[0, 0].legend(ncol=4, fontsize=7, loc="upper right")
+    axes[0, 0].legend(ncol=3, fontsize=6, loc="upper right")
     axes[-1, 0].set_xlabel("time [1/gamma_dot]")
     fig.tight_layout()
     save(fig, paths)

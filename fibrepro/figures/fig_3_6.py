@@ -163,7 +163,7 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
             title = f"{k + 1}: t = {ft:.2f}" + (" (overlap)" if touching else "")
             if n_var > 1 and k == 0:
                 title = f"{v}, {title}"
-            sf.fibre_axes(ax, half, title=title, labels=(k == 0))
+            sf.fibre_axes(ax, half, title=title)
     top.suptitle(f"Fig. 3.6 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
                  f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e}); red fibre: rods "
                  "closer than a diameter; red dot: end 1", fontsize=10)

@@ -33,6 +33,7 @@ from fibrepro.buckling import critical_aspect_ratio
 from fibrepro.figures.common import Finding, save
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain import simulate
 from fibrepro.shapes import listing_waviness, waviness
 
 NAME = "fig_4_3"
@@ -51,6 +52,10 @@ PERIOD_STEP = 0.01
 DRIFT_FACTOR = 2.0
 #: the thesis's reading of the drift (Sec. 4.3): stiffness -> direction
 THESIS_DRIFT = {1.0e4: "C = 0", 5.0e3: "C = infinity"}
+#: the ablation run: the listing's equations with only this correction applied
+#: (``fixes=`` of :func:`fibrepro.rodchain.simulate`), to tell how much of the thesis
+#: variant's period drop its twist formula makes
+ABLATION = frozenset({"twist"})
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
@@ -78,6 +83,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             rows["listing"].append(listing_waviness(r, p, u, N))
         for k in fields:
             fields[k].append(rows[k])
+    ablation = [simulate(sf.parameters(config, Nr=Nr, stiffness=E, t_end=sec["t_end"],
+                                       save_interval=sec["save_interval"],
+                                       variant="thesis"), p0, fixes=ABLATION
+                         )["p_end_to_end"].values for E in stiffness]
     refs = sf.reference_attrs(Nr, N * Nr)
     dims = ("variant", "stiffness", "time")
     return xr.Dataset(
@@ -100,6 +109,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "p_jeffery_chain": (("time", "xyz"), sf.jeffery(p0, time, refs["lambda_chain"]), {
                 "long_name": "Jeffery with the chain's shape factor 1 - 1/Nr^2",
                 "units": "1"}),
+            "p_end_to_end_twist_fixed": (("stiffness", "time", "xyz"), np.array(ablation), {
+                "long_name": "unit end-to-end vector of the listing's equations with only "
+                             "the twist corrected (explicit scheme at rod_chain.dt)",
+                "units": "1"}),
             "p0": (("xyz",), p0, {"long_name": "initial direction", "units": "1"}),
             "critical_aspect_ratio": (("stiffness",), np.array(
                 [critical_aspect_ratio(E) for E in stiffness]), {
@@ -121,36 +134,106 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """Three rows: p1, p2, p3 against time; Jeffery and every stiffness (and variant)."""
+    """p1, p2, p3 against time (rows), one column per variant: every stiffness and both
+    Jeffery references (Eq. 2.8's cylinder, the chain's own shape factor)."""
     import matplotlib.pyplot as plt
 
     t = ds["time"].values
-    fig, axes = plt.subplots(3, 1, figsize=(11, 8), layout="constrained", sharex=True)
-    for c, ax in enumerate(axes):
-        ax.plot(t, ds["p_jeffery_eq_2_8"].values[:, c], color="C3", lw=1.0,
-                label=sf.LABEL_EQ_2_8)
-        ax.plot(t, ds["p_jeffery_chain"].values[:, c], **sf.JEFFERY_CHAIN,
-                label=sf.LABEL_CHAIN)
-        for k, E in enumerate(ds["stiffness"].values):
-            for v in ds["variant"].values:
-                tag = f"rod chain, $E/\\eta\\dot\\gamma$ = {E:.0e}"
-                if ds.sizes["variant"] > 1:
-                    tag += f" ({v})"
+    variants = [str(v) for v in ds["variant"].values]
+    fig, axes = plt.subplots(3, len(variants), figsize=(6.5 * len(variants), 8),
+                             layout="constrained", sharex=True, sharey=True, squeeze=False)
+    for j, v in enumerate(variants):
+        for c, ax in enumerate(axes[:, j]):
+            ax.plot(t, ds["p_jeffery_eq_2_8"].values[:, c], **sf.JEFFERY_EQ_2_8,
+                    label=sf.LABEL_EQ_2_8)
+            ax.plot(t, ds["p_jeffery_chain"].values[:, c], **sf.JEFFERY_CHAIN,
+                    label=sf.LABEL_CHAIN)
+            for k, E in enumerate(ds["stiffness"].values):
                 ax.plot(t, ds["p_end_to_end"].sel(variant=v, stiffness=E).values[:, c],
-                        color=("C2", "C0", "C1", "C4", "C5")[k % 5],
-                        ls=sf.variant_style(str(v)), lw=1.1, label=tag)
-        ax.set_ylabel(f"$p_{c + 1}$")
-        ax.set_ylim(-1.05, 1.05)
-        ax.set_title(f"({'abc'[c]}) component {c + 1}", fontsize=9, loc="left")
-    axes[-1].set_xlabel(r"time $\dot\gamma t$")
-    axes[-1].set_xlim(t[0], t[-1])
-    handles, labels = axes[0].get_legend_handles_labels()
+                        color=("C2", "C0", "C1", "C4", "C5")[k % 5], lw=1.1,
+                        label=f"rod chain, $E/\\eta\\dot\\gamma$ = {E:.0e}")
+            ax.set_ylim(-1.05, 1.05)
+            ax.set_title(f"({'abc'[c]}{j + 1}) {v} variant, $p_{c + 1}$", fontsize=9,
+                         loc="left")
+        axes[-1, j].set_xlabel(r"time $\dot\gamma t$")
+    for c in range(3):
+        axes[c, 0].set_ylabel(f"$p_{c + 1}$")
+    axes[-1, 0].set_xlim(t[0], t[-1])
+    handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8,
                frameon=False)
     fig.suptitle(f"Fig. 4.3 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
-                 r"$p_0 = [1/2, 1/2, 1/\sqrt{2}]$)", fontsize=10)
+                 r"$p_0 = [1/2, 1/2, 1/\sqrt{2}]$), one column per model variant",
+                 fontsize=10)
     save(fig, paths)
     plt.close(fig)
+
+
+def first_period(t: np.ndarray, p: np.ndarray) -> float:
+    """The mean of the first full-period estimates ``c2 - c0`` of p1 and of p3 (zero
+    crossings with hysteresis), NaN where neither crosses three times."""
+    firsts = []
+    for comp in (0, 2):
+        c = sf.crossing_times(t, p[:, comp])
+        if c.size >= 3:
+            firsts.append(c[2] - c[0])
+    return float(np.mean(firsts)) if firsts else float("nan")
+
+
+def period_drop(ds: xr.Dataset) -> dict[str, Any]:
+    """First periods of the flexible fibres per variant and of the twist-only ablation,
+    against the rigid chain's (the stiffest run of the corrected variant, or of the first
+    variant), and per flexible stiffness the share of the thesis variant's drop that the
+    twist correction removes: ``(T_twist_fixed - T_thesis) / (T_rigid - T_thesis)``."""
+    t = ds["time"].values
+    stiff = sorted((float(E) for E in ds["stiffness"].values), reverse=True)
+    names = [str(v) for v in ds["variant"].values]
+    ref = "corrected" if "corrected" in names else names[0]
+    rigid = first_period(t, ds["p_end_to_end"].sel(variant=ref, stiffness=stiff[0]).values)
+    out: dict[str, Any] = {"rigid": rigid, "rigid_variant": ref, "flexible": stiff[1:],
+                           "variants": {}, "twist_fixed": {}, "twist_share": {}}
+    for v in names:
+        out["variants"][v] = {E: first_period(t, ds["p_end_to_end"].sel(
+            variant=v, stiffness=E).values) for E in stiff[1:]}
+    for E in stiff[1:]:
+        fixed = first_period(t, ds["p_end_to_end_twist_fixed"].sel(stiffness=E).values)
+        out["twist_fixed"][E] = fixed
+        if "thesis" in names:
+            T = out["variants"]["thesis"][E]
+            out["twist_share"][E] = (fixed - T) / (rigid - T)
+    return out
+
+
+def headline(ds: xr.Dataset) -> str:
+    """One paragraph for the book's introduction: where Fig. 4.3's period drop comes from,
+    every number read from the artifact."""
+    d = period_drop(ds)
+    periods = ", ".join
+    parts = [f"Fig. 4.3's rigid chain ($E/\\eta\\dot\\gamma$ = {max(ds['stiffness'].values):.0e}, "
+             f"{d['rigid_variant']} variant) turns in {d['rigid']:.0f} flow units, close to "
+             f"its own Jeffery period ({ds.attrs['period_chain']:.0f}); Eq. 2.8's cylinder "
+             f"of the same aspect ratio turns in {ds.attrs['period_eq_2_8']:.0f}: the "
+             "free-draining chain (isotropic bead drag, no hydrodynamic interaction) turns "
+             f"{ds.attrs['period_chain'] / ds.attrs['period_eq_2_8']:.1f} times too slowly."]
+    for v, T in d["variants"].items():
+        parts.append(f"First periods of the flexible fibres, {v} variant: " + periods(
+            f"{x:.0f} at {E:.0e}" for E, x in T.items()) + ".")
+    if d["twist_share"]:
+        most = all(share > 0.5 for share in d["twist_share"].values())
+        parts.insert(0, "**Most of the period drop comes from the listing's twist formula, "
+                     "not from the fibres' flexibility.**" if most else
+                     "**The listing's twist formula makes less than half of the period drop "
+                     "at some stiffness.**")
+        parts.append("With the listing's equations and only the twist angle corrected: "
+                     + periods(f"{x:.0f} at {E:.0e}" for E, x in d["twist_fixed"].items())
+                     + ", so the listing's twist formula makes " + periods(
+                         f"{share:.0%} ({E:.0e})" for E, share in d["twist_share"].items())
+                     + " of the thesis variant's drop from the rigid chain's period.")
+    return " ".join(parts) + "\n"
+
+
+#: book snippets made from the artifact: ``_generated/fig_4_3_<key>.md``
+SNIPPETS = {"headline": headline}
 
 
 def drift(ds: xr.Dataset, variant: Any, E: float) -> dict[str, Any]:
@@ -164,11 +247,6 @@ def drift(ds: xr.Dataset, variant: Any, E: float) -> dict[str, Any]:
     """
     t = ds["time"].values
     p = ds["p_end_to_end"].sel(variant=variant, stiffness=E).values
-    firsts = []
-    for comp in (0, 2):
-        c = sf.crossing_times(t, p[:, comp])
-        if c.size >= 3:
-            firsts.append(c[2] - c[0])
     C = orbit_constant(p, ds.attrs["ae_chain"])
     C0 = float(orbit_constant(ds["p0"].values, ds.attrs["ae_chain"]))
     windows = sf.full_periods(sf.crossing_times(t, p[:, 2]))
@@ -178,7 +256,7 @@ def drift(ds: xr.Dataset, variant: Any, E: float) -> dict[str, Any]:
         ratio = medians[-1] / medians[0]
         direction = ("C = 0" if ratio < 1 / DRIFT_FACTOR else
                      "C = infinity" if ratio > DRIFT_FACTOR else "none")
-    return {"first_period": float(np.mean(firsts)) if firsts else float("nan"),
+    return {"first_period": first_period(t, p),
             "period": sf.orientation_period(t, p)[0], "C0": C0, "medians": medians,
             "windows": windows, "direction": direction,
             "d_eq": float(np.max(np.linalg.norm(p - ds["p_jeffery_eq_2_8"].values, axis=-1))),

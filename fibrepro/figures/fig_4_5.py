@@ -105,31 +105,30 @@ def findings(ds: xr.Dataset) -> list[Finding]:
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """One row per stiffness, one column per variant: the rod chains with +-2 SE bands and
+    both Jeffery references from the same directions (thin lines)."""
     import matplotlib.pyplot as plt
 
     t = ds.time.values
     variants = list(ds.variant.values)
     shown = ("11", "22", "33", "13")
-    n = ds.sizes["case"] + 1
-    fig, axes = plt.subplots(n, len(variants), figsize=(5.0 * len(variants), 2.6 * n),
+    n = ds.sizes["case"]
+    fig, axes = plt.subplots(n, len(variants), figsize=(5.0 * len(variants), 2.8 * n),
                              sharex=True, sharey=True, squeeze=False)
     for j, v in enumerate(variants):
-        ax = axes[0, j]
-        ec.draw_components(ax, t, ds.a_jeffery.isel(case=0).sel(jeffery="eq_2_8").values,
-                           None, shown, label="Jeffery")
-        ax.set_title(f"Jeffery (Eq. 2.8's ae); column: {v} variant", fontsize=9)
-        for i, case in enumerate(ds.case.values, start=1):
-            c = ds.sel(case=case)
-            ec.draw_components(axes[i, j], t, c.a.sel(variant=v).values,
-                               c.a_se.sel(variant=v).values, shown)
-            axes[i, j].set_title(f"{v}: E/(eta gamma_dot) = {float(c.stiffness):g}, "
-                                 f"{int(c.n_fibres.sel(variant=v))} fibres", fontsize=9)
+        for i, case in enumerate(ds.case.values):
+            c, ax = ds.sel(case=case), axes[i, j]
+            ec.draw_components(ax, t, c.a.sel(variant=v).values,
+                               c.a_se.sel(variant=v).values, shown, label="rod chain")
+            ec.draw_jeffery(ax, t, c.a_jeffery, shown)
+            ax.set_title(f"{v}: E/(eta gamma_dot) = {float(c.stiffness):g}, "
+                         f"{int(c.n_fibres.sel(variant=v))} fibres", fontsize=9)
     for ax in axes[:, 0]:
         ax.set_ylabel("a_ij")
     for ax in axes[-1]:
         ax.set_xlabel("time [1/gamma_dot]")
     axes[0, 0].set_ylim(-0.4, 1.0)
-    axes[0, 0].legend(ncol=4, fontsize=7, loc="upper right")
+    axes[0, 0].legend(ncol=3, fontsize=6, loc="upper right")
     fig.tight_layout()
     save(fig, paths)
     plt.close(fig)

@@ -57,6 +57,12 @@ MAX_HALVINGS = 3
 PERIOD_RESOLUTION = 1e-4
 #: a period departs from the rigid chain's when it differs by more than this fraction
 DEPARTURE = 0.01
+#: a point "moves with the step" when its period at half the step (explicit scheme) or at
+#: a tenth of the tolerances (adaptive integrator) differs by more than this fraction: the
+#: DEPARTURE the Eq. 3.1 verdict reads, so a marked point cannot carry that verdict
+STEP_MOVE = DEPARTURE
+#: the adaptive integrator's tolerances are divided by this for the refinement check
+TOL_REFINE = 10.0
 
 
 def step_size(dt: float, stiffness: float) -> float:
@@ -93,6 +99,29 @@ def first_orbit_period(params: RodChainParameters, p0: np.ndarray,
     return _period(ds), params.dt
 
 
+def refined_period(params: RodChainParameters, p0: np.ndarray, dt_used: float,
+                   config: Mapping[str, Any]) -> float:
+    """The first-orbit period again at half the step ``dt_used`` (explicit scheme) or at
+    the variant's tolerances divided by :data:`TOL_REFINE` (adaptive): the convergence
+    check of one point. NaN where the refined run is unstable or has no period."""
+    if integrator(config, params.variant).method == SCHEME:
+        half = dataclasses.replace(params, dt=dt_used / 2,
+                                   save_every=max(1, round(params.save_every * params.dt
+                                                           / (dt_used / 2))))
+        try:
+            return _period(simulate(half, p0))
+        except RodChainUnstable:
+            return float("nan")
+    chain = dict(config["rod_chain"])
+    how = dict(chain["corrected_integrator"])
+    how["rtol"], how["atol"] = (float(how[k]) / TOL_REFINE for k in ("rtol", "atol"))
+    tighter = {**config, "rod_chain": {**chain, "corrected_integrator": how}}
+    try:
+        return _period(simulate_variant(tighter, params, p0))
+    except RodChainUnstable:
+        return float("nan")
+
+
 def _period(ds: xr.Dataset) -> float:
     crossings = downward_crossings(ds["time"].values, ds["p_end_to_end"].values[:, 0])
     return float(crossings[1] - crossings[0]) if crossings.size >= 2 else float("nan")
@@ -111,6 +140,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     p0 = p0 / np.linalg.norm(p0)
     period = np.full((len(variants), ars.size, stiffness.size), np.nan)
     dt_used = np.full_like(period, np.nan)
+    refined = np.full_like(period, np.nan)
     for iv, variant in enumerate(variants):
         for ia, Nr in enumerate(rods):
             t_end = float(section["periods"]) * chain_period(Nr)
@@ -125,6 +155,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                     variant=variant)
                 period[iv, ia, ie], dt_used[iv, ia, ie] = first_orbit_period(params, p0,
                                                                              config)
+                if np.isfinite(period[iv, ia, ie]):
+                    refined[iv, ia, ie] = refined_period(params, p0, dt_used[iv, ia, ie],
+                                                         config)
     ae = effective_aspect_ratio(ars.astype(float))
     onset = np.where(ars >= 4, critical_stiffness(np.maximum(ars, 4.0)), np.nan)
     dims = ("variant", "aspect_ratio", "stiffness")
@@ -134,6 +167,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                       "end-to-end vector", "units": "1/gamma_dot"}),
             "dt": (dims, dt_used, {"long_name": "time step used by the explicit scheme (NaN: "
                                    "an adaptive integrator)", "units": "1/gamma_dot"}),
+            "period_refined": (dims, refined, {
+                "long_name": "the same period at half the step (explicit scheme) or a tenth "
+                             "of the tolerances (adaptive integrator)",
+                "units": "1/gamma_dot"}),
             "period_jeffery_eq_2_10": ("aspect_ratio", jeffery_period(ae), {
                 "long_name": "Eq. 2.10 at Eq. 2.8's ae = 1.24 ar / sqrt(ln ar)",
                 "units": "1/gamma_dot"}),
@@ -159,7 +196,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                **integrator_settings(config),
                                dt_rule="explicit scheme: min(dt, dt sqrt(2e5 / stiffness)), "
                                        "halved on instability up to 3 times",
-                               minimum_buckling_stiffness=MIN_STIFFNESS_RATIO),
+                               minimum_buckling_stiffness=MIN_STIFFNESS_RATIO,
+                               refinement=f"half the step (scheme) or tolerances / "
+                                          f"{TOL_REFINE:g} (adaptive); a point moves when "
+                                          f"its period changes by more than {STEP_MOVE:g}"),
         },
     )
 
@@ -171,11 +211,17 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
     styles = {"thesis": "-o", "corrected": "--s"}
     E = ds["stiffness"].values
+    marked = False
     for ia, ar in enumerate(ds["aspect_ratio"].values):
         colour = f"C{ia}"
         for iv, variant in enumerate(ds["variant"].values):
-            ax.plot(E, ds["period"].values[iv, ia], styles.get(str(variant), "-x"),
+            T = ds["period"].values[iv, ia]
+            ax.plot(E, T, styles.get(str(variant), "-x"),
                     color=colour, ms=4, label=f"$a_r$ = {ar}, {variant}")
+            moves = step_moves(ds)[iv, ia]
+            ax.plot(E[moves], T[moves], "o", mfc="none", mec="k", ms=10, mew=1.0,
+                    label="moves under refinement" if not marked else None)
+            marked = marked or bool(moves.any())
         ax.axhline(float(ds["period_rigid_chain"][ia]), color=colour, lw=0.8, ls=":")
         ax.axhline(float(ds["period_jeffery_eq_2_10"][ia]), color=colour, lw=0.8, ls="-.")
         onset = float(ds["buckling_stiffness"][ia])
@@ -184,12 +230,22 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     ax.set_xscale("log")
     ax.set_xlabel(r"$E/\eta\dot\gamma$")
     ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
-    ax.set_title("dotted: rigid chain; dash-dot: Eq. 2.10 with Eq. 2.8; "
-                 "vertical: Eq. 3.1 buckling onset", fontsize=8)
+    ax.set_title("dotted: rigid chain; dash-dot: Eq. 2.10 with Eq. 2.8; vertical: Eq. 3.1 "
+                 f"buckling onset; circled: period moves by > {STEP_MOVE:.0%} at half the "
+                 "step (or tolerances / 10)", fontsize=8)
     ax.legend(fontsize=7, frameon=False, ncol=2, loc="lower right")
     fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
     save(fig, paths)
     plt.close(fig)
+
+
+def step_moves(ds: xr.Dataset) -> np.ndarray:
+    """Per (variant, aspect ratio, stiffness): the period changes by more than
+    :data:`STEP_MOVE` under refinement, or the refined run has none where the first had
+    one (a point without a period is not marked)."""
+    T, R = ds["period"].values, ds["period_refined"].values
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(T) & ~(np.abs(R / T - 1) <= STEP_MOVE)
 
 
 def findings(ds: xr.Dataset) -> list[Finding]:

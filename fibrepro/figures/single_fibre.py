@@ -319,23 +319,22 @@ def draw_fibre(ax: Any, points: NDArray[np.float64], *, color: str = "C0",
         ax.scatter(*tail, color="C3", s=10, depthshade=False)
 
 
-def fibre_axes(ax: Any, half: float, *, title: str = "", labels: bool = False) -> None:
-    """Common limits (a cube of half-width ``half``) and view of the fibre snapshots."""
+def fibre_axes(ax: Any, half: float, *, title: str = "") -> None:
+    """Common limits (a cube of half-width ``half``, in fibre radii ``a``), view, axis
+    labels and a scale (ticks at ``-half, 0, half`` with their values) of a fibre snapshot."""
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-half, half)
-    ax.set_box_aspect((1.0, 1.0, 1.0), zoom=1.25)
+    ax.set_box_aspect((1.0, 1.0, 1.0), zoom=1.1)
     ax.view_init(elev=18.0, azim=-70.0)
-    if labels:
-        ax.set_xlabel(r"$x_1$", labelpad=-12, fontsize=7)
-        ax.set_ylabel(r"$x_2$", labelpad=-12, fontsize=7)
-        ax.set_zlabel(r"$x_3$", labelpad=-12, fontsize=7)
-    ax.tick_params(labelsize=5, pad=-4)
-    ax.set_xticks([-half, 0, half])
-    ax.set_yticks([-half, 0, half])
-    ax.set_zticks([-half, 0, half])
-    ax.set_xticklabels([])
-    ax.set_yticklabels([])
-    ax.set_zticklabels([])
+    ticks = [-half, 0.0, half]
+    names = [f"{-half:.0f}", "0", f"{half:.0f}"]
+    for axis, label in zip((ax.xaxis, ax.yaxis, ax.zaxis), ("x_1", "x_2", "x_3"),
+                           strict=True):
+        axis.set_ticks(ticks)
+        axis.set_ticklabels(names)
+        axis.set_label_text(f"${label}/a$", fontsize=6)
+        axis.labelpad = -10
+    ax.tick_params(labelsize=5, pad=-3)
     if title:
         ax.set_title(title, fontsize=8, pad=0)
 
