@@ -54,8 +54,8 @@ def numba_steps_per_second(Nr: int, n_steps: int, repeats: int, variant: str = "
         arrays, constants = initialise(prm, p0, u0)
         out = [np.empty((1, Nr, 3)) for _ in range(3)] + [np.empty((1, 3))]
         start = time.perf_counter()
-        failed = kernels.run(*arrays.state, prm.kappa_hat, prm.omega_inf, constants, 1,
-                             n_steps, saves, *out, arrays.r_old, *arrays.work)
+        failed = kernels.run(arrays.state, prm.kappa_hat, prm.omega_inf, constants, 1,
+                             n_steps, saves, tuple(out), arrays.r_old, arrays.work)
         rates.append(n_steps / (time.perf_counter() - start))
         assert failed < 0
     return statistics.median(rates[1:])

@@ -105,9 +105,9 @@ def scheme(params: RodChainParameters, p0: list[float]) -> np.ndarray:
     saves = np.arange(0, params.n_steps + 1, every, dtype=np.int64)
     p_out, u_out, r_out = (np.empty((saves.size, params.Nr, 3)) for _ in range(3))
     rm_out = np.empty((saves.size, 3))
-    failed = kernels.run(*arrays.state, params.kappa_hat, params.omega_inf, constants, 1,
-                         params.n_steps, saves, p_out, u_out, r_out, rm_out, arrays.r_old,
-                         *arrays.work)
+    failed = kernels.run(arrays.state, params.kappa_hat, params.omega_inf, constants, 1,
+                         params.n_steps, saves, (p_out, u_out, r_out, rm_out), arrays.r_old,
+                         arrays.work)
     if failed >= 0 or not np.all(np.isfinite(p_out)):
         raise RodChainUnstable(failed * params.dt, params.dt, int(failed), 1e3)
     return ode.end_to_end_ratio(p_out)

@@ -61,6 +61,10 @@ DT, RE, N_BEADS, K_BEND, K_TWIST, OMEGA_BOUND = range(6)
 #: positions of the variant's flags (1.0 on, 0.0 off; all off for the thesis variant)
 FIX_TWIST, FIX_CENTRE, FIX_ANGLES = range(6, 9)
 N_CONSTANTS = 9
+#: the state tuple of one fibre, in order (:func:`initialise`, :func:`step`, :func:`run`)
+STATE = ("p", "u", "omega", "r", "v", "rm", "vm", "Fh", "Th", "Tb", "Tt", "X")
+#: the work tuple of the constraint solve (:func:`constraint_forces`), in order
+WORK = ("lower", "diag", "upper", "rhs", "work_c", "work_d")
 
 
 @njit(cache=True, inline="always")
@@ -646,39 +650,19 @@ def constraint_forces(
 
 
 @njit(cache=True)
-def initialise(
-    p0: np.ndarray,
-    u0: np.ndarray,
-    centre: np.ndarray,
-    p: np.ndarray,
-    u: np.ndarray,
-    omega: np.ndarray,
-    r: np.ndarray,
-    v: np.ndarray,
-    rm: np.ndarray,
-    vm: np.ndarray,
-    Fh: np.ndarray,
-    Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
-    X: np.ndarray,
-    kappa: np.ndarray,
-    omega_inf: np.ndarray,
-    constants: np.ndarray,
-    lower: np.ndarray,
-    diag: np.ndarray,
-    upper: np.ndarray,
-    rhs: np.ndarray,
-    work_c: np.ndarray,
-    work_d: np.ndarray,
-) -> None:
+def initialise(p0: np.ndarray, u0: np.ndarray, centre: np.ndarray, state: tuple,
+               kappa: np.ndarray, omega_inf: np.ndarray, constants: np.ndarray,
+               work: tuple) -> None:
     """A straight fibre at rest centred at ``centre`` along ``p0`` (Appendix A, initial_condition).
 
     Every rod gets ``p0`` and ``u0`` (unit vectors, already normalised by the caller);
     ``omega = v = 0``, ``vm = 0``, ``rm = centre`` (the listing's is the origin); centres
     from :func:`rod_centres` (for a straight fibre the listing's ``rm`` and the centre of
-    mass coincide); then the initial loads and constraint forces.
+    mass coincide); then the initial loads and constraint forces. ``state`` and ``work``
+    are the tuples of :data:`STATE` and :data:`WORK`.
     """
+    p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X = state
+    lower, diag, upper, rhs, work_c, work_d = work
     N = constants[N_BEADS]
     Nr = p.shape[0]
     for i in range(Nr):
@@ -752,30 +736,8 @@ def _carry_body(a0: float, a1: float, a2: float, p: np.ndarray, u: np.ndarray, i
 
 
 @njit(cache=True)
-def step(
-    p: np.ndarray,
-    u: np.ndarray,
-    omega: np.ndarray,
-    r: np.ndarray,
-    v: np.ndarray,
-    rm: np.ndarray,
-    vm: np.ndarray,
-    Fh: np.ndarray,
-    Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
-    X: np.ndarray,
-    kappa: np.ndarray,
-    omega_inf: np.ndarray,
-    constants: np.ndarray,
-    r_old: np.ndarray,
-    lower: np.ndarray,
-    diag: np.ndarray,
-    upper: np.ndarray,
-    rhs: np.ndarray,
-    work_c: np.ndarray,
-    work_d: np.ndarray,
-) -> float:
+def step(state: tuple, kappa: np.ndarray, omega_inf: np.ndarray, constants: np.ndarray,
+         r_old: np.ndarray, work: tuple) -> float:
     """Advance the state by one time step, in place, in Appendix A's order (module doc).
 
     The flags in ``constants`` (``FIX_TWIST``, ``FIX_CENTRE``, ``FIX_ANGLES``; all zero
@@ -784,8 +746,11 @@ def step(
 
     Returns the largest ``|omega_i|^2`` after the angular-velocity update and, with
     ``FIX_CENTRE``, also ``|vm - kappa . rm|^2`` (the centre's slip through the fluid), NaN
-    if any is NaN, for the caller's stability check.
+    if any is NaN, for the caller's stability check. ``state`` and ``work`` as in
+    :func:`initialise`; ``r_old`` (Nr, 3) is scratch.
     """
+    p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X = state
+    lower, diag, upper, rhs, work_c, work_d = work
     Nr = p.shape[0]
     dt = constants[DT]
     Re = constants[RE]
@@ -867,45 +832,17 @@ def step(
 
 
 @njit(cache=True)
-def run(
-    p: np.ndarray,
-    u: np.ndarray,
-    omega: np.ndarray,
-    r: np.ndarray,
-    v: np.ndarray,
-    rm: np.ndarray,
-    vm: np.ndarray,
-    Fh: np.ndarray,
-    Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
-    X: np.ndarray,
-    kappa: np.ndarray,
-    omega_inf: np.ndarray,
-    constants: np.ndarray,
-    first_step: int,
-    last_step: int,
-    save_steps: np.ndarray,
-    p_out: np.ndarray,
-    u_out: np.ndarray,
-    r_out: np.ndarray,
-    rm_out: np.ndarray,
-    r_old: np.ndarray,
-    lower: np.ndarray,
-    diag: np.ndarray,
-    upper: np.ndarray,
-    rhs: np.ndarray,
-    work_c: np.ndarray,
-    work_d: np.ndarray,
-) -> int:
+def run(state: tuple, kappa: np.ndarray, omega_inf: np.ndarray, constants: np.ndarray,
+        first_step: int, last_step: int, save_steps: np.ndarray, out: tuple,
+        r_old: np.ndarray, work: tuple) -> int:
     """Take steps ``first_step .. last_step`` (the state is at ``first_step - 1``).
 
     After each step ``n`` found in the sorted ``save_steps``, frame ``k`` (its position
-    there) of ``p_out``, ``u_out``, ``r_out``, ``rm_out`` is written; a ``save_steps``
+    there) of the outputs ``out = (p_out, u_out, r_out, rm_out)`` is written; a ``save_steps``
     entry equal to ``first_step - 1`` saves the incoming state. Stops and returns the step
     at which the value :func:`step` returns (``|omega_i|^2``, and the centre's squared slip
     with ``FIX_CENTRE``) exceeds ``constants[OMEGA_BOUND]^2`` or is NaN; returns -1 when
-    all steps were taken.
+    all steps were taken. ``state``, ``r_old`` and ``work`` as in :func:`step`.
     """
     bound2 = constants[OMEGA_BOUND] ** 2
     n_save = save_steps.shape[0]
@@ -913,21 +850,22 @@ def run(
     while k < n_save and save_steps[k] < first_step - 1:
         k += 1
     if k < n_save and save_steps[k] == first_step - 1:
-        _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out)
+        _write_frame(state, k, out)
         k += 1
     for n in range(first_step, last_step + 1):
-        omega_max2 = step(p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
-                          constants, r_old, lower, diag, upper, rhs, work_c, work_d)
+        omega_max2 = step(state, kappa, omega_inf, constants, r_old, work)
         if not (omega_max2 <= bound2):
             return n
         if k < n_save and save_steps[k] == n:
-            _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out)
+            _write_frame(state, k, out)
             k += 1
     return -1
 
 
 @njit(cache=True)
-def _write_frame(p, u, r, rm, k, p_out, u_out, r_out, rm_out) -> None:
+def _write_frame(state: tuple, k: int, out: tuple) -> None:
+    p, u, r, rm = state[0], state[1], state[3], state[5]
+    p_out, u_out, r_out, rm_out = out
     for i in range(p.shape[0]):
         for c in range(3):
             p_out[k, i, c] = p[i, c]
@@ -966,27 +904,13 @@ def simulate_many(
     n_fibres = p0.shape[0]
     m = max(Nr - 1, 1)
     for f in prange(n_fibres):
-        p = np.empty((Nr, 3))
-        u = np.empty((Nr, 3))
-        omega = np.empty((Nr, 3))
-        r = np.empty((Nr, 3))
-        v = np.empty((Nr, 3))
-        rm = np.empty(3)
-        vm = np.empty(3)
-        Fh = np.empty((Nr, 3))
-        Th = np.empty((Nr, 3))
-        Tb = np.empty((Nr + 1, 3))
-        Tt = np.empty((Nr + 1, 3))
-        X = np.empty((Nr + 1, 3))
-        r_old = np.empty((Nr, 3))
-        lower = np.empty((m, 3, 3))
-        diag = np.empty((m, 3, 3))
-        upper = np.empty((m, 3, 3))
-        rhs = np.empty((m, 3))
-        work_c = np.empty((m, 3, 3))
-        work_d = np.empty((m, 3))
-        initialise(p0[f], u0[f], centre0[f], p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X,
-                   kappa, omega_inf, constants, lower, diag, upper, rhs, work_c, work_d)
-        failed_at[f] = run(p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X, kappa, omega_inf,
-                           constants, 1, n_steps, save_steps, p_out[f], u_out[f], r_out[f],
-                           rm_out[f], r_old, lower, diag, upper, rhs, work_c, work_d)
+        rods = (Nr, 3)
+        joints = (Nr + 1, 3)
+        state = (np.empty(rods), np.empty(rods), np.empty(rods), np.empty(rods),
+                 np.empty(rods), np.empty(3), np.empty(3), np.empty(rods), np.empty(rods),
+                 np.empty(joints), np.empty(joints), np.empty(joints))
+        work = (np.empty((m, 3, 3)), np.empty((m, 3, 3)), np.empty((m, 3, 3)),
+                np.empty((m, 3)), np.empty((m, 3, 3)), np.empty((m, 3)))
+        initialise(p0[f], u0[f], centre0[f], state, kappa, omega_inf, constants, work)
+        failed_at[f] = run(state, kappa, omega_inf, constants, 1, n_steps, save_steps,
+                           (p_out[f], u_out[f], r_out[f], rm_out[f]), np.empty(rods), work)

@@ -473,13 +473,12 @@ def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_s
                               np.empty((Nr, 3)), np.empty((Nr, 3)))
     sFh, sTh, srm, svm = np.empty((Nr, 3)), np.empty((Nr, 3)), np.empty(3), np.empty(3)
     sTb, sTt, sX = np.empty((Nr + 1, 3)), np.empty((Nr + 1, 3)), np.empty((Nr + 1, 3))
+    one = (sp, su, somega, sr, sv, srm, svm, sFh, sTh, sTb, sTt, sX)
     work = (np.empty((m, 3, 3)), np.empty((m, 3, 3)), np.empty((m, 3, 3)), np.empty((m, 3)),
             np.empty((m, 3, 3)), np.empty((m, 3)))
     for b in range(B):
         f = first + min(b, size - 1)  # lanes past the last fibre repeat it
-        kernels.initialise(p0[f], u0[f], centre0[f], sp, su, somega, sr, sv, srm, svm, sFh,
-                           sTh, sTb, sTt, sX, kappa, omega_inf, constants, work[0], work[1],
-                           work[2], work[3], work[4], work[5])
+        kernels.initialise(p0[f], u0[f], centre0[f], one, kappa, omega_inf, constants, work)
         for i in range(Nr):
             for c in range(3):
                 p[i, c, b], u[i, c, b], omega[i, c, b] = sp[i, c], su[i, c], somega[i, c]

@@ -174,7 +174,8 @@ def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUN
 
 @dataclasses.dataclass
 class FibreArrays:
-    """Preallocated state and work arrays of one fibre (argument order of the kernels)."""
+    """Preallocated state and work arrays of one fibre; :attr:`state` and :attr:`work` are
+    the kernels' tuples (:data:`.kernels.STATE`, :data:`.kernels.WORK`)."""
 
     p: NDArray[np.float64]
     u: NDArray[np.float64]
@@ -238,8 +239,8 @@ def initialise(params: RodChainParameters, p0: NDArray[np.float64], u0: NDArray[
     """
     arrays = FibreArrays.allocate(params.Nr)
     constants = kernel_constants(params, omega_bound, fixes)
-    kernels.initialise(p0, u0, _centre(centre), *arrays.state, params.kappa_hat,
-                       params.omega_inf, constants, *arrays.work)
+    kernels.initialise(p0, u0, _centre(centre), arrays.state, params.kappa_hat,
+                       params.omega_inf, constants, arrays.work)
     return arrays, constants
 
 
@@ -350,9 +351,9 @@ def simulate(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike | None = N
     n_frames, Nr = steps.size, params.Nr
     p_out, u_out, r_out = (np.empty((n_frames, Nr, 3)) for _ in range(3))
     rm_out = np.empty((n_frames, 3))
-    failed = kernels.run(*arrays.state, params.kappa_hat, params.omega_inf, constants, 1,
-                         params.n_steps, steps, p_out, u_out, r_out, rm_out, arrays.r_old,
-                         *arrays.work)
+    failed = kernels.run(arrays.state, params.kappa_hat, params.omega_inf, constants, 1,
+                         params.n_steps, steps, (p_out, u_out, r_out, rm_out), arrays.r_old,
+                         arrays.work)
     if failed >= 0:
         raise RodChainUnstable(failed * params.dt, params.dt, int(failed), omega_bound)
     if not _check_finite(p_out, u_out, r_out, rm_out, arrays.X):

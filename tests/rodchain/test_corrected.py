@@ -170,8 +170,8 @@ def test_a_twisted_straight_fibre_untwists_only_in_the_corrected_variant(variant
     params, arrays, constants = twisted_straight_fibre(fixes)
     start = np.abs(twist(arrays.p, arrays.u)).sum()
     for _ in range(params.n_steps):
-        kernels.step(*arrays.state, params.kappa_hat, params.omega_inf, constants,
-                     arrays.r_old, *arrays.work)
+        kernels.step(arrays.state, params.kappa_hat, params.omega_inf, constants,
+                     arrays.r_old, arrays.work)
     end = np.abs(twist(arrays.p, arrays.u)).sum()
     np.testing.assert_allclose(arrays.p, np.tile([1.0, 0, 0], (6, 1)), atol=1e-15)  # straight
     if variant == "corrected":
@@ -281,8 +281,8 @@ def test_rod_velocities_average_to_the_centre_of_mass_velocity():
     p0, u0 = initial_vectors(TILTED, symmetric_u0=True)
     arrays, constants = initialise(params, p0, u0, centre=np.array([1.0, -2.0, 3.0]))
     for _ in range(500):
-        kernels.step(*arrays.state, params.kappa_hat, params.omega_inf, constants,
-                     arrays.r_old, *arrays.work)
+        kernels.step(arrays.state, params.kappa_hat, params.omega_inf, constants,
+                     arrays.r_old, arrays.work)
     np.testing.assert_allclose(arrays.v.mean(axis=0), arrays.vm, rtol=0, atol=1e-10)
     np.testing.assert_allclose(arrays.r.mean(axis=0), arrays.rm, rtol=0, atol=1e-13)
     np.testing.assert_allclose(arrays.vm, params.kappa_hat @ arrays.rm, rtol=0, atol=1e-12)

@@ -102,8 +102,8 @@ def numba_step(state: ref.RodChainState, params: RodChainParameters) -> FibreArr
     arrays = FibreArrays.allocate(params.Nr)
     for name in ref.RodChainState._fields:
         getattr(arrays, name)[...] = getattr(state, name)
-    kernels.step(*arrays.state, params.kappa_hat, params.omega_inf, kernel_constants(params),
-                 arrays.r_old, *arrays.work)
+    kernels.step(arrays.state, params.kappa_hat, params.omega_inf, kernel_constants(params),
+                 arrays.r_old, arrays.work)
     return arrays
 
 
@@ -142,8 +142,8 @@ def test_hundreds_of_steps_numba_equals_numpy_reference():
     state = ref.step(state, params)
     constants = kernel_constants(params)
     for _ in range(299):
-        kernels.step(*arrays.state, params.kappa_hat, params.omega_inf, constants,
-                     arrays.r_old, *arrays.work)
+        kernels.step(arrays.state, params.kappa_hat, params.omega_inf, constants,
+                     arrays.r_old, arrays.work)
         state = ref.step(state, params)
     assert_states_close(arrays, state, 1e-12, 1e-11, params.dt)
     # from straight the joint angles start at 0, where acos is worst conditioned
@@ -152,8 +152,8 @@ def test_hundreds_of_steps_numba_equals_numpy_reference():
     state = ref.initial_state(p0, u0, params)
     assert_states_close(arrays, state, 1e-15, 1e-13, params.dt)
     for _ in range(params.n_steps):
-        kernels.step(*arrays.state, params.kappa_hat, params.omega_inf, constants,
-                     arrays.r_old, *arrays.work)
+        kernels.step(arrays.state, params.kappa_hat, params.omega_inf, constants,
+                     arrays.r_old, arrays.work)
         state = ref.step(state, params)
     bend = np.arccos(np.clip(np.einsum("ij,ij->i", state.p[1:], state.p[:-1]), -1, 1)).max()
     assert bend > 1e-4  # the fibre has bent

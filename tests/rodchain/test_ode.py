@@ -149,8 +149,8 @@ def test_loads_constraint_forces_and_rates_are_the_kernels(Nr):
     np.testing.assert_allclose(X, arrays.X, rtol=1e-13, atol=1e-13 * np.abs(X).max())
     # one kernel step from this state: its increments over dt are f
     w_old, vm_old = arrays.omega.copy(), arrays.vm.copy()
-    kernels.step(*arrays.state, prm.kappa_hat, prm.omega_inf, constants, arrays.r_old,
-                 *arrays.work)
+    kernels.step(arrays.state, prm.kappa_hat, prm.omega_inf, constants, arrays.r_old,
+                 arrays.work)
     dw = f[layout.omega].reshape(Nr, 3)
     np.testing.assert_allclose((arrays.omega - w_old) / prm.dt, dw, rtol=0,
                                atol=1e-9 * np.abs(dw).max())
