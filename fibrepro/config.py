@@ -12,13 +12,16 @@ import copy
 import hashlib
 import json
 import math
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from importlib.resources import files
 from pathlib import Path
 from typing import Any
 
 import jsonschema
 import yaml
+
+from fibrepro.preflight import simulated_counts
+from fibrepro.strict_yaml import StrictYAMLError, load_mapping
 
 SCHEMA_FILE = "config.schema.yaml"
 
@@ -34,22 +37,38 @@ def load_schema() -> dict[str, Any]:
 
 
 def load_config(*paths: str | Path) -> dict[str, Any]:
-    """Read YAML files and merge them left to right (later files override earlier ones)."""
+    """Read YAML files and merge them left to right (later files override earlier ones).
+
+    Each file is read by :func:`fibrepro.strict_yaml.load_mapping` (YAML 1.2 numbers such
+    as ``2e-3``; duplicated keys, alias bombs, deep nesting, empty files and non-mapping
+    top levels refused with the file and line).
+    """
     merged: dict[str, Any] = {}
     for path in paths:
         try:
-            with open(path, encoding="utf-8") as handle:
-                data = yaml.safe_load(handle) or {}
+            data = load_mapping(path)
         except FileNotFoundError as err:
             raise ConfigError(f"config file not found: {path}") from err
-        except yaml.YAMLError as err:
-            raise ConfigError(f"config file {path} is not valid YAML: {err}") from err
+        except IsADirectoryError as err:
+            raise ConfigError(f"config file {path} is a directory, not a YAML file") from err
+        except StrictYAMLError as err:
+            raise ConfigError(f"config file {err}") from err
         except UnicodeDecodeError as err:
             raise ConfigError(f"config file {path} is not UTF-8 text: {err}") from err
-        if not isinstance(data, dict):
-            raise ConfigError(f"config file {path} must hold a mapping, not {type(data).__name__}")
         merged = deep_merge(merged, data)
     return merged
+
+
+def workflow_config(default: str | Path, overrides: Sequence[str | Path],
+                    command_line: Mapping[str, Any], replace: bool = False) -> dict[str, Any]:
+    """The configuration of a Snakemake run, read by :func:`load_config` instead of Snakemake.
+
+    ``default`` (the Snakefile's ``configfile:``, skipped when ``replace``, Snakemake's
+    ``--replace-workflow-config``), then the ``--configfile`` files ``overrides``, then the
+    ``--config`` values ``command_line``, merged as Snakemake merges them.
+    """
+    files = ([] if replace else [default]) + list(overrides)
+    return deep_merge(load_config(*files), dict(command_line))
 
 
 def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
@@ -86,6 +105,8 @@ def _accepted(schema: Mapping[str, Any]) -> str:
     bits += [b for b in (lo, hi) if b]
     if "enum" in schema:
         bits.append("one of " + ", ".join(map(repr, schema["enum"])))
+    if "pattern" in schema:
+        bits.append(f"matching {schema['pattern']!r}")
     if "minLength" in schema:
         bits.append(f"of at least {schema['minLength']} character(s)")
     if "properties" in schema:
@@ -209,6 +230,10 @@ def _whole_multiple(value: float, unit: float) -> bool:
     return round(n) >= 1 and abs(n - round(n)) <= 1e-9 * max(1.0, n)
 
 
+#: shards of one ensemble that the file names ``shard_NNNN.nc`` can hold
+MAX_SHARDS = 10_000
+
+
 def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
     """Cross-field checks of the ``ensembles`` section and the figures that read it."""
     ens = config.get("ensembles")
@@ -225,6 +250,19 @@ def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
     stiffnesses = [float(case["stiffness"]) for case in ens["cases"]]
     if len(set(stiffnesses)) != len(stiffnesses):
         yield f"ensembles.cases: stiffnesses {stiffnesses} are invalid: each must be unique"
+    else:
+        # fibrepro.ensemble.design.case_id names a case by its stiffness to 7 digits
+        labels = [f"{s:.6e}" for s in stiffnesses]
+        if len(set(labels)) != len(labels):
+            yield (f"ensembles.cases: stiffnesses {stiffnesses} are invalid: two of them share "
+                   "a file label (7 significant digits); make them differ in the first 7")
+    size = int(ens["shard_size"])
+    for k, case in enumerate(ens["cases"]):
+        for variant, count in simulated_counts(ens, case).items():
+            if math.ceil(count / size) > MAX_SHARDS:
+                yield (f"ensembles.shard_size: {size!r} is invalid: case {k} of the {variant} "
+                       f"variant would have {math.ceil(count / size)} shards (accepted: at "
+                       f"most {MAX_SHARDS}, the four digits of shard_NNNN.nc)")
     for k, case in enumerate(ens["cases"]):
         dt = float(case["thesis_dt"])
         if not _whole_multiple(interval, dt):

@@ -32,6 +32,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
+import fibrepro.figures  # noqa: F401  (the CLI imports them on demand: not validation time)
 from fibrepro import jeffery, orientation, sampling, shapes
 from fibrepro.artifacts import ArtifactError, read_dataset, write_dataset
 from fibrepro.cli import main as cli_main
@@ -613,16 +614,16 @@ CASES: list[Case] = [
       CliFailed, r"rod_chain\.Re: inf is not a finite number"),
     C("cli-config-not-mapping",
       lambda f: cli("validate-config", CONFIG_YAML, f.yaml("list.yaml", "- 1\n- 2\n")),
-      CliFailed, r"config file .*list\.yaml must hold a mapping, not list"),
+      CliFailed, r"config file .*list\.yaml, line 1: the top level must be a mapping of sections"),
     C("cli-config-broken-yaml",
       lambda f: cli("validate-config", CONFIG_YAML, f.yaml("broken.yaml", "materials: [1, 2\n")),
-      CliFailed, r"config file .*broken\.yaml is not valid YAML"),
+      CliFailed, r"config file .*broken\.yaml, line 2: not valid YAML"),
     C("cli-config-unknown-nested-key",
       lambda f: cli("validate-config", CONFIG_YAML,
                     f.yaml("colour.yaml", "fig_3_2:\n  panel_a:\n    colour: red\n")),
       CliFailed, r"fig_3_2\.panel_a: unknown key\(s\) 'colour' \(accepted keys: Nr, stiffness"),
     C("cli-config-is-a-folder", lambda f: cli("validate-config", f.tmp), CliFailed,
-      r"exit 2: fibrepro validate-config: error: .*Is a directory: .*"),
+      r"exit 2: fibrepro validate-config: error: config file .* is a directory"),
     C("cli-config-not-utf8",
       lambda f: cli("validate-config", CONFIG_YAML, f.path("latin1.yaml")), CliFailed,
       r"latin1\.yaml.*(utf-8|UTF-8|decode)"),
@@ -631,7 +632,7 @@ CASES: list[Case] = [
     C("cli-unknown-command", lambda f: cli("frobnicate"), CliFailed,
       r"exit 2: .*argument command: invalid choice: 'frobnicate'"),
     C("cli-compute-unknown-figure", lambda f: cli("compute", "fig_9_9", "-o", f.path("x.nc")),
-      CliFailed, r"exit 2: .*argument figure: invalid choice: 'fig_9_9' \(choose from"),
+      CliFailed, r"exit 2: fibrepro compute: error: unknown figure 'fig_9_9'; known: fig_3_1"),
     C("cli-compute-ensemble-figure",
       lambda f: cli("compute", "fig_4_11", "-c", CONFIG_YAML, "-o", f.path("x.nc")), CliFailed,
       r"exit 2: .*figure: fig_4_11 is an ensemble figure.*snakemake --cores 2 fig_4_11"),
@@ -652,7 +653,7 @@ CASES: list[Case] = [
       CliFailed, r"exit 2: fibrepro render: error: artifact .*absent\.nc does not exist"),
     C("cli-render-bad-suffix", lambda f: cli("render", "fig_4_7", f.good, f.path("x.jpg")),
       CliFailed, r"out: unsupported image suffix in \[.*x\.jpg'\] \(accepted: \.png, \.svg, "
-      r"\.pdf\)"),
+      r"\.pdf, any case\)"),
     C("cli-render-wrong-artifact", lambda f: cli("render", "fig_4_7", f.good, f.path("x.png")),
       CliFailed, r"exit 2: fibrepro render: error: artifact .*good\.nc is not a fig_4_7 "
       r"artifact: No variable named 'aspect_ratio'"),

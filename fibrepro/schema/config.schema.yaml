@@ -100,9 +100,10 @@ $defs:
 
 properties:
   results:
-    description: output folder
+    description: output folder (no braces, which Snakemake reads as wildcards)
     type: string
     minLength: 1
+    pattern: "^[^{}]*$"
   materials:
     type: object
     additionalProperties: false
