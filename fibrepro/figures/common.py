@@ -8,6 +8,8 @@ from typing import Any, Literal
 
 import numpy as np
 
+from fibrepro.savefig import save_figure
+
 Verdict = Literal["holds", "does not hold", "holds only for the thesis variant",
                   "holds only for the corrected variant", "undecided"]
 
@@ -49,11 +51,9 @@ def linear_grid(spec: Mapping[str, Any]) -> np.ndarray:
 
 
 def save(fig: Any, paths: list[str]) -> None:
-    """Save a matplotlib figure to every path (format from the suffix), reproducibly."""
-    for path in paths:
-        # fixed metadata: no creation date, so reruns give identical files
-        meta = {"Date": None} if str(path).endswith(".svg") else {"Software": None}
-        fig.savefig(path, dpi=150, bbox_inches="tight", metadata=meta)
+    """Save a matplotlib figure to every path (format from the suffix), byte-reproducibly
+    (:func:`fibrepro.savefig.save_figure`)."""
+    save_figure(fig, paths, dpi=150)
 
 
 def subsample(n: int, target: int = 15) -> slice:

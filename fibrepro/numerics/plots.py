@@ -17,6 +17,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 
+from fibrepro.savefig import save_figure
+
 #: labels of the integrators (stability map and work-precision CSV)
 LABELS = {
     "scheme-thesis": "thesis scheme, thesis variant",
@@ -31,7 +33,7 @@ LABELS = {
 def _save(fig: plt.Figure, paths: Sequence[str | Path]) -> None:
     for path in paths:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=110, bbox_inches="tight")
+    save_figure(fig, paths, dpi=110)
     plt.close(fig)
 
 
