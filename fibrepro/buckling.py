@@ -20,7 +20,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from fibrepro.checks import real_array
+
 __all__ = [
+    "MAX_ASPECT_RATIO",
+    "MAX_STIFFNESS_RATIO",
+    "MIN_ASPECT_RATIO",
     "MIN_STIFFNESS_RATIO",
     "PEAK_ASPECT_RATIO",
     "buckling_rhs",
@@ -32,6 +37,12 @@ __all__ = [
 PEAK_ASPECT_RATIO: float = math.exp(2.0) / 2.0
 #: smallest ``E / (eta gamma_dot)`` for which Eq. 3.1 has a solution, ``exp(8) / 2``
 MIN_STIFFNESS_RATIO: float = math.exp(8.0) / 2.0
+#: largest ``rc`` of :func:`critical_stiffness` (``2 rc^4`` overflows near 5e76)
+MAX_ASPECT_RATIO: float = 1e76
+#: smallest ``rc`` of :func:`buckling_rhs` (``rc^4`` underflows near 1e-77)
+MIN_ASPECT_RATIO: float = 1e-75
+#: largest ``E / (eta gamma_dot)`` of :func:`critical_aspect_ratio` (its ``rc`` ~ 3e75)
+MAX_STIFFNESS_RATIO: float = 1e300
 
 
 def _scalar_or_array(x: NDArray[np.float64]) -> float | NDArray[np.float64]:
@@ -46,20 +57,22 @@ def buckling_rhs(rc: ArrayLike) -> float | NDArray[np.float64]:
     Parameters
     ----------
     rc : array_like
-        Aspect ratio; finite and > 0.
+        Aspect ratio; finite and >= ``MIN_ASPECT_RATIO = 1e-75``.
     """
-    rc = np.asarray(rc, dtype=float)
-    if not np.all(np.isfinite(rc)) or np.any(rc <= 0.0):
-        raise ValueError(f"aspect ratio rc must be finite and > 0, got {rc}")
+    rc = real_array(rc, "aspect ratio rc")
+    if not np.all(np.isfinite(rc)) or np.any(rc < MIN_ASPECT_RATIO):
+        raise ValueError(f"aspect ratio rc must be finite and >= {MIN_ASPECT_RATIO:g} (below, "
+                         f"2 rc^4 underflows), got {rc}")
     return _scalar_or_array((np.log(2.0 * rc) - 1.75) / (2.0 * rc**4))
 
 
 def _critical_aspect_ratio(x: float) -> float:
-    if not (math.isfinite(x) and x >= MIN_STIFFNESS_RATIO):
+    if not (math.isfinite(x) and MIN_STIFFNESS_RATIO <= x <= MAX_STIFFNESS_RATIO):
         raise ValueError(
-            "E_over_eta_gamma (E / (eta gamma_dot)) must be finite and >= "
+            "E_over_eta_gamma (E / (eta gamma_dot)) must be finite, >= "
             f"exp(8)/2 = {MIN_STIFFNESS_RATIO:.6g}, where thesis Eq. 3.1 starts to have a "
-            f"solution (its right-hand side peaks at {2.0 / MIN_STIFFNESS_RATIO:.6g}), got {x!r}"
+            f"solution (its right-hand side peaks at {2.0 / MIN_STIFFNESS_RATIO:.6g}), and <= "
+            f"{MAX_STIFFNESS_RATIO:g} (above, rc^4 overflows), got {x!r}"
         )
     target = 1.0 / x
 
@@ -85,13 +98,14 @@ def critical_aspect_ratio(E_over_eta_gamma: ArrayLike) -> float | NDArray[np.flo
     Parameters
     ----------
     E_over_eta_gamma : array_like
-        ``E / (eta gamma_dot)``; finite and >= ``MIN_STIFFNESS_RATIO = exp(8)/2 ~ 1490``.
+        ``E / (eta gamma_dot)``; finite, >= ``MIN_STIFFNESS_RATIO = exp(8)/2 ~ 1490`` and
+        <= ``MAX_STIFFNESS_RATIO = 1e300``.
 
     Returns
     -------
     float or ndarray
     """
-    x = np.asarray(E_over_eta_gamma, dtype=float)
+    x = real_array(E_over_eta_gamma, "E_over_eta_gamma")
     out = np.array([_critical_aspect_ratio(float(v)) for v in x.reshape(-1)])
     return _scalar_or_array(out.reshape(x.shape))
 
@@ -105,12 +119,15 @@ def critical_stiffness(rc: ArrayLike) -> float | NDArray[np.float64]:
     Parameters
     ----------
     rc : array_like
-        Critical aspect ratio; finite and >= ``PEAK_ASPECT_RATIO = exp(2)/2 ~ 3.69``.
+        Critical aspect ratio; finite, >= ``PEAK_ASPECT_RATIO = exp(2)/2 ~ 3.69`` and
+        <= ``MAX_ASPECT_RATIO = 1e76``.
     """
-    rc = np.asarray(rc, dtype=float)
-    if not np.all(np.isfinite(rc)) or np.any(rc < PEAK_ASPECT_RATIO):
+    rc = real_array(rc, "critical aspect ratio rc")
+    if not np.all(np.isfinite(rc)) or np.any(rc < PEAK_ASPECT_RATIO) or np.any(
+            rc > MAX_ASPECT_RATIO):
         raise ValueError(
             f"critical aspect ratio rc must be finite and >= exp(2)/2 = {PEAK_ASPECT_RATIO:.6g} "
-            f"(the branch of thesis Eq. 3.1 where rc increases with stiffness), got {rc}"
+            f"(the branch of thesis Eq. 3.1 where rc increases with stiffness) and <= "
+            f"{MAX_ASPECT_RATIO:g} (above, 2 rc^4 overflows), got {rc}"
         )
     return _scalar_or_array(2.0 * rc**4 / (np.log(2.0 * rc) - 1.75))

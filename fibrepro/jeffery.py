@@ -38,6 +38,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from fibrepro.checks import finite_result
 from fibrepro.checks import real_array as _real_array
 from fibrepro.flow import rate_of_strain, vorticity_tensor
 
@@ -78,6 +79,23 @@ def _shape_factor_value(lam: float) -> float:
     return lam_f
 
 
+#: largest |tr kappa| relative to max |kappa_ij| accepted as traceless (incompressible flow)
+TRACE_TOL = 1e-10
+
+
+def _gradient(kappa: ArrayLike) -> NDArray[np.float64]:
+    """``kappa`` as a finite, traceless (3, 3) array: Jeffery's equation (Eq. 2.8) is that
+    of an ellipsoid in an incompressible linear flow, ``tr kappa = div v = 0``."""
+    k = _real_array(kappa, "velocity gradient kappa")
+    if k.shape != (3, 3) or not np.all(np.isfinite(k)):
+        return k  # fibrepro.flow names the shape or the non-finite entries
+    trace, size = float(np.trace(k)), float(np.abs(k).max())  # max: no underflow of squares
+    if abs(trace) > TRACE_TOL * size:
+        raise ValueError(f"velocity gradient kappa must be traceless (incompressible flow, "
+                         f"|tr kappa| <= {TRACE_TOL:g} max |kappa_ij|), got tr kappa = {trace!r}")
+    return k
+
+
 def _positive(x: ArrayLike, name: str) -> NDArray[np.float64]:
     x = _real_array(x, name)
     if not np.all(np.isfinite(x)) or np.any(x <= 0.0):
@@ -98,8 +116,11 @@ def shape_factor(ar: ArrayLike) -> float | NDArray[np.float64]:
         Aspect ratio (length / diameter) of the ellipsoid; finite and > 0.
     """
     ar = _positive(ar, "aspect ratio ar")
-    ar2 = ar * ar
-    return _scalar_or_array((ar2 - 1.0) / (ar2 + 1.0))
+    # in 1/ar^2 for huge ar, where ar^2 would overflow (lam is 1 to rounding there)
+    big = ar > 1e150
+    x = np.where(big, 1.0 / np.where(big, ar, 1.0), ar) ** 2
+    lam = np.where(big, (1.0 - x) / (1.0 + x), (x - 1.0) / (x + 1.0))
+    return _scalar_or_array(lam)
 
 
 def effective_aspect_ratio(ar: ArrayLike) -> float | NDArray[np.float64]:
@@ -120,7 +141,9 @@ def effective_aspect_ratio(ar: ArrayLike) -> float | NDArray[np.float64]:
             "aspect ratio ar must be finite and > 1 for the Cox effective aspect ratio "
             f"1.24 ar / sqrt(ln ar) (ln ar must be positive), got {ar}"
         )
-    return _scalar_or_array(1.24 * ar / np.sqrt(np.log(ar)))
+    ae = finite_result(1.24 * ar / np.sqrt(np.log(ar)), "the effective aspect ratio",
+                       "ar <= 1e307")
+    return _scalar_or_array(ae)
 
 
 def _rate(p_hat: NDArray[np.float64], w: NDArray[np.float64], d: NDArray[np.float64],
@@ -152,7 +175,7 @@ def jeffery_rate(p: ArrayLike, kappa: ArrayLike, lam: float) -> NDArray[np.float
     ndarray, shape (..., 3)
     """
     p_hat = _directions(p)
-    kappa = _real_array(kappa, "velocity gradient kappa")
+    kappa = _gradient(kappa)
     return _rate(p_hat, vorticity_tensor(kappa), rate_of_strain(kappa),
                  _shape_factor_value(lam))
 
@@ -187,7 +210,7 @@ def exact_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike,
     if p_hat.ndim > 2:
         raise ValueError(f"p0 must have shape (3,) or (n, 3), got {p_hat.shape}")
     t_arr = _real_array(t, "times t")
-    kappa = _real_array(kappa, "velocity gradient kappa")
+    kappa = _gradient(kappa)
     if t_arr.ndim > 1:
         raise ValueError(f"times t must be a scalar or 1-D, got shape {t_arr.shape}")
     if not np.all(np.isfinite(t_arr)):
@@ -238,7 +261,7 @@ def integrate_orientation(p0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: fl
     if p_hat.ndim > 2:
         raise ValueError(f"p0 must have shape (3,) or (n, 3), got {p_hat.shape}")
     t_arr = _real_array(t, "times t")
-    kappa = _real_array(kappa, "velocity gradient kappa")
+    kappa = _gradient(kappa)
     for name, tol in (("rtol", rtol), ("atol", atol)):
         if not 0.0 < float(_real_array(tol, name)) < np.inf:
             raise ValueError(f"{name} must be finite and > 0, got {tol!r}")
@@ -293,10 +316,14 @@ def orbit_constant(p: ArrayLike, ar_e: ArrayLike) -> float | NDArray[np.float64]
     """
     p_hat = _directions(p)
     ae = _positive(ar_e, "effective aspect ratio ar_e")
-    num = np.sqrt(p_hat[..., 2] ** 2 + (p_hat[..., 0] / ae) ** 2)
+    num = finite_result(np.hypot(p_hat[..., 2], p_hat[..., 0] / ae),
+                        "the orbit constant's numerator sqrt(p3^2 + p1^2 / ae^2)",
+                        "ar_e above 1e-307 for a fibre off the x2-x3 plane")
     den = np.abs(p_hat[..., 1])
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore"):
         c = np.where(den > 0.0, num / np.where(den > 0.0, den, 1.0), np.inf)
+    finite_result(np.where(den > 0.0, c, 0.0), "the orbit constant of a fibre off the shear "
+                  "plane", "C = sqrt(p3^2 + p1^2 / ae^2) / |p2| below 1.8e308")
     return _scalar_or_array(np.asarray(c))
 
 
@@ -317,7 +344,11 @@ def jeffery_period(ar_e: ArrayLike, shear_rate: ArrayLike = 1.0) -> float | NDAr
     """
     ae = _positive(ar_e, "effective aspect ratio ar_e")
     gamma_dot = _positive(shear_rate, "shear_rate")
-    return _scalar_or_array(2.0 * np.pi * (ae + 1.0 / ae) / gamma_dot)
+    with np.errstate(over="ignore"):
+        period = 2.0 * np.pi * (ae + 1.0 / ae) / gamma_dot
+    return _scalar_or_array(finite_result(
+        period, f"the Jeffery period for ar_e = {ae}, shear_rate = {gamma_dot}",
+        "2 pi (ar_e + 1/ar_e) / shear_rate below 1.8e308"))
 
 
 def spherical_angles(p: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -30,7 +30,9 @@ directions = arrays(np.float64, (3,), elements=st.floats(-1.0, 1.0)).filter(
     lambda p: np.linalg.norm(p) > 0.1)
 shape_factors = st.floats(-1.0, 1.0)
 aspect_ratios = st.floats(0.2, 50.0)
-gradients = arrays(np.float64, (3, 3), elements=st.floats(-2.0, 2.0))
+# traceless: Jeffery's equation is that of an incompressible flow (jeffery._gradient)
+gradients = arrays(np.float64, (3, 3), elements=st.floats(-2.0, 2.0)).map(
+    lambda k: k - np.trace(k) / 3.0 * np.eye(3))
 
 
 def _unit(p):
@@ -147,6 +149,7 @@ def test_exact_solution_shapes_and_initial_value():
 def test_exact_matches_solve_ivp(lam, flow):
     rng = np.random.default_rng(3)
     kappa = SHEAR if flow == "shear" else rng.normal(scale=0.5, size=(3, 3))
+    kappa = kappa - np.trace(kappa) / 3.0 * np.eye(3)
     p0 = _unit(rng.normal(size=(5, 3)))
     t = np.linspace(0.0, 30.0 if flow == "shear" else 5.0, 61)
     exact = exact_orientation(p0, t, kappa, lam)

@@ -70,6 +70,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from fibrepro.checks import finite_result
 from fibrepro.checks import real_array as _real_array
 
 from .voigt import (
@@ -190,7 +191,9 @@ def global_stiffness(C_local: ArrayLike, Q: ArrayLike) -> NDArray[np.float64]:
     c = _symmetric_stiffness(C_local, "C_local")
     q = _rotations(Q)
     R = mandel_rotation(np.swapaxes(q, -1, -2))
-    return mandel_to_voigt(R @ voigt_to_mandel(c) @ np.swapaxes(R, -1, -2))
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = mandel_to_voigt(R @ voigt_to_mandel(c) @ np.swapaxes(R, -1, -2))
+    return finite_result(out, "the rotated stiffness", "C_local entries below about 1e307")
 
 
 def _mean_and_se(f: NDArray[np.float64], paired: bool

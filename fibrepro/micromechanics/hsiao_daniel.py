@@ -69,11 +69,20 @@ class WavyConstants:
     G_xz: NDArray[np.float64]
 
 
+#: largest waviness of :func:`waviness_integrals` (``(1 + alpha^2)^(3/2)`` overflows near
+#: 5.6e102)
+MAX_WAVINESS = 1e100
+
+
 def waviness_from_amplitude(A_over_L: ArrayLike) -> NDArray[np.float64]:
-    """Fibre waviness ``alpha = 2 pi A / L`` (thesis Eq. 4.2), validating ``A / L``."""
+    """Fibre waviness ``alpha = 2 pi A / L`` (thesis Eq. 4.2), validating ``A / L``
+    (finite, >= 0 and at most ``MAX_WAVINESS / (2 pi)``)."""
     r = _real_array(A_over_L, "waviness amplitude ratio A_over_L")
-    if not np.all(np.isfinite(r)) or np.any(r < 0.0):
-        raise ValueError(f"waviness amplitude ratio A_over_L must be finite and >= 0, got {r}")
+    limit = MAX_WAVINESS / (2.0 * np.pi)
+    if not np.all(np.isfinite(r)) or np.any(r < 0.0) or np.any(r > limit):
+        raise ValueError(f"waviness amplitude ratio A_over_L must be finite and >= 0, got {r} "
+                         f"(accepted: 0 to {limit:.3g}; above, the integrals of Eq. 4.9 "
+                         "overflow)")
     return 2.0 * np.pi * r
 
 
@@ -86,11 +95,12 @@ def waviness_integrals(alpha: ArrayLike) -> WavinessIntegrals:
     Parameters
     ----------
     alpha : array_like
-        Waviness ``2 pi A / L >= 0``.
+        Waviness ``2 pi A / L``, in ``[0, MAX_WAVINESS]``.
     """
     a = _real_array(alpha, "waviness alpha")
-    if not np.all(np.isfinite(a)) or np.any(a < 0.0):
-        raise ValueError(f"waviness alpha must be finite and >= 0, got {a}")
+    if not np.all(np.isfinite(a)) or np.any(a < 0.0) or np.any(a > MAX_WAVINESS):
+        raise ValueError(f"waviness alpha must be finite and >= 0, got {a} (accepted: 0 to "
+                         f"{MAX_WAVINESS:g}; above, (1 + alpha^2)^(3/2) overflows)")
     a2 = a * a
     r = np.sqrt(1.0 + a2)
     r3 = r**3

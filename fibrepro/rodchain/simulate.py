@@ -31,6 +31,7 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
+from fibrepro.checks import real_array, unit_tolerance
 from fibrepro.shapes import end_to_end
 
 from . import kernels, lockstep
@@ -63,18 +64,21 @@ class RodChainUnstable(RuntimeError):
 
 
 def _unit_vector(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """A finite real unit 3-vector to ``UNIT_TOLERANCE`` (float64) or four ulps of a less
+    precise input type (:func:`fibrepro.checks.unit_tolerance`), as float64."""
     try:
-        x = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError) as error:
+        x = real_array(value, name)
+    except ValueError as error:
         raise ValueError(f"{name} must be a 3-vector of finite numbers: {error}") from None
     if x.shape != (3,):
         raise ValueError(f"{name} must have shape (3,), got {x.shape}")
     if not np.all(np.isfinite(x)):
         raise ValueError(f"{name} must be finite, got {x}")
     norm = float(np.linalg.norm(x))
-    if abs(norm - 1.0) > UNIT_TOLERANCE:
+    tol = unit_tolerance(value, UNIT_TOLERANCE)
+    if abs(norm - 1.0) > tol:
         raise ValueError(f"{name} must be a unit vector (| |{name}| - 1 | <= "
-                         f"{UNIT_TOLERANCE:g}), got |{name}| = {norm!r}")
+                         f"{tol:g}), got |{name}| = {norm!r}")
     return x
 
 
@@ -99,7 +103,8 @@ def initial_vectors(p0: ArrayLike, u0: ArrayLike | None = None, *, symmetric_u0:
                     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Checked, normalised initial direction and body vector of a straight fibre.
 
-    ``p0`` must be a finite unit 3-vector to within ``UNIT_TOLERANCE`` (1e-12): anything
+    ``p0`` must be a finite real unit 3-vector to within ``UNIT_TOLERANCE`` (1e-12; four
+    ulps for float32 or float16 input): anything
     further from unit length is rejected rather than silently rescaled. It is then divided
     by its norm, as Appendix A, initial_condition does. ``u0`` defaults to the listing's
     ``[1, 1, 1] x p0``, normalised (computed from ``p0`` before its normalisation, as the
@@ -121,9 +126,10 @@ def initial_vectors(p0: ArrayLike, u0: ArrayLike | None = None, *, symmetric_u0:
         u = u / norm_u
     else:
         u = _unit_vector("u0", u0)
-        if abs(float(u @ p_raw)) > UNIT_TOLERANCE:
+        tol = max(unit_tolerance(p0, UNIT_TOLERANCE), unit_tolerance(u0, UNIT_TOLERANCE))
+        if abs(float(u @ p_raw)) > tol:
             raise ValueError(f"u0 must be perpendicular to p0 (|u0 . p0| <= "
-                             f"{UNIT_TOLERANCE:g}), got u0 . p0 = {float(u @ p_raw)!r}")
+                             f"{tol:g}), got u0 . p0 = {float(u @ p_raw)!r}")
         u = u / np.linalg.norm(u)
     return p_raw / np.linalg.norm(p_raw), u
 
@@ -389,11 +395,14 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
         raise ValueError(f"unstable must be 'raise' or 'mark', got {unstable!r}")
     _check_params(params)
     omega_bound = _check_omega_bound(omega_bound)
+    given = np.asarray(p0)  # its precision sets the unit-length tolerance
     try:
-        p0 = np.asarray(p0, dtype=np.float64)
-    except (TypeError, ValueError) as error:
+        p0 = real_array(given, "p0")
+    except ValueError as error:
         raise ValueError(f"p0 must be an (n_fibres, 3) array of finite numbers: {error}"
                          ) from None
+    if not np.issubdtype(given.dtype, np.floating):
+        given = p0
     if p0.ndim != 2 or p0.shape[1] != 3 or p0.shape[0] < 1:
         raise ValueError(f"p0 must have shape (n_fibres, 3), got {p0.shape}")
     if u0 is not None:
@@ -409,7 +418,8 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
                              f"{centres.shape}")
         centres = np.array([_centre(c) for c in centres])
     chosen = resolve_fixes(params, fixes)
-    pairs = [initial_vectors(p0[f], None if u0 is None else u0[f], symmetric_u0="u0" in chosen)
+    pairs = [initial_vectors(given[f], None if u0 is None else u0[f],
+                             symmetric_u0="u0" in chosen)
              for f in range(p0.shape[0])]
     p_init = np.array([pair[0] for pair in pairs])
     u_init = np.array([pair[1] for pair in pairs])
