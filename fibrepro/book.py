@@ -2,7 +2,7 @@
 
 The book's pages (``book/*.md``) include generated snippets so that nothing on a figure
 page is retyped: the parameter table and provenance come from the artifact's attributes,
-the verdicts from the figure module's ``findings`` applied to the artifact.
+the verdicts from the figure module's ``judge(measure(ds))`` on the artifact.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import xarray as xr
 
 from fibrepro.artifacts import read_dataset
 from fibrepro.figures import FIGURES, figure_module
-from fibrepro.figures.common import Finding
+from fibrepro.figures.common import Finding, Z, findings
 from fibrepro.numerics import stability_findings
 
 #: MathJax 3 files copied next to the site so that math renders offline
@@ -93,22 +93,47 @@ def parameter_table(ds: xr.Dataset) -> str:
 
 def findings_table(name: str, ds: xr.Dataset) -> str:
     """Markdown list of the thesis's claims about a figure with the measured verdicts."""
-    return _findings_list(figure_module(name).findings(ds))
+    return _findings_list(findings(figure_module(name), ds))
+
+
+def figure_label(name: str) -> str:
+    """``Fig. 3.1`` for ``fig_3_1``; a figure the thesis lacks keeps its name."""
+    parts = name.split("_")
+    if len(parts) == 3 and parts[0] == "fig" and all(x.isdigit() for x in parts[1:]):
+        return f"Fig. {parts[1]}.{parts[2]}"
+    return "not in the thesis"
+
+
+#: the columns of the claims table
+CLAIM_COLUMNS = ("claim", "variant", "verdict", "effect [interval]", "criterion",
+                 "converged", "reference")
+
+
+def _cell(text: str) -> str:
+    return text.replace("|", "/").replace("\n", " ")
 
 
 def claims_table(datasets: Mapping[str, xr.Dataset],
-                 other: Iterable[tuple[str, str, list[Finding]]] = ()) -> str:
-    """Markdown table of every claim on every figure page, with its verdict and a link;
-    ``other`` adds ``(title, page, findings)`` of pages that are not figures."""
-    rows = ["| figure | claim | verdict |", "|---|---|---|"]
-    pages = [(str(ds.attrs.get("title", name)), name, figure_module(name).findings(ds))
-             for name, ds in datasets.items()]
-    for title, page, found in [*pages, *other]:
+                 other: Iterable[tuple[str, str, str, list[Finding]]] = ()) -> str:
+    """Markdown tables of every claim on every figure page, one per figure under its
+    thesis number and a link, each finding with its verdict, effect and interval,
+    criterion, convergence and Jeffery reference; ``other`` adds ``(label, title, page,
+    findings)`` of pages that are not figures."""
+    groups = [(figure_label(name), figure_module(name).TITLE, name,
+               findings(figure_module(name), ds)) for name, ds in datasets.items()]
+    lines = []
+    for label, title, page, unordered in [*groups, *other]:
+        claims = list(dict.fromkeys(f.claim for f in unordered))
+        found = sorted(unordered, key=lambda f: claims.index(f.claim))  # variants together
+        lines += [f"### {label}: [{_cell(title)}]({page}.md)", "",
+                  "| " + " | ".join(CLAIM_COLUMNS) + " |",
+                  "|" + "---|" * len(CLAIM_COLUMNS)]
         for f in found:
-            claim = f.claim.replace("|", "/")
-            rows.append(f"| [{title.replace('|', '/')}]({page}.md) | {claim} | "
-                        f"**{f.verdict}** |")
-    return "\n".join(rows) + "\n"
+            cells = (f.claim, f.variant, f"**{f.reading}**", f.effect, f.criterion,
+                     f.converged, f.reference or "-")
+            lines.append("| " + " | ".join(map(_cell, cells)) + " |")
+        lines.append("")
+    return "\n".join(lines)
 
 
 def numerics_findings(bench_dir: Path) -> list[Finding]:
@@ -117,14 +142,22 @@ def numerics_findings(bench_dir: Path) -> list[Finding]:
     path = bench_dir / "stability_thesis_cases.nc"
     if not path.exists():
         return []
-    return stability_findings.findings(read_dataset(path))
+    return findings(stability_findings, read_dataset(path))
 
 
 def _findings_list(found: Iterable[Finding]) -> str:
     lines = []
     for f in found:
-        lines += [f"- **{f.verdict}**: {f.claim}", f"  Measured: {f.measured}",
-                  f"  Criterion: {f.criterion}.", ""]
+        variant = "" if f.variant == "-" else f" ({f.variant} variant)"
+        lines += [f"- **{f.reading}**{variant}: {f.claim}",
+                  f"  Effect: {f.effect} (interval: {Z:g} combined standard errors).",
+                  f"  Criterion: {f.criterion}."]
+        if f.measured:
+            lines.append(f"  Measured: {f.measured}.")
+        if f.reference:
+            lines.append(f"  Reference: {f.reference}.")
+        lines.append(f"  Converged: {f.converged}.")
+        lines.append("")
     return "\n".join(lines)
 
 
@@ -155,7 +188,8 @@ def stage_book(book: Path, results: Path, out: Path, figures: Iterable[str] = FI
     bench_dir = Path(benchmarks) if benchmarks else book.parent / "benchmarks" / "results"
     numerics_found = numerics_findings(bench_dir)
     (generated / "claims.md").write_text(
-        claims_table(datasets, [("Numerics", "numerics", numerics_found)]), encoding="utf-8")
+        claims_table(datasets, [("Sec. 3.1", "time step", "numerics", numerics_found)]),
+        encoding="utf-8")
     (generated / "numerics_findings.md").write_text(_findings_list(numerics_found),
                                                     encoding="utf-8")
     numerics = results / "numerics"

@@ -19,7 +19,7 @@ import pytest
 import xarray as xr
 
 from fibrepro.artifacts import read_dataset
-from fibrepro.figures.common import Finding
+from fibrepro.figures.common import Finding, Quantity
 from fibrepro.numerics import dt_check as dc
 from tests.conftest import ROOT, snakemake
 
@@ -87,25 +87,36 @@ def test_compare_refuses_ensembles_at_other_steps(ci_config):
         dc.compare(ci_config, ensembles, {**check, "5e3": right["5e3"]})
 
 
-def _finding(claim: str, verdict: str) -> Finding:
-    return Finding(claim=claim, measured=f"numbers for {claim}", criterion="c",
-                   verdict=verdict)
+def _finding(claim: str, verdict: str, variant: str = "thesis") -> Finding:
+    return Finding(claim=claim, variant=variant, verdict=verdict, estimate=Quantity(1.0),
+                   criterion="c")
 
 
 def test_compare_findings_flags_exactly_the_changed_verdicts():
-    base = [_finding("A", "holds"), _finding("B", "does not hold"),
-            _finding("C", "holds only for the corrected variant")]
-    check = [_finding("A", "holds"), _finding("B", "holds only for the thesis variant"),
-             _finding("C", "holds only for the corrected variant")]
+    base = [_finding("A", "holds"), _finding("B", "does not hold"), _finding("C", "undecided")]
+    check = [_finding("A", "holds"), _finding("B", "reference-dependent"),
+             _finding("C", "undecided")]
     rows = dc.compare_findings(base, check)
     assert [r["changed"] for r in rows] == [False, True, False]
     assert rows[1]["verdict_ensembles"] == "does not hold"
-    assert rows[1]["verdict_check"] == "holds only for the thesis variant"
+    assert rows[1]["verdict_check"] == "reference-dependent"
     assert all(r["changed"] is False for r in dc.compare_findings(base, base))
     with pytest.raises(ValueError, match="different claims"):
         dc.compare_findings(base, check[:2])
     with pytest.raises(ValueError, match="different claims"):
         dc.compare_findings(base, [_finding("X", "holds"), *check[1:]])
+    with pytest.raises(ValueError, match="different claims"):
+        dc.compare_findings(base, [_finding("A", "holds", "corrected"), *check[1:]])
+
+
+def test_measured_differences_pair_the_thesis_variant_by_name():
+    base = {"thesis/drift": Quantity(0.1, 0.02), "corrected/drift": Quantity(0.3, 0.01),
+            "stiffness_2e3": Quantity(2e3)}
+    check = {"thesis/drift": Quantity(0.2, 0.03), "corrected/drift": Quantity(0.3, 0.01),
+             "stiffness_2e3": Quantity(2e3)}
+    assert dc.measured_differences(base, check) == [
+        {"quantity": "drift", "ensembles": 0.1, "check": 0.2, "se_ensembles": 0.02,
+         "se_check": 0.03}]
 
 
 def _curves(shift: float) -> xr.Dataset:

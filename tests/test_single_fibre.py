@@ -1,6 +1,6 @@
 """The single-fibre figures: shared helpers, and every module on a tiny configuration.
 
-The module checks run each figure's compute -> render -> findings on spans of a few flow
+The module checks run each figure's compute -> render -> measure -> judge on spans of a few flow
 units with every rod-chain variant the package has, so that the step the lead takes to
 add a variant to ``rod_chain.variants`` is covered before it is taken.
 """
@@ -10,17 +10,19 @@ from __future__ import annotations
 import copy
 import json
 import math
+from typing import get_args
 
 import numpy as np
 import pytest
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 from fibrepro.config import validate_config
 from fibrepro.figures import figure_module
 from fibrepro.figures.fig_3_6 import fold_time
 from fibrepro.rodchain.parameters import VARIANTS
 
-VERDICTS = {"holds", "does not hold", "holds only for the thesis variant", "undecided"}
+VERDICTS = set(get_args(fc.Verdict))
 
 
 # ------------------------------------------------------------------ helpers
@@ -56,19 +58,6 @@ def test_steps_per_save():
     assert sf.steps_per_save(0.05, 1e-3) == 50
     with pytest.raises(ValueError, match="whole number"):
         sf.steps_per_save(0.1005, 1e-3)
-
-
-def test_over_variants():
-    assert sf.over_variants({"thesis": True}) == "holds"
-    assert sf.over_variants({"thesis": False}) == "does not hold"
-    assert sf.over_variants({"thesis": True, "corrected": False}) == (
-        "holds only for the thesis variant")
-    assert sf.over_variants({"thesis": False, "corrected": True}) == (
-        "holds only for the corrected variant")
-    assert sf.over_variants({"thesis": True, "corrected": True, "other": False}) == "undecided"
-    assert sf.per_variant({"thesis": "a"}) == "a"
-    assert sf.per_variant({"thesis": "a", "corrected": "b"}) == (
-        "Variant thesis: a Variant corrected: b")
 
 
 def test_fold_time_is_the_first_minimum_below_half_length():
@@ -127,11 +116,11 @@ def test_module_computes_renders_and_measures(tiny_artifacts, tmp_path, name):
     integrators = json.loads(ds.attrs["numerical_settings"])["integrators"]
     assert set(integrators) == set(VARIANTS)
     assert integrators["thesis"]["method"] == "scheme"
-    found = module.findings(ds)
+    found = fc.findings(module, ds)
     assert found and all(f.verdict in VERDICTS for f in found)
-    assert all(f.claim and f.measured and f.criterion for f in found)
-    if len(VARIANTS) > 1:  # every variant is measured
-        assert any("Variant corrected" in f.measured for f in found)
+    assert all(f.claim and f.criterion and f.converged in ("yes", "no", "n/a")
+               for f in found)
+    assert {f.variant for f in found} - {"-"} == set(VARIANTS)  # every variant is judged
 
 
 def test_fig_4_4_is_derived_not_simulated(tiny_artifacts):

@@ -129,26 +129,29 @@ def test_editing_a_figure_module_reruns_that_figure_only(tmp_path):
 
 
 def test_claims_page_lists_every_finding_with_its_verdict(build):
+    """One table per figure; per finding its verdict, effect, convergence and reference."""
+    from fibrepro.book import numerics_findings
     from fibrepro.figures import figure_module
+    from fibrepro.figures.common import findings
 
     html = (build / "results" / "book" / "_build" / "html" / "claims.html").read_text(
         encoding="utf-8")
-    body = html[html.index("<tbody"):html.index("</tbody>")]
-    rows = body.count("<tr")
+    bodies = html.split("<tbody")[1:]
+    rows = sum(b[:b.index("</tbody>")].count("<tr") for b in bodies)
     expected = 0
     for name in FIGURES:
-        findings = figure_module(name).findings(
-            read_dataset(build / "results" / name / f"{name}.nc"))
-        expected += len(findings)
-        assert f'href="{name}.html"' in body, name
-        for f in findings:
-            assert f"<strong>{f.verdict}</strong>" in body
+        found = findings(figure_module(name),
+                         read_dataset(build / "results" / name / f"{name}.nc"))
+        expected += len(found)
+        assert f'href="{name}.html"' in html, name
+        for f in found:
+            assert f"<strong>{f.reading}</strong>" in html
     # the Numerics page's verdicts, from the committed stability map
-    from fibrepro.book import numerics_findings
-
     numerics = numerics_findings(ROOT / "benchmarks" / "results")
     assert numerics, "benchmarks/results/stability_thesis_cases.nc is committed"
-    assert 'href="numerics.html"' in body
+    assert 'href="numerics.html"' in html
     for f in numerics:
-        assert f"<strong>{f.verdict}</strong>" in body
+        assert f"<strong>{f.reading}</strong>" in html
     assert rows == expected + len(numerics)
+    for column in ("effect [interval]", "converged", "reference"):
+        assert f">{column}<" in html

@@ -10,8 +10,12 @@ Each module exposes the same small contract:
     the data behind the figure, with units, long names and provenance;
 ``render(ds, paths)``
     draws the figure from the artifact alone, into each of ``paths`` (PNG, SVG);
-``findings(ds) -> list[Finding]``
-    the thesis's claims about the figure, measured on the artifact.
+``measure(ds) -> Measured``
+    the numbers the thesis's claims about the figure rest on, read from the artifact,
+    each a :class:`~fibrepro.figures.common.Quantity` with its errors;
+``judge(measured) -> list[Finding]``
+    the claims decided from those numbers alone, one finding per claim and variant
+    (:func:`fibrepro.figures.common.findings` applies both).
 ``SNIPPETS`` (optional)
     ``{key: make(ds) -> str}``: markdown the book includes as
     ``_generated/<NAME>_<key>.md``, so that numbers in prose come from the artifact.

@@ -1,31 +1,205 @@
-"""Shared pieces of the figure modules: claims, grids, plot style."""
+"""Shared pieces of the figure modules: findings and their verdicts, grids, plot style.
+
+A figure's ``measure(ds) -> Measured`` takes the numbers its claims rest on from the
+artifact, each a :class:`Quantity` with its errors; ``judge(measured) -> list[Finding]``
+decides each claim from those numbers alone, by :func:`above` / :func:`below` on the
+interval (book page "Claims").
+"""
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 import numpy as np
 
 from fibrepro.savefig import save_figure
 
-Verdict = Literal["holds", "does not hold", "holds only for the thesis variant",
-                  "holds only for the corrected variant", "undecided"]
+#: the verdict of one finding (the claims page explains each)
+Verdict = Literal["holds", "does not hold", "undecided", "reference-dependent"]
+#: whether the numbers of a finding are converged in the step / tolerance (n/a: no
+#: integration behind them)
+Converged = Literal["yes", "no", "n/a"]
+#: interval half-width in combined standard errors: estimate +- Z sqrt(se^2 + num^2)
+Z = 2.0
+
+
+class Quantity(NamedTuple):
+    """A measured number with its Monte Carlo standard error ``se`` and an estimate of
+    its numerical error ``num`` (both 0 where there is none: a deterministic quantity of
+    a converged computation)."""
+
+    value: float
+    se: float = 0.0
+    num: float = 0.0
+
+    @property
+    def interval(self) -> tuple[float, float]:
+        """``value +- Z sqrt(se^2 + num^2)``: the two errors are independent, so their
+        variances add; Z = 2 is a 95 % interval for a normal estimate."""
+        half = Z * float(np.hypot(self.se, self.num))
+        return (self.value - half, self.value + half)
+
+
+#: ``measure(ds)``'s result: the named numbers the findings rest on
+Measured = dict[str, Quantity]
 
 
 @dataclass(frozen=True)
 class Finding:
-    """One claim of the thesis about a figure and what the artifact shows.
+    """One claim of the thesis about a figure, for one rod-chain variant, and its verdict.
 
-    ``claim`` paraphrases the thesis (with its section), ``measured`` states the numbers
-    the verdict rests on, ``criterion`` the threshold used to decide.
+    ``claim`` paraphrases the thesis (with its section); ``variant`` is the rod-chain
+    variant measured (``"-"`` where the claim involves none); ``estimate`` is the effect
+    measured with its interval (:attr:`Quantity.interval`), in the units of ``criterion``,
+    which states the threshold; ``measured`` adds the numbers behind it in words;
+    ``converged`` says whether the estimate is converged in the step (``"no"`` makes the
+    verdict read "... at the thesis's dt, not converged"); ``reference`` names the Jeffery
+    reference a comparison uses, and for a ``reference-dependent`` verdict the verdict
+    under each.
     """
 
     claim: str
-    measured: str
-    criterion: str
+    variant: str
     verdict: Verdict
+    estimate: Quantity
+    criterion: str
+    measured: str = ""
+    converged: Converged = "n/a"
+    reference: str = ""
+
+    @property
+    def reading(self) -> str:
+        """The verdict as the pages print it: a non-converged result says so."""
+        if self.converged == "no" and self.verdict in ("holds", "does not hold"):
+            return f"{self.verdict} at the thesis's dt, not converged"
+        return self.verdict
+
+    @property
+    def effect(self) -> str:
+        """``estimate [low, high]`` (just the estimate when the interval is a point)."""
+        q = self.estimate
+        lo, hi = q.interval
+        if not np.isfinite(q.value):
+            return "n/a"
+        if lo == hi:
+            return f"{q.value:.4g}"
+        return f"{q.value:.4g} [{lo:.4g}, {hi:.4g}]"
+
+
+def smallest(values: Any) -> Quantity:
+    """The smallest of ``values`` (deterministic); NaN if there are none or any is NaN,
+    so that a criterion on it stays undecided."""
+    x = np.asarray(list(values), dtype=float)
+    return Quantity(float(np.min(x)) if x.size else float("nan"))
+
+
+def largest(values: Any) -> Quantity:
+    """The largest of ``values``, as :func:`smallest`."""
+    x = np.asarray(list(values), dtype=float)
+    return Quantity(float(np.max(x)) if x.size else float("nan"))
+
+
+def above(q: Quantity, threshold: float) -> Verdict:
+    """``holds`` when the whole interval of ``q`` lies above ``threshold``, ``does not
+    hold`` when it lies below, ``undecided`` when it straddles it or ``q`` is NaN."""
+    lo, hi = q.interval
+    if lo > threshold:
+        return "holds"
+    if hi < threshold:
+        return "does not hold"
+    return "undecided"
+
+
+def below(q: Quantity, threshold: float) -> Verdict:
+    """The mirror of :func:`above`: ``holds`` when the interval lies below ``threshold``."""
+    return above(Quantity(-q.value, q.se, q.num), -threshold)
+
+
+def all_of(*verdicts: Verdict) -> Verdict:
+    """Several criteria that must all hold: ``holds`` if each does, ``does not hold`` if
+    any does not, else ``undecided``."""
+    if "does not hold" in verdicts:
+        return "does not hold"
+    if all(v == "holds" for v in verdicts):
+        return "holds"
+    return "undecided"
+
+
+def by_reference(verdicts: Mapping[str, Verdict]) -> tuple[Verdict, str]:
+    """One verdict from the same criterion against each Jeffery reference: the common
+    verdict if they agree, ``undecided`` if any is, else ``reference-dependent`` (holds
+    against one, does not against the other); and the ``reference`` text."""
+    text = "; ".join(f"{REFERENCES[k]}: {v}" for k, v in verdicts.items())
+    values = set(verdicts.values())
+    if len(values) == 1:
+        return values.pop(), text
+    return ("undecided" if "undecided" in values else "reference-dependent"), text
+
+
+def close_to_jeffery(q: Mapping[str, Quantity], prefix: str, tol: float
+                     ) -> tuple[Verdict, str]:
+    """:func:`by_reference` of ``q[prefix + reference] < tol``: a distance or gap to each
+    Jeffery reference below ``tol``."""
+    return by_reference({r: below(q[f"{prefix}{r}"], tol) for r in REFERENCES})
+
+
+#: the two Jeffery references (Eq. 2.10 with each shape factor)
+REFERENCES = {"eq_2_8": "Eq. 2.8's cylinder", "chain": "chain's lambda = 1 - 1/Nr^2"}
+
+
+#: the stiffest fibre of the step checks: the thesis variant at dt = 1e-3 converges at
+#: first order there (``benchmarks/results/work_precision_figures.md``, Fig. 4.3 at 2e5)
+CONVERGED_STIFFNESS = 2.0e5
+
+
+def bends(stiffness: float, aspect_ratio: float) -> float:
+    """1.0 where a fibre may fold, so that the thesis variant's result is not converged
+    in dt: above Eq. 3.1's critical aspect ratio (its smallest, e^2/2, below the stiffness
+    where Eq. 3.1 has a solution) and softer than
+    :data:`CONVERGED_STIFFNESS`; else 0.0 (a number, so that ``measure`` can carry it)."""
+    from fibrepro.buckling import MIN_STIFFNESS_RATIO, PEAK_ASPECT_RATIO, critical_aspect_ratio
+
+    # below Eq. 3.1's smallest stiffness every fibre longer than its peak buckles
+    rc = (float(critical_aspect_ratio(stiffness)) if stiffness >= MIN_STIFFNESS_RATIO
+          else PEAK_ASPECT_RATIO)
+    return float(aspect_ratio > rc and stiffness < CONVERGED_STIFFNESS)
+
+
+def converged(variant: str, bent: float | bool) -> Converged:
+    """Whether a rod-chain result is converged in the step (``bent``: :func:`bends`).
+
+    The corrected variant runs Radau at a tolerance whose error is far below every
+    criterion (``benchmarks/results/work_precision_figures.md``): ``yes``. The thesis
+    variant at dt = 1e-3 converges while its fibre stays straight, but not once it folds
+    (at 1e4 and 5e3 halving dt moves R/L by order 1, and the dt check moves the ensemble
+    curves by many standard errors, ``dt_check.md``): ``no`` where the fibre bends.
+    """
+    if variant == "corrected" or not bent:
+        return "yes"
+    return "no"
+
+
+def variant_names(ds: Any) -> list[str]:
+    """The rod-chain variants of an artifact, as strings."""
+    return [str(v) for v in ds["variant"].values]
+
+
+def by_variant(measured: Measured) -> dict[str, dict[str, Quantity]]:
+    """``{variant: {name: Quantity}}`` from the ``"variant/name"`` keys of ``measured``
+    (keys without a variant are left out)."""
+    out: dict[str, dict[str, Quantity]] = {}
+    for key, q in measured.items():
+        if "/" in key:
+            variant, name = key.split("/", 1)
+            out.setdefault(variant, {})[name] = q
+    return out
+
+
+def findings(module: Any, ds: Any) -> list[Finding]:
+    """A figure module's findings on its artifact: ``judge(measure(ds))``."""
+    return module.judge(module.measure(ds))
 
 
 def materials(config: Mapping[str, Any]) -> dict[str, float]:

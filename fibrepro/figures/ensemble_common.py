@@ -21,6 +21,7 @@ above :data:`PEAK_PROMINENCE` standard errors (and :data:`PEAK_FLOOR`).
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping
 from typing import Any
 
@@ -29,6 +30,7 @@ import xarray as xr
 from numpy.typing import NDArray
 from scipy.signal import find_peaks
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import orientation_moments
@@ -78,6 +80,38 @@ def orbit_angle(p: NDArray[np.float64], Nr: int) -> NDArray[np.float64]:
 
 #: a drift counts when the mean orbit-angle change exceeds this (radians) and 3 SE
 DRIFT_MIN = 0.1
+
+
+def bends(ds: xr.Dataset, stiffness: float) -> float:
+    """:func:`fibrepro.figures.common.bends` for an ensemble's fibres (aspect ratio
+    ``N Nr`` from the artifact's configuration) at ``stiffness``."""
+    config = json.loads(ds.attrs["config"])
+    return fc.bends(stiffness, int(config["rod_chain"]["N"]) * int(config["ensembles"]["Nr"]))
+
+
+def late_mean(t: NDArray[np.float64], x: NDArray[np.float64], se: NDArray[np.float64]
+              ) -> fc.Quantity:
+    """The mean of ``x`` over the last :data:`DRIFT_WINDOW` flow units, with the mean of
+    its standard errors there as its own: the standard deviation of a mean of correlated
+    frames is at most the mean of their standard deviations (triangle inequality)."""
+    start = t[-1] - DRIFT_WINDOW
+    return fc.Quantity(window_mean(t, x, start), window_mean(t, se, start))
+
+
+def drift_verdict(drift: fc.Quantity, toward: str) -> fc.Verdict:
+    """Does the mean orbit drift (:func:`orbit_drift`, with its SE) go ``toward``
+    ``"C = infinity"`` (its interval above :data:`DRIFT_MIN`) or ``"C = 0"`` (below
+    -DRIFT_MIN)?"""
+    if toward == "C = infinity":
+        return fc.above(drift, DRIFT_MIN)
+    return fc.below(drift, -DRIFT_MIN)
+
+
+#: the criterion of :func:`drift_verdict`, in words
+DRIFT_CRITERION = ("per fibre the median of arctan C (Eq. 2.9, the chain's ae) over the last "
+                   f"{DRIFT_WINDOW:g} flow units minus its initial value; its mean over the "
+                   f"fibres beyond +-{DRIFT_MIN:g} rad: positive is C = infinity, negative "
+                   "C = 0")
 
 
 def drift_direction(mean: float, se: float) -> str:

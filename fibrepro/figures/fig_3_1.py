@@ -22,9 +22,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
 
@@ -166,62 +167,55 @@ def path_distance(path: np.ndarray, reference: np.ndarray) -> float:
     return worst
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """Closed and stable orbits; the same orbits as Jeffery's (two shape factors)."""
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: the largest return distance after half a chain period, the largest
+    relative change of C, and the largest distance from each Jeffery orbit."""
     time = ds["time"].values
     later = time >= 0.5 * ds.attrs["period_chain"]
-    closure, c_var, d_chain, d_cyl = {}, {}, {}, {}
-    for v in ds["variant"].values:
+    out: Measured = {"span": Quantity(float(time[-1])),
+                     "bent": Quantity(fc.bends(ds.attrs["stiffness"],
+                                               ds.attrs["aspect_ratio"]))}
+    for v in fc.variant_names(ds):
         p = ds["p_end_to_end"].sel(variant=v).values  # (orbit, time, 3)
         back = (np.linalg.norm(p[:, later] - ds["p0"].values[:, None], axis=-1).min(axis=1)
                 if later.any() else np.full(p.shape[0], np.inf))  # too short to come back
         C = orbit_constant(p, ds.attrs["ae_chain"])
-        C0 = C[:, :1]
-        closure[str(v)] = float(back.max())
-        c_var[str(v)] = float(np.max(np.abs(C / C0 - 1.0)))
-        d_chain[str(v)] = max(path_distance(p[k], ds["p_jeffery_chain"].values[k])
-                              for k in range(p.shape[0]))
-        d_cyl[str(v)] = max(path_distance(p[k], ds["p_jeffery_eq_2_8"].values[k])
-                            for k in range(p.shape[0]))
-    alphas = ", ".join(f"{a:g}" for a in ds["alpha_deg"].values)
-    span = f"{time[-1]:g}"
-    return [
-        Finding(
+        out[f"{v}/closure"] = Quantity(float(back.max()))
+        out[f"{v}/C_variation"] = Quantity(float(np.max(np.abs(C / C[:, :1] - 1.0))))
+        for ref in fc.REFERENCES:
+            out[f"{v}/distance_{ref}"] = fc.largest(
+                path_distance(p[k], ds[f"p_jeffery_{ref}"].values[k])
+                for k in range(p.shape[0]))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """Closed and stable orbits; the same orbits as Jeffery's (either shape factor)."""
+    out = []
+    bent = bool(m["bent"].value)
+    for v, q in fc.by_variant(m).items():
+        out.append(Finding(
             claim=("The rigid rod chain moves on stable (closed) orbits, as Jeffery's "
                    "equation predicts for a rigid fibre (Sec. 3.2, Fig. 3.1)."),
-            measured=sf.per_variant({
-                v: (f"over {span} flow units from alpha_0 = {alphas} degrees the end comes "
-                    f"back to within {closure[v]:.2g} of its start after at least half the "
-                    f"chain's period; the orbit constant C (Eq. 2.9, chain's ae = "
-                    f"{ds.attrs['ae_chain']:.2f}) varies by at most {c_var[v]:.2%}.")
-                for v in closure}),
+            variant=v,
+            verdict=fc.all_of(fc.below(q["closure"], CLOSED_TOL), fc.below(q["C_variation"],
+                                                                   CLOSED_TOL)),
+            estimate=q["closure"],
             criterion=(f"return distance below {CLOSED_TOL} and relative variation of C "
                        f"below {CLOSED_TOL:.0%} for every initial angle (5 times the 1e-2 "
                        "inertia error at Re = 0.1)"),
-            verdict=sf.over_variants({v: closure[v] < CLOSED_TOL and c_var[v] < CLOSED_TOL
-                                      for v in closure}),
-        ),
-        Finding(
-            claim=("The orbits are Jeffery's orbits of the thesis's rigid fibre, Eq. 2.8's "
-                   f"cylinder of aspect ratio {ds.attrs['aspect_ratio']} (Sec. 3.2)."),
-            measured=sf.per_variant({
-                v: (f"the chain's path lies up to {d_cyl[v]:.3f} from the Eq. 2.8 orbit "
-                    f"(ae = {ds.attrs['ae_eq_2_8']:.2f}) through the same start.")
-                for v in d_cyl}),
+            measured=(f"over {m['span'].value:g} flow units the end comes back to within "
+                      f"{q['closure'].value:.2g} of its start; C (Eq. 2.9) varies by at most "
+                      f"{q['C_variation'].value:.2%}"),
+            converged=fc.converged(v, bent)))
+        verdict, reference = fc.close_to_jeffery(q, "distance_", ORBIT_TOL)
+        out.append(Finding(
+            claim="The orbits are Jeffery's orbits of a rigid fibre of the chain's aspect "
+                  "ratio (Sec. 3.2).",
+            variant=v, verdict=verdict, estimate=q["distance_eq_2_8"],
             criterion=(f"largest distance on the unit sphere from the path to the Jeffery "
-                       f"orbit below {ORBIT_TOL}"),
-            verdict=sf.over_variants({v: d_cyl[v] < ORBIT_TOL for v in d_cyl}),
-        ),
-        Finding(
-            claim=("(Replication check, not a thesis claim.) The orbits are Jeffery's orbits "
-                   "with the straight chain's own shape factor 1 - 1/Nr^2."),
-            measured=sf.per_variant({
-                v: (f"the chain's path lies up to {d_chain[v]:.3f} from the Jeffery orbit "
-                    f"with lambda = {ds.attrs['lambda_chain']:.4f} (ae = "
-                    f"{ds.attrs['ae_chain']:.2f}).")
-                for v in d_chain}),
-            criterion=(f"largest distance on the unit sphere from the path to the Jeffery "
-                       f"orbit below {ORBIT_TOL}"),
-            verdict=sf.over_variants({v: d_chain[v] < ORBIT_TOL for v in d_chain}),
-        ),
-    ]
+                       f"orbit through the same start below {ORBIT_TOL}"),
+            measured=(f"distance {q['distance_eq_2_8'].value:.3f} from Eq. 2.8's orbit, "
+                      f"{q['distance_chain'].value:.3f} from the chain's own"),
+            converged=fc.converged(v, bent), reference=reference))
+    return out

@@ -20,9 +20,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_2"
@@ -41,6 +42,8 @@ PERIODIC_TOL = 0.05
 SHORTER = 0.05
 #: the thesis prints rc to two decimals (Sec. 3.2): 21.13 for 2e5 and 4.75 for 2e3
 THESIS_RC = {"a": 21.13, "b": 4.75}
+#: agreement with a value printed to two decimals: within half the last digit
+RC_DIGITS = 0.005
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
@@ -142,94 +145,74 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
-def _relative(period: float, reference: float) -> str:
-    x = 1.0 - period / reference
-    return f"{x:.0%} shorter" if x >= 0 else f"{-x:.0%} longer"
-
-
-def _measures(ds: xr.Dataset, panel: str) -> dict[str, dict[str, Any]]:
-    t = ds[f"time_{panel}"].values
-    out = {}
-    for v in ds["variant"].values:
-        p = ds[f"p_{panel}"].sel(variant=v).values
-        T, estimates = sf.orientation_period(t, p)
-        out[str(v)] = {
-            "period": T,
-            "spread": (float(np.max(np.abs(estimates / T - 1.0))) if estimates.size
-                       else np.nan),
-            "n": int(estimates.size),
-            "d_eq": float(np.max(np.linalg.norm(p - ds[f"jeffery_eq_2_8_{panel}"].values,
-                                                axis=-1))),
-            "d_chain": float(np.max(np.linalg.norm(p - ds[f"jeffery_chain_{panel}"].values,
-                                                   axis=-1))),
-        }
+def measure(ds: xr.Dataset) -> Measured:
+    """Per panel and variant: the largest distance from each Jeffery solution, the
+    period, its estimates' count and spread, and the shortening against each reference;
+    per panel Eq. 3.1's rc and whether the fibre bends (:func:`fc.bends`)."""
+    out: Measured = {}
+    for panel in PANELS:
+        rc = float(ds["critical_aspect_ratio"].sel(panel=panel))
+        out[f"{panel}_rc"] = Quantity(rc)
+        out[f"{panel}_bent"] = Quantity(fc.bends(float(ds["stiffness"].sel(panel=panel)),
+                                                 float(ds["aspect_ratio"].sel(panel=panel))))
+        t = ds[f"time_{panel}"].values
+        for v in fc.variant_names(ds):
+            p = ds[f"p_{panel}"].sel(variant=v).values
+            T, estimates = sf.orientation_period(t, p)
+            out[f"{v}/{panel}_period"] = Quantity(T)
+            out[f"{v}/{panel}_estimates"] = Quantity(float(estimates.size))
+            out[f"{v}/{panel}_spread"] = Quantity(
+                float(np.max(np.abs(estimates / T - 1.0))) if estimates.size else np.nan)
+            for ref in fc.REFERENCES:
+                out[f"{v}/{panel}_distance_{ref}"] = Quantity(float(np.max(np.linalg.norm(
+                    p - ds[f"jeffery_{ref}_{panel}"].values, axis=-1))))
+                out[f"{v}/{panel}_shortening_{ref}"] = Quantity(
+                    1.0 - T / float(ds[f"period_{ref}"].sel(panel=panel)))
     return out
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
+def judge(m: Measured) -> list[Finding]:
     """Same orientation as Jeffery in (a); periodic and shorter period in (b); rc."""
-    a, b = _measures(ds, "a"), _measures(ds, "b")
-    ref = {k: {p: float(ds[k].sel(panel=p)) for p in PANELS}
-           for k in ("period_chain", "period_eq_2_8", "critical_aspect_ratio", "stiffness")}
-    span_a = float(ds["time_a"].values[-1])
-    rc_ok = {p: round(ref["critical_aspect_ratio"][p], 2) == THESIS_RC[p] for p in PANELS}
-    out = [
-        Finding(
-            claim=("(a) For the rigid fibre (Nr = 10, 2e5) the rod chain and Jeffery's "
-                   "equation predict the same orientation (Sec. 3.2); the thesis's Jeffery "
-                   "fibre is Eq. 2.8's cylinder of aspect ratio 10."),
-            measured=sf.per_variant({
-                v: (f"over {span_a:g} flow units |p - p_Jeffery| reaches {m['d_eq']:.2f}; "
-                    f"the chain's period is {m['period']:.2f} against "
-                    f"{ref['period_eq_2_8']['a']:.2f} for Eq. 2.10 at Eq. 2.8's ae.")
-                for v, m in a.items()}),
-            criterion=f"largest |p - p_Jeffery| below {SAME_TOL} over the plotted span",
-            verdict=sf.over_variants({v: m["d_eq"] < SAME_TOL for v, m in a.items()}),
-        ),
-        Finding(
-            claim=("(a, replication check, not a thesis claim) The rigid chain follows "
-                   "Jeffery's equation with its own shape factor 1 - 1/Nr^2."),
-            measured=sf.per_variant({
-                v: (f"|p - p_Jeffery| reaches {m['d_chain']:.3f}; the measured period "
-                    f"{m['period']:.2f} against {ref['period_chain']['a']:.2f} from "
-                    "lambda = 1 - 1/Nr^2.")
-                for v, m in a.items()}),
-            criterion=(f"largest |p - p_Jeffery| below {SAME_TOL} (particle inertia at "
-                       "Re = 0.1 delays the chain by about 0.06 flow units, up to 0.065 in p "
-                       "during a flip)"),
-            verdict=sf.over_variants({v: m["d_chain"] < SAME_TOL for v, m in a.items()}),
-        ),
-        Finding(
-            claim=("(b) The flexible fibre (Nr = 30, 2e3) still moves periodically, with a "
-                   "period considerably shorter than Jeffery's (Sec. 3.2)."),
-            measured=sf.per_variant({
-                v: (f"period {m['period']:.1f} ({m['n']} full-period estimate(s) from the "
-                    f"crossings of p1 and p3, within {m['spread']:.1%} of each other), "
-                    f"against {ref['period_eq_2_8']['b']:.1f} for Eq. 2.10 at Eq. 2.8's ae "
-                    f"({_relative(m['period'], ref['period_eq_2_8']['b'])}) and "
-                    f"{ref['period_chain']['b']:.1f} for the rigid chain's own shape factor "
-                    f"({_relative(m['period'], ref['period_chain']['b'])}).")
-                for v, m in b.items()}),
+    out = []
+    for v, q in fc.by_variant(m).items():
+        verdict, reference = fc.close_to_jeffery(q, "a_distance_", SAME_TOL)
+        out.append(Finding(
+            claim="(a) For the rigid fibre (Nr = 10, 2e5) the rod chain and Jeffery's "
+                  "equation predict the same orientation (Sec. 3.2).",
+            variant=v, verdict=verdict, estimate=q["a_distance_eq_2_8"],
+            criterion=(f"largest |p - p_Jeffery| over the plotted span below {SAME_TOL} "
+                       "(particle inertia at Re = 0.1 delays the chain by about 0.06 flow "
+                       "units, up to 0.065 in p during a flip)"),
+            measured=(f"|p - p_Jeffery| reaches {q['a_distance_eq_2_8'].value:.3f} (Eq. "
+                      f"2.8), {q['a_distance_chain'].value:.3f} (chain's lambda); period "
+                      f"{q['a_period'].value:.2f}"),
+            converged=fc.converged(v, bool(m["a_bent"].value)), reference=reference))
+        periodic = fc.all_of(fc.above(q["b_estimates"], 1.5),
+                             fc.below(q["b_spread"], PERIODIC_TOL))
+        verdict, reference = fc.by_reference({
+            r: fc.all_of(periodic, fc.above(q[f"b_shortening_{r}"], SHORTER))
+            for r in fc.REFERENCES})
+        out.append(Finding(
+            claim="(b) The flexible fibre (Nr = 30, 2e3) still moves periodically, with a "
+                  "period considerably shorter than Jeffery's (Sec. 3.2).",
+            variant=v, verdict=verdict, estimate=q["b_shortening_eq_2_8"],
             criterion=(f"periodic: at least two full-period estimates, all within "
-                       f"{PERIODIC_TOL:.0%} of their mean; considerably shorter: at least "
-                       f"{SHORTER:.0%} below the period of Eq. 2.10 at Eq. 2.8's ae, the "
-                       "thesis's comparison"),
-            verdict=sf.over_variants({
-                v: bool(m["n"] >= 2 and m["spread"] < PERIODIC_TOL
-                        and m["period"] < (1 - SHORTER) * ref["period_eq_2_8"]["b"])
-                for v, m in b.items()}),
-        ),
-        Finding(
-            claim=("The critical buckle aspect ratio of Eq. 3.1 is rc = 21.13 for "
-                   "E/(eta gamma_dot) = 2e5 and 4.75 for 2e3 (Sec. 3.2, caption of "
-                   "Fig. 3.2)."),
-            measured=(f"Eq. 3.1 solved here gives rc = "
-                      f"{ref['critical_aspect_ratio']['a']:.3f} for "
-                      f"{ref['stiffness']['a']:.0e} and "
-                      f"{ref['critical_aspect_ratio']['b']:.3f} for "
-                      f"{ref['stiffness']['b']:.0e}."),
-            criterion="agreement to the two decimals the thesis prints",
-            verdict="holds" if all(rc_ok.values()) else "does not hold",
-        ),
-    ]
+                       f"{PERIODIC_TOL:.0%} of their mean; considerably shorter: the relative "
+                       f"shortening 1 - T / T_Jeffery above {SHORTER:.0%}"),
+            measured=(f"period {q['b_period'].value:.1f} from "
+                      f"{q['b_estimates'].value:.0f} full-period estimate(s) within "
+                      f"{q['b_spread'].value:.1%} of each other; shortening "
+                      f"{q['b_shortening_eq_2_8'].value:.0%} against Eq. 2.8's cylinder, "
+                      f"{q['b_shortening_chain'].value:.0%} against the chain's lambda"),
+            converged=fc.converged(v, bool(m["b_bent"].value)), reference=reference))
+    out.append(Finding(
+        claim=("The critical buckle aspect ratio of Eq. 3.1 is rc = 21.13 for "
+               "E/(eta gamma_dot) = 2e5 and 4.75 for 2e3 (Sec. 3.2, caption of Fig. 3.2)."),
+        variant="-",
+        verdict=fc.all_of(*(fc.below(Quantity(abs(m[f"{p}_rc"].value - THESIS_RC[p])),
+                                     RC_DIGITS) for p in PANELS)),
+        estimate=m["b_rc"],
+        criterion=f"both within {RC_DIGITS} of the thesis's value (its two printed decimals)",
+        measured=f"Eq. 3.1 solved here gives rc = {m['a_rc'].value:.3f} for 2e5 and "
+                 f"{m['b_rc'].value:.3f} for 2e3"))
     return out

@@ -22,10 +22,11 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.fibre_geometry as geo
 import fibrepro.figures.single_fibre as sf
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 from fibrepro.shapes import waviness
 
@@ -141,42 +142,52 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """Bent and twisted significantly, measured by waviness and out-of-plane distance."""
-    bent, twisted, texts_b, texts_t = {}, {}, {}, {}
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: the largest waviness and out-of-plane distance, with their times."""
     L0 = ds.attrs["contour_length"]
-    for v in ds["variant"].values:
+    t = ds["time"].values
+    out: Measured = {"rc": Quantity(float(ds["critical_aspect_ratio"])),
+                     "contour_length": Quantity(L0),
+                     "bent": Quantity(fc.bends(ds.attrs["stiffness"],
+                                               ds.attrs["N"] * ds.attrs["Nr"]))}
+    for v in fc.variant_names(ds):
         sel = {"variant": v}
         w = ds["A_over_L"].sel(sel).values
-        k = int(np.argmax(w))
-        ang = float(ds["max_bending_angle"].sel(sel).max())
-        lmin = float(ds["end_to_end_length"].sel(sel).min())
         oop = ds["out_of_plane"].sel(sel).values
-        j = int(np.argmax(oop))
-        t = ds["time"].values
-        bent[str(v)] = bool(w[k] >= BENT)
-        twisted[str(v)] = bool(oop[j] >= TWISTED)
-        texts_b[str(v)] = (f"largest waviness A/L = {w[k]:.3f} at t = {t[k]:g}; largest angle "
-                           f"between neighbouring rods {ang:.0f} degrees; the end-to-end "
-                           f"length falls to {lmin / L0:.0%} of the fibre length.")
-        texts_t[str(v)] = (f"the centreline leaves its best-fit plane by up to {oop[j]:.2f} "
-                           f"fibre radii (at t = {t[j]:g}), {oop[j] / L0:.1%} of the fibre "
-                           "length.")
-    return [
-        Finding(
-            claim=("A fibre well above its critical aspect ratio (ar = 30, rc = "
-                   f"{float(ds['critical_aspect_ratio']):.2f}) is bent significantly in the "
-                   "flow (Sec. 3.2, Fig. 3.3)."),
-            measured=sf.per_variant(texts_b),
-            criterion=f"largest sine-fit waviness A/L of at least {BENT}",
-            verdict=sf.over_variants(bent),
-        ),
-        Finding(
+        k, j = int(np.argmax(w)), int(np.argmax(oop))
+        out.update({
+            f"{v}/max_A_over_L": Quantity(float(w[k])), f"{v}/t_max_A_over_L": Quantity(t[k]),
+            f"{v}/max_bending_angle": Quantity(float(ds["max_bending_angle"].sel(sel).max())),
+            f"{v}/min_length": Quantity(float(ds["end_to_end_length"].sel(sel).min()) / L0),
+            f"{v}/max_out_of_plane": Quantity(float(oop[j])),
+            f"{v}/t_max_out_of_plane": Quantity(t[j])})
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """Bent and twisted significantly, measured by waviness and out-of-plane distance."""
+    out = []
+    rc = m["rc"].value
+    for v, q in fc.by_variant(m).items():
+        ok = fc.converged(v, m["bent"].value)
+        out.append(Finding(
+            claim=(f"A fibre well above its critical aspect ratio (ar = 30, rc = {rc:.2f}) "
+                   "is bent significantly in the flow (Sec. 3.2, Fig. 3.3)."),
+            variant=v, verdict=fc.above(q["max_A_over_L"], BENT), estimate=q["max_A_over_L"],
+            criterion=f"largest sine-fit waviness A/L above {BENT}",
+            measured=(f"largest A/L at t = {q['t_max_A_over_L'].value:g}; largest angle "
+                      f"between neighbouring rods {q['max_bending_angle'].value:.0f} degrees; "
+                      f"end-to-end length down to {q['min_length'].value:.0%} of the fibre's"),
+            converged=ok))
+        out.append(Finding(
             claim="The fibre is also twisted significantly (Sec. 3.2, Fig. 3.3).",
-            measured=sf.per_variant(texts_t),
-            criterion=(f"some part of the centreline at least {TWISTED:g} radii (one fibre "
-                       "diameter) out of the fibre's best-fit plane: a twist of the shape "
-                       "into three dimensions"),
-            verdict=sf.over_variants(twisted),
-        ),
-    ]
+            variant=v, verdict=fc.above(q["max_out_of_plane"], TWISTED),
+            estimate=q["max_out_of_plane"],
+            criterion=(f"some part of the centreline more than {TWISTED:g} radii (one fibre "
+                       "diameter) out of the fibre's best-fit plane"),
+            measured=(f"at t = {q['t_max_out_of_plane'].value:g}, "
+                      f"{q['max_out_of_plane'].value / m['contour_length'].value:.1%} of the "
+                      "fibre length"),
+            converged=ok))
+    return out
+

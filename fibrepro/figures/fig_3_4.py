@@ -21,8 +21,9 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_period, chain_shape_factor
 
@@ -35,6 +36,9 @@ TITLE = "one rod: the number of beads N does not change the motion"
 SAME_TOL = 1.0e-3
 #: the measured spin period matches 4 pi to this relative tolerance
 PERIOD_RTOL = 1.0e-3
+#: Eq. 2.10 "says otherwise" when its period differs from the model's by more than this:
+#: ten times the inertia error at Re = 0.1, far below the factor Eq. 2.10 predicts
+EQ_2_10_GAP = 0.1
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
@@ -116,49 +120,53 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """N changes nothing; the period is the sphere's 4 pi; Eq. 2.10 would say otherwise."""
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: the spread between the N runs, the spin periods' largest relative
+    gap to 4 pi, the distance from Jeffery's lambda = 0; Eq. 2.10's smallest relative
+    gap to the model's period."""
     t = ds["time"].values
-    spread, periods, off = {}, {}, {}
-    for v in ds["variant"].values:
-        p = ds["p_end_to_end"].sel(variant=v).values
-        spread[str(v)] = float(np.max(np.linalg.norm(p - p[:1], axis=-1)))
-        periods[str(v)] = [sf.orientation_period(t, p[k])[0] for k in range(p.shape[0])]
-        off[str(v)] = float(np.max(np.linalg.norm(p - ds["p_jeffery_chain"].values, axis=-1)))
-    beads = ", ".join(str(n) for n in ds["beads"].values)
     T = ds.attrs["period_chain"]
     rod = ds["period_jeffery_rod"].values
-    rod_text = ", ".join(f"{r:.1f} (N = {n})" for n, r in zip(ds["beads"].values, rod,
-                                                               strict=True) if np.isfinite(r))
-    return [
-        Finding(
+    finite = rod[np.isfinite(rod)]
+    out: Measured = {"period": Quantity(T), "span": Quantity(float(t[-1])),
+                     "eq_2_10_gap": Quantity(float(np.min(np.abs(finite / T - 1)))
+                                             if finite.size else np.nan)}
+    for v in fc.variant_names(ds):
+        p = ds["p_end_to_end"].sel(variant=v).values
+        periods = [sf.orientation_period(t, p[k])[0] for k in range(p.shape[0])]
+        out[f"{v}/spread"] = Quantity(float(np.max(np.linalg.norm(p - p[:1], axis=-1))))
+        out[f"{v}/period_gap"] = Quantity(float(np.max(np.abs(np.asarray(periods) / T - 1))))
+        out[f"{v}/jeffery_distance"] = Quantity(float(np.max(np.linalg.norm(
+            p - ds["p_jeffery_chain"].values, axis=-1))))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """N changes nothing; the period is the sphere's 4 pi; Eq. 2.10 would say otherwise."""
+    out = []
+    for v, q in fc.by_variant(m).items():
+        out.append(Finding(
             claim=("With a single rod (Nr = 1) the number of beads N does not change the "
                    "motion (Sec. 3.2, Fig. 3.4)."),
-            measured=sf.per_variant({
-                v: (f"for N = {beads} the end-to-end vectors differ by at most "
-                    f"{spread[v]:.1e} over {t[-1]:g} flow units.") for v in spread}),
-            criterion=f"largest difference between the runs below {SAME_TOL:g}",
-            verdict=sf.over_variants({v: spread[v] < SAME_TOL for v in spread}),
-        ),
-        Finding(
+            variant=v, verdict=fc.below(q["spread"], SAME_TOL), estimate=q["spread"],
+            criterion=f"largest difference between the end-to-end vectors below {SAME_TOL:g}",
+            measured=f"over {m['span'].value:g} flow units", converged="yes"))
+        out.append(Finding(
             claim=("(Replication check, not a thesis claim.) The lone rod has the rigid-limit "
                    "shape factor lambda = 1 - 1/Nr^2 = 0: it spins with the vorticity like a "
                    "sphere, period 4 pi, whatever N."),
-            measured=sf.per_variant({
-                v: (f"measured periods {', '.join(f'{x:.4f}' for x in periods[v])} against "
-                    f"4 pi = {T:.4f}; largest distance from Jeffery's lambda = 0 solution "
-                    f"{off[v]:.1e}.") for v in periods}),
-            criterion=f"every period within {PERIOD_RTOL:.1%} of 4 pi",
-            verdict=sf.over_variants({
-                v: all(abs(x / T - 1) < PERIOD_RTOL for x in periods[v]) for v in periods}),
-        ),
-        Finding(
-            claim=("This contradicts Eq. 2.10, by which a rigid fibre's period grows with its "
-                   "aspect ratio N Nr (Sec. 3.2, the thesis's own reading of Fig. 3.4)."),
-            measured=(f"Eq. 2.10 at Eq. 2.8's ae gives {rod_text} for a rigid rod of aspect "
-                      f"ratio N, against the one period {T:.2f} the model gives for every N."),
-            criterion="Eq. 2.10's periods differ from the model's by more than 10 %",
-            verdict=("holds" if np.all(np.abs(rod[np.isfinite(rod)] / T - 1) > 0.1)
-                     and np.isfinite(rod).any() else "does not hold"),
-        ),
-    ]
+            variant=v, verdict=fc.below(q["period_gap"], PERIOD_RTOL),
+            estimate=q["period_gap"],
+            criterion=f"every period's relative difference from 4 pi below {PERIOD_RTOL:.1%}",
+            measured=(f"largest distance from Jeffery's lambda = 0 solution "
+                      f"{q['jeffery_distance'].value:.1e}"), converged="yes"))
+    out.append(Finding(
+        claim=("This contradicts Eq. 2.10, by which a rigid fibre's period grows with its "
+               "aspect ratio N Nr (Sec. 3.2, the thesis's own reading of Fig. 3.4)."),
+        variant="-", verdict=fc.above(m["eq_2_10_gap"], EQ_2_10_GAP),
+        estimate=m["eq_2_10_gap"],
+        criterion=(f"every period of Eq. 2.10 at Eq. 2.8's ae differs from the model's "
+                   f"{m['period'].value:.2f} by more than {EQ_2_10_GAP:.0%} (relative)"),
+        measured="the smallest relative difference over N"))
+    return out
+

@@ -22,10 +22,11 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_5"
@@ -78,61 +79,76 @@ def _count(doubles: dict[str, list[float]]) -> int:
     return sum(len(v) for v in doubles.values())
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
+def measure(ds: xr.Dataset) -> Measured:
+    """Jeffery's flip spacing and double peaks, per variant the chains' flip spacing and
+    its shortening against each reference, the orbit drift, the late a22 and the double
+    peaks."""
     t = ds.time.values
-    jef = {m: ds.a_jeffery.sel(jeffery=m).values for m in ds.jeffery.values}
+    jef = {m: ds.a_jeffery.sel(jeffery=m).values for m in fc.REFERENCES}
     t_j = {m: ec.flip_period(t, a[:, 0]) for m, a in jef.items()}
-    jeffery_doubles = _count(double_peaks(t, jef["chain"], None, t_j["chain"]))
-    period, drift, double = {}, {}, {}
-    p_text, d_text, dp_text = {}, {}, {}
-    start = t[-1] - ec.DRIFT_WINDOW
-    control = ds.orbit_drift_jeffery.sel(jeffery="chain").values
-    for v in ds.variant.values:
+    out: Measured = {
+        "bent": Quantity(ec.bends(ds, float(ds.stiffness))),
+        "jeffery_doubles": Quantity(float(_count(double_peaks(t, jef["chain"], None,
+                                                              t_j["chain"])))),
+        "jeffery_a22": Quantity(float(np.mean(jef["chain"][:, 1]))),
+        "jeffery_drift": Quantity(float(ds.orbit_drift_jeffery.sel(jeffery="chain")[0])),
+        **{f"jeffery_spacing_{m}": Quantity(x) for m, x in t_j.items()}}
+    for v in fc.variant_names(ds):
         a, se = ds.a.sel(variant=v).values, ds.a_se.sel(variant=v).values
         tp = ec.flip_period(t, a[:, 0], se[:, 0], DOUBLE_FRACTION * t_j["chain"])
-        period[v] = bool(np.isfinite(tp) and tp < (1 - PERIOD_STEP) * t_j["eq_2_8"])
-        p_text[v] = (f"flip spacing {tp:.1f} (flips at "
-                     f"{', '.join(f'{x:g}' for x in ec.flips(t, a[:, 0], se[:, 0]))}) against "
-                     f"Jeffery's {t_j['eq_2_8']:.1f} with Eq. 2.8's ae and {t_j['chain']:.1f} "
-                     "with the chain's lambda (the rigid rod chain)")
-        mean, err = ds.orbit_drift.sel(variant=v).values
-        direction = ec.drift_direction(mean, err)
-        drift[v] = direction == "C = infinity"
-        a22 = ec.window_mean(t, a[:, 1], start)
-        d_text[v] = (f"mean change of arctan C {mean:+.3f} +- {err:.3f} rad: drift "
-                     f"{direction} (Jeffery's fibres: {control[0]:+.3f}); a22 over t >= "
-                     f"{start:g}: {a22:.3f} against {float(np.mean(jef['chain'][:, 1])):.3f} "
-                     "for Jeffery's over the run")
-        found = double_peaks(t, a, se, t_j["chain"])
-        double[v] = _count(found) > jeffery_doubles
-        dp_text[v] = "; ".join(f"a{k}: {len(x)} ({', '.join(f'{y:g}' for y in x)})"
-                               for k, x in found.items()) + f" (Jeffery: {jeffery_doubles})"
-    return [
-        Finding(claim="The flexible fibres' orientation tensor oscillates with a shorter "
-                      "period than Jeffery's (Sec. 3.3).",
-                measured=sf.per_variant(p_text),
-                criterion=f"mean spacing of the flips (a11 minima of prominence > "
-                          f"{ec.PEAK_PROMINENCE:g} SE; the second dip of a double flip, "
-                          f"within {DOUBLE_FRACTION:g} x Jeffery's chain spacing, not "
-                          f"counted) at least {PERIOD_STEP:.0%} shorter than Jeffery's with "
-                          "Eq. 2.8's ae, the thesis's comparison",
-                verdict=sf.over_variants(period)),
-        Finding(claim="The orbits drift: a22 falls toward 0 while a11, a33 and a13 keep "
-                      "oscillating (Sec. 3.3).",
-                measured=sf.per_variant(d_text),
-                criterion=f"a drift toward C = infinity (a22 -> 0): per fibre the median "
-                          f"of arctan C over the last {ec.DRIFT_WINDOW:g} flow units minus "
-                          f"its initial value, mean over the fibres above {ec.DRIFT_MIN:g} rad "
-                          "and 3 SE",
-                verdict=sf.over_variants(drift)),
-        Finding(claim="The rod chains' a_ij show 'double peaks' (Sec. 3.3).",
-                measured=sf.per_variant(dp_text),
-                criterion=f"significant extrema of a11 (minima), a22 or a33 (maxima) closer "
-                          f"than {DOUBLE_FRACTION:g} x Jeffery's flip spacing, more of them "
-                          "than Jeffery's curves have",
-                verdict=sf.over_variants(double)),
-    ]
+        out[f"{v}/spacing"] = Quantity(tp)
+        for m in fc.REFERENCES:
+            out[f"{v}/shortening_{m}"] = Quantity(1.0 - tp / t_j[m])
+        out[f"{v}/drift"] = Quantity(*map(float, ds.orbit_drift.sel(variant=v).values))
+        out[f"{v}/late_a22"] = ec.late_mean(t, a[:, 1], se[:, 1])
+        out[f"{v}/doubles"] = Quantity(float(_count(double_peaks(t, a, se, t_j["chain"]))))
+    return out
 
+
+def judge(m: Measured) -> list[Finding]:
+    """Shorter period (against either reference), drift of C, a22 falling, double peaks."""
+    out = []
+    bent = bool(m["bent"].value)
+    jd = m["jeffery_doubles"].value
+    for v, q in fc.by_variant(m).items():
+        ok = fc.converged(v, bent)
+        verdict, reference = fc.by_reference({r: fc.above(q[f"shortening_{r}"], PERIOD_STEP)
+                                              for r in fc.REFERENCES})
+        out += [
+            Finding(claim="The flexible fibres' orientation tensor oscillates with a shorter "
+                          "period than Jeffery's (Sec. 3.3).",
+                    variant=v, verdict=verdict, estimate=q["shortening_eq_2_8"],
+                    criterion=f"relative shortening 1 - T / T_Jeffery of the mean spacing of "
+                              f"the flips (a11 minima of prominence > {ec.PEAK_PROMINENCE:g} "
+                              f"SE; the second dip of a double flip, within "
+                              f"{DOUBLE_FRACTION:g} x Jeffery's chain spacing, not counted) "
+                              f"above {PERIOD_STEP:.0%}",
+                    measured=f"flip spacing {q['spacing'].value:.1f} against Jeffery's "
+                             f"{m['jeffery_spacing_eq_2_8'].value:.1f} (Eq. 2.8) and "
+                             f"{m['jeffery_spacing_chain'].value:.1f} (chain's lambda)",
+                    converged=ok, reference=reference),
+            Finding(claim="The orbits drift toward the shear plane (C = infinity) "
+                          "(Sec. 3.3).",
+                    variant=v, verdict=ec.drift_verdict(q["drift"], "C = infinity"),
+                    estimate=q["drift"], criterion=ec.DRIFT_CRITERION,
+                    measured=f"Jeffery's fibres: {m['jeffery_drift'].value:+.3f} rad",
+                    converged=ok),
+            Finding(claim="a22 falls toward 0 while a11, a33 and a13 keep oscillating "
+                          "(Sec. 3.3).",
+                    variant=v, verdict=fc.below(q["late_a22"], m["jeffery_a22"].value),
+                    estimate=q["late_a22"],
+                    criterion=f"the mean a22 over the last {ec.DRIFT_WINDOW:g} flow units "
+                              f"below the mean a22 of Jeffery's fibres over the run "
+                              f"({m['jeffery_a22'].value:.3f}), which do not drift",
+                    converged=ok, reference=fc.REFERENCES["chain"]),
+            Finding(claim="The rod chains' a_ij show 'double peaks' (Sec. 3.3).",
+                    variant=v, verdict=fc.above(q["doubles"], jd + 0.5),
+                    estimate=q["doubles"],
+                    criterion=f"number of significant extrema of a11 (minima), a22 or a33 "
+                              f"(maxima) closer than {DOUBLE_FRACTION:g} x Jeffery's flip "
+                              f"spacing, above Jeffery's curves' {jd:.0f}",
+                    converged=ok)]
+    return out
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     import matplotlib.pyplot as plt

@@ -22,9 +22,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.fibre_geometry as geo
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_6"
@@ -195,55 +196,62 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """The ends bounce back; the fibre passes through itself, within the nine frames."""
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant, within the nine frames: the shortest end-to-end length and the
+    rebound after it (fractions of the fibre length), the closest approach of two rods
+    and the number of pass-through events."""
     L0 = ds.attrs["contour_length"]
     t = ds["time"].values
-    bounce, through, tb, tt = {}, {}, {}, {}
-    for v in ds["variant"].values:
-        key = str(v)
+    out: Measured = {"diameter": Quantity(ds.attrs["diameter"]),
+                     "bent": Quantity(fc.bends(ds.attrs["stiffness"],
+                                               ds.attrs["N"] * ds.attrs["Nr"]))}
+    for v in fc.variant_names(ds):
         w = _window(ds, v)
-        L = ds["end_to_end_length"].sel(variant=v).values
-        Lw, tw = L[w], t[w]
+        Lw = ds["end_to_end_length"].sel(variant=v).values[w]
         k = int(np.argmin(Lw))
-        rebound = float(Lw[k:].max() - Lw[k])
-        bounce[key] = bool(Lw[k] <= FOLD * L0 and rebound >= REBOUND * L0)
-        tb[key] = (f"within the frames (t = {tw[0]:.2f} to {tw[-1]:.2f}) the end-to-end length "
-                   f"falls from {Lw[0] / L0:.0%} to {Lw[k] / L0:.0%} of the fibre length at "
-                   f"t = {tw[k]:.2f} and the ends then separate again by "
-                   f"{rebound / L0:.0%} of it (to {Lw[k:].max() / L0:.0%}).")
         d = ds["contact_distance"].sel(variant=v).values
         ev = ds["pass_through_time"].sel(variant=v).values
-        pairs = ds["pass_through_pair"].sel(variant=v).values
-        inside = np.isfinite(ev) & (ev >= tw[0]) & (ev <= tw[-1])
-        overlap_frames = int(np.sum(geo.overlaps(d[w])))
-        j = int(np.argmin(d[w]))
-        through[key] = bool(inside.any())
-        listed = "; ".join(f"rods {a} and {b} at t = {e:.2f}" for e, (a, b) in
-                           zip(ev[inside], pairs[inside], strict=True)) or "none"
-        tt[key] = (f"within the frames the closest approach of two rods is {d[w][j]:.2f} "
-                   f"radii (t = {tw[j]:.2f}; diameter {ds.attrs['diameter']:g}), "
-                   f"{overlap_frames} of {int(w.sum())} saved frames overlap, and the "
-                   f"pass-through events are: {listed}. Over the whole run "
-                   f"({t[-1]:g} flow units): {int(np.isfinite(ev).sum())} event(s), "
-                   f"closest approach {d.min():.2f}.")
-    return [
-        Finding(
+        inside = np.isfinite(ev) & (ev >= t[w][0]) & (ev <= t[w][-1])
+        out.update({f"{v}/min_length": Quantity(float(Lw[k]) / L0),
+                    f"{v}/t_min_length": Quantity(float(t[w][k])),
+                    f"{v}/rebound": Quantity(float(Lw[k:].max() - Lw[k]) / L0),
+                    f"{v}/closest": Quantity(float(d[w].min())),
+                    f"{v}/overlap_frames": Quantity(float(np.sum(geo.overlaps(d[w])))),
+                    f"{v}/pass_throughs": Quantity(float(inside.sum())),
+                    f"{v}/pass_throughs_run": Quantity(float(np.isfinite(ev).sum()))})
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The ends bounce back; the fibre passes through itself, within the nine frames."""
+    out = []
+    for v, q in fc.by_variant(m).items():
+        ok = fc.converged(v, m["bent"].value)
+        out.append(Finding(
             claim=("After the heavy deformation the ends of the fibre suddenly bounce back "
                    "(Sec. 3.2, frames 6-9 of Fig. 3.6)."),
-            measured=sf.per_variant(tb),
-            criterion=(f"within the nine frames the end-to-end length falls to at most "
-                       f"{FOLD:.0%} of the fibre length and then grows again by at least "
-                       f"{REBOUND:.0%} of it"),
-            verdict=sf.over_variants(bounce),
-        ),
-        Finding(
+            variant=v,
+            verdict=fc.all_of(fc.below(q["min_length"], FOLD),
+                              fc.above(q["rebound"], REBOUND)),
+            estimate=q["rebound"],
+            criterion=(f"within the nine frames the end-to-end length falls below "
+                       f"{FOLD:.0%} of the fibre length and then grows again by more than "
+                       f"{REBOUND:.0%} of it (the estimate: that growth)"),
+            measured=(f"shortest end-to-end length {q['min_length'].value:.0%} of the fibre "
+                      f"length at t = {q['t_min_length'].value:.2f}"),
+            converged=ok))
+        out.append(Finding(
             claim=("The fibre cuts across and passes through itself (Sec. 3.2, frames 3-5 of "
                    "Fig. 3.6)."),
-            measured=sf.per_variant(tt),
-            criterion=("within the nine frames two rods in contact (axes closer than a "
-                       "fibre diameter) pass through each other: their separation along the "
-                       "common normal changes sign"),
-            verdict=sf.over_variants(through),
-        ),
-    ]
+            variant=v, verdict=fc.above(q["pass_throughs"], 0.5),
+            estimate=q["pass_throughs"],
+            criterion=("at least one event within the nine frames where two rods in contact "
+                       "(axes closer than a fibre diameter) pass through each other: their "
+                       "separation along the common normal changes sign"),
+            measured=(f"closest approach of two rods {q['closest'].value:.2f} radii "
+                      f"(diameter {m['diameter'].value:g}); {q['overlap_frames'].value:.0f} "
+                      f"frames overlap; {q['pass_throughs_run'].value:.0f} event(s) over the "
+                      "whole run"),
+            converged=ok))
+    return out
+

@@ -12,15 +12,19 @@ from typing import Any
 
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_10"
 SECTIONS = ("rod_chain", "ensembles", "processed_part")
 TITLE = "orientation tensor of the processed-part ensemble"
+#: "isotropic": a11 at t = 0 within this of 1/3, a tenth of the 0 to 1 swing of a11 in
+#: a flip, so that the curves start where an isotropic sample starts
+ISOTROPIC_TOL = 0.05
 
 
 def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
@@ -37,18 +41,26 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     return ds
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    holds, text = {}, {}
-    for v in ds.variant.values:
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: a11 at t = 0 and its departure from 1/3, with the Monte Carlo SE."""
+    out: Measured = {}
+    for v in fc.variant_names(ds):
         a11 = float(ds.a.sel(variant=v, component="11")[0])
         se = float(ds.a_se.sel(variant=v, component="11")[0])
-        holds[v] = abs(a11 - 1 / 3) < 3 * se
-        text[v] = f"a11(0) = {a11:.4f} +- {se:.4f}"
-    return [Finding(claim="The ensemble starts isotropic, a11 ~ 1/3 (Sec. 4.4.3).",
-                    measured=sf.per_variant(text),
-                    criterion="|a11(0) - 1/3| below 3 standard errors",
-                    verdict=sf.over_variants(holds))]
+        out[f"{v}/a11_0"] = Quantity(a11, se)
+        out[f"{v}/departure"] = Quantity(abs(a11 - 1 / 3), se)
+    return out
 
+
+def judge(m: Measured) -> list[Finding]:
+    """The ensemble starts isotropic."""
+    return [Finding(claim="The ensemble starts isotropic, a11 ~ 1/3 (Sec. 4.4.3).",
+                    variant=v, verdict=fc.below(q["departure"], ISOTROPIC_TOL),
+                    estimate=q["departure"],
+                    criterion=f"|a11(0) - 1/3| below {ISOTROPIC_TOL:g}",
+                    measured=f"a11(0) = {q['a11_0'].value:.4f} +- {q['a11_0'].se:.4f}",
+                    converged="n/a")
+            for v, q in fc.by_variant(m).items()]
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     import matplotlib.pyplot as plt

@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
@@ -35,7 +36,7 @@ from fibrepro.ensemble.statistics import (
     part_stiffness,
     waviness_mean,
 )
-from fibrepro.figures.common import Finding, materials, save
+from fibrepro.figures.common import Finding, Measured, Quantity, materials, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_11"
@@ -131,69 +132,106 @@ def _corr(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.corrcoef(x, y)[0, 1])
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    follows, f_text = {}, {}
-    over11, o11_text, over22, o22_text = {}, {}, {}, {}
-    grows, g_text = {}, {}
-    slight, s_text = {}, {}
-    for v in ds.variant.values:
-        d = ds.sel(variant=v)
-        r11 = _corr(d.E11.sel(model="straight").values, d.a11.values)
-        r22 = _corr(d.E22.sel(model="straight").values, d.a22.values)
-        follows[v] = r11 > FOLLOWS and r22 > FOLLOWS
-        f_text[v] = f"correlation E11-a11 {r11:.3f}, E22-a22 {r22:.3f}"
-        w = d.mean_A_over_L.values
-        k = int(np.argmax(w))
-        rel = {}
-        for c, holds, text in (("E11", over11, o11_text), ("E22", over22, o22_text)):
-            diff = d[c].sel(model="straight").values - d[c].sel(model="wavy").values
-            se = d[f"{c}_difference_se"].values
-            r = _corr(diff, w)
-            up, down = int(np.sum(diff > SIGNIFICANT * se)), int(np.sum(diff < -SIGNIFICANT * se))
-            holds[v] = bool(up >= MOSTLY * (up + down) and up > 0)
-            text[v] = (f"straight - wavy significant at {up + down} of {diff.size} frames: "
-                       f"positive at {up}, negative at {down}")
-            if c == "E11":
-                grows[v] = r > FOLLOWS
-                g_text[v] = (f"correlation of E11 (straight) - E11 (wavy) with the mean A/L "
-                             f"{r:.2f}; at the largest mean A/L ({w[k]:.3f}, t = "
-                             f"{float(d.time[k]):g}) the difference is {diff[k]:+.3g} +- "
-                             f"{se[k]:.2g}")
-            rel[c] = float(np.max(np.abs(diff) / d[c].sel(model="straight").values))
-        nu = d.nu12.values
-        rel_nu = float(np.max(np.abs(nu[0] - nu[1]) / nu[0]))
-        slight[v] = rel_nu < SLIGHTLY * rel["E11"]
-        s_text[v] = (f"largest relative straight-wavy difference: nu12 {rel_nu:.2%}, E11 "
-                     f"{rel['E11']:.2%}, E22 {rel['E22']:.2%}")
-    return [
-        Finding(claim="E11 of the cured part follows a11 and E22 follows a22 (Sec. 4.4.3).",
-                measured=sf.per_variant(f_text),
-                criterion=f"Pearson correlation over the frames above {FOLLOWS:g} "
-                          "(straight fibres)",
-                verdict=sf.over_variants(follows)),
-        Finding(claim="Ignoring the waviness (straight fibres) over-predicts E11 "
-                      "(Sec. 4.4.3).",
-                measured=sf.per_variant(o11_text),
-                criterion=f"of the frames where straight - wavy differs from 0 by more than "
-                          f"{SIGNIFICANT:g} jackknife SE of the difference, at least "
-                          f"{MOSTLY:.0%} positive",
-                verdict=sf.over_variants(over11)),
-        Finding(claim="The over-prediction of E11 is largest where the mean waviness "
-                      "(Fig. 4.12) is large (Sec. 4.4.3).",
-                measured=sf.per_variant(g_text),
-                criterion=f"Pearson correlation of the difference with the mean A/L over the "
-                          f"frames above {FOLLOWS:g}",
-                verdict=sf.over_variants(grows)),
-        Finding(claim="Ignoring the waviness over-predicts E22 as well (Sec. 4.4.3).",
-                measured=sf.per_variant(o22_text),
-                criterion="as for E11",
-                verdict=sf.over_variants(over22)),
-        Finding(claim="nu12 is only slightly affected by the waviness (Sec. 4.4.3).",
-                measured=sf.per_variant(s_text),
-                criterion=f"largest relative difference in nu12 below {SLIGHTLY:g} x that in "
-                          "E11",
-                verdict=sf.over_variants(slight)),
-    ]
+def _cases(ds: xr.Dataset) -> list[tuple[str, xr.Dataset]]:
+    """``(case label, artifact of that case)``; one case without a ``case`` dimension."""
+    if "case" in ds.dims:
+        return [(str(c), ds.sel(case=c)) for c in ds.case.values]
+    return [(case_id(float(ds.attrs["stiffness"])), ds)]
+
+
+def measure(ds: xr.Dataset) -> Measured:
+    """Per case and variant: the correlations of E11 with a11 and E22 with a22
+    (straight fibres); for E11 and E22 the frames where straight - wavy is significantly
+    positive or negative and the positive share of them; the correlation of the E11
+    difference with the mean A/L; the largest relative differences of E11, E22, nu12."""
+    out: Measured = {}
+    for case, c in _cases(ds):
+        E = float(c.stiffness) if "stiffness" in c.coords else float(ds.attrs["stiffness"])
+        out[f"stiffness_{case}"] = Quantity(E)
+        out[f"bent_{case}"] = Quantity(ec.bends(ds, E))
+        for v in fc.variant_names(ds):
+            d = c.sel(variant=v)
+            w = d.mean_A_over_L.values
+            key = f"{v}/{case}"
+            for k in ("11", "22"):
+                straight = d[f"E{k}"].sel(model="straight").values
+                diff = straight - d[f"E{k}"].sel(model="wavy").values
+                se = d[f"E{k}_difference_se"].values
+                up = int(np.sum(diff > SIGNIFICANT * se))
+                down = int(np.sum(diff < -SIGNIFICANT * se))
+                out[f"{key}_corr_E{k}_a{k}"] = Quantity(_corr(straight, d[f"a{k}"].values))
+                out[f"{key}_E{k}_up"] = Quantity(float(up))
+                out[f"{key}_E{k}_down"] = Quantity(float(down))
+                out[f"{key}_E{k}_share_up"] = Quantity(up / (up + down) if up + down
+                                                       else np.nan)
+                out[f"{key}_E{k}_largest_relative"] = Quantity(float(np.max(
+                    np.abs(diff) / straight)))
+                if k == "11":
+                    out[f"{key}_corr_E11_gap_waviness"] = Quantity(_corr(diff, w))
+            nu = d.nu12.values
+            out[f"{key}_nu12_largest_relative"] = Quantity(float(np.max(np.abs(nu[0] - nu[1])
+                                                                        / nu[0])))
+            out[f"{key}_frames"] = Quantity(float(w.size))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The thesis's four statements about Fig. 4.11, per case and variant."""
+    cases = {k.removeprefix("stiffness_"): q.value for k, q in m.items()
+             if k.startswith("stiffness_")}
+    out = []
+    for case, E in cases.items():
+        at = f" [ensemble E/(eta gamma_dot) = {E:g}]" if len(cases) > 1 else ""
+        for v, q in fc.by_variant(m).items():
+            g = {k.removeprefix(f"{case}_"): x for k, x in q.items()
+                 if k.startswith(f"{case}_")}
+            ok = fc.converged(v, m[f"bent_{case}"].value)
+            follows = fc.smallest((g["corr_E11_a11"].value, g["corr_E22_a22"].value))
+
+            def over(k: str, g: dict[str, Quantity] = g) -> tuple[fc.Verdict, str]:
+                up, down = g[f"E{k}_up"].value, g[f"E{k}_down"].value
+                return (fc.all_of(fc.above(g[f"E{k}_share_up"], MOSTLY),
+                                  fc.above(Quantity(up), 0.5)),
+                        f"significant at {up + down:.0f} of {g['frames'].value:.0f} frames: "
+                        f"positive at {up:.0f}, negative at {down:.0f}")
+
+            slight = Quantity(g["nu12_largest_relative"].value
+                              / g["E11_largest_relative"].value)
+            over11, over22 = over("11"), over("22")
+            out += [
+                Finding(claim="E11 of the cured part follows a11 and E22 follows a22 "
+                              f"(Sec. 4.4.3){at}.",
+                        variant=v, verdict=fc.above(follows, FOLLOWS), estimate=follows,
+                        criterion=f"the smaller Pearson correlation over the frames "
+                                  f"(straight fibres) above {FOLLOWS:g}",
+                        measured=f"E11-a11 {g['corr_E11_a11'].value:.3f}, E22-a22 "
+                                 f"{g['corr_E22_a22'].value:.3f}", converged=ok),
+                Finding(claim="Ignoring the waviness (straight fibres) over-predicts E11 "
+                              f"(Sec. 4.4.3){at}.",
+                        variant=v, verdict=over11[0], estimate=g["E11_share_up"],
+                        criterion=f"of the frames where straight - wavy differs from 0 by "
+                                  f"more than {SIGNIFICANT:g} jackknife SE of the "
+                                  f"difference, the positive share above {MOSTLY:.0%}",
+                        measured=over11[1], converged=ok),
+                Finding(claim="The over-prediction of E11 is largest where the mean "
+                              f"waviness (Fig. 4.12) is large (Sec. 4.4.3){at}.",
+                        variant=v, verdict=fc.above(g["corr_E11_gap_waviness"], FOLLOWS),
+                        estimate=g["corr_E11_gap_waviness"],
+                        criterion=f"Pearson correlation of the difference with the mean "
+                                  f"A/L over the frames above {FOLLOWS:g}", converged=ok),
+                Finding(claim=f"Ignoring the waviness over-predicts E22 as well "
+                              f"(Sec. 4.4.3){at}.",
+                        variant=v, verdict=over22[0], estimate=g["E22_share_up"],
+                        criterion="as for E11", measured=over22[1], converged=ok),
+                Finding(claim=f"nu12 is only slightly affected by the waviness "
+                              f"(Sec. 4.4.3){at}.",
+                        variant=v, verdict=fc.below(slight, SLIGHTLY), estimate=slight,
+                        criterion=f"largest relative straight - wavy difference in nu12 "
+                                  f"over that in E11 below {SLIGHTLY:g}",
+                        measured=f"nu12 {g['nu12_largest_relative'].value:.2%}, E11 "
+                                 f"{g['E11_largest_relative'].value:.2%}, E22 "
+                                 f"{g['E22_largest_relative'].value:.2%}", converged=ok)]
+    return out
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:

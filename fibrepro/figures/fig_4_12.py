@@ -15,11 +15,12 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import waviness_mean
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_12"
@@ -57,23 +58,33 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     return ds
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    holds, text = {}, {}
-    for v in ds.variant.values:
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: the number of significant maxima of the mean A/L, the largest mean
+    A/L with its SE and its time."""
+    out: Measured = {}
+    for v in fc.variant_names(ds):
         w = ds.mean_A_over_L.sel(variant=v).values
         se = ds.mean_A_over_L_se.sel(variant=v).values
-        k = ec.find_peaks(w, prominence=PROMINENCE_SE * float(np.max(se)))[0]
-        holds[v] = k.size >= 2
-        text[v] = (f"{k.size} significant maxima of the mean A/L, at t = "
-                   f"{', '.join(f'{float(ds.time[i]):g}' for i in k[:6])}; largest "
-                   f"{w.max():.4f} +- {se[int(np.argmax(w))]:.4f}")
+        k = int(np.argmax(w))
+        peaks = ec.find_peaks(w, prominence=PROMINENCE_SE * float(np.max(se)))[0]
+        out[f"{v}/maxima"] = Quantity(float(peaks.size))
+        out[f"{v}/largest"] = Quantity(float(w[k]), float(se[k]))
+        out[f"{v}/t_largest"] = Quantity(float(ds.time[k]))
+    out["bent"] = Quantity(ec.bends(ds, float(ds.attrs["stiffness"])))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The mean waviness rises and falls."""
     return [Finding(claim="The mean waviness rises and falls as the fibres flip and "
                           "straighten (Fig. 4.12, Sec. 4.4.3).",
-                    measured=sf.per_variant(text),
+                    variant=v, verdict=fc.above(q["maxima"], 1.5), estimate=q["maxima"],
                     criterion=f"at least two maxima of prominence above {PROMINENCE_SE:g} "
                               "times the largest standard error",
-                    verdict=sf.over_variants(holds))]
-
+                    measured=f"largest mean A/L {q['largest'].value:.4f} +- "
+                             f"{q['largest'].se:.4f} at t = {q['t_largest'].value:g}",
+                    converged=fc.converged(v, m["bent"].value))
+            for v, q in fc.by_variant(m).items()]
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     import matplotlib.pyplot as plt

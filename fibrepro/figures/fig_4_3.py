@@ -28,9 +28,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import simulate
@@ -264,78 +265,116 @@ def drift(ds: xr.Dataset, variant: Any, E: float) -> dict[str, Any]:
                                                    axis=-1)))}
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
+def stiffnesses(m: Measured) -> list[float]:
+    """The stiffnesses measured, stiffest first (``stiffness_<k>`` entries of ``m``)."""
+    return sorted((q.value for k, q in m.items() if k.startswith("stiffness_")), reverse=True)
+
+
+def stiffness_entries(ds: xr.Dataset) -> tuple[list[float], Measured]:
+    """The stiffnesses, stiffest first, and the measured entries every stiffness has: the
+    span, ``stiffness_<k>`` and whether the fibre bends (``bent_<E>``)."""
+    stiff = sorted((float(E) for E in ds["stiffness"].values), reverse=True)
+    ar = float(ds.attrs["aspect_ratio"])
+    out: Measured = {"span": Quantity(float(ds["time"].values[-1]))}
+    for k, E in enumerate(stiff):
+        out[f"stiffness_{k}"] = Quantity(E)
+        out[f"bent_{E:g}"] = Quantity(fc.bends(E, ar))
+    return stiff, out
+
+
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant and stiffness: the first full period, the ratio of the median C of the
+    last full period to that of the first, whether the fibre bends; for the stiffest,
+    the largest distance from each Jeffery solution."""
+    stiff, out = stiffness_entries(ds)
+    for v in fc.variant_names(ds):
+        for E in stiff:
+            d = drift(ds, v, E)
+            med = d["medians"]
+            out[f"{v}/first_period_{E:g}"] = Quantity(d["first_period"])
+            out[f"{v}/C_ratio_{E:g}"] = Quantity(med[-1] / med[0] if len(med) >= 2
+                                                 else np.nan)
+            out[f"{v}/C0_{E:g}"] = Quantity(d["C0"])
+        rigid = drift(ds, v, stiff[0])
+        out[f"{v}/distance_eq_2_8"] = Quantity(rigid["d_eq"])
+        out[f"{v}/distance_chain"] = Quantity(rigid["d_chain"])
+    return out
+
+
+def _factor(q: Quantity) -> Quantity:
+    """A drift's size as a factor >= 1 (the ratio or its inverse)."""
+    return Quantity(max(q.value, 1.0 / q.value) if np.isfinite(q.value) and q.value > 0
+                    else np.nan)
+
+
+def judge(m: Measured) -> list[Finding]:
     """Rigid = Jeffery?; period falls with stiffness; drift directions."""
-    stiff = [float(E) for E in ds["stiffness"].values]
-    rigid = max(stiff)
-    m = {str(v): {E: drift(ds, v, E) for E in stiff} for v in ds["variant"].values}
-    span = float(ds["time"].values[-1])
-    order = sorted(stiff, reverse=True)
-
-    def periods_text(v: str) -> str:
-        return ", ".join(f"{m[v][E]['first_period']:.1f} at {E:.0e}" for E in order)
-
-    def falls(v: str) -> bool:
-        T = [m[v][E]["first_period"] for E in order]
-        return bool(np.all(np.isfinite(T)) and all(
-            b < (1 - PERIOD_STEP) * a for a, b in pairwise(T)))
-
-    def drift_text(v: str, E: float) -> str:
-        d = m[v][E]
-        seq = ", ".join(f"{x:.3g}" for x in d["medians"]) or "no full period"
-        return (f"{E:.0e}: C0 = {d['C0']:.3f}, median C per full period {seq} "
-                f"(drift: {d['direction']})")
-
-    out = [
-        Finding(
-            claim=("The rigid rod chain (E/(eta gamma_dot) = 2e5) moves visually identically "
-                   "to Jeffery's rigid fibre of the same aspect ratio (Sec. 4.3; the thesis's "
-                   "Jeffery fibre is Eq. 2.8's cylinder)."),
-            measured=sf.per_variant({
-                v: (f"over {span:g} flow units |p - p_Jeffery| reaches "
-                    f"{m[v][rigid]['d_eq']:.2f}; periods {m[v][rigid]['period']:.1f} "
-                    f"(rod chain) and {ds.attrs['period_eq_2_8']:.1f} (Eq. 2.10 at Eq. 2.8's "
-                    f"ae). With the chain's own shape factor (period "
-                    f"{ds.attrs['period_chain']:.1f}) the gap is "
-                    f"{m[v][rigid]['d_chain']:.3f}.") for v in m}),
-            criterion=(f"largest |p - p_Jeffery| (Eq. 2.8) below {SAME_TOL} (the inertial lag "
-                       "at Re = 0.1 accounts for up to 0.065)"),
-            verdict=sf.over_variants({v: m[v][rigid]["d_eq"] < SAME_TOL for v in m}),
-        ),
-        Finding(
+    stiff = stiffnesses(m)
+    rigid, flexible = stiff[0], stiff[1:]
+    span = m["span"].value
+    bent = any(m[f"bent_{E:g}"].value for E in flexible)
+    out = []
+    for v, q in fc.by_variant(m).items():
+        verdict, reference = fc.close_to_jeffery(q, "distance_", SAME_TOL)
+        out.append(Finding(
+            claim=(f"The rigid rod chain (E/(eta gamma_dot) = {rigid:.0e}) moves visually "
+                   "identically to Jeffery's rigid fibre of the same aspect ratio "
+                   "(Sec. 4.3)."),
+            variant=v, verdict=verdict, estimate=q["distance_eq_2_8"],
+            criterion=(f"largest |p - p_Jeffery| over {span:g} flow units below {SAME_TOL} "
+                       "(the inertial lag at Re = 0.1 accounts for up to 0.065)"),
+            measured=(f"{q['distance_eq_2_8'].value:.3f} from Eq. 2.8's cylinder, "
+                      f"{q['distance_chain'].value:.3f} from the chain's lambda"),
+            converged=fc.converged(v, bool(m[f"bent_{rigid:g}"].value)),
+            reference=reference))
+        T = [q[f"first_period_{E:g}"].value for E in stiff]
+        steps = [1.0 - b / a for a, b in pairwise(T)]
+        out.append(Finding(
             claim=("Before their orbits drift, the fibres move periodically with a period "
                    "that decreases as the stiffness decreases (Sec. 4.3)."),
-            measured=sf.per_variant({
-                v: (f"first full period (from the zero crossings of p1 and p3): "
-                    f"{periods_text(v)}.") for v in m}),
-            criterion=(f"each softer fibre's first period at least {PERIOD_STEP:.0%} shorter "
-                       "than the next stiffer one's"),
-            verdict=sf.over_variants({v: falls(v) for v in m}),
-        ),
-    ]
-    for E, expected in THESIS_DRIFT.items():
-        if E not in stiff:
-            continue
-        out.append(Finding(
-            claim=(f"The orbit of the fibre with E/(eta gamma_dot) = {E:.0e} drifts toward "
-                   f"{expected} (Sec. 4.3)."),
-            measured=sf.per_variant({v: drift_text(v, E) + "." for v in m}),
-            criterion=(f"the median orbit constant of the last full period at least "
-                       f"{DRIFT_FACTOR:g} times smaller (drift to C = 0) or larger (drift to "
-                       f"C = infinity) than that of the first, within {span:g} flow units"),
-            verdict=sf.over_variants({v: m[v][E]["direction"] == expected for v in m}),
-        ))
-    flexible = [E for E in stiff if E != rigid]
-    if len(flexible) >= 2:
-        out.append(Finding(
-            claim=("Fibres of the same aspect ratio and start drift in different directions "
-                   "depending on their flexibility (Sec. 4.3)."),
-            measured=sf.per_variant({
-                v: "; ".join(drift_text(v, E) for E in flexible) + "." for v in m}),
-            criterion="the flexible fibres' drifts have different directions, none 'none'",
-            verdict=sf.over_variants({
-                v: (len({m[v][E]["direction"] for E in flexible}) == len(flexible)
-                    and all(m[v][E]["direction"] in ("C = 0", "C = infinity")
-                            for E in flexible)) for v in m}),
-        ))
+            variant=v, verdict=fc.above(fc.smallest(steps), PERIOD_STEP),
+            estimate=fc.smallest(steps),
+            criterion=(f"the smallest relative shortening of the first full period from "
+                       f"one stiffness to the next softer one above {PERIOD_STEP:.0%}"),
+            measured="first full periods " + ", ".join(
+                f"{x:.1f} at {E:.0e}" for x, E in zip(T, stiff, strict=True)),
+            converged=fc.converged(v, bent)))
+        for E, expected in THESIS_DRIFT.items():
+            if E not in stiff:
+                continue
+            ratio = q[f"C_ratio_{E:g}"]
+            out.append(Finding(
+                claim=(f"The orbit of the fibre with E/(eta gamma_dot) = {E:.0e} drifts "
+                       f"toward {expected} (Sec. 4.3)."),
+                variant=v,
+                verdict=(fc.below(ratio, 1 / DRIFT_FACTOR) if expected == "C = 0"
+                         else fc.above(ratio, DRIFT_FACTOR)),
+                estimate=ratio,
+                criterion=(f"ratio of the median orbit constant C of the last full period "
+                           f"to that of the first within {span:g} flow units "
+                           + (f"below 1/{DRIFT_FACTOR:g}" if expected == "C = 0"
+                              else f"above {DRIFT_FACTOR:g}")),
+                measured=f"C0 = {q[f'C0_{E:g}'].value:.3f}",
+                converged=fc.converged(v, bool(m[f"bent_{E:g}"].value))))
+        if len(flexible) >= 2:
+            factors = [_factor(q[f"C_ratio_{E:g}"]).value for E in flexible]
+            # directions: is the ratio above or below 1 (NaN if any is not measured)
+            sides = [q[f"C_ratio_{E:g}"].value > 1 for E in flexible]
+            directions = (Quantity(float(len(set(sides)))) if np.all(np.isfinite(factors))
+                          else Quantity(np.nan))
+            smallest = fc.smallest(factors)
+            out.append(Finding(
+                claim=("Fibres of the same aspect ratio and start drift in different "
+                       "directions depending on their flexibility (Sec. 4.3)."),
+                variant=v,
+                verdict=fc.all_of(fc.above(smallest, DRIFT_FACTOR),
+                                  fc.above(directions, 1.5)),
+                estimate=smallest,
+                criterion=(f"every flexible fibre's drift factor (the C ratio or its "
+                           f"inverse) above {DRIFT_FACTOR:g}, and the directions not all "
+                           "the same"),
+                measured="C ratios " + ", ".join(
+                    f"{q[f'C_ratio_{E:g}'].value:.3g} at {E:.0e}" for E in flexible),
+                converged=fc.converged(v, bent)))
     return out
+

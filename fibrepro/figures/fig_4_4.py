@@ -25,9 +25,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 
 NAME = "fig_4_4"
 SECTIONS = fig_4_3.SECTIONS
@@ -89,56 +90,59 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant and stiffness: the largest A/L (shape and listing measures) and the
+    fraction of the time above :data:`FLEXED`; per stiffness whether the fibre bends."""
+    stiff, out = fig_4_3.stiffness_entries(ds)
+    for v in fc.variant_names(ds):
+        for E in stiff:
+            w = ds["A_over_L"].sel(variant=v, stiffness=E).values
+            out[f"{v}/peak_{E:g}"] = Quantity(float(w.max()))
+            out[f"{v}/peak_listing_{E:g}"] = Quantity(float(
+                ds["A_over_L_listing"].sel(variant=v, stiffness=E).max()))
+            out[f"{v}/flexed_{E:g}"] = Quantity(float(np.mean(w > FLEXED)))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
     """Rigid stays straight; the peak grows as stiffness falls; time spent in flexure."""
-    stiff = sorted((float(E) for E in ds["stiffness"].values), reverse=True)
+    stiff = fig_4_3.stiffnesses(m)
     rigid = stiff[0]
-    peak, peak_l, frac = {}, {}, {}
-    for v in ds["variant"].values:
-        key = str(v)
-        peak[key] = {E: float(ds["A_over_L"].sel(variant=v, stiffness=E).max()) for E in stiff}
-        peak_l[key] = {E: float(ds["A_over_L_listing"].sel(variant=v, stiffness=E).max())
-                       for E in stiff}
-        frac[key] = {E: float(np.mean(ds["A_over_L"].sel(variant=v, stiffness=E).values
-                                      > FLEXED)) for E in stiff}
-
-    def rising(values: dict[float, float]) -> bool:
-        seq = [values[E] for E in stiff]
-        return all(b > a for a, b in pairwise(seq))
-
-    span = float(ds["time"].values[-1])
-    out = [
-        Finding(
+    span = m["span"].value
+    bent = any(m[f"bent_{E:g}"].value for E in stiff[1:])
+    out = []
+    for v, q in fc.by_variant(m).items():
+        straight = fc.largest((q[f"peak_{rigid:g}"].value, q[f"peak_listing_{rigid:g}"].value))
+        out.append(Finding(
             claim=(f"The waviness of the relatively rigid fibre ({rigid:.0e}) remains zero "
                    "(Sec. 4.3)."),
-            measured=sf.per_variant({
-                v: (f"largest A/L over {span:g} flow units: {peak[v][rigid]:.1e} (shape), "
-                    f"{peak_l[v][rigid]:.1e} (listing).") for v in peak}),
-            criterion=f"largest A/L (both measures) below {STRAIGHT}",
-            verdict=sf.over_variants({v: max(peak[v][rigid], peak_l[v][rigid]) < STRAIGHT
-                                      for v in peak}),
-        ),
-        Finding(
+            variant=v, verdict=fc.below(straight, STRAIGHT), estimate=straight,
+            criterion=f"largest A/L over {span:g} flow units (both measures) below {STRAIGHT}",
+            converged=fc.converged(v, bool(m[f"bent_{rigid:g}"].value))))
+        rises = [q[f"{kind}_{b:g}"].value / q[f"{kind}_{a:g}"].value - 1.0
+                 for kind in ("peak", "peak_listing") for a, b in pairwise(stiff)]
+        rise = fc.smallest(rises)
+        out.append(Finding(
             claim=("As the stiffness is reduced, the largest waviness a fibre reaches "
                    "increases (Sec. 4.3)."),
-            measured=sf.per_variant({
-                v: ("largest A/L " + ", ".join(
-                    f"{peak[v][E]:.3g} (listing {peak_l[v][E]:.3g}) at {E:.0e}"
-                    for E in stiff) + ".") for v in peak}),
-            criterion="the largest A/L rises strictly as the stiffness falls, in both measures",
-            verdict=sf.over_variants({v: rising(peak[v]) and rising(peak_l[v])
-                                      for v in peak}),
-        ),
-    ]
-    if SEMI_RIGID in stiff and SOFT in stiff:
-        out.append(Finding(
-            claim=("The semi-rigid fibre (1e4) spends more time in flexure than the flexible "
-                   "one (5e3) (Sec. 4.3)."),
-            measured=sf.per_variant({
-                v: (f"fraction of the {span:g} flow units with A/L > {FLEXED}: "
-                    f"{frac[v][SEMI_RIGID]:.1%} at 1e4, {frac[v][SOFT]:.1%} at 5e3.")
-                for v in frac}),
-            criterion=f"a larger fraction of time with A/L above {FLEXED} at 1e4 than at 5e3",
-            verdict=sf.over_variants({v: frac[v][SEMI_RIGID] > frac[v][SOFT] for v in frac}),
-        ))
+            variant=v, verdict=fc.above(rise, 0.0), estimate=rise,
+            criterion=("the smallest relative rise of the largest A/L from one stiffness to "
+                       "the next softer one, in both measures, above 0"),
+            measured="largest A/L " + ", ".join(
+                f"{q[f'peak_{E:g}'].value:.3g} (listing {q[f'peak_listing_{E:g}'].value:.3g})"
+                f" at {E:.0e}" for E in stiff),
+            converged=fc.converged(v, bent)))
+        if SEMI_RIGID in stiff and SOFT in stiff:
+            more = Quantity(q[f"flexed_{SEMI_RIGID:g}"].value - q[f"flexed_{SOFT:g}"].value)
+            out.append(Finding(
+                claim=("The semi-rigid fibre (1e4) spends more time in flexure than the "
+                       "flexible one (5e3) (Sec. 4.3)."),
+                variant=v, verdict=fc.above(more, 0.0), estimate=more,
+                criterion=(f"the fraction of the {span:g} flow units with A/L above "
+                           f"{FLEXED} larger at 1e4 than at 5e3 (the estimate: the "
+                           "difference)"),
+                measured=(f"{q[f'flexed_{SEMI_RIGID:g}'].value:.1%} at 1e4, "
+                          f"{q[f'flexed_{SOFT:g}'].value:.1%} at 5e3"),
+                converged=fc.converged(v, m[f"bent_{SOFT:g}"].value)))
     return out
+

@@ -20,10 +20,11 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_5"
@@ -52,57 +53,65 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     return ds
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
+def measure(ds: xr.Dataset) -> Measured:
+    """Per case: the stiffness and whether the fibres bend; per case and variant the flip
+    spacing, the orbit drift with its SE, the late a22 and a33, and the largest gap to
+    Jeffery's fibres (same directions) under each reference."""
     t = ds.time.values
-    out: list[Finding] = []
-    rigid = ds.stiffness.values.max()
-    r = ds.sel(case=ds.case.values[int(np.argmax(ds.stiffness.values))])
-    same, text = {}, {}
-    for v in ds.variant.values:
-        same_fibres = r.a_jeffery_same_fibres.sel(variant=v)
-        gaps = {m: float(np.nanmax(np.abs(r.a.sel(variant=v).values -
-                                          same_fibres.sel(jeffery=m).values)))
-                for m in r.jeffery.values}
-        same[v] = gaps["eq_2_8"] < SAME_TOL
-        text[v] = (f"max |a_ij - a_ij(Jeffery)| = {gaps['eq_2_8']:.3f} with Eq. 2.8's ae, "
-                   f"{gaps['chain']:.3f} with the chain's lambda ({int(r.n_fibres.sel(variant=v))} "
-                   "fibres, the same directions)")
-    out.append(Finding(
-        claim=f"The rigid rod chains (E/(eta gamma_dot) = {rigid:g}) and Jeffery's fibres "
-              "follow the same pattern, apart from finite-sample noise (Sec. 4.3).",
-        measured=sf.per_variant(text),
-        criterion=f"largest difference in any a_ij below {SAME_TOL:g} against the thesis's "
-                  "Jeffery curve (Eq. 2.8's ae); both use the same fibres, so the difference "
-                  "is not sampling noise",
-        verdict=sf.over_variants(same)))
-    for case in ds.case.values:
+    out: Measured = {}
+    for case in map(str, ds.case.values):
         c = ds.sel(case=case)
-        stiffness = float(c.stiffness)
-        if stiffness not in THESIS_DRIFT:
-            continue
-        holds, text = {}, {}
-        control = c.orbit_drift_jeffery.sel(jeffery="chain").values
-        for v in ds.variant.values:
-            mean, se = c.orbit_drift.sel(variant=v).values
-            drift = ec.drift_direction(mean, se)
-            holds[v] = drift == THESIS_DRIFT[stiffness]
-            start = t[-1] - ec.DRIFT_WINDOW
-            a22 = ec.window_mean(t, c.a.sel(variant=v, component="22").values, start)
-            a33 = ec.window_mean(t, c.a.sel(variant=v, component="33").values, start)
-            text[v] = (f"mean change of arctan C {mean:+.3f} +- {se:.3f} rad: drift {drift} "
-                       f"(Jeffery's fibres, chain lambda: {control[0]:+.3f}); a22 {a22:.3f}, "
-                       f"a33 {a33:.3f} over t >= {start:g}")
-        out.append(Finding(
-            claim=f"At E/(eta gamma_dot) = {stiffness:g} the orbits drift toward "
-                  f"{THESIS_DRIFT[stiffness]} (Sec. 4.3).",
-            measured=sf.per_variant(text),
-            criterion=f"per fibre, the median of arctan C (Eq. 2.9, the chain's ae) over the "
-                      f"last {ec.DRIFT_WINDOW:g} flow units minus its initial value; its mean "
-                      f"over the fibres beyond +-{ec.DRIFT_MIN:g} rad and 3 SE: positive is "
-                      "C = infinity, negative C = 0",
-            verdict=sf.over_variants(holds)))
+        E = float(c.stiffness)
+        out[f"stiffness_{case}"] = Quantity(E)
+        out[f"bent_{case}"] = Quantity(ec.bends(ds, E))
+        out[f"jeffery_drift_{case}"] = Quantity(float(
+            c.orbit_drift_jeffery.sel(jeffery="chain")[0]))
+        for v in fc.variant_names(ds):
+            a, se = c.a.sel(variant=v).values, c.a_se.sel(variant=v).values
+            out[f"{v}/{case}_spacing"] = Quantity(ec.flip_period(t, a[:, 0], se[:, 0]))
+            out[f"{v}/{case}_drift"] = Quantity(*map(float, c.orbit_drift.sel(variant=v)))
+            out[f"{v}/{case}_late_a22"] = ec.late_mean(t, a[:, 1], se[:, 1])
+            out[f"{v}/{case}_late_a33"] = ec.late_mean(t, a[:, 2], se[:, 2])
+            same = c.a_jeffery_same_fibres.sel(variant=v)
+            for ref in fc.REFERENCES:
+                out[f"{v}/{case}_gap_{ref}"] = Quantity(float(np.nanmax(np.abs(
+                    a - same.sel(jeffery=ref).values))))
     return out
 
+
+def judge(m: Measured) -> list[Finding]:
+    """Rigid chains follow Jeffery's fibres (either reference); the thesis's drifts."""
+    cases = {k.removeprefix("stiffness_"): q.value for k, q in m.items()
+             if k.startswith("stiffness_")}
+    rigid = max(cases, key=cases.get)
+    out = []
+    for v, q in fc.by_variant(m).items():
+        verdict, reference = fc.close_to_jeffery(q, f"{rigid}_gap_", SAME_TOL)
+        out.append(Finding(
+            claim=f"The rigid rod chains (E/(eta gamma_dot) = {cases[rigid]:g}) and "
+                  "Jeffery's fibres follow the same pattern, apart from finite-sample noise "
+                  "(Sec. 4.3).",
+            variant=v, verdict=verdict, estimate=q[f"{rigid}_gap_eq_2_8"],
+            criterion=f"largest difference in any a_ij below {SAME_TOL:g}; both use the same "
+                      "fibres, so the difference is not sampling noise",
+            measured=f"{q[f'{rigid}_gap_eq_2_8'].value:.3f} against Eq. 2.8's cylinder, "
+                     f"{q[f'{rigid}_gap_chain'].value:.3f} against the chain's lambda",
+            converged=fc.converged(v, m[f"bent_{rigid}"].value), reference=reference))
+        for case, E in cases.items():
+            if E not in THESIS_DRIFT:
+                continue
+            drift = q[f"{case}_drift"]
+            out.append(Finding(
+                claim=f"At E/(eta gamma_dot) = {E:g} the orbits drift toward "
+                      f"{THESIS_DRIFT[E]} (Sec. 4.3).",
+                variant=v, verdict=ec.drift_verdict(drift, THESIS_DRIFT[E]), estimate=drift,
+                criterion=ec.DRIFT_CRITERION,
+                measured=f"Jeffery's fibres (chain lambda): "
+                         f"{m[f'jeffery_drift_{case}'].value:+.3f} rad; late a22 "
+                         f"{q[f'{case}_late_a22'].value:.3f}, a33 "
+                         f"{q[f'{case}_late_a33'].value:.3f}",
+                converged=fc.converged(v, m[f"bent_{case}"].value)))
+    return out
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """One row per stiffness, one column per variant: the rod chains with +-2 SE bands and

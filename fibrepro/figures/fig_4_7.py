@@ -15,7 +15,16 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.figures.common import Finding, log_grid, materials, save, subsample
+import fibrepro.figures.common as fc
+from fibrepro.figures.common import (
+    Finding,
+    Measured,
+    Quantity,
+    log_grid,
+    materials,
+    save,
+    subsample,
+)
 from fibrepro.micromechanics import (
     mori_tanaka_constants,
     tandon_weng_constants,
@@ -118,54 +127,62 @@ def _relative_range(values: np.ndarray) -> float:
     return float((values.max() - values.min()) / abs(values).min())
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """Measure the thesis's three statements about Fig. 4.7 on the artifact."""
+def measure(ds: xr.Dataset) -> Measured:
+    """E11's smallest rise between grid points and the share of the long-fibre
+    stiffening reached at the largest aspect ratio; the relative ranges of E22 and nu12
+    over that of E11; where the Appendix B listing's nu12 has its pole and how far it is
+    off the Tucker-Liang form beyond it."""
     ar = ds["aspect_ratio"].values
     e11 = ds["E11_over_Em"].values
     limit = float(ds["E11_over_Em_long_fibre"])
-    rising = bool(np.all(np.diff(e11) > 0))
     reach = (e11 - 1.0) >= PLATEAU_FRACTION * (limit - 1.0)
-    ar_plateau = float(ar[np.argmax(reach)]) if reach.any() else float("nan")
     e11_range = _relative_range(e11)
-    e22_range = _relative_range(ds["E22_over_Em"].values)
-    nu_range = _relative_range(ds["nu12"].values)
     listing = ds["nu12_thesis_listing"].values
     nu12 = ds["nu12"].values
     i_pole = int(np.argmax(np.abs(listing)))
     has_pole = bool(np.abs(listing[i_pole]) > 1.0)  # |nu12| <= 1/2 for any admissible solid
     beyond = ar > (ar[i_pole] * 2 if has_pole else ar[0])
-    listing_error = float(np.max(np.abs(listing[beyond] / nu12[beyond] - 1)))
+    return {
+        "E11_smallest_rise": Quantity(float(np.min(np.diff(e11)))),
+        "E11_reached": Quantity(float((e11[-1] - 1.0) / (limit - 1.0))),
+        "ar_plateau": Quantity(float(ar[np.argmax(reach)]) if reach.any() else np.nan),
+        "E11_range": Quantity(e11_range),
+        "E22_range_ratio": Quantity(_relative_range(ds["E22_over_Em"].values) / e11_range),
+        "nu12_range_ratio": Quantity(_relative_range(nu12) / e11_range),
+        "listing_pole_ar": Quantity(float(ar[i_pole]) if has_pole else np.nan),
+        "listing_error": Quantity(float(np.max(np.abs(listing[beyond] / nu12[beyond] - 1)))),
+    }
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The thesis's three statements about Fig. 4.7."""
+    hardly = (f"relative variation over the plotted range, over that of E11 "
+              f"({m['E11_range'].value:.0%}), below {HARDLY_CHANGES:g}: the contrast the "
+              "thesis draws")
     return [
         Finding(
             claim="E11 increases with the aspect ratio and then levels off (Sec. 4.4.1).",
-            measured=(f"E11/Em rises monotonically: {rising}; from {e11[0]:.3f} at "
-                      f"a_r = {ar[0]:g} to {e11[-1]:.3f} at a_r = {ar[-1]:g}; the long-fibre "
-                      f"limit is {limit:.3f}; {PLATEAU_FRACTION:.0%} of the stiffening is "
-                      f"reached at a_r = {ar_plateau:.3g}."),
-            criterion=(f"monotonic rise, and {PLATEAU_FRACTION:.0%} of the long-fibre "
-                       "stiffening reached inside the plotted range"),
-            verdict="holds" if rising and reach.any() else "does not hold",
-        ),
+            variant="-",
+            verdict=fc.all_of(fc.above(m["E11_smallest_rise"], 0.0),
+                              fc.above(m["E11_reached"], PLATEAU_FRACTION)),
+            estimate=m["E11_reached"],
+            criterion=(f"a rise between every two grid points, and the share of the "
+                       f"long-fibre stiffening reached at the largest aspect ratio above "
+                       f"{PLATEAU_FRACTION:.0%}"),
+            measured=(f"smallest rise {m['E11_smallest_rise'].value:.3g}; "
+                      f"{PLATEAU_FRACTION:.0%} reached at a_r = "
+                      f"{m['ar_plateau'].value:.3g}")),
+        Finding(claim="E22 hardly changes with the aspect ratio (Sec. 4.4.1).", variant="-",
+                verdict=fc.below(m["E22_range_ratio"], HARDLY_CHANGES),
+                estimate=m["E22_range_ratio"], criterion=hardly),
         Finding(
-            claim="E22 hardly changes with the aspect ratio (Sec. 4.4.1).",
-            measured=(f"E22/Em varies by {e22_range:.2%} over the plotted range, against "
-                      f"{e11_range:.0%} for E11/Em (ratio {e22_range / e11_range:.3f})."),
-            criterion=(f"relative variation below {HARDLY_CHANGES:g} times that of E11, the "
-                       "contrast the thesis draws"),
-            verdict="holds" if e22_range < HARDLY_CHANGES * e11_range else "does not hold",
-        ),
-        Finding(
-            claim="nu12 hardly changes with the aspect ratio (Sec. 4.4.1).",
-            measured=(f"nu12 varies by {nu_range:.2%} (Tucker-Liang form, which equals "
-                      f"Mori-Tanaka), against {e11_range:.0%} for E11/Em. As the Appendix B "
+            claim="nu12 hardly changes with the aspect ratio (Sec. 4.4.1).", variant="-",
+            verdict=fc.below(m["nu12_range_ratio"], HARDLY_CHANGES),
+            estimate=m["nu12_range_ratio"], criterion=hardly,
+            measured=("Tucker-Liang form, which equals Mori-Tanaka; as the Appendix B "
                       "listing computes it, nu12 "
-                      + (f"has a pole near a_r = {ar[i_pole]:.3g} (|nu12| reaches "
-                         f"{abs(listing[i_pole]):.3g}); above a_r = {2 * ar[i_pole]:.3g} "
-                         if has_pole else "")
-                      + f"it differs from the Tucker-Liang form by up to "
-                        f"{listing_error:.2%}."),
-            criterion=(f"relative variation below {HARDLY_CHANGES:g} times that of E11, the "
-                       "contrast the thesis draws"),
-            verdict="holds" if nu_range < HARDLY_CHANGES * e11_range else "does not hold",
-        ),
+                      + (f"has a pole near a_r = {m['listing_pole_ar'].value:.3g} and "
+                         if np.isfinite(m["listing_pole_ar"].value) else "")
+                      + f"differs from that form by up to {m['listing_error'].value:.2%}")),
     ]
+

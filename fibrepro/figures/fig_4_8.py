@@ -19,7 +19,16 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.figures.common import Finding, linear_grid, materials, save, subsample
+import fibrepro.figures.common as fc
+from fibrepro.figures.common import (
+    Finding,
+    Measured,
+    Quantity,
+    linear_grid,
+    materials,
+    save,
+    subsample,
+)
 from fibrepro.micromechanics import (
     hsiao_daniel_constants,
     orthotropic_constants,
@@ -110,43 +119,54 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """Measure the thesis's three statements about Fig. 4.8 on the artifact."""
+def measure(ds: xr.Dataset) -> Measured:
+    """E11's largest step between grid points, the share of its stiffening lost by
+    :data:`RAPID_AT`; the relative range of E22 over that of E11; where nu12 has its
+    minimum (grid points from the nearer end)."""
     x = ds["A_over_L"].values
     e11 = ds["E11_over_Em"].values
-    e22 = ds["E22_over_Em"].values
     nu12 = ds["nu12"].values
-    falling = bool(np.all(np.diff(e11) < 0))
-    loss = 1.0 - (float(np.interp(RAPID_AT, x, e11)) - 1.0) / (e11[0] - 1.0)
-    loss_005 = 1.0 - float(np.interp(0.05, x, e11)) / e11[0]
-    e11_range = float((e11.max() - e11.min()) / e11.min())
-    e22_range = float((e22.max() - e22.min()) / e22.min())
     i_min = int(np.argmin(nu12))
-    interior_min = 0 < i_min < x.size - 1
-    nu_text = (f"nu12 is {nu12[0]:.4f} at A/L = 0, has its minimum {nu12[i_min]:.4f} at "
-               f"A/L = {x[i_min]:.3g}, and is {nu12[-1]:.4f} at A/L = {x[-1]:.3g}.")
+    e11_range = float((e11.max() - e11.min()) / e11.min())
+    return {
+        "E11_largest_step": Quantity(float(np.max(np.diff(e11)))),
+        "E11_loss": Quantity(1.0 - (float(np.interp(RAPID_AT, x, e11)) - 1.0)
+                             / (e11[0] - 1.0)),
+        "E11_loss_0.05": Quantity(1.0 - float(np.interp(0.05, x, e11)) / e11[0]),
+        "E11_range": Quantity(e11_range),
+        "E22_range_ratio": Quantity(float((ds["E22_over_Em"].max() - ds["E22_over_Em"].min())
+                                          / ds["E22_over_Em"].min()) / e11_range),
+        "nu12_min_inside": Quantity(float(min(i_min, x.size - 1 - i_min))),
+        "nu12_min": Quantity(float(nu12[i_min])), "A_over_L_nu12_min": Quantity(x[i_min]),
+    }
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The thesis's three statements about Fig. 4.8."""
     return [
         Finding(
             claim="E11 decreases rapidly as the fibre waviness grows (Sec. 4.4.1).",
-            measured=(f"E11/Em falls monotonically: {falling}; it is {e11[0]:.3f} for "
-                      f"straight fibres, {loss_005:.1%} lower at A/L = 0.05, and "
-                      f"{loss:.1%} of the stiffening E11 - Em is gone by A/L = {RAPID_AT}."),
-            criterion=(f"monotonic fall, and at least {RAPID_LOSS:.0%} of the stiffening "
-                       f"E11 - Em lost by A/L = {RAPID_AT}"),
-            verdict="holds" if falling and loss >= RAPID_LOSS else "does not hold",
-        ),
+            variant="-",
+            verdict=fc.all_of(fc.below(m["E11_largest_step"], 0.0),
+                              fc.above(m["E11_loss"], RAPID_LOSS)),
+            estimate=m["E11_loss"],
+            criterion=(f"a fall between every two grid points, and the share of the "
+                       f"stiffening E11 - Em lost by A/L = {RAPID_AT} above {RAPID_LOSS:.0%}"),
+            measured=f"E11 {m['E11_loss_0.05'].value:.1%} lower at A/L = 0.05"),
         Finding(
-            claim="E22 is hardly influenced by the waviness (Sec. 4.4.1).",
-            measured=(f"E22/Em varies by {e22_range:.2g} (relative) over the plotted range, "
-                      f"against {e11_range:.0%} for E11/Em."),
-            criterion=(f"relative variation below {HARDLY_CHANGES:g} times that of E11, the "
-                       "contrast the thesis draws"),
-            verdict="holds" if e22_range < HARDLY_CHANGES * e11_range else "does not hold",
-        ),
+            claim="E22 is hardly influenced by the waviness (Sec. 4.4.1).", variant="-",
+            verdict=fc.below(m["E22_range_ratio"], HARDLY_CHANGES),
+            estimate=m["E22_range_ratio"],
+            criterion=(f"relative variation over the plotted range, over that of E11 "
+                       f"({m['E11_range'].value:.0%}), below {HARDLY_CHANGES:g}: the "
+                       "contrast the thesis draws")),
         Finding(
             claim="nu12 first decreases and then increases with the waviness (Sec. 4.4.1).",
-            measured=nu_text,
-            criterion="a minimum strictly inside the plotted range",
-            verdict="holds" if interior_min else "does not hold",
-        ),
+            variant="-", verdict=fc.above(m["nu12_min_inside"], 0.5),
+            estimate=m["nu12_min_inside"],
+            criterion=("a minimum strictly inside the plotted range: grid points between it "
+                       "and the nearer end above 0"),
+            measured=(f"minimum {m['nu12_min'].value:.4f} at A/L = "
+                      f"{m['A_over_L_nu12_min'].value:.3g}")),
     ]
+

@@ -29,14 +29,14 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
-from fibrepro.figures.common import Finding, log_grid, save
+from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, save
 from fibrepro.figures.single_fibre import (
     SCHEME,
     downward_crossings,
     integrator,
     integrator_settings,
-    over_variants,
     simulate_variant,
 )
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
@@ -248,61 +248,70 @@ def step_moves(ds: xr.Dataset) -> np.ndarray:
         return np.isfinite(T) & ~(np.abs(R / T - 1) <= STEP_MOVE)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """Which of the thesis's two statements about period and stiffness holds, per variant."""
-    out = []
-    rising: dict[str, bool] = {}
-    falling: dict[str, bool] = {}
-    spans = []
-    for iv, variant in enumerate(map(str, ds["variant"].values)):
-        up, down = [], []
-        for ia, ar in enumerate(ds["aspect_ratio"].values):
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant over every aspect ratio: the smallest and largest relative change of
+    the period from one stiffness to the next stiffer one, the measured points, and
+    how far (in decades, 0 inside) the stiffest point that departs from the rigid
+    chain's period lies outside the grid step below Eq. 3.1's onset; how many points move
+    under refinement (:func:`step_moves`)."""
+    E = ds["stiffness"].values
+    step = float(np.log10(E[1] / E[0]))
+    moves = step_moves(ds)
+    out: Measured = {}
+    for iv, variant in enumerate(fc.variant_names(ds)):
+        out[f"{variant}/moved"] = Quantity(float(moves[iv].sum()))
+        changes, gaps, measured = [], [], 0
+        for ia in range(ds.sizes["aspect_ratio"]):
             T = ds["period"].values[iv, ia]
             ok = np.isfinite(T)
-            d = np.diff(T[ok])
-            up.append(bool(np.all(d > -PERIOD_RESOLUTION * T[ok][1:])))
-            down.append(bool(np.all(d < 0)))
-            missing = ", ".join(f"{e:.3g}" for e in ds["stiffness"].values[~ok])
-            spans.append(f"{variant}, ar = {ar}: " + " ".join(f"{x:.4g}" for x in T)
-                         + (f" (no period measured at {missing})" if missing else "")
-                         + ("" if up[-1] else " — not monotonic"))
-        rising[variant], falling[variant] = all(up), all(down)
-    grid = " ".join(f"{e:.3g}" for e in ds["stiffness"].values)
-    measured = f"periods at E/(eta gamma_dot) = {grid}: " + "; ".join(spans) + "."
-    out.append(Finding(
-        claim="The period falls as the fibre becomes more flexible (Sec. 4.3, Fig. 4.3).",
-        measured=measured,
-        criterion=(f"the period never decreases (beyond the measurement resolution "
-                   f"{PERIOD_RESOLUTION:g}) as the stiffness increases, for every aspect "
-                   "ratio"),
-        verdict=over_variants(rising)))
-    out.append(Finding(
-        claim="The period is inversely proportional to the fibre stiffness (Chapter One).",
-        measured="see the periods above: where the period changes with stiffness it grows "
-                 "towards the rigid chain's period; it does not fall as 1/E.",
-        criterion="the period decreases as the stiffness increases",
-        verdict=over_variants(falling)))
-    E = ds["stiffness"].values
-    for iv, variant in enumerate(ds["variant"].values):
-        notes, agree = [], []
-        for ia, ar in enumerate(ds["aspect_ratio"].values):
-            T = ds["period"].values[iv, ia]
-            rigid = float(ds["period_rigid_chain"][ia])
-            departed = np.abs(T / rigid - 1) > DEPARTURE
-            stiffest = float(E[departed].max()) if departed.any() else float("nan")
+            measured += int(ok.sum())
+            changes += list(np.diff(T[ok]) / T[ok][1:])
+            departed = np.abs(T / float(ds["period_rigid_chain"][ia]) - 1) > DEPARTURE
             onset = float(ds["buckling_stiffness"][ia])
-            notes.append(f"ar = {ar}: the stiffest grid point whose period differs from "
-                         f"the rigid chain's is E/(eta gamma_dot) = {stiffest:.3g}; Eq. 3.1 "
-                         f"puts the onset of buckling at {onset:.3g}")
-            # agreement within one grid step (a factor of the grid spacing)
-            step = E[1] / E[0]
-            agree.append(bool(np.isfinite(stiffest) and onset / step <= stiffest <= onset))
-        out.append(Finding(
-            claim=("Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a given "
-                   f"aspect ratio stops behaving as rigid ({variant} variant)."),
-            measured="; ".join(notes) + ".",
-            criterion=(f"the stiffest grid point whose period differs from the rigid chain's "
-                       f"by more than {DEPARTURE:.0%} lies within one grid step below the "
-                       "Eq. 3.1 onset"),
-            verdict="holds" if all(agree) else "does not hold"))
+            x = (np.log10(float(E[departed].max()) / onset) if departed.any()
+                 else float("nan"))
+            gaps.append(float(np.max([x, -step - x])))  # NaN: no point departs
+        out[f"{variant}/smallest_change"] = fc.smallest(changes)
+        out[f"{variant}/largest_change"] = fc.largest(changes)
+        out[f"{variant}/onset_gap"] = fc.largest(gaps)
+        out[f"{variant}/points"] = Quantity(float(measured))
+    out["grid_points"] = Quantity(float(ds["period"].isel(variant=0).size))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """Which of the thesis's two statements about period and stiffness holds, and
+    whether Eq. 3.1 marks where the period departs from the rigid chain's."""
+    out = []
+    for v, q in fc.by_variant(m).items():
+        ok = "no" if q["moved"].value > 0 else "yes"
+        points = (f"periods measured at {q['points'].value:.0f} of "
+                  f"{m['grid_points'].value:.0f} grid points; {q['moved'].value:.0f} move by "
+                  f"more than {STEP_MOVE:.0%} under refinement")
+        out += [
+            Finding(claim="The period falls as the fibre becomes more flexible (Sec. 4.3, "
+                          "Fig. 4.3).",
+                    variant=v, verdict=fc.above(q["smallest_change"], -PERIOD_RESOLUTION),
+                    estimate=q["smallest_change"],
+                    criterion=(f"the smallest relative change of the period from one "
+                               f"stiffness to the next stiffer one, over every aspect ratio, "
+                               f"above -{PERIOD_RESOLUTION:g} (the measurement resolution)"),
+                    measured=points, converged=ok),
+            Finding(claim="The period is inversely proportional to the fibre stiffness "
+                          "(Chapter One).",
+                    variant=v, verdict=fc.below(q["largest_change"], 0.0),
+                    estimate=q["largest_change"],
+                    criterion=("the period decreases as the stiffness increases: the largest "
+                               "relative change from one stiffness to the next stiffer one "
+                               "below 0"),
+                    measured=points, converged=ok),
+            Finding(claim="Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a "
+                          "given aspect ratio stops behaving as rigid.",
+                    variant=v, verdict=fc.below(q["onset_gap"], 0.0),
+                    estimate=q["onset_gap"],
+                    criterion=(f"the stiffest grid point whose period differs from the rigid "
+                               f"chain's by more than {DEPARTURE:.0%} lies within one grid "
+                               "step below the Eq. 3.1 onset: its distance outside that step, "
+                               "in decades, over the aspect ratios, below 0"),
+                    converged=ok)]
     return out

@@ -34,7 +34,6 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
-from fibrepro.figures.common import Verdict
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import (
     effective_aspect_ratio,
@@ -270,31 +269,6 @@ def full_periods(crossings: ArrayLike) -> list[tuple[float, float]]:
 
 
 # ------------------------------------------------------------------ verdicts
-def over_variants(holds: Mapping[str, bool]) -> Verdict:
-    """One verdict from the per-variant outcomes of the same criterion.
-
-    All hold: ``holds``; none: ``does not hold``; one variant only: ``holds only for the
-    thesis variant`` or ``holds only for the corrected variant``; any other mixture:
-    ``undecided``, with the per-variant outcome in the measured text.
-    """
-    values = list(holds.values())
-    if all(values):
-        return "holds"
-    if not any(values):
-        return "does not hold"
-    for only in ("thesis", "corrected"):
-        if holds.get(only) and not any(v for k, v in holds.items() if k != only):
-            return f"holds only for the {only} variant"  # type: ignore[return-value]
-    return "undecided"
-
-
-def per_variant(texts: Mapping[str, str]) -> str:
-    """``variant thesis: ...; variant corrected: ...`` (just the text for one variant)."""
-    if len(texts) == 1:
-        return next(iter(texts.values()))
-    return " ".join(f"Variant {k}: {v}" for k, v in texts.items())
-
-
 # ------------------------------------------------------------------ plotting
 VARIANT_STYLE = {"thesis": "-", "corrected": "--"}
 JEFFERY_CHAIN = {"color": "k", "ls": ":", "lw": 1.2}

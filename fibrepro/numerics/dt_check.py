@@ -9,9 +9,8 @@ everything else unchanged (:func:`check_config`), then recomputes each ensemble 
 corrected variant's are the normal ones) and compares:
 
 * the verdicts, finding by finding (:func:`compare_findings`);
-* the key numbers of each figure's verdicts (:func:`key_numbers`): flip spacings, orbit
-  drifts, double peaks, the largest gap to Jeffery's fibres, correlations and significant
-  frames of the engineering constants, waviness maxima;
+* the numbers each figure's verdicts rest on, its ``measure(ds)`` for the thesis variant
+  (:func:`measured_differences`), with their standard errors;
 * the curves of the thesis variant, variable by variable (:func:`curve_differences`): the
   largest paired difference over time between the two steps (same fibres, so sampling
   noise cancels) against the curve's Monte Carlo (or jackknife) standard error there. A
@@ -34,22 +33,33 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures as figures_registry
 import fibrepro.figures.ensemble_common as ec
-import fibrepro.figures.fig_3_5 as fig_3_5
-import fibrepro.figures.fig_4_5 as fig_4_5
-import fibrepro.figures.fig_4_10 as fig_4_10
-import fibrepro.figures.fig_4_11 as fig_4_11
-import fibrepro.figures.fig_4_12 as fig_4_12
 from fibrepro.ensemble.design import cases
-from fibrepro.figures.common import Finding
+from fibrepro.figures.common import Finding, Measured, findings
 from fibrepro.provenance import provenance_attrs
 
-__all__ = ["FIGURES", "STEPS", "check_config", "check_dt", "compare", "compare_findings",
-           "config_sections", "curve_differences", "fibre_differences", "key_numbers",
-           "markdown", "publish", "rerun_cases", "thesis_cases", "thesis_steps"]
+__all__ = [
+    "FIGURES",
+    "STEPS",
+    "check_config",
+    "check_dt",
+    "compare",
+    "compare_findings",
+    "config_sections",
+    "curve_differences",
+    "fibre_differences",
+    "markdown",
+    "measured_differences",
+    "publish",
+    "rerun_cases",
+    "thesis_cases",
+    "thesis_steps",
+]
 
-#: the ensemble figures whose verdicts are checked
-FIGURES = {m.NAME: m for m in (fig_3_5, fig_4_5, fig_4_10, fig_4_11, fig_4_12)}
+#: the ensemble figures whose verdicts are checked: every figure that reads ensembles
+FIGURES = {name: m for name, m in figures_registry.FIGURES.items()
+           if hasattr(m, "ensembles_needed")}
 #: the two runs compared: the ensembles' steps and the check's step
 STEPS = ("ensembles", "check")
 #: the variant whose step is checked
@@ -113,17 +123,29 @@ def config_sections(config: Mapping[str, Any], figures: Iterable[str] = tuple(FI
 
 # ------------------------------------------------------------------ comparison
 def compare_findings(base: Sequence[Finding], check: Sequence[Finding]) -> list[dict[str, Any]]:
-    """Finding by finding: the claim, both verdicts and whether the verdict changed.
+    """Finding by finding: the claim and variant, both verdicts and whether it changed.
 
-    Both lists come from one figure's ``findings``; they must make the same claims in the
-    same order (a figure's claims do not depend on the data), else ValueError.
+    Both lists come from one figure's ``judge``; they must make the same claims for the
+    same variants in the same order (a figure's claims do not depend on the data), else
+    ValueError.
     """
-    if [f.claim for f in base] != [f.claim for f in check]:
+    keys = [(f.claim, f.variant) for f in base]
+    if keys != [(f.claim, f.variant) for f in check]:
         raise ValueError("the two runs make different claims: "
-                         f"{[f.claim for f in base]} against {[f.claim for f in check]}")
-    return [{"claim": b.claim, "verdict_ensembles": b.verdict, "verdict_check": c.verdict,
-             "changed": b.verdict != c.verdict, "measured_ensembles": b.measured,
-             "measured_check": c.measured} for b, c in zip(base, check, strict=True)]
+                         f"{keys} against {[(f.claim, f.variant) for f in check]}")
+    return [{"claim": b.claim, "variant": b.variant, "verdict_ensembles": b.reading,
+             "verdict_check": c.reading, "changed": b.verdict != c.verdict,
+             "measured_ensembles": b.effect, "measured_check": c.effect}
+            for b, c in zip(base, check, strict=True)]
+
+
+def measured_differences(base: Measured, check: Measured) -> list[dict[str, Any]]:
+    """The thesis variant's measured numbers of one figure in both runs, by name: value
+    and standard error per run (``measure``'s ``thesis/...`` entries)."""
+    prefix = f"{VARIANT}/"
+    return [{"quantity": name.removeprefix(prefix), "ensembles": q.value,
+             "check": check[name].value, "se_ensembles": q.se, "se_check": check[name].se}
+            for name, q in base.items() if name.startswith(prefix)]
 
 
 def _variant(da: xr.DataArray) -> xr.DataArray:
@@ -223,88 +245,6 @@ def fibre_differences(base: xr.Dataset, check: xr.Dataset
                                             float((check.dt.values < second).sum()))}
 
 
-def _corr(x: np.ndarray, y: np.ndarray) -> float:
-    """Pearson correlation (NaN where either is constant), as Fig. 4.11 reads it."""
-    if np.std(x) == 0 or np.std(y) == 0:
-        return float("nan")
-    return float(np.corrcoef(x, y)[0, 1])
-
-
-def _orientation_numbers(ds: xr.Dataset, case: str) -> dict[str, float]:
-    """Flip spacing and orbit drift of the thesis variant in one orientation block.
-
-    The flip spacing as Fig. 3.5's verdict reads it: significant a11 minima, the second
-    dip of a double flip (within DOUBLE_FRACTION of Jeffery's chain spacing) not counted.
-    """
-    t = ds.time.values
-    a11 = ds.a.sel(variant=VARIANT, component="11").values
-    se = ds.a_se.sel(variant=VARIANT, component="11").values
-    chain = ec.flip_period(t, ds.a_jeffery.sel(jeffery="chain").values[:, 0])
-    mean, err = ds.orbit_drift.sel(variant=VARIANT).values
-    return {f"{case} flip spacing": ec.flip_period(t, a11, se,
-                                                   fig_3_5.DOUBLE_FRACTION * chain),
-            f"{case} orbit drift [rad]": float(mean),
-            f"{case} orbit drift SE [rad]": float(err)}
-
-
-def key_numbers(name: str, ds: xr.Dataset) -> dict[str, float]:
-    """The numbers a figure's verdicts rest on, for the thesis variant (figure artifact)."""
-    t = ds.time.values
-    if name == "fig_3_5":
-        case = _case_label(ds)
-        out = _orientation_numbers(ds, case)
-        a = ds.a.sel(variant=VARIANT).values
-        se = ds.a_se.sel(variant=VARIANT).values
-        chain = ec.flip_period(t, ds.a_jeffery.sel(jeffery="chain").values[:, 0])
-        doubles = fig_3_5.double_peaks(t, a, se, chain)
-        out[f"{case} double peaks (a11, a22, a33)"] = float(sum(map(len, doubles.values())))
-        out[f"{case} mean a22, last {ec.DRIFT_WINDOW:g} units"] = ec.window_mean(
-            t, a[:, 1], t[-1] - ec.DRIFT_WINDOW)
-        return out
-    if name == "fig_4_5":
-        out = {}
-        for case in ds.case.values:
-            c = ds.sel(case=case)
-            out.update(_orientation_numbers(c, str(case)))
-            same = c.a_jeffery_same_fibres.sel(variant=VARIANT, jeffery="eq_2_8").values
-            out[f"{case} max abs a_ij - a_ij(Jeffery, Eq. 2.8)"] = float(
-                np.nanmax(np.abs(c.a.sel(variant=VARIANT).values - same)))
-        return out
-    if name == "fig_4_10":
-        return {"a11(0)": float(ds.a.sel(variant=VARIANT, component="11")[0]),
-                "a11(0) SE": float(ds.a_se.sel(variant=VARIANT, component="11")[0])}
-    if name == "fig_4_11":
-        d = ds.sel(variant=VARIANT)
-        w = d.mean_A_over_L.values
-        out = {}
-        for c in ("E11", "E22"):
-            straight = d[c].sel(model="straight").values
-            diff = straight - d[c].sel(model="wavy").values
-            se = d[f"{c}_difference_se"].values
-            comp = d[f"a{c[1:]}"].values
-            out[f"correlation {c}-a{c[1:]}"] = _corr(straight, comp)
-            out[f"{c} straight - wavy: frames significantly > 0"] = float(
-                np.sum(diff > fig_4_11.SIGNIFICANT * se))
-            out[f"{c} straight - wavy: frames significantly < 0"] = float(
-                np.sum(diff < -fig_4_11.SIGNIFICANT * se))
-            out[f"largest relative {c} straight - wavy"] = float(np.max(np.abs(diff) /
-                                                                        straight))
-        diff = d.E11.sel(model="straight").values - d.E11.sel(model="wavy").values
-        out["correlation E11 straight - wavy with mean A/L"] = _corr(diff, w)
-        nu = d.nu12.values
-        out["largest relative nu12 straight - wavy"] = float(np.max(np.abs(nu[0] - nu[1])
-                                                                    / nu[0]))
-        return out
-    if name == "fig_4_12":
-        w = ds.mean_A_over_L.sel(variant=VARIANT).values
-        se = ds.mean_A_over_L_se.sel(variant=VARIANT).values
-        peaks = ec.find_peaks(w, prominence=fig_4_12.PROMINENCE_SE * float(np.max(se)))[0]
-        k = int(np.argmax(w))
-        return {"significant maxima of mean A/L": float(peaks.size),
-                "largest mean A/L": float(w[k]), "time of largest mean A/L": float(t[k])}
-    raise ValueError(f"no key numbers for figure {name!r}")
-
-
 def compare(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset],
             check: Mapping[str, xr.Dataset], figures: Iterable[str] = tuple(FIGURES)
             ) -> xr.Dataset:
@@ -336,17 +276,18 @@ def compare(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
         need = module.ensembles_needed(config)
         base = module.compute(config, {k: ensembles[k] for k in need})
         alt = module.compute(config, {k: swapped[k] for k in need})
-        for k, row in enumerate(compare_findings(module.findings(base), module.findings(alt))):
+        for k, row in enumerate(compare_findings(findings(module, base),
+                                                 findings(module, alt))):
             verdicts.append({"figure": name, "finding": k, **row})
-        b, a = key_numbers(name, base), key_numbers(name, alt)
-        numbers += [{"figure": name, "quantity": q, "ensembles": b[q], "check": a[q]}
-                    for q in b]
+        numbers += [{"figure": name, **row} for row in
+                    measured_differences(module.measure(base), module.measure(alt))]
         own = sorted({c for v, c in need if v == VARIANT})
         curves += [{"figure": name, **row}
                    for row in curve_differences(base, alt, own[0] if len(own) == 1 else "")]
+    nan = float("nan")
     for case in sorted(check, key=list(steps).index):
         numbers += [{"figure": FIBRES, "quantity": f"{case} {q}", "ensembles": a,
-                     "check": b} for q, (a, b) in
+                     "check": b, "se_ensembles": nan, "se_check": nan} for q, (a, b) in
                     fibre_differences(ensembles[(VARIANT, case)], check[case]).items()]
     return _dataset(config, figures, verdicts, numbers, curves, steps, dt, check)
 
@@ -384,23 +325,32 @@ def _dataset(config: Mapping[str, Any], figures: list[str], verdicts: list[dict[
                                       **one}),
             "claim": _column(verdicts, "claim", "finding",
                              {"long_name": "the thesis's claim", **text}),
+            "variant_of_finding": _column(verdicts, "variant", "finding",
+                                          {"long_name": "rod-chain variant of the finding",
+                                           **text}),
             "verdict": (("finding", "step"),
                         [[r["verdict_ensembles"], r["verdict_check"]] for r in verdicts],
-                        {"long_name": "verdict over the variants", **text}),
+                        {"long_name": "verdict of the finding", **text}),
             "measured": (("finding", "step"),
                          [[r["measured_ensembles"], r["measured_check"]] for r in verdicts],
-                         {"long_name": "what the verdict rests on", **text}),
+                         {"long_name": "the effect the verdict rests on, with its interval",
+                          **text}),
             "verdict_changed": _column(verdicts, "changed", "finding",
                                        {"long_name": "the verdicts of the two steps differ",
                                         **one}),
             "figure_of_quantity": _column(numbers, "figure", "quantity",
                                           {"long_name": "figure of the key number", **text}),
             "quantity_name": _column(numbers, "quantity", "quantity",
-                                     {"long_name": "key number (thesis variant)", **text}),
+                                     {"long_name": "measured number (thesis variant)",
+                                      **text}),
             "value": (("quantity", "step"), [[r["ensembles"], r["check"]] for r in numbers],
-                      {"long_name": "key number of the thesis variant",
+                      {"long_name": "measured number of the thesis variant",
                        "units": "1/gamma_dot for times and spacings, rad for drifts, Em for "
                                 "moduli, 1 otherwise (see quantity_name)"}),
+            "value_se": (("quantity", "step"),
+                         [[r["se_ensembles"], r["se_check"]] for r in numbers],
+                         {"long_name": "Monte Carlo standard error of value (0: none, NaN: "
+                                       "not measured)", "units": "units of value"}),
             "figure_of_curve": _column(curves, "figure", "curve",
                                        {"long_name": "figure of the curve", **text}),
             "curve_variable": _column(curves, "variable", "curve",
@@ -458,6 +408,10 @@ def _g(x: float) -> str:
     return "n/a" if not np.isfinite(x) else f"{x:.4g}"
 
 
+def _pm(x: float, se: float) -> str:
+    return f"{_g(x)} +- {_g(se)}" if np.isfinite(se) and se > 0 else _g(x)
+
+
 def markdown(ds: xr.Dataset) -> str:
     """The book's tables of the check (deterministic: no times, no paths)."""
     dt = float(ds.attrs["check_dt"])
@@ -475,27 +429,30 @@ def markdown(ds: xr.Dataset) -> str:
         f"**No case runs the thesis variant at another step than dt = {dt:g}: there is "
         "nothing to compare, both columns are the ensembles' verdicts.**",
         "",
-        "| figure | claim | verdict at the ensembles' steps | verdict at dt = "
+        "| figure | claim | variant | verdict at the ensembles' steps | verdict at dt = "
         f"{dt:g} | changed |",
-        "|---|---|---|---|---|",
+        "|---|---|---|---|---|---|",
     ]
     for k in range(ds.sizes["finding"]):
         row = ds.isel(finding=k)
         v0, v1 = (str(x) for x in row.verdict.values)
-        lines.append(f"| {row.figure_of_finding.item()} | {row.claim.item()} | {v0} | {v1} | "
+        lines.append(f"| {row.figure_of_finding.item()} | {row.claim.item()} | "
+                     f"{row.variant_of_finding.item()} | {v0} | {v1} | "
                      f"{'**yes**' if int(row.verdict_changed) else 'no'} |")
-    lines += ["", "Key numbers of the thesis variant:", "",
+    lines += ["", "What the thesis variant's verdicts rest on (each figure's measure; "
+              "+- its Monte Carlo standard error where it has one):", "",
               f"| figure | quantity | ensembles' steps | dt = {dt:g} | difference |",
               "|---|---|---|---|---|"]
     fibre_rows = []
     for k in range(ds.sizes["quantity"]):
         row = ds.isel(quantity=k)
         a, b = (float(x) for x in row.value.values)
+        sa, sb = (float(x) for x in row.value_se.values)
         if row.figure_of_quantity.item() == FIBRES:
             fibre_rows.append((row.quantity_name.item(), a, b))
             continue
         lines.append(f"| {row.figure_of_quantity.item()} | {row.quantity_name.item()} | "
-                     f"{_g(a)} | {_g(b)} | {_g(b - a)} |")
+                     f"{_pm(a, sa)} | {_pm(b, sb)} | {_g(b - a)} |")
     lines += ["", "Fibre by fibre (dp: the change of a fibre's unit end-to-end vector between "
               "the two steps, same frame):", "",
               f"| case and quantity | ensembles' steps | dt = {dt:g} |", "|---|---|---|"]

@@ -3,7 +3,7 @@
 Sec. 3.1 chose ``dt = 1e-3`` as the largest step that kept the explicit scheme stable for
 up to 1000 flow units. :func:`thesis_cases` maps the scheme of both variants at the
 thesis's own fibres (config ``numerics.stability_map.thesis_cases``) and runs each at the
-thesis's step; :func:`findings` states the verdict.
+thesis's step; :func:`measure` and :func:`judge` state the verdict.
 """
 
 from __future__ import annotations
@@ -14,8 +14,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.figures.common import Finding
-from fibrepro.figures.single_fibre import over_variants, per_variant
+from fibrepro.figures.common import Finding, Measured, Quantity, all_of, below, by_variant
 
 from .stability import Fibre, run_once
 from .stability_map import map_block, merge_blocks
@@ -23,6 +22,8 @@ from .stability_map import map_block, merge_blocks
 #: the thesis's step (Sec. 3.1 and Appendix A)
 THESIS_DT = 1.0e-3
 SCHEMES = {"thesis": "scheme-thesis", "corrected": "scheme-corrected"}
+#: "equal to THESIS_DT" on the ladder: |log2(step / THESIS_DT)| below this
+RUNG = 0.1
 
 
 def thesis_cases(settings: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> xr.Dataset:
@@ -49,35 +50,41 @@ def thesis_cases(settings: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> x
     return merge_blocks(blocks, sub, rod_chain)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """Sec. 3.1's claim, per variant: dt = 1e-3 is stable for every thesis fibre over the
-    span, and the next larger rung (2e-3) is not stable for at least one."""
-    t_end = float(ds["t_reached"].max())
-    holds, texts = {}, {}
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: the runs at ``THESIS_DT`` and how many were unstable, and the smallest
+    over the thesis's fibres and starts of the largest stable step on the ladder."""
+    out: Measured = {"t_end": Quantity(float(ds["t_reached"].max()))}
     for variant, method in SCHEMES.items():
         if method not in ds["integrator"].values:
             continue
         cell = ds.sel(integrator=method)
-        all_stable = bool((cell["thesis_dt_status"] == "stable").all())
-        largest = cell["step"].where(cell["status"] == "stable")
-        smallest = float(largest.min())
-        at = largest.where(largest == smallest, drop=True)
-        where = (f"E/(eta gamma_dot) = {float(at['stiffness'].values[0]):g}, "
-                 f"Nr = {int(at['Nr'].values[0])}")
-        per_stiffness = ", ".join(
-            f"{float(E):g}: {float(largest.sel(stiffness=E).min()):g}"
-            for E in cell["stiffness"].values)
-        holds[variant] = all_stable and np.isclose(smallest, THESIS_DT)
-        texts[variant] = (f"dt = {THESIS_DT:g} stable in "
-                          f"{int((cell['thesis_dt_status'] == 'stable').sum())} of "
-                          f"{cell['thesis_dt_status'].size} runs; largest stable step per "
-                          f"stiffness (smallest over Nr and starts) {per_stiffness}; the "
-                          f"smallest, {smallest:g}, at {where}.")
-    return [Finding(
-        claim=(f"dt = {THESIS_DT:g} is the largest time step with stable solutions of the "
-               f"thesis's fibres for up to {t_end:g} flow units (Sec. 3.1)"),
-        measured=per_variant(texts),
-        criterion=(f"the explicit scheme at dt = {THESIS_DT:g} stays stable for every "
-                   "thesis fibre and start, and the smallest over them of the largest "
-                   "stable step on the 1-2-5 ladder is 1e-3 (2e-3 fails for one at least)"),
-        verdict=over_variants(holds))]
+        status = cell["thesis_dt_status"]
+        out[f"{variant}/runs"] = Quantity(float(status.size))
+        out[f"{variant}/unstable"] = Quantity(float((status != "stable").sum()))
+        out[f"{variant}/smallest_stable_step"] = Quantity(float(
+            cell["step"].where(cell["status"] == "stable").min()))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """Sec. 3.1's claim, per variant: dt = 1e-3 is stable for every thesis fibre over the
+    span, and the next larger rung (2e-3) is not stable for at least one."""
+    out = []
+    for v, q in by_variant(m).items():
+        step = q["smallest_stable_step"]
+        off = Quantity(abs(np.log2(step.value / THESIS_DT)))
+        out.append(Finding(
+            claim=(f"dt = {THESIS_DT:g} is the largest time step with stable solutions of "
+                   f"the thesis's fibres for up to {m['t_end'].value:g} flow units "
+                   "(Sec. 3.1)"),
+            variant=v,
+            verdict=all_of(below(q["unstable"], 0.5), below(off, RUNG)), estimate=step,
+            criterion=(f"the explicit scheme at dt = {THESIS_DT:g} stable for every thesis "
+                       f"fibre and start, and the smallest over them of the largest stable "
+                       f"step on the 1-2-5 ladder equal to {THESIS_DT:g} (within "
+                       f"{RUNG:g} of a factor 2 of it: the ladder's rungs are a factor 2 or "
+                       "more apart)"),
+            measured=(f"{q['unstable'].value:.0f} of {q['runs'].value:.0f} runs at "
+                      f"dt = {THESIS_DT:g} unstable"),
+            converged="n/a"))
+    return out

@@ -1,0 +1,244 @@
+"""Every figure's ``judge`` pushed across each of its thresholds.
+
+Each figure has a measured base (``BASE``) on which every one of its criteria clearly
+holds. A row of ``CROSSINGS`` moves one measured number to just above and just below
+the value where a criterion flips, and to NaN, and states the verdict the finding must
+then have. The boundary values are the thresholds the modules state, derived by hand
+from the criteria (not read from the modules), so a changed threshold fails here. The
+Monte Carlo / numerical interval of a verdict is checked on ``common`` itself.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import get_args
+
+import pytest
+
+import fibrepro.figures.common as fc
+from fibrepro.figures import figure_module
+from fibrepro.figures.common import Quantity as Q
+from fibrepro.numerics import stability_findings
+
+VARIANTS = ("thesis", "corrected")
+HOLDS, NOT, UND, REF = "holds", "does not hold", "undecided", "reference-dependent"
+
+
+def both(**values: float) -> dict[str, Q]:
+    """The same numbers for both variants."""
+    return {f"{v}/{k}": Q(x) for v in VARIANTS for k, x in values.items()}
+
+
+def plain(**values: float) -> dict[str, Q]:
+    return {k: Q(x) for k, x in values.items()}
+
+
+STIFF = {"stiffness_0": Q(2e5), "stiffness_1": Q(1e4), "stiffness_2": Q(5e3),
+         "bent_200000": Q(0.0), "bent_10000": Q(1.0), "bent_5000": Q(1.0), "span": Q(800.0)}
+
+BASE = {
+    "fig_3_1": {**plain(span=50.0, bent=0.0),
+                **both(closure=0.01, C_variation=0.01, distance_eq_2_8=0.01,
+                       distance_chain=0.01)},
+    "fig_3_2": {**plain(a_rc=21.13, b_rc=4.75, a_bent=0.0, b_bent=1.0),
+                **both(a_period=30.0, a_estimates=3.0, a_spread=0.01, a_distance_eq_2_8=0.01,
+                       a_distance_chain=0.01, a_shortening_eq_2_8=0.0,
+                       a_shortening_chain=0.0, b_period=60.0, b_estimates=3.0,
+                       b_spread=0.01, b_distance_eq_2_8=1.0, b_distance_chain=1.0,
+                       b_shortening_eq_2_8=0.3, b_shortening_chain=0.3)},
+    "fig_3_3": {**plain(rc=4.71, contour_length=60.0, bent=1.0),
+                **both(max_A_over_L=0.3, t_max_A_over_L=10.0, max_bending_angle=90.0,
+                       min_length=0.3, max_out_of_plane=4.0, t_max_out_of_plane=12.0)},
+    "fig_3_4": {**plain(period=4 * math.pi, span=40.0, eq_2_10_gap=0.5),
+                **both(spread=1e-12, period_gap=1e-6, jeffery_distance=1e-6)},
+    "fig_3_5": {**plain(bent=1.0, jeffery_doubles=0.0, jeffery_a22=0.06, jeffery_drift=0.0,
+                        jeffery_spacing_eq_2_8=100.0, jeffery_spacing_chain=130.0),
+                **both(spacing=60.0, shortening_eq_2_8=0.4, shortening_chain=0.5,
+                       drift=0.3, late_a22=0.01, doubles=3.0)},
+    "fig_3_6": {**plain(diameter=2.0, bent=1.0),
+                **both(min_length=0.2, t_min_length=5.0, rebound=0.4, closest=0.5,
+                       overlap_frames=3.0, pass_throughs=2.0, pass_throughs_run=4.0)},
+    "fig_4_3": {**STIFF,
+                **both(first_period_200000=270.0, first_period_10000=250.0,
+                       first_period_5000=225.0, C_ratio_200000=1.0, C_ratio_10000=0.2,
+                       C_ratio_5000=5.0, C0_200000=1.0, C0_10000=1.0, C0_5000=1.0,
+                       distance_eq_2_8=0.01, distance_chain=0.01)},
+    "fig_4_4": {**STIFF,
+                **both(peak_200000=0.001, peak_10000=0.1, peak_5000=0.2,
+                       peak_listing_200000=0.001, peak_listing_10000=0.1,
+                       peak_listing_5000=0.2, flexed_200000=0.0, flexed_10000=0.4,
+                       flexed_5000=0.2)},
+    "fig_4_5": {**plain(stiffness_2e5=2e5, stiffness_1e4=1e4, stiffness_5e3=5e3,
+                        bent_2e5=0.0, bent_1e4=1.0, bent_5e3=1.0, jeffery_drift_2e5=0.0,
+                        jeffery_drift_1e4=0.0, jeffery_drift_5e3=0.0),
+                **both(**{f"{c}_{k}": x for c in ("2e5", "1e4", "5e3") for k, x in (
+                    ("spacing", 130.0), ("late_a22", 0.1), ("late_a33", 0.3),
+                    ("gap_eq_2_8", 0.01), ("gap_chain", 0.01))}),
+                **both(**{"2e5_drift": 0.0, "1e4_drift": -0.3, "5e3_drift": 0.3})},
+    "fig_4_7": plain(E11_smallest_rise=0.01, E11_reached=0.99, ar_plateau=300.0,
+                     E11_range=1.0, E22_range_ratio=0.01, nu12_range_ratio=0.01,
+                     listing_pole_ar=float("nan"), listing_error=0.01),
+    "fig_4_8": plain(E11_largest_step=-0.01, E11_loss=0.8, **{"E11_loss_0.05": 0.3},
+                     E11_range=1.0, E22_range_ratio=0.01, nu12_min_inside=5.0,
+                     nu12_min=0.3, A_over_L_nu12_min=0.1),
+    "fig_4_10": both(a11_0=1 / 3, departure=0.0),
+    "fig_4_11": {**plain(stiffness_5e3=5e3, bent_5e3=1.0),
+                 **both(**{f"5e3_{k}": x for k, x in (
+                     ("corr_E11_a11", 0.99), ("corr_E22_a22", 0.99), ("E11_up", 200.0),
+                     ("E11_down", 0.0), ("E11_share_up", 1.0), ("E11_largest_relative", 0.2),
+                     ("E22_up", 80.0), ("E22_down", 0.0), ("E22_share_up", 1.0),
+                     ("E22_largest_relative", 0.1), ("corr_E11_gap_waviness", 0.95),
+                     ("nu12_largest_relative", 0.01), ("frames", 300.0))})},
+    "fig_4_12": {**plain(bent=1.0), **both(maxima=4.0, largest=0.3, t_largest=100.0)},
+    "fig_period_vs_stiffness": {**plain(grid_points=27.0), **both(moved=0.0),
+                                **both(smallest_change=0.0, largest_change=-0.1,
+                                       onset_gap=-0.1, points=27.0)},
+    "numerics": {**plain(t_end=1000.0),
+                 **both(runs=24.0, unstable=0.0, smallest_stable_step=1e-3)},
+}
+
+#: (figure, part of the claim, measured key, boundary, verdict just above, just below,
+#: at NaN); the boundaries are the modules' thresholds, worked out from each criterion
+CROSSINGS = [
+    ("fig_3_1", "closed", "thesis/closure", 0.05, NOT, HOLDS, UND),
+    ("fig_3_1", "closed", "thesis/C_variation", 0.05, NOT, HOLDS, UND),
+    ("fig_3_1", "Jeffery's orbits", "thesis/distance_eq_2_8", 0.05, REF, HOLDS, UND),
+    ("fig_3_1", "Jeffery's orbits", "thesis/distance_chain", 0.05, REF, HOLDS, UND),
+    ("fig_3_2", "(a)", "thesis/a_distance_eq_2_8", 0.1, REF, HOLDS, UND),
+    ("fig_3_2", "(b)", "thesis/b_shortening_chain", 0.05, HOLDS, REF, UND),
+    ("fig_3_2", "(b)", "thesis/b_spread", 0.05, NOT, HOLDS, UND),
+    ("fig_3_2", "(b)", "thesis/b_estimates", 1.5, HOLDS, NOT, UND),
+    ("fig_3_2", "rc = 21.13", "b_rc", 4.755, NOT, HOLDS, UND),
+    ("fig_3_2", "rc = 21.13", "a_rc", 21.125, HOLDS, NOT, UND),
+    ("fig_3_3", "bent significantly", "thesis/max_A_over_L", 0.05, HOLDS, NOT, UND),
+    ("fig_3_3", "twisted", "thesis/max_out_of_plane", 2.0, HOLDS, NOT, UND),
+    ("fig_3_4", "beads N", "thesis/spread", 1e-3, NOT, HOLDS, UND),
+    ("fig_3_4", "lone rod", "thesis/period_gap", 1e-3, NOT, HOLDS, UND),
+    ("fig_3_4", "contradicts", "eq_2_10_gap", 0.1, HOLDS, NOT, UND),
+    ("fig_3_5", "shorter period", "thesis/shortening_eq_2_8", 0.05, HOLDS, REF, UND),
+    ("fig_3_5", "shear plane", "thesis/drift", 0.1, HOLDS, NOT, UND),
+    ("fig_3_5", "a22 falls", "thesis/late_a22", 0.06, NOT, HOLDS, UND),
+    ("fig_3_5", "double peaks", "thesis/doubles", 0.5, HOLDS, NOT, UND),
+    ("fig_3_6", "bounce back", "thesis/min_length", 0.5, NOT, HOLDS, UND),
+    ("fig_3_6", "bounce back", "thesis/rebound", 0.1, HOLDS, NOT, UND),
+    ("fig_3_6", "passes through", "thesis/pass_throughs", 0.5, HOLDS, NOT, UND),
+    ("fig_4_3", "visually identically", "thesis/distance_eq_2_8", 0.1, REF, HOLDS, UND),
+    ("fig_4_3", "period that decreases", "thesis/first_period_5000", 247.5, NOT, HOLDS,
+     UND),
+    ("fig_4_3", "1e+04 drifts toward C = 0", "thesis/C_ratio_10000", 0.5, NOT, HOLDS, UND),
+    ("fig_4_3", "5e+03 drifts toward C = infinity", "thesis/C_ratio_5000", 2.0, HOLDS, NOT,
+     UND),
+    ("fig_4_3", "different directions", "thesis/C_ratio_5000", 2.0, HOLDS, NOT, UND),
+    ("fig_4_4", "remains zero", "thesis/peak_200000", 0.01, NOT, HOLDS, UND),
+    ("fig_4_4", "remains zero", "thesis/peak_listing_200000", 0.01, NOT, HOLDS, UND),
+    ("fig_4_4", "largest waviness", "thesis/peak_5000", 0.1, HOLDS, NOT, UND),
+    ("fig_4_4", "largest waviness", "thesis/peak_listing_10000", 0.2, NOT, HOLDS, UND),
+    ("fig_4_4", "more time in flexure", "thesis/flexed_10000", 0.2, HOLDS, NOT, UND),
+    ("fig_4_5", "rigid rod chains", "thesis/2e5_gap_eq_2_8", 0.1, REF, HOLDS, UND),
+    ("fig_4_5", "= 10000 the orbits", "thesis/1e4_drift", -0.1, NOT, HOLDS, UND),
+    ("fig_4_5", "= 5000 the orbits", "thesis/5e3_drift", 0.1, HOLDS, NOT, UND),
+    ("fig_4_7", "E11 increases", "E11_smallest_rise", 0.0, HOLDS, NOT, UND),
+    ("fig_4_7", "E11 increases", "E11_reached", 0.95, HOLDS, NOT, UND),
+    ("fig_4_7", "E22 hardly", "E22_range_ratio", 0.1, NOT, HOLDS, UND),
+    ("fig_4_7", "nu12 hardly", "nu12_range_ratio", 0.1, NOT, HOLDS, UND),
+    ("fig_4_8", "E11 decreases", "E11_largest_step", 0.0, NOT, HOLDS, UND),
+    ("fig_4_8", "E11 decreases", "E11_loss", 0.5, HOLDS, NOT, UND),
+    ("fig_4_8", "E22 is hardly", "E22_range_ratio", 0.1, NOT, HOLDS, UND),
+    ("fig_4_8", "nu12 first", "nu12_min_inside", 0.5, HOLDS, NOT, UND),
+    ("fig_4_10", "isotropic", "thesis/departure", 0.05, NOT, HOLDS, UND),
+    ("fig_4_11", "follows a11", "thesis/5e3_corr_E22_a22", 0.9, HOLDS, NOT, UND),
+    ("fig_4_11", "follows a11", "thesis/5e3_corr_E11_a11", 0.9, HOLDS, NOT, UND),
+    ("fig_4_11", "over-predicts E11", "thesis/5e3_E11_share_up", 0.9, HOLDS, NOT, UND),
+    ("fig_4_11", "over-predicts E11", "thesis/5e3_E11_up", 0.5, HOLDS, NOT, UND),
+    ("fig_4_11", "largest where", "thesis/5e3_corr_E11_gap_waviness", 0.9, HOLDS, NOT,
+     UND),
+    ("fig_4_11", "E22 as well", "thesis/5e3_E22_share_up", 0.9, HOLDS, NOT, UND),
+    ("fig_4_11", "slightly", "thesis/5e3_nu12_largest_relative", 0.04, NOT, HOLDS, UND),
+    ("fig_4_12", "rises and falls", "thesis/maxima", 1.5, HOLDS, NOT, UND),
+    ("fig_period_vs_stiffness", "more flexible", "thesis/smallest_change", -1e-4, HOLDS,
+     NOT, UND),
+    ("fig_period_vs_stiffness", "inversely", "thesis/largest_change", 0.0, NOT, HOLDS, UND),
+    ("fig_period_vs_stiffness", "Eq. 3.1", "thesis/onset_gap", 0.0, NOT, HOLDS, UND),
+    ("numerics", "largest time step", "thesis/unstable", 0.5, NOT, HOLDS, UND),
+    ("numerics", "largest time step", "thesis/smallest_stable_step", 1e-3 * 2 ** 0.1, NOT,
+     HOLDS, UND),
+    ("numerics", "largest time step", "thesis/smallest_stable_step", 1e-3 * 2 ** -0.1,
+     HOLDS, NOT, UND),
+]
+
+
+def judge(figure: str, measured: dict[str, Q]) -> list[fc.Finding]:
+    module = stability_findings if figure == "numerics" else figure_module(figure)
+    return module.judge(measured)
+
+
+def finding(found: list[fc.Finding], claim: str, key: str) -> fc.Finding:
+    variant = key.split("/", 1)[0] if "/" in key else None
+    hits = [f for f in found if claim in f.claim and variant in (None, f.variant)]
+    assert hits, (claim, key, [f.claim for f in found])
+    return hits[0]
+
+
+@pytest.mark.parametrize("figure", list(BASE))
+def test_the_base_holds_everywhere(figure):
+    found = judge(figure, BASE[figure])
+    assert found and all(f.verdict == HOLDS for f in found), [
+        (f.claim, f.variant, f.verdict) for f in found if f.verdict != HOLDS]
+
+
+@pytest.mark.parametrize(("figure", "claim", "key", "boundary", "above", "below", "nan"),
+                         CROSSINGS, ids=[f"{r[0]}-{r[2]}-{r[3]:g}" for r in CROSSINGS])
+def test_crossing_a_threshold_flips_the_verdict(figure, claim, key, boundary, above, below,
+                                                nan):
+    step = 1e-6 * max(abs(boundary), 1e-3)
+    for value, expected in ((boundary + step, above), (boundary - step, below),
+                            (float("nan"), nan)):
+        measured = {**BASE[figure], key: Q(value)}
+        got = finding(judge(figure, measured), claim, key).verdict
+        assert got == expected, (key, value, got)
+
+
+def test_every_verdict_value_occurs():
+    seen = {row[k] for row in CROSSINGS for k in (4, 5, 6)}
+    assert seen == set(get_args(fc.Verdict))
+
+
+def test_same_direction_drifts_are_not_different_directions():
+    measured = {**BASE["fig_4_3"], "thesis/C_ratio_10000": Q(5.0)}
+    assert finding(judge("fig_4_3", measured), "different directions",
+                   "thesis/x").verdict == NOT
+
+
+def test_a_non_converged_verdict_says_so():
+    found = judge("fig_3_5", BASE["fig_3_5"])
+    thesis = [f for f in found if f.variant == "thesis"]
+    corrected = [f for f in found if f.variant == "corrected"]
+    assert {f.converged for f in thesis} == {"no"}
+    assert {f.reading for f in thesis} == {"holds at the thesis's dt, not converged"}
+    assert {f.reading for f in corrected} == {HOLDS}
+
+
+def test_the_interval_combines_monte_carlo_and_numerical_error():
+    q = Q(0.114, se=0.019, num=0.0)
+    assert q.interval == pytest.approx((0.114 - 2 * 0.019, 0.114 + 2 * 0.019))
+    assert fc.above(q, 0.1) == UND  # clears 0.1 by 0.7 SE: not enough
+    assert fc.above(Q(0.3, se=0.03, num=0.04), 0.2) == UND  # 2 * 0.05 = 0.1 reaches 0.2
+    assert fc.above(Q(0.31, se=0.03, num=0.04), 0.2) == HOLDS
+    assert fc.below(Q(-0.161, se=0.024), -0.1) == HOLDS
+    assert fc.below(Q(0.05, se=0.019), -0.1) == NOT
+
+
+def test_references_disagreeing_or_undecided():
+    assert fc.by_reference({"eq_2_8": HOLDS, "chain": HOLDS})[0] == HOLDS
+    assert fc.by_reference({"eq_2_8": NOT, "chain": HOLDS})[0] == REF
+    assert fc.by_reference({"eq_2_8": UND, "chain": HOLDS})[0] == UND
+    assert "Eq. 2.8's cylinder: does not hold" in fc.by_reference(
+        {"eq_2_8": NOT, "chain": HOLDS})[1]
+
+
+def test_converged_only_where_the_thesis_variant_folds():
+    assert fc.converged("corrected", fc.bends(2e3, 30)) == "yes"
+    assert fc.converged("thesis", fc.bends(2e3, 30)) == "no"
+    assert fc.converged("thesis", fc.bends(1e2, 30)) == "no"  # below Eq. 3.1's range
+    assert fc.converged("thesis", fc.bends(2e5, 30)) == "yes"  # the checked stiff fibre
+    assert fc.converged("thesis", fc.bends(1e4, 4)) == "yes"  # below its rc
