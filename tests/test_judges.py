@@ -242,3 +242,16 @@ def test_converged_only_where_the_thesis_variant_folds():
     assert fc.converged("thesis", fc.bends(1e2, 30)) == "no"  # below Eq. 3.1's range
     assert fc.converged("thesis", fc.bends(2e5, 30)) == "yes"  # the checked stiff fibre
     assert fc.converged("thesis", fc.bends(1e4, 4)) == "yes"  # below its rc
+
+
+def test_fig_4_11_is_judged_on_every_ensemble():
+    one = BASE["fig_4_11"]
+    two = {**one, **{k.replace("5e3", "2e3"): q for k, q in one.items()},
+           "stiffness_2e3": Q(2e3), "thesis/2e3_corr_E11_a11": Q(0.5)}
+    found = judge("fig_4_11", two)
+    assert len(found) == 2 * len(judge("fig_4_11", one)) == 2 * 2 * 5
+    soft = [f for f in found if "= 2000]" in f.claim]
+    assert len(soft) == 10 and all("[ensemble" in f.claim for f in found)
+    assert finding(soft, "follows a11", "thesis/x").verdict == NOT
+    assert finding([f for f in found if "= 5000]" in f.claim], "follows a11",
+                   "thesis/x").verdict == HOLDS

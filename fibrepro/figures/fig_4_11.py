@@ -29,7 +29,7 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
-from fibrepro.ensemble.design import case_id
+from fibrepro.ensemble.design import case_id, cases
 from fibrepro.ensemble.statistics import (
     CONSTANTS,
     orientation_moments,
@@ -56,13 +56,34 @@ MODEL = {"straight": "Tandon-Weng (straight fibres)", "wavy": "Hsiao-Daniel (wav
 
 
 def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
-    return ec.needed(config, [float(config["processed_part"]["stiffness"])])
+    """Every configured ensemble: the figure is the ``processed_part.stiffness`` one, the
+    claims are judged on each."""
+    return ec.needed(config, [c.stiffness for c in cases(config)])
 
 
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
+    """The part's constants for every ensemble case (dimension ``case``)."""
+    labels = [c.name for c in cases(config)]
+    out = xr.concat([_part(config, ensembles, case) for case in labels], dim="case",
+                    data_vars="all", coords="minimal", compat="override", join="override")
+    out = out.assign_coords(
+        case=("case", labels, {"long_name": "ensemble case (stiffness label)", "units": "1"}),
+        stiffness=("case", [c.stiffness for c in cases(config)],
+                   {"long_name": "E / (eta gamma_dot) of the ensemble", "units": "1"}))
     part = config["processed_part"]
-    case = case_id(float(part["stiffness"]))
+    sections = {s: config[s] for s in SECTIONS}
+    out.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles),
+                                      standard_errors="delete-one-group jackknife"),
+                     figure=NAME, title=TITLE, stiffness=float(part["stiffness"]),
+                     aspect_ratio=float(part["aspect_ratio"]))
+    return out
+
+
+def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset],
+          case: str) -> xr.Dataset:
+    """The part cured from the ensembles of ``case`` (every variant), without provenance."""
+    part = config["processed_part"]
     variants = sf.variants(config)
     mat = materials(config)
     t = ensembles[(variants[0], case)].time.values
@@ -112,24 +133,24 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
             "long_name": "max |m - m_AT| / max |m|: straight-fibre sample mean against Eq. "
                          "2.118 with the same sample's a2, a4", "units": "1"}),
         n_fibres=("variant", n_fib, {"long_name": "fibres averaged", "units": "1"}))
-    out = xr.Dataset(data, coords={
+    return xr.Dataset(data, coords={
         "variant": ("variant", variants, sf.VARIANT),
         "model": ("model", list(MODEL), {"long_name": "lamina model: " + "; ".join(
             f"{k}: {v}" for k, v in MODEL.items()), "units": "1"}),
         "time": ("time", t, {"long_name": "time at which the part is cured",
                              "units": "1/gamma_dot (flow-time units)"})})
-    sections = {s: config[s] for s in SECTIONS}
-    out.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles),
-                                      standard_errors="delete-one-group jackknife"),
-                     figure=NAME, title=TITLE, stiffness=float(part["stiffness"]),
-                     aspect_ratio=float(part["aspect_ratio"]))
-    return out
 
 
 def _corr(x: np.ndarray, y: np.ndarray) -> float:
     if np.std(x) == 0 or np.std(y) == 0:
         return float("nan")
     return float(np.corrcoef(x, y)[0, 1])
+
+
+def _figure_case(ds: xr.Dataset) -> int:
+    """Index in :func:`_cases` of the thesis's figure, ``processed_part.stiffness``."""
+    labels = [label for label, _ in _cases(ds)]
+    return labels.index(case_id(float(ds.attrs["stiffness"])))
 
 
 def _cases(ds: xr.Dataset) -> list[tuple[str, xr.Dataset]]:
@@ -234,9 +255,47 @@ def judge(m: Measured) -> list[Finding]:
     return out
 
 
+def replication(ds: xr.Dataset) -> str:
+    """The page's summary of the thesis's figure case, every number from :func:`measure`
+    and the artifact."""
+    label, c = _cases(ds)[_figure_case(ds)]
+    m = measure(ds)
+    names = fc.variant_names(ds)
+
+    def each(text: Any) -> str:
+        return "; ".join(f"{text(v)} ({v} variant)" for v in names)
+
+    def q(v: str, key: str) -> float:
+        return m[f"{v}/{label}_{key}"].value
+
+    def at_peak(v: str) -> str:
+        d = c.sel(variant=v)
+        k = int(np.argmax(d.mean_A_over_L.values))
+        gap = float(d.E11.sel(model="straight")[k] - d.E11.sel(model="wavy")[k])
+        return f"mean A/L {float(d.mean_A_over_L[k]):.2f}, straight - wavy E11 {gap:+.2f} Em"
+
+    return (
+        "Where straight minus wavy differs significantly from zero, it is positive at "
+        + each(lambda v: f"{q(v, 'E11_up'):.0f} of {q(v, 'E11_up') + q(v, 'E11_down'):.0f} "
+                         "frames for E11")
+        + "; and for E22 at "
+        + each(lambda v: f"{q(v, 'E22_up'):.0f} of {q(v, 'E22_up') + q(v, 'E22_down'):.0f}")
+        + ". Where the mean waviness peaks: " + each(at_peak)
+        + ". Correlation of the E11 gap with the mean waviness: "
+        + each(lambda v: f"{q(v, 'corr_E11_gap_waviness'):.2f}")
+        + ". Largest relative change of nu12 by the waviness: "
+        + each(lambda v: f"{q(v, 'nu12_largest_relative'):.0%}") + ".\n")
+
+
+#: book snippets made from the artifact: ``_generated/fig_4_11_<key>.md``
+SNIPPETS = {"replication": replication}
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """The thesis's figure: the ``processed_part.stiffness`` ensemble's part."""
     import matplotlib.pyplot as plt
 
+    ds = _cases(ds)[_figure_case(ds)][1]
     t = ds.time.values
     labels = {"E11": "E11 / Em", "E22": "E22 / Em", "nu12": "nu12"}
     fig, axes = plt.subplots(len(CONSTANTS), 1, figsize=(7.5, 2.6 * len(CONSTANTS)),

@@ -113,6 +113,20 @@ def judge(m: Measured) -> list[Finding]:
                 converged=fc.converged(v, m[f"bent_{case}"].value)))
     return out
 
+def drifts(ds: xr.Dataset) -> str:
+    """The measured drift of every case the thesis gives a direction for, per variant,
+    with its verdict: a markdown list for the pages (errata) that discuss it."""
+    found = [f for f in judge(measure(ds)) if "drift toward" in f.claim]
+    return "\n".join(f"- {f.claim.split(' (Sec.')[0]}, {f.variant} variant: mean change of "
+                     f"arctan C {f.estimate.value:+.3f} +- {f.estimate.se:.3f} rad "
+                     f"(interval {f.effect.split(' ', 1)[1]}): **{f.reading}**"
+                     for f in found) + "\n"
+
+
+#: book snippets made from the artifact: ``_generated/fig_4_5_<key>.md``
+SNIPPETS = {"drifts": drifts}
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """One row per stiffness, one column per variant: the rod chains with +-2 SE bands and
     both Jeffery references from the same directions (thin lines)."""
