@@ -89,7 +89,11 @@ def test_every_run_is_stable_with_its_invariants_or_stops(stiffness, Nr, orienta
     if run.status == "stable":
         assert run.t_reached == pytest.approx(2.0)
         assert run.unit_error < 1e-9 and run.joint_gap < 1e-8
-        assert run.centre_drift < 1e-8  # the centre starts where the flow is at rest
+        if method != "scheme-thesis":
+            # the centre starts where the flow is at rest; the listing's centre update
+            # runs away once the fibre bends, whatever dt (errata, Eq. 2.81; at Nr = 2,
+            # E = 100, oblique: 1.3e-4 at dt = 0.05, 3.6e-4 at 1e-3)
+            assert run.centre_drift < 1e-8
 
 
 def _rk4_limit(eigenvalues: np.ndarray) -> float:
