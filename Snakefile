@@ -1,8 +1,7 @@
 # fibrepro: rebuild every computational figure of the thesis and the book.
 #
 #   snakemake --cores 2                 everything (figures + book)
-#   snakemake --cores 2 fig_4_7         one figure (fig_3_1 ... fig_4_4: single fibres)
-#   snakemake --cores 2 fig_3_5         an ensemble figure (fig_3_5, fig_4_5, fig_4_10-12)
+#   snakemake --cores 2 fig_4_7         one figure (any module fibrepro/figures/fig_*.py)
 #   snakemake --cores 2 ensembles       every merged ensemble, no figures
 #   snakemake --cores 2 dt_check        the thesis variant's ensembles at dt = 1e-3 (not in all)
 #   snakemake --cores 2 numerics        remeasure the stability map (slow; not in `all`)
@@ -12,6 +11,7 @@
 import sys
 from pathlib import Path
 
+import fibrepro.figures.registry as REGISTRY
 from fibrepro.config import ConfigError, validate_config
 from fibrepro.sources import source_files
 
@@ -25,9 +25,7 @@ except ConfigError as err:
 
 RESULTS = config["results"]
 ROOT = Path(workflow.basedir)
-FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_5", "fig_3_6", "fig_4_3",
-           "fig_4_4", "fig_4_5", "fig_4_7", "fig_4_8", "fig_4_10", "fig_4_11", "fig_4_12",
-           "fig_period_vs_stiffness"]
+FIGURES = list(REGISTRY.FIGURES)  # every fibrepro/figures/fig_*.py
 IMAGE_FORMATS = ["png", "svg"]
 
 
@@ -40,9 +38,8 @@ def figure_code(name):
     return source_files(f"fibrepro.figures.{name}")
 
 
-include: "workflow/rules/single_fibre.smk"
-include: "workflow/rules/micromechanics.smk"
 include: "workflow/rules/ensembles.smk"
+include: "workflow/rules/figures.smk"
 include: "workflow/rules/dt_check.smk"
 include: "workflow/rules/render.smk"
 include: "workflow/rules/numerics.smk"

@@ -17,8 +17,8 @@ from typing import Any
 import xarray as xr
 
 from fibrepro.artifacts import read_dataset
-from fibrepro.figures import FIGURES, figure_module
 from fibrepro.figures.common import Finding, Z, findings
+from fibrepro.figures.registry import FIGURES, figure_module
 from fibrepro.numerics import stability_findings
 
 #: MathJax 3 files copied next to the site so that math renders offline

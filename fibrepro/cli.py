@@ -79,7 +79,7 @@ def _preflight(args: list[str]) -> list[str]:
 
 
 def _figure(name: str):
-    from fibrepro.figures import figure_module
+    from fibrepro.figures.registry import figure_module
 
     return figure_module(name)
 

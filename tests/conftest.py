@@ -11,12 +11,11 @@ import pytest
 from hypothesis import settings
 
 from fibrepro.config import load_config
+from fibrepro.figures.registry import FIGURES as REGISTRY_FIGURES
 
 ROOT = Path(__file__).resolve().parent.parent
-#: the figures the CI profile builds
-FIGURES = ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_5", "fig_3_6", "fig_4_3",
-           "fig_4_4", "fig_4_5", "fig_4_7", "fig_4_8", "fig_4_10", "fig_4_11", "fig_4_12",
-           "fig_period_vs_stiffness"]
+#: the figures the CI profile builds: every figure of the registry
+FIGURES = list(REGISTRY_FIGURES)
 
 settings.register_profile("fibrepro", deadline=None, max_examples=60)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "fibrepro"))

@@ -8,7 +8,6 @@ target in a copy of the tree (the target publishes its table into the tree it ru
 
 from __future__ import annotations
 
-import ast
 import copy
 import json
 import os
@@ -21,7 +20,7 @@ import xarray as xr
 from fibrepro.artifacts import read_dataset
 from fibrepro.figures.common import Finding, Quantity
 from fibrepro.numerics import dt_check as dc
-from tests.conftest import ROOT, snakemake
+from tests.conftest import snakemake
 
 
 def _without_thesis_dt(config: dict) -> dict:
@@ -57,12 +56,6 @@ def test_a_case_already_at_the_check_step_is_not_rerun(thesis_config, ci_config)
     # only the cases the given figures read
     assert dc.rerun_cases(config, ["fig_3_5"]) == ["2e3"]
     assert dc.rerun_cases(config, ["fig_4_12"]) == ["5e3"]
-
-
-def test_the_check_covers_every_ensemble_figure():
-    text = (ROOT / "workflow" / "rules" / "ensembles.smk").read_text(encoding="utf-8")
-    line = next(x for x in text.splitlines() if x.startswith("ENSEMBLE_FIGURES"))
-    assert ast.literal_eval(line.split("=", 1)[1].strip()) == list(dc.FIGURES)
 
 
 def test_compare_needs_a_check_ensemble_for_every_rerun_case(ci_config):

@@ -16,8 +16,8 @@ from typing import get_args
 import pytest
 
 import fibrepro.figures.common as fc
-from fibrepro.figures import figure_module
 from fibrepro.figures.common import Quantity as Q
+from fibrepro.figures.registry import figure_module
 from fibrepro.numerics import stability_findings
 
 VARIANTS = ("thesis", "corrected")

@@ -18,8 +18,8 @@ import pytest
 import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 from fibrepro.config import validate_config
-from fibrepro.figures import figure_module
 from fibrepro.figures.fig_3_6 import fold_time
+from fibrepro.figures.registry import artifact, figure_module
 from fibrepro.rodchain.parameters import VARIANTS
 
 VERDICTS = set(get_args(fc.Verdict))
@@ -97,7 +97,7 @@ def tiny_artifacts():
 
     config = _tiny(load_config(ROOT / "config" / "config.yaml"))
     names = ("fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6", "fig_4_3")
-    return config, {name: figure_module(name).compute(config) for name in names}
+    return config, {name: artifact(name, config) for name in names}
 
 
 @pytest.mark.parametrize("name", ["fig_3_1", "fig_3_2", "fig_3_3", "fig_3_4", "fig_3_6",
@@ -105,7 +105,8 @@ def tiny_artifacts():
 def test_module_computes_renders_and_measures(tiny_artifacts, tmp_path, name):
     _, artifacts = tiny_artifacts
     module = figure_module(name)
-    ds = (module.derive(artifacts["fig_4_3"]) if name == "fig_4_4" else artifacts[name])
+    ds = (artifact(name, {}, runs=artifacts["fig_4_3"]) if name == "fig_4_4"
+          else artifacts[name])
     assert ds.attrs["title"].startswith("Thesis Fig.")
     assert list(ds["variant"].values) == list(VARIANTS)
     for var in ds.variables.values():

@@ -16,7 +16,7 @@ import sys
 import pytest
 
 from fibrepro.artifacts import read_dataset
-from fibrepro.figures import figure_module
+from fibrepro.figures.registry import figure_module
 from tests.conftest import FIGURES, ROOT, snakemake
 
 pytestmark = pytest.mark.workflow
@@ -131,8 +131,8 @@ def test_editing_a_figure_module_reruns_that_figure_only(tmp_path):
 def test_claims_page_lists_every_finding_with_its_verdict(build):
     """One table per figure; per finding its verdict, effect, convergence and reference."""
     from fibrepro.book import numerics_findings
-    from fibrepro.figures import figure_module
     from fibrepro.figures.common import findings
+    from fibrepro.figures.registry import figure_module
 
     html = (build / "results" / "book" / "_build" / "html" / "claims.html").read_text(
         encoding="utf-8")

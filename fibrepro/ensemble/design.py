@@ -42,11 +42,13 @@ from fibrepro.sampling import (
     mirror_pairs,
 )
 
-__all__ = ["EnsembleCase", "case_for", "case_id", "cases", "initial_directions",
-           "shard_count", "shard_fibres", "simulated_fibres"]
+__all__ = ["EnsembleCase", "case_for", "case_id", "cases", "ensemble_sections",
+           "initial_directions", "shard_count", "shard_fibres", "simulated_fibres"]
 
 #: the thesis's accept-reject grid (App. B 2.2 runs ARGA_3D on 2000 x 2000 nodes)
 ACCEPT_REJECT_GRID = (2000, 2000)
+#: the rod-chain constants an ensemble depends on (its Nr and stiffness are its own)
+ROD_CHAIN_KEYS = ("N", "Re", "nu", "dt")
 
 
 @dataclass(frozen=True)
@@ -84,6 +86,20 @@ def case_for(config: Mapping[str, Any], name_or_stiffness: str | float) -> Ensem
     known = ", ".join(c.name for c in cases(config))
     raise ValueError(f"no ensemble case {name_or_stiffness!r} in ensembles.cases "
                      f"(known: {known})")
+
+
+def ensemble_sections(config: Mapping[str, Any], case: str) -> dict[str, Any]:
+    """The configuration one ensemble depends on: the rod-chain constants
+    (:data:`ROD_CHAIN_KEYS`), the common ``ensembles`` settings and case ``case`` alone
+    (by label), so that editing one case changes no other ensemble's sections."""
+    rod_chain = {k: config["rod_chain"][k] for k in ROD_CHAIN_KEYS}
+    ensembles = {k: v for k, v in config["ensembles"].items() if k not in ("source", "cases")}
+    ensembles["cases"] = [c for c in config["ensembles"]["cases"]
+                          if case_id(c["stiffness"]) == case]
+    if not ensembles["cases"]:
+        known = ", ".join(case_id(c["stiffness"]) for c in config["ensembles"]["cases"])
+        raise ValueError(f"no ensemble case {case!r} in ensembles.cases (known: {known})")
+    return {"rod_chain": rod_chain, "ensembles": ensembles}
 
 
 def initial_directions(config: Mapping[str, Any]) -> NDArray[np.float64]:

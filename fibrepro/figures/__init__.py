@@ -1,11 +1,14 @@
-"""One module per thesis figure.
+"""One module per figure: every ``fig_*.py`` here is one (:mod:`fibrepro.figures.registry`).
 
 Each module exposes the same small contract:
 
 ``NAME``
     the Snakemake target and file stem, e.g. ``"fig_4_7"``;
 ``SECTIONS``
-    the configuration sections the figure reads (recorded in the artifact);
+    the configuration sections the figure reads (recorded in the artifact); ``compute``
+    gets only these, any other read fails (:class:`~fibrepro.figures.registry.DeclaredSections`);
+``TITLE``
+    what the figure shows, in a line;
 ``compute(config) -> xarray.Dataset``
     the data behind the figure, with units, long names and provenance;
 ``render(ds, paths)``
@@ -25,41 +28,9 @@ A figure whose data are another figure's runs (Fig. 4.4 uses Fig. 4.3's) also ha
 ``DERIVED_FROM``, the other figure's name; the workflow then simulates only once.
 
 An ensemble figure (3.5, 4.5, 4.10-4.12) reads merged ensembles instead
-(:mod:`fibrepro.figures.ensemble_common`): ``ensembles_needed(config)`` lists them and
-``compute(config, ensembles)`` takes them.
+(:mod:`fibrepro.figures.ensemble_common`): ``ensembles_needed(config)`` lists them as
+``(variant, case)`` pairs and ``compute(config, ensembles)`` takes them.
+
+The workflow makes each figure's rule from these declarations alone
+(``workflow/rules/figures.smk``).
 """
-
-from __future__ import annotations
-
-from types import ModuleType
-
-from fibrepro.figures import (
-    fig_3_1,
-    fig_3_2,
-    fig_3_3,
-    fig_3_4,
-    fig_3_5,
-    fig_3_6,
-    fig_4_3,
-    fig_4_4,
-    fig_4_5,
-    fig_4_7,
-    fig_4_8,
-    fig_4_10,
-    fig_4_11,
-    fig_4_12,
-    fig_period_vs_stiffness,
-)
-
-#: every figure, in the thesis's order
-FIGURES: dict[str, ModuleType] = {m.NAME: m for m in (
-    fig_3_1, fig_3_2, fig_3_3, fig_3_4, fig_3_5, fig_3_6, fig_4_3, fig_4_4, fig_4_5, fig_4_7,
-    fig_4_8, fig_4_10, fig_4_11, fig_4_12, fig_period_vs_stiffness)}
-
-
-def figure_module(name: str) -> ModuleType:
-    """The module of figure ``name``; a clear error for an unknown one."""
-    try:
-        return FIGURES[name]
-    except KeyError:
-        raise ValueError(f"unknown figure {name!r}; known: {', '.join(FIGURES)}") from None

@@ -33,10 +33,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-import fibrepro.figures as figures_registry
 import fibrepro.figures.ensemble_common as ec
 from fibrepro.ensemble.design import cases
 from fibrepro.figures.common import Finding, Measured, findings
+from fibrepro.figures.registry import ensemble_figures, figure_module
 from fibrepro.provenance import provenance_attrs
 
 __all__ = [
@@ -57,9 +57,8 @@ __all__ = [
     "thesis_steps",
 ]
 
-#: the ensemble figures whose verdicts are checked: every figure that reads ensembles
-FIGURES = {name: m for name, m in figures_registry.FIGURES.items()
-           if hasattr(m, "ensembles_needed")}
+#: the ensemble figures whose verdicts are checked: every one of the registry
+FIGURES = {name: figure_module(name) for name in ensemble_figures()}
 #: the two runs compared: the ensembles' steps and the check's step
 STEPS = ("ensembles", "check")
 #: the variant whose step is checked

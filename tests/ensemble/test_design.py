@@ -12,6 +12,7 @@ from fibrepro.ensemble.design import (
     case_for,
     case_id,
     cases,
+    ensemble_sections,
     initial_directions,
     shard_count,
     shard_fibres,
@@ -77,3 +78,19 @@ def test_unknown_case_and_shard_are_clear_errors(small_config):
     case = case_for(small_config, "2e3")
     with pytest.raises(ValueError, match=r"shard must be an integer in \[0, 1\]"):
         shard_fibres(small_config, "corrected", case, 2)
+
+
+def test_ensemble_sections_hold_one_case_and_the_constants_it_depends_on(ci_config):
+    names = [c.name for c in cases(ci_config)]
+    edited = deep_merge(ci_config, {"rod_chain": {"variants": ["thesis"]},
+                                    "ensembles": {"source": "another note"}})
+    edited["ensembles"]["cases"] = [{**c, "thesis_dt": 0.5 * c["thesis_dt"]} if k else c
+                                    for k, c in enumerate(edited["ensembles"]["cases"])]
+    first = ensemble_sections(ci_config, names[0])
+    assert first["ensembles"]["cases"] == [ci_config["ensembles"]["cases"][0]]
+    assert set(first["rod_chain"]) == {"N", "Re", "nu", "dt"}
+    # editing another case, the variants or a note leaves this ensemble's sections alone
+    assert ensemble_sections(edited, names[0]) == first
+    assert ensemble_sections(edited, names[1]) != ensemble_sections(ci_config, names[1])
+    with pytest.raises(ValueError, match=r"no ensemble case '3e3'.*known: " + names[0]):
+        ensemble_sections(ci_config, "3e3")

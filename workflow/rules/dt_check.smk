@@ -21,7 +21,7 @@ DT_CHECK_CASES = DT.rerun_cases(config, ENSEMBLE_FIGURES)
 
 def dt_check_sections(case):
     """One check ensemble's sections: the normal ensemble's, at the check's step."""
-    return DT.check_config(ensemble_sections(case), DT.check_dt(config))
+    return DT.check_config(ensemble_sections(config, case), DT.check_dt(config))
 
 
 def dt_check_shards(case):

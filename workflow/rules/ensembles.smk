@@ -6,33 +6,21 @@
 # <case> is the stiffness label (2e3, 5e3, 1e4, 2e5). A shard depends only on the
 # rod-chain constants, the common ensemble settings and its own case, so editing one case
 # reruns that case's shards only; a killed build reruns only the shards it lacks.
-from fibrepro.ensemble.design import case_for, case_id, shard_count
-from fibrepro.figures import figure_module
+from fibrepro.ensemble.design import case_for, ensemble_sections, shard_count
 
 ENSEMBLES = f"{RESULTS}/ensembles"
-ENSEMBLE_FIGURES = ["fig_3_5", "fig_4_5", "fig_4_10", "fig_4_11", "fig_4_12"]
-
-
-def ensemble_sections(case):
-    """The configuration one ensemble depends on: rod-chain constants, its own case."""
-    rod_chain = {k: config["rod_chain"][k] for k in ("N", "Re", "nu", "dt")}
-    ensembles = {k: v for k, v in config["ensembles"].items() if k not in ("source", "cases")}
-    ensembles["cases"] = [c for c in config["ensembles"]["cases"]
-                          if case_id(c["stiffness"]) == case]
-    if not ensembles["cases"]:
-        raise ValueError(f"no ensemble case {case!r} in ensembles.cases")
-    return {"rod_chain": rod_chain, "ensembles": ensembles}
+ENSEMBLE_FIGURES = REGISTRY.ensemble_figures()
 
 
 def shard_paths(variant, case):
-    sections = ensemble_sections(case)
+    sections = ensemble_sections(config, case)
     n = shard_count(sections, variant, case_for(sections, case))
     return [f"{ENSEMBLES}/{variant}/{case}/shard_{k:04d}.nc" for k in range(n)]
 
 
 def ensemble_paths(name):
-    """Merged ensembles an ensemble figure reads."""
-    return [f"{ENSEMBLES}/{v}/{c}.nc" for v, c in figure_module(name).ensembles_needed(config)]
+    """Merged ensembles a figure reads (none for a figure that reads none)."""
+    return [f"{ENSEMBLES}/{v}/{c}.nc" for v, c in REGISTRY.ensembles_needed(name, config)]
 
 
 rule ensemble_shard:
@@ -45,7 +33,7 @@ rule ensemble_shard:
         case=r"[^/]+",
         shard=r"\d{4}",
     params:
-        sections=lambda w: ensemble_sections(w.case),
+        sections=lambda w: ensemble_sections(config, w.case),
     threads: 1
     # the thesis variant's shards are the long ones: start them first, so that the short
     # corrected shards fill the cores at the end of the build (measured: the last long
@@ -68,7 +56,7 @@ rule ensemble_merge:
         variant="thesis|corrected",
         case=r"[^/]+",  # else a shard path matches too (case = "2e3/shard_0000")
     params:
-        sections=lambda w: ensemble_sections(w.case),
+        sections=lambda w: ensemble_sections(config, w.case),
     resources:
         mem_mb=2000,
         runtime=10,
@@ -80,22 +68,3 @@ rule ensembles:
     input:
         sorted({p for name in ENSEMBLE_FIGURES for p in ensemble_paths(name)}),
 
-
-for _name in ENSEMBLE_FIGURES:
-    rule:
-        name: f"{_name}_artifact"
-        input:
-            ensembles=ensemble_paths(_name),
-            code=figure_code(_name),
-        output:
-            f"{RESULTS}/{_name}/{_name}.nc",
-        params:
-            figure=_name,
-            sections=lambda w, name=_name: {s: config[s] for s in figure_module(name).SECTIONS},
-        script:
-            "../scripts/compute_ensemble_figure.py"
-
-    rule:
-        name: _name
-        input:
-            figure_files(_name),

@@ -1,7 +1,11 @@
-"""Snakemake script: compute one figure's artifact (thin wrapper over fibrepro)."""
+"""Snakemake script: one figure's artifact from its declared inputs (fibrepro.figures.registry)."""
 
-from fibrepro.artifacts import write_dataset
-from fibrepro.figures import figure_module
+from fibrepro.artifacts import read_dataset, write_dataset
+from fibrepro.figures.registry import artifact, ensemble_key
 
-write_dataset(figure_module(snakemake.params.figure).compute(snakemake.config),
-              snakemake.output[0])
+inputs = snakemake.input
+runs = read_dataset(inputs.runs) if hasattr(inputs, "runs") else None
+ensembles = ({ensemble_key(p): read_dataset(p) for p in inputs.ensembles}
+             if hasattr(inputs, "ensembles") else None)
+write_dataset(artifact(snakemake.params.figure, snakemake.params.sections, runs=runs,
+                       ensembles=ensembles), snakemake.output[0])

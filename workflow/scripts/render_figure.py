@@ -1,7 +1,7 @@
 """Snakemake script: draw one figure from its artifact (thin wrapper over fibrepro)."""
 
 from fibrepro.artifacts import read_dataset
-from fibrepro.figures import figure_module
+from fibrepro.figures.registry import figure_module
 
 figure_module(snakemake.wildcards.fig).render(read_dataset(snakemake.input.artifact),
                                              list(snakemake.output))

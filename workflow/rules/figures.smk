@@ -1,0 +1,37 @@
+# Figure artifacts: one rule pair per figure of the registry (fibrepro.figures.registry),
+# made from what the figure module declares, nothing typed here per figure:
+#
+#   <fig>_artifact   results/<fig>/<fig>.nc from the module's SECTIONS of the configuration
+#                    and, where it declares them, the artifact it is DERIVED_FROM or the
+#                    merged ensembles of its ensembles_needed; its code inputs are every
+#                    fibrepro module it imports, so editing one reruns only its figures
+#   <fig>            the artifact drawn (render.smk)
+
+
+def figure_inputs(name):
+    """The inputs of a figure's artifact rule, from its module's declarations."""
+    inputs = {"code": figure_code(name)}
+    if (source := REGISTRY.derived_from(name)) is not None:
+        inputs["runs"] = f"{RESULTS}/{source}/{source}.nc"
+    if REGISTRY.reads_ensembles(name):
+        inputs["ensembles"] = ensemble_paths(name)
+    return inputs
+
+
+for _name in FIGURES:
+    rule:
+        name: f"{_name}_artifact"
+        input:
+            **figure_inputs(_name),
+        output:
+            f"{RESULTS}/{_name}/{_name}.nc",
+        params:
+            figure=_name,
+            sections=lambda w, name=_name: dict(REGISTRY.declared_sections(name, config)),
+        script:
+            "../scripts/compute_figure.py"
+
+    rule:
+        name: _name
+        input:
+            figure_files(_name),
