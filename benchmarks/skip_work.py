@@ -93,7 +93,8 @@ from fibrepro.ensemble.run import (
     frame_times,
     run_shard,
 )
-from fibrepro.figures import FIGURES
+from fibrepro.figures.common import variants
+from fibrepro.figures.registry import FIGURES
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import exact_orientation, integrate_orientation
 from fibrepro.rodchain.parameters import RodChainParameters
@@ -331,7 +332,7 @@ def shared_ensembles(sizes: dict[str, Any], repeats: int) -> tuple[list[Row], st
         case = case_for(config, name)
         small = _ensemble_config(config, sizes["ensemble_fibres"], case.stiffness)
         seconds, simulated = 0.0, {}
-        for variant in sf.variants(config):
+        for variant in variants(config):
             if (variant, name) not in readers:
                 continue
 
@@ -368,7 +369,7 @@ def shared_jeffery(sizes: dict[str, Any], repeats: int) -> Row:
     merged_p0 = mirror_completion(half, n).p0.values
     one, reused = _median_time(lambda: exact_orientation(merged_p0, t, kappa, lam), repeats)
     diff = float(np.abs(reused - exact_orientation(sample, t, kappa, lam)).max())
-    k = len(sf.variants(config))
+    k = len(variants(config))
     what = (f"Jeffery's fibres of the whole sample ({n} x {t.size} frames), per case and "
             f"shape factor: {k} exact solutions (one per variant, the whole sample's reused) "
             f"vs {k + 1}")

@@ -67,9 +67,7 @@ def test_compute_gets_only_its_declared_sections(monkeypatch, ci_config):
         seen["c"]["rod_chain"]
 
 
-def test_artifact_asks_for_the_inputs_a_figure_declares(ci_config):
-    with pytest.raises(ValueError, match="fig_4_4 is derived from fig_4_3"):
-        artifact("fig_4_4", ci_config)
+def test_artifact_asks_an_ensemble_figure_for_its_ensembles(ci_config):
     with pytest.raises(ValueError, match="fig_4_11 reads merged ensembles"):
         artifact("fig_4_11", ci_config)
 

@@ -18,6 +18,10 @@ from fibrepro.savefig import save_figure
 
 #: the verdict of one finding (the claims page explains each)
 Verdict = Literal["holds", "does not hold", "undecided", "reference-dependent"]
+
+TIME = {"long_name": "time", "units": "1/gamma_dot (flow-time units)"}
+XYZ = {"long_name": "Cartesian component (x1 flow, x2 vorticity, x3 gradient)", "units": "1"}
+VARIANT = {"long_name": "rod-chain model variant", "units": "1"}
 #: whether the numbers of a finding are converged in the step / tolerance (n/a: no
 #: integration behind them)
 Converged = Literal["yes", "no", "n/a"]
@@ -200,6 +204,11 @@ def by_variant(measured: Measured) -> dict[str, dict[str, Quantity]]:
 def findings(module: Any, ds: Any) -> list[Finding]:
     """A figure module's findings on its artifact: ``judge(measure(ds))``."""
     return module.judge(module.measure(ds))
+
+
+def variants(config: Mapping[str, Any]) -> list[str]:
+    """The rod-chain variants the configuration asks for, in order."""
+    return [str(v) for v in config["rod_chain"]["variants"]]
 
 
 def materials(config: Mapping[str, Any]) -> dict[str, float]:

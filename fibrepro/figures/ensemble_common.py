@@ -30,12 +30,12 @@ import xarray as xr
 from numpy.typing import NDArray
 from scipy.signal import find_peaks
 
+import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
-import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import orientation_moments
 from fibrepro.flow import simple_shear_gradient
-from fibrepro.jeffery import exact_orientation, orbit_constant
+from fibrepro.jeffery import effective_aspect_ratio, exact_orientation, orbit_constant, shape_factor
 from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio, chain_shape_factor
 
 #: components of a_ij plotted and stored (i <= j)
@@ -50,7 +50,7 @@ DRIFT_WINDOW = 100.0
 
 def needed(config: Mapping[str, Any], stiffnesses: list[float]) -> list[tuple[str, str]]:
     """(variant, case) pairs for these stiffnesses and every configured variant."""
-    return [(v, case_id(s)) for s in stiffnesses for v in sf.variants(config)]
+    return [(v, case_id(s)) for s in stiffnesses for v in common.variants(config)]
 
 
 def ensemble_settings(ensembles: Mapping[tuple[str, str], xr.Dataset]) -> dict[str, Any]:
@@ -66,7 +66,8 @@ def component(a: NDArray[np.float64]) -> NDArray[np.float64]:
 
 def jeffery_models(Nr: int, N: int) -> dict[str, float]:
     """Shape factors of the two Jeffery references: Eq. 2.8's ``ae`` and the chain's."""
-    return {"eq_2_8": sf.lambda_cylinder(N * Nr), "chain": float(chain_shape_factor(Nr))}
+    return {"eq_2_8": float(shape_factor(effective_aspect_ratio(N * Nr))),
+            "chain": float(chain_shape_factor(Nr))}
 
 
 def orbit_angle(p: NDArray[np.float64], Nr: int) -> NDArray[np.float64]:
@@ -201,13 +202,13 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
                 "stiffness": ("case", [float(ensembles[(variants[0], c)].attrs["stiffness"])
                                        for c in cases],
                               {"long_name": "fibre stiffness E/(eta gamma_dot)", **unit}),
-                "variant": ("variant", variants, sf.VARIANT),
+                "variant": ("variant", variants, common.VARIANT),
                 "jeffery": ("jeffery", list(models),
                             {"long_name": "Jeffery shape factor: eq_2_8 (cylinder ae of "
                                           "Eq. 2.8) or chain (1 - 1/Nr^2)", **unit}),
                 "lambda": ("jeffery", list(models.values()),
                            {"long_name": "Jeffery shape factor", **unit}),
-                "time": ("time", t, sf.TIME),
+                "time": ("time", t, common.TIME),
                 "estimate": ("estimate", ["mean", "se"], {"long_name": "value, standard "
                                                           "error", **unit}),
                 "component": ("component", list(COMPONENTS),

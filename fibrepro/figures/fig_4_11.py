@@ -26,9 +26,9 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
-import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id, cases
 from fibrepro.ensemble.statistics import (
     CONSTANTS,
@@ -84,7 +84,7 @@ def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Data
           case: str) -> xr.Dataset:
     """The part cured from the ensembles of ``case`` (every variant), without provenance."""
     part = config["processed_part"]
-    variants = sf.variants(config)
+    variants = common.variants(config)
     mat = materials(config)
     t = ensembles[(variants[0], case)].time.values
     shape = (len(variants), len(MODEL), t.size)
@@ -134,7 +134,7 @@ def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Data
                          "2.118 with the same sample's a2, a4", "units": "1"}),
         n_fibres=("variant", n_fib, {"long_name": "fibres averaged", "units": "1"}))
     return xr.Dataset(data, coords={
-        "variant": ("variant", variants, sf.VARIANT),
+        "variant": ("variant", variants, common.VARIANT),
         "model": ("model", list(MODEL), {"long_name": "lamina model: " + "; ".join(
             f"{k}: {v}" for k, v in MODEL.items()), "units": "1"}),
         "time": ("time", t, {"long_name": "time at which the part is cured",

@@ -15,9 +15,9 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
-import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import waviness_mean
 from fibrepro.figures.common import Finding, Measured, Quantity, save
@@ -39,7 +39,7 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
     case = case_id(float(config["processed_part"]["stiffness"]))
-    variants = sf.variants(config)
+    variants = common.variants(config)
     t = ensembles[(variants[0], case)].time.values
     mean = np.empty((len(variants), t.size))
     se = np.empty_like(mean)
@@ -50,7 +50,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
                            {"long_name": "mean waviness A/L over the fibres", "units": "1"}),
          "mean_A_over_L_se": (("variant", "time"), se,
                               {"long_name": "standard error of the mean A/L", "units": "1"})},
-        coords={"variant": ("variant", variants, sf.VARIANT), "time": ("time", t, sf.TIME)})
+        coords={"variant": ("variant", variants, common.VARIANT), "time": ("time", t, common.TIME)})
     ds.attrs.update(provenance_attrs({s: config[s] for s in SECTIONS},
                                      **ec.ensemble_settings(ensembles)),
                     figure=NAME, title=TITLE,

@@ -140,15 +140,14 @@ def artifact(name: str, config: Mapping[str, Any], *,
              runs: xr.Dataset | None = None) -> xr.Dataset:
     """Figure ``name``'s artifact from its declared sections of ``config`` and its inputs.
 
-    ``runs``: the artifact of ``DERIVED_FROM`` (then ``derive(runs)``); ``ensembles``: the
-    merged ensembles ``{(variant, case): Dataset}`` an ensemble figure reads; neither for
-    a figure that computes from the configuration alone.
+    ``runs``: the artifact of ``DERIVED_FROM`` (then ``derive(runs)``; computed from
+    ``config`` when not given); ``ensembles``: the merged ensembles
+    ``{(variant, case): Dataset}`` an ensemble figure reads; neither for a figure that
+    computes from the configuration alone.
     """
     module = figure_module(name)
-    if derived_from(name) is not None:
-        if runs is None:
-            raise ValueError(f"figure {name} is derived from {derived_from(name)}: give runs")
-        return module.derive(runs)
+    if (source := derived_from(name)) is not None:
+        return module.derive(artifact(source, config) if runs is None else runs)
     sections = declared_sections(name, config)
     if reads_ensembles(name):
         if ensembles is None:

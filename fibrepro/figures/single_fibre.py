@@ -34,6 +34,11 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
+# shared figure helpers, re-exported for the single-fibre figures (sf.variants, ...)
+from fibrepro.figures.common import TIME as TIME
+from fibrepro.figures.common import VARIANT as VARIANT
+from fibrepro.figures.common import XYZ as XYZ
+from fibrepro.figures.common import variants as variants
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import (
     effective_aspect_ratio,
@@ -56,14 +61,7 @@ STEP_TOL = 1.0e-9
 #: +h (or back) to count, so that round-off and small wobbles about zero do not
 CROSSING_HYSTERESIS = 0.05
 
-TIME = {"long_name": "time", "units": "1/gamma_dot (flow-time units)"}
-XYZ = {"long_name": "Cartesian component (x1 flow, x2 vorticity, x3 gradient)", "units": "1"}
-VARIANT = {"long_name": "rod-chain model variant", "units": "1"}
 
-
-def variants(config: Mapping[str, Any]) -> list[str]:
-    """The rod-chain variants the configuration asks for, in order."""
-    return [str(v) for v in config["rod_chain"]["variants"]]
 
 
 def steps_per_save(interval: float, dt: float) -> int:
