@@ -1,97 +1,30 @@
 """Initial fibre orientations for the ensembles (thesis Sec. 4.4.2, App. B 2.1-2.2).
 
-Directions follow thesis Eq. 2.1: ``p = [sin(theta) cos(phi), sin(theta) sin(phi),
-cos(theta)]``, ``theta`` the polar angle from x3 and ``phi`` the azimuth from x1
-(:func:`fibrepro.jeffery.unit_vector`). An orientation distribution ``psi(theta, phi)`` is a
-density with respect to the area element ``sin(theta) dtheta dphi`` of the unit sphere, so
-the isotropic one is ``psi = 1/(4 pi)``.
+Directions follow Eq. 2.1, ``p = [sin(theta) cos(phi), sin(theta) sin(phi), cos(theta)]``
+(:func:`fibrepro.jeffery.unit_vector`); a distribution ``psi(theta, phi)`` is a density
+on the unit sphere (isotropic: ``psi = 1/(4 pi)``).
 
-Three samplers and one symmetrisation are provided.
-
-:func:`accept_reject_orientations`
-    The thesis's grid generator, reproduced as Sec. 4.4.2.2 describes it and App. B 2.2
-    (``ARGA_3D``) lists it. It lays a grid ``theta_i = (i-1) pi / (N_theta - 1)``,
-    ``phi_j = (j-1) 2 pi / (N_phi - 1)`` (both ends included), makes *one* uniform draw
-    ``U_ij`` per node, and keeps the node when ``U_ij max(psi) / mean(U) <= psi sin(theta)``
-    (the listing's normaliser ``mean(U)``, the mean of all the draws, about 1/2), so every
-    node is kept with probability ``mean(U) psi sin(theta) / max(psi)``, proportional to
-    ``psi sin(theta)``. The sample therefore lives *on the grid*, and its size is random
-    (about ``N_theta N_phi / pi`` for the isotropic ``psi``). The text's version (steps
-    1-5 of Sec. 4.4.2.2: ``K = max(psi)(1 + eps)``, keep when ``K U < psi sin(theta)``)
-    keeps more nodes but samples the same grid distribution; ``normalisation="text"``
-    selects it. :func:`choose_fibres` then draws the ensemble from the accepted nodes as
-    App. B 2.1 does (a random subset of ``N_fiber`` of them, without replacement).
-
+:func:`accept_reject_orientations`, :func:`choose_fibres`
+    the thesis's grid generator (Sec. 4.4.2.2, App. B 2.2 ``ARGA_3D``): one uniform draw
+    per node of a ``theta x phi`` grid, a node kept with probability proportional to
+    ``psi sin(theta)`` (``normalisation`` picks the listing's or the text's test); then a
+    random subset of the accepted nodes (App. B 2.1). The sample lives on the grid.
 :func:`grid_orientation_tensor2`
-    The exact orientation tensor of the grid distribution (the node weights
-    ``psi sin(theta)`` normalised), i.e. the expectation the accept-reject sample
-    estimates. Its difference from the continuous one is the sampler's bias. For the
-    isotropic ``psi`` it has two sources, both vanishing with grid refinement:
-
-    * the **duplicated phi column**: ``phi = 0`` and ``phi = 2 pi`` are the same
-      direction, so the meridian ``phi = 0`` is sampled twice as often as every other one.
-      With ``M = N_phi - 1 >= 3`` distinct equally spaced azimuths, the mean of
-      ``cos^2(phi)`` over the ``N_phi`` columns is ``(M/2 + 1)/(M + 1) = 1/2 + 1/(2 N_phi)``,
-      so ``a11 - 1/3 = +1/(3 N_phi)`` and ``a22 - 1/3 = -1/(3 N_phi)`` to leading order:
-      first order in the grid spacing;
-    * the **theta quadrature**: the weights ``sin(theta_i)`` make the theta marginal a
-      trapezoidal rule for ``int sin(theta) f dtheta``. Its integrand is not periodic on
-      ``[0, pi]``, so the error is second order: ``a33 - 1/3 = -h^2/18`` with
-      ``h = pi/(N_theta - 1)`` (and ``+h^2/36`` in ``a11`` and ``a22``).
-
-    The **pole rows** (``theta = 0`` and ``pi``, where all ``N_phi`` nodes are one
-    direction) contribute nothing: their weight ``sin(theta)`` is 0 (the listing's
-    ``sin(pi)``, 1.2e-16 in floating point, would keep one of its ``2e3`` pole nodes with
-    probability ~1e-13). Off-diagonal components are unbiased by the grid's symmetry.
-    ``tests/test_sampling.py`` measures all of this. On the listing's 2000 x 2000 grid the
-    bias is ``+1.7e-4`` in ``a11``, ``-1.7e-4`` in ``a22``, ``-1.4e-7`` in ``a33``, far
-    below the sampling error of its 100 fibres (~0.03).
-
-    The accepted nodes are a Bernoulli sample of the grid (each node at most once), not
-    independent draws from the grid distribution; where most nodes are kept (coarse grids,
-    the text's test) the sample varies less than an independent one. Drawing a small
-    ensemble from many accepted nodes (:func:`choose_fibres`, as the listing does) makes
-    the fibres practically independent again.
-
+    the exact orientation tensor of that grid distribution, the expectation the
+    accept-reject sample estimates (its bias against the continuous one: the duplicated
+    ``phi = 0, 2 pi`` column, first order, and the trapezoidal theta weights, second order).
 :func:`isotropic_orientations`
-    The exact isotropic sampler, ``theta = arccos(1 - 2 u)``, ``phi = 2 pi v`` with ``u``,
-    ``v`` independent uniform draws (Archimedes: ``cos(theta)`` is uniform on ``[-1, 1]``).
+    the exact isotropic sampler, ``theta = arccos(1 - 2 u)``, ``phi = 2 pi v``.
+:func:`mirror_pairs`, :func:`mirror_image`, :func:`mirror_angles`
+    the x2-mirror ``M = diag(1, -1, 1)`` of directions, body vectors and positions
+    (``(theta, phi, beta) -> (theta, -phi, -beta)``): a sample completed by its images is
+    mirror symmetric (``a12 = a23 = 0`` exactly); valid only for a mirror-covariant model
+    (the rod chain's ``corrected`` variant), with standard errors from pair means.
 
-:func:`mirror_pairs` (with :func:`mirror_image`, :func:`mirror_angles`)
-    Variance reduction by the mirror ``M = diag(1, -1, 1)`` (x2 -> -x2). In simple shear
-    ``v1 = gamma_dot x3`` the flow is its own mirror image (``M kappa M = kappa``) and
-    the isotropic distribution is mirror symmetric, so if the fibre model is covariant
-    under ``M``, the run started from ``M p0`` (with body vector ``M u0``) is exactly the
-    mirror image of the run from ``p0``. Simulating ``n/2`` fibres and appending their
-    images gives an ensemble of ``n`` that is mirror symmetric at every frame:
-    ``a12 = a23 = 0`` exactly (and every stiffness component with an odd number of
-    indices equal to 2 vanishes). The components even in x2 gain nothing (a mirror image
-    duplicates them), so they are as accurate as from the ``n/2`` simulated fibres: the
-    mirror halves the cost of imposing the symmetry, and removes the odd components'
-    sampling error entirely.
-    The pairs are not independent; standard errors must be computed from pair means
-    (``paired=True`` in :func:`fibrepro.orientation.standard_error2` and
-    :func:`fibrepro.micromechanics.averaging.sample_mean_stiffness`).
-
-    *The model must be mirror symmetric.* Variant ``"corrected"`` of
-    :mod:`fibrepro.rodchain` is (bit for bit; ``tests/rodchain/test_symmetry.py``). Variant
-    ``"thesis"`` is not: its default body vector ``[1, 1, 1] x p`` is not the mirror image
-    of itself at ``M p``, and its twist angle (from ``u_{i-1}`` and ``p_i`` only) always
-    gives a torque of one sign, whereas a correct twist angle is odd under a reflection.
-    Mirroring a thesis-variant ensemble would impose a symmetry the model does not have.
-
-    *Body vectors transform like positions:* ``u`` marks a material line of the rod's
-    cross-section, a polar vector, so the mirrored fibre starts with ``u -> M u``
-    (:func:`mirror_image` applies to ``p``, ``u`` and ``r`` alike). ``-M u`` would do as
-    well, since the sign of ``u`` enters no torque. Angular velocities and torques are axial
-    vectors (``w -> -M w``), but they are not initial data. In angles, ``M`` maps
-    ``(theta, phi, beta)`` to ``(theta, -phi, -beta)`` (:func:`mirror_angles`): the proper
-    rotation of Eq. 4.7 at the mirrored angles is ``diag(1, -1, 1) Q M``, the image frame
-    with ``y'`` reversed, which leaves an orthotropic lamina stiffness unchanged.
-
-Every random function takes a :class:`numpy.random.Generator` from the caller: the same
-seed gives the same sample. (The listing seeds MATLAB's generator from the clock,
-``sum(100*clock)``, so its ensembles cannot be regenerated.)
+Every random function takes a :class:`numpy.random.Generator`: the same seed gives the
+same sample. The derivations, the measured biases and why the thesis variant is not
+mirrored are on the book's Ensembles page and its errata (``book/ensembles.md``,
+``book/errata_ensembles.md``).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-# The dt check (issue 4; book page "Numerics and performance"): the thesis variant's
+# The dt check (book page "Numerics and performance"): the thesis variant's
 # ensembles again at numerics.dt_check.thesis_dt (the thesis's dt = 1e-3), and every
 # ensemble figure's verdicts recomputed with them. Not part of the default target:
 #
