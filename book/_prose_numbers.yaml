@@ -15,6 +15,8 @@ fig_4_11.md:
   <<: *ensemble_error
   "25": "definition: 20 jackknife groups of the 500 mirror pairs (config) hold 25 pairs each"
 fig_4_12.md: *ensemble_error
+fig_3_5.md: *ensemble_error
+fig_4_5.md: *ensemble_error
 numerics.md:
   "5.9": "ratio of two times of benchmarks/results/ensemble_integrators.md, which the page includes (explicit scheme over Radau 1e-5 at 1e4)"
   "8.2": "ratio of two times of benchmarks/results/ensemble_integrators.md, which the page includes (explicit scheme over Radau 1e-4 at 1e4)"

@@ -30,7 +30,7 @@ from tests.conftest import ROOT
 
 BOOK = ROOT / "book"
 #: the pages whose prose numbers are all accounted for
-CHECKED = ["claims.md", "errata_ensembles.md", "fig_4_10.md",
+CHECKED = ["claims.md", "errata_ensembles.md", "fig_3_5.md", "fig_4_5.md", "fig_4_10.md",
            "fig_4_11.md", "fig_4_12.md", "numerics.md"]
 
 NUMBER = re.compile(r"(?<![\w.\-])-?\d+(?:\.\d+)?(?:e[-+]?\d+)?(?![\w.]\d)")

@@ -150,6 +150,25 @@ def judge(m: Measured) -> list[Finding]:
                     converged=ok)]
     return out
 
+def summary(ds: xr.Dataset) -> str:
+    """The page's numbers on period and drift, from :func:`measure`."""
+    m = measure(ds)
+    names = fc.variant_names(ds)
+    spacing = ", ".join(f"{m[f'{v}/spacing'].value:.0f} ({v} variant)" for v in names)
+    drift = ", ".join(f"{m[f'{v}/drift'].value:+.3f} +- {m[f'{v}/drift'].se:.3f} rad, "
+                      f"{m[f'{v}/drift'].value / m[f'{v}/drift'].se:.0f} standard errors "
+                      f"({v} variant)" for v in names)
+    return (f"Flip spacing: {spacing}; Jeffery's fibres with the chain's own shape factor "
+            f"(the rigid rod chain, half its orbit): "
+            f"{m['jeffery_spacing_chain'].value:.0f}; with Eq. 2.8's cylinder: "
+            f"{m['jeffery_spacing_eq_2_8'].value:.0f} flow units. Mean change of the orbit "
+            f"angle: {drift}; Jeffery's fibres {m['jeffery_drift'].value:+.3f} rad.\n")
+
+
+#: book snippets made from the artifact: ``_generated/fig_3_5_<key>.md``
+SNIPPETS = {"summary": summary}
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     import matplotlib.pyplot as plt
 

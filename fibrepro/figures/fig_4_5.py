@@ -123,8 +123,19 @@ def drifts(ds: xr.Dataset) -> str:
                      for f in found) + "\n"
 
 
+def rigid(ds: xr.Dataset) -> str:
+    """The rigid chains' largest a_ij gap to Jeffery's fibres, per variant and reference."""
+    m = measure(ds)
+    case = max((k.removeprefix("stiffness_") for k in m if k.startswith("stiffness_")),
+               key=lambda c: m[f"stiffness_{c}"].value)
+    return "; ".join(
+        f"{v} variant: {m[f'{v}/{case}_gap_chain'].value:.3f} against the chain's own shape "
+        f"factor, {m[f'{v}/{case}_gap_eq_2_8'].value:.2f} against Eq. 2.8's cylinder"
+        for v in fc.variant_names(ds)) + ".\n"
+
+
 #: book snippets made from the artifact: ``_generated/fig_4_5_<key>.md``
-SNIPPETS = {"drifts": drifts}
+SNIPPETS = {"drifts": drifts, "rigid": rigid}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
