@@ -211,7 +211,7 @@ ensembles:
     sampler: "chosen: the exact isotropic sampler; the thesis's accept-reject grid (Sec. 4.4.2) biases a11 by +1/(3 N_phi) (errata)"
     mirror_pairs: "chosen: exact variance reduction for simple shear; the corrected variant simulates only the first half and mirrors it, the thesis variant (not mirror symmetric) simulates every fibre of the same sample"
     shard_size: "chosen: a shard of 100 fibres runs for 10-45 s on one core (benchmarks/ensemble_build.py), long against the 1 s start of a job, and is a multiple of the thesis variant's lockstep batch (20)"
-    t_end: "chosen: the thesis gives no span; 2.4 Jeffery periods (127 with Eq. 2.8's ae) and 1.1 rigid-chain periods (267): two flips of every ensemble; a 400-unit run gave the same verdicts with larger drifts (book, ensembles page), at 4/3 of the cost"
+    t_end: "chosen: the thesis gives no span; 300 flow units are 2.4 Jeffery periods with Eq. 2.8's ae and 1.1 rigid-chain periods, two flips of every ensemble"
     save_interval: "chosen: resolves the flips (about 10 flow units); not a model parameter"
     cases.stiffness: "stated: Fig. 3.5 (2e3), Sec. 4.3 and Fig. 4.5 (2e5 rigid, 1e4, 5e3)"
     cases.thesis_dt: "stated: the thesis's dt = 1e-3 (Sec. 3.1), because the thesis variant's equations do not converge as dt falls once fibres fold, so larger steps move its curves by many Monte Carlo standard errors (target dt_check, book Numerics page)"
