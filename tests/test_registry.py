@@ -32,8 +32,10 @@ def test_every_fig_module_is_registered_in_thesis_order():
     assert {"fig_4_8", "fig_4_10", "fig_period_vs_stiffness"} <= set(FIGURES)
 
 
-def test_ensemble_figures_are_the_thesis_ensemble_figures():
-    assert ensemble_figures() == THESIS_ENSEMBLE_FIGURES
+def test_the_thesis_ensemble_figures_read_ensembles():
+    # in registry order; figures the thesis lacks may read ensembles too
+    assert ensemble_figures()[:len(THESIS_ENSEMBLE_FIGURES)] == THESIS_ENSEMBLE_FIGURES
+    assert not {"fig_3_1", "fig_4_3", "fig_4_4", "fig_4_7"} & set(ensemble_figures())
 
 
 def test_derived_figure_declares_its_source():
@@ -76,7 +78,7 @@ def test_ensembles_needed_reads_only_declared_sections(ci_config):
     known = {c["stiffness"] for c in ci_config["ensembles"]["cases"]}
     for name in FIGURES:
         pairs = ensembles_needed(name, ci_config)
-        assert bool(pairs) == (name in THESIS_ENSEMBLE_FIGURES), name
+        assert bool(pairs) == (name in ensemble_figures()), name
         for variant, case in pairs:
             assert variant in ci_config["rod_chain"]["variants"]
             assert float(case) in known
