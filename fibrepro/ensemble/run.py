@@ -5,9 +5,10 @@ at rest along its sampled direction (Appendix A, initial_condition, but with the
 direction: the listing of App. B never passes its sample to the simulation, errata) and is
 run to ``ensembles.t_end``. Per saved frame the shard keeps the unit end-to-end vector,
 the end-to-end length, and the sine fit of the shape (Eqs. 4.1-4.4,
-:func:`fibrepro.shapes.fit_sine`): waviness ``A/L`` and plane angle ``beta``. The rod
-positions, body vectors and velocities (about 90 numbers per frame) are dropped: no figure
-reads them.
+:func:`fibrepro.shapes.fit_sine`): waviness ``A/L`` and plane angle ``beta``, and
+Hsiao-Daniel's waviness integrals measured on the rod tangents
+(:func:`fibrepro.tangent_waviness.tangent_waviness_integrals`). The rod positions, body
+vectors and velocities (about 90 numbers per frame) are dropped: no figure reads them.
 
 Integrators (recorded in the artifact):
 
@@ -48,11 +49,15 @@ from fibrepro.rodchain.parameters import RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable
 from fibrepro.rodchain.solver import SCHEME, Integrator, solve, solve_many
 from fibrepro.shapes import fit_sine
+from fibrepro.tangent_waviness import tangent_waviness_integrals
 
 __all__ = ["FRAME_VARIABLES", "frame_times", "rod_centres", "run_shard", "shard_settings"]
 
+#: Hsiao-Daniel's waviness integrals measured on the rod tangents, stored per frame
+TANGENT_INTEGRALS = ("I1", "I3", "I5", "I6", "I8")
 #: the per-frame variables of a shard artifact
-FRAME_VARIABLES = ("p_end_to_end", "end_to_end_length", "A_over_L", "beta")
+FRAME_VARIABLES = ("p_end_to_end", "end_to_end_length", "A_over_L", "beta",
+                   *(f"tangent_{k}" for k in TANGENT_INTEGRALS))
 #: halvings of the thesis variant's step tried after an instability
 MAX_HALVINGS = 2
 #: the thesis variant's integrator: the explicit scheme at the case's thesis_dt
@@ -97,8 +102,10 @@ def corrected_integrator(config: Mapping[str, Any]) -> Integrator:
 def _features(r: NDArray[np.float64], p: NDArray[np.float64], N: float
               ) -> dict[str, NDArray[np.float64]]:
     fit = fit_sine(r, p, N)
+    w = tangent_waviness_integrals(p, fit.direction)
     return {"p_end_to_end": fit.direction, "end_to_end_length": fit.length,
-            "A_over_L": fit.A_over_L, "beta": fit.beta}
+            "A_over_L": fit.A_over_L, "beta": fit.beta,
+            **{f"tangent_{k}": getattr(w, k) for k in TANGENT_INTEGRALS}}
 
 
 def _thesis_fibre(config: Mapping[str, Any], case: EnsembleCase, p0: NDArray[np.float64],
@@ -207,6 +214,9 @@ def frame_attrs() -> dict[str, dict[str, str]]:
         "A_over_L": {"long_name": "waviness A/L of the sine fit (Eqs. 4.1-4.4)", "units": "1"},
         "beta": {"long_name": "plane angle beta of the wave about x' (Fig. 4.1, Eq. 4.7)",
                  "units": "rad"},
+        **{f"tangent_{k}": {"long_name": f"waviness integral {k} of Eq. 4.8 from the rod "
+                                         "tangents (fibrepro.tangent_waviness)", "units": "1"}
+           for k in TANGENT_INTEGRALS},
     }
 
 

@@ -38,11 +38,15 @@ from fibrepro.micromechanics.averaging import (
     engineering_constants,
     sample_mean_stiffness,
 )
+from fibrepro.micromechanics.hsiao_daniel import (
+    WavinessIntegrals,
+    wavy_stiffness_from_integrals,
+)
 from fibrepro.orientation import orientation_tensor2, orientation_tensor4, standard_error2
 from fibrepro.shapes import angles_from_direction, rotation_matrix
 
-__all__ = ["CONSTANTS", "group_indices", "orientation_moments", "part_stiffness",
-           "waviness_mean"]
+__all__ = ["CONSTANTS", "group_indices", "jackknife_se", "orientation_moments",
+           "part_stiffness", "waviness_mean"]
 
 #: the engineering constants of Fig. 4.11
 CONSTANTS = ("E11", "E22", "nu12")
@@ -90,7 +94,7 @@ def group_indices(n_fibres: int, groups: int, paired: bool) -> NDArray[np.int64]
     return np.concatenate([idx, idx + units], axis=1) if paired else idx
 
 
-def _jackknife_se(theta: NDArray[np.float64]) -> NDArray[np.float64]:
+def jackknife_se(theta: NDArray[np.float64]) -> NDArray[np.float64]:
     """Jackknife standard error from leave-one-group-out estimates (time, G)."""
     G = theta.shape[1]
     return np.sqrt((G - 1) / G * np.sum((theta - theta.mean(axis=1, keepdims=True))**2,
@@ -111,20 +115,26 @@ def _leave_out(group_means: NDArray[np.float64]) -> tuple[Any, Any]:
 def _jackknife(full: Any, partial: Any
                ) -> tuple[dict[str, NDArray[np.float64]], dict[str, NDArray[np.float64]]]:
     return ({c: getattr(full, c) for c in CONSTANTS},
-            {c: _jackknife_se(getattr(partial, c)) for c in CONSTANTS})
+            {c: jackknife_se(getattr(partial, c)) for c in CONSTANTS})
 
 
 def part_stiffness(ds: xr.Dataset, materials: Mapping[str, float], aspect_ratio: float,
-                   groups: int) -> dict[str, Any]:
+                   groups: int, wavy_from: str = "sine") -> dict[str, Any]:
     """Engineering constants of the part cured at each frame, straight and wavy fibres.
 
     Returns ``{"straight": (values, errors), "wavy": (values, errors), "difference_se":
     errors, "advani_tucker_gap": max |m - m_AT| / max |m|}`` where values and errors map
     ``E11, E22, nu12`` to arrays over time; ``difference_se`` is the jackknife standard
-    error of straight minus wavy (the same fibres: much smaller than either error); the
-    gap compares the straight-fibre sample mean with Eq. 2.118 at the same sample's ``a2``,
-    ``a4`` (an identity).
+    error of straight minus wavy (the same fibres: much smaller than either error);
+    ``wavy_leave_out`` maps each constant to its leave-one-group-out values (time, G), for
+    the jackknife of a difference between two wavy models of the same fibres; the gap
+    compares the straight-fibre sample mean with Eq. 2.118 at the same sample's ``a2``,
+    ``a4`` (an identity). ``wavy_from``: ``"sine"`` (Eq. 4.9 at the sine fit's ``A/L``) or
+    ``"tangent"`` (Eq. 4.8 with the integrals measured on the rod tangents, the
+    ``tangent_I*`` variables of the ensemble).
     """
+    if wavy_from not in ("sine", "tangent"):
+        raise ValueError(f"wavy_from must be 'sine' or 'tangent', got {wavy_from!r}")
     paired = bool(ds.attrs["paired"])
     p = _directions(ds)                                    # (time, fibre, 3)
     a_over_l = ds.A_over_L.transpose("time", "fibre").values
@@ -138,14 +148,20 @@ def part_stiffness(ds: xr.Dataset, materials: Mapping[str, float], aspect_ratio:
     out: dict[str, Any] = {}
     Qg = Q[:, idx]                                         # (time, G, n_g, 3, 3)
     straight = sample_mean_stiffness(C_straight, Qg, paired=paired).mean
-    wavy_local = wavy_stiffness(S, a_over_l)               # (time, fibre, 6, 6)
+    if wavy_from == "sine":
+        wavy_local = wavy_stiffness(S, a_over_l)           # (time, fibre, 6, 6)
+    else:
+        wavy_local = wavy_stiffness_from_integrals(S, WavinessIntegrals(**{
+            k: ds[f"tangent_{k}"].transpose("time", "fibre").values
+            for k in ("I1", "I3", "I5", "I6", "I8")}))
     wavy = sample_mean_stiffness(wavy_local[:, idx], Qg, paired=paired).mean
     s_full, s_part = _leave_out(straight)
     w_full, w_part = _leave_out(wavy)
     out["straight"] = _jackknife(s_full, s_part)
     out["wavy"] = _jackknife(w_full, w_part)
-    out["difference_se"] = {c: _jackknife_se(getattr(s_part, c) - getattr(w_part, c))
+    out["difference_se"] = {c: jackknife_se(getattr(s_part, c) - getattr(w_part, c))
                             for c in CONSTANTS}
+    out["wavy_leave_out"] = {c: getattr(w_part, c) for c in CONSTANTS}
     moments = orientation_moments(ds)
     m_at = advani_tucker_stiffness(C_straight, moments["a2"], moments["a4"])
     m = straight.mean(axis=1)

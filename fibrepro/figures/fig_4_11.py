@@ -63,9 +63,18 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
 
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
-    """The part's constants for every ensemble case (dimension ``case``)."""
+    """The part's constants for every ensemble case (dimension ``case``), the wavy lamina
+    at the sine fit's waviness."""
+    return part_dataset(config, ensembles, "sine")
+
+
+def part_dataset(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset],
+                 wavy_from: str) -> xr.Dataset:
+    """This figure's artifact with the wavy lamina's waviness from ``wavy_from``
+    (``"sine"``: Eq. 4.9 at the sine fit's A/L; ``"tangent"``: Eq. 4.8 with the integrals
+    of the rod tangents, :func:`fibrepro.ensemble.statistics.part_stiffness`)."""
     labels = [c.name for c in cases(config)]
-    out = xr.concat([_part(config, ensembles, case) for case in labels], dim="case",
+    out = xr.concat([_part(config, ensembles, case, wavy_from) for case in labels], dim="case",
                     data_vars="all", coords="minimal", compat="override", join="override")
     out = out.assign_coords(
         case=("case", labels, {"long_name": "ensemble case (stiffness label)", "units": "1"}),
@@ -76,12 +85,12 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     out.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles),
                                       standard_errors="delete-one-group jackknife"),
                      figure=NAME, title=TITLE, stiffness=float(part["stiffness"]),
-                     aspect_ratio=float(part["aspect_ratio"]))
+                     aspect_ratio=float(part["aspect_ratio"]), wavy_from=wavy_from)
     return out
 
 
 def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset],
-          case: str) -> xr.Dataset:
+          case: str, wavy_from: str) -> xr.Dataset:
     """The part cured from the ensembles of ``case`` (every variant), without provenance."""
     part = config["processed_part"]
     variants = common.variants(config)
@@ -101,7 +110,7 @@ def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Data
         units = ds.sizes["fibre"] // (2 if ds.attrs["paired"] else 1)
         while units % groups:  # a thesis-variant subsample may not divide: fewer groups
             groups -= 1
-        res = part_stiffness(ds, mat, float(part["aspect_ratio"]), groups)
+        res = part_stiffness(ds, mat, float(part["aspect_ratio"]), groups, wavy_from)
         for j, model in enumerate(MODEL):
             for c in CONSTANTS:
                 values[c][i, j] = res[model][0][c] / (mat["Em"] if c != "nu12" else 1.0)

@@ -176,8 +176,17 @@ def averaged_compliance_entries(
         Keys ``"xx", "yy", "zz", "xy", "yz", "xz", "yzyz", "xzxz", "xyxy"``, each
         broadcast over ``S_lamina[..., 0, 0]`` and ``A_over_L``.
     """
+    return compliance_entries_from_integrals(
+        S_lamina, waviness_integrals(waviness_from_amplitude(A_over_L)))
+
+
+def compliance_entries_from_integrals(S_lamina: ArrayLike, w: WavinessIntegrals
+                                      ) -> dict[str, NDArray[np.float64]]:
+    """The entries of :func:`averaged_compliance_entries` from the waviness integrals
+    ``I1 ... I8`` themselves (Eq. 4.8 before Eq. 4.9 puts in the sine's closed forms):
+    for integrals measured on any fibre shape, e.g. from its rod tangents
+    (:func:`fibrepro.shapes.tangent_waviness_integrals`)."""
     S = check_transversely_isotropic(S_lamina)
-    w = waviness_integrals(waviness_from_amplitude(A_over_L))
     s11, s12, s22, s23, s44, s66 = (
         S[..., i, j] for i, j in ((0, 0), (0, 1), (1, 1), (1, 2), (3, 3), (5, 5))
     )
@@ -302,7 +311,18 @@ def wavy_compliance(S_lamina: ArrayLike, A_over_L: ArrayLike) -> NDArray[np.floa
     ``orthotropic_compliance(hsiao_daniel_constants(...))`` up to round-off and is the
     lamina itself, exactly, at ``A_over_L = 0``.
     """
-    s = averaged_compliance_entries(S_lamina, A_over_L)
+    return _assemble(averaged_compliance_entries(S_lamina, A_over_L))
+
+
+def wavy_stiffness_from_integrals(S_lamina: ArrayLike, w: WavinessIntegrals
+                                  ) -> NDArray[np.float64]:
+    """Voigt stiffness of the wavy lamina from measured waviness integrals
+    (:func:`compliance_entries_from_integrals`, inverted as in Eq. 4.10)."""
+    return np.linalg.inv(_assemble(compliance_entries_from_integrals(S_lamina, w)))
+
+
+def _assemble(s: dict[str, NDArray[np.float64]]) -> NDArray[np.float64]:
+    """The 6x6 Voigt compliance from the entries of :func:`averaged_compliance_entries`."""
     S = np.zeros((*s["xx"].shape, 6, 6))
     S[..., 0, 0], S[..., 1, 1], S[..., 2, 2] = s["xx"], s["yy"], s["zz"]
     S[..., 0, 1] = S[..., 1, 0] = s["xy"]
