@@ -49,3 +49,11 @@ numerics:
     thesis_cases:
       stiffness: [2.0e+5]
       Nr: [10]
+# Drift controls: the CI ensembles; a 4-fibre Reynolds control over 120 flow units.
+fig_drift_orientation:
+  stiffness: [2.0e+3, 5.0e+3, 2.0e+5]
+fig_drift_reynolds:
+  Re: [0.1, 0.001]
+  stiffness: [5.0e+3, 2.0e+5]
+  n_fibres: 8
+  t_end: 120.0

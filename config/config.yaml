@@ -41,6 +41,21 @@ fig_4_8:
     aspect_ratio: "chosen: the value of Fig. 4.11; Fig. 4.8 does not state it"
     A_over_L: "chosen: the thesis does not give the plotted range"
 
+# Not in the thesis: the influence of waviness and aspect ratio against Ef/Em.
+fig_modulus_ratio:
+  Ef_over_Em:               # log grid of the fibre/matrix modulus ratio
+    start: 2.0
+    stop: 1.0e+4
+    num: 15
+  A_over_L: [0.02, 0.05, 0.1]
+  aspect_ratio: 30.0
+  aspect_ratio_range: [5.0, 1000.0]
+  source:
+    Ef_over_Em: "chosen: from nearly matched phases to stiffer than carbon in epoxy, around the thesis's 100"
+    A_over_L: "chosen: slight, moderate and strong waviness within the range of Fig. 4.8"
+    aspect_ratio: "chosen: the value of Figs. 4.8 and 4.11"
+    aspect_ratio_range: "chosen: short to long fibres within the range of Fig. 4.7"
+
 # ---------------------------------------------------------------------------------------
 # Single fibres (thesis Secs. 3.2 and 4.3): the rod chain model of Sec. 2.3.4.
 # Shared by Figs. 3.1-3.6 and 4.3-4.4. Lengths are in fibre radii, times in 1/gamma_dot.
@@ -227,6 +242,38 @@ fig_4_5:
   stiffness: [2.0e+5, 1.0e+4, 5.0e+3]
   source:
     stiffness: "stated: Sec. 4.3 (2e5 is the natural reading of the 'rigid' fibre)"
+
+# Not in the thesis: beads per rod at a fixed aspect ratio (Sec. 3.2's "N = 1").
+fig_beads_per_rod:
+  aspect_ratio: 30          # N Nr, fixed; every N must divide it
+  beads: [1, 2, 3, 5]
+  stiffness: 2.0e+5
+  p0: [0.5, 0.5, 0.7071067811865476]
+  periods: 2.3              # simulated span, in periods of each rigid chain
+  save_interval: 0.05
+  source:
+    aspect_ratio: "chosen: the aspect ratio of Figs. 3.2 (b)-4.5"
+    beads: "chosen: divisors of 30 from one bead per rod (the thesis's) to rods of 5 beads"
+    stiffness: "stated: the thesis's rigid fibre (Figs. 3.2 (a), 4.3)"
+    p0: "chosen: the initial direction of Figs. 4.3-4.5"
+    periods: "chosen: as the period figure, two crossings of p1 and p3 before the end"
+    save_interval: "chosen: as the period figure; not a model parameter"
+
+# Not in the thesis: the orbit drift fibre by fibre against C0, and at smaller Re.
+fig_drift_orientation:
+  stiffness: [2.0e+3, 5.0e+3, 1.0e+4, 2.0e+5]
+  source:
+    stiffness: "chosen: every stored ensemble (Figs. 3.5 and 4.5), so that each is tested"
+fig_drift_reynolds:
+  Re: [0.1, 0.01, 0.001]
+  stiffness: [5.0e+3, 1.0e+4, 2.0e+5]
+  n_fibres: 60
+  t_end: 300.0
+  source:
+    Re: "chosen: the thesis's Re = 0.1 (captions of Figs. 4.3-4.5) and two decades below it, toward the Re -> 0 limit"
+    stiffness: "chosen: the flexible stiffnesses of Sec. 4.3's drift claims and the rigid fibre (2e5) as the inertia-only control"
+    n_fibres: "chosen: 30 independent fibres per run (the first half of a 60-fibre sample of the ensembles' seed), enough for a 2-SE interval of about 0.05 rad on the mean drift; 270 fibre runs in all"
+    t_end: "chosen: the ensembles' span (ensembles.t_end), so the drift window is the same"
 
 # Figs. 4.10-4.12: the processed part cured at each moment of one ensemble.
 processed_part:

@@ -281,12 +281,26 @@ def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
                    f"{units} independent {'pairs' if paired else 'fibres'} of the ensemble")
     wanted = {"fig_3_5.stiffness": [(config.get("fig_3_5") or {}).get("stiffness")],
               "fig_4_5.stiffness": (config.get("fig_4_5") or {}).get("stiffness") or [],
-              "processed_part.stiffness": [(part or {}).get("stiffness")]}
+              "processed_part.stiffness": [(part or {}).get("stiffness")],
+              "fig_drift_orientation.stiffness":
+                  (config.get("fig_drift_orientation") or {}).get("stiffness") or []}
     for field, values in wanted.items():
         for value in values:
             if value is not None and float(value) not in stiffnesses:
                 yield (f"{field}: {value!r} is invalid: it must be the stiffness of one of "
                        f"ensembles.cases {stiffnesses}")
+
+
+def _beads_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """Every ``fig_beads_per_rod.beads`` divides its aspect ratio (Nr = ar / N)."""
+    sec = config.get("fig_beads_per_rod")
+    if not isinstance(sec, Mapping):
+        return
+    ar = int(sec["aspect_ratio"])
+    for k, N in enumerate(sec["beads"]):
+        if ar % int(N):
+            yield (f"fig_beads_per_rod.beads[{k}]: {N!r} is invalid: it must divide "
+                   f"aspect_ratio ({ar}), the fibre being Nr = aspect_ratio / N rods")
 
 
 def _numerics_errors(config: Mapping[str, Any]) -> Iterator[str]:
@@ -311,6 +325,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
         problems += list(_integrator_errors(config))
         problems += list(_ensemble_errors(config))
         problems += list(_numerics_errors(config))
+        problems += list(_beads_errors(config))
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 

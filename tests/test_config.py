@@ -158,6 +158,15 @@ BAD = [
     ("numerics.stability_map.atol", 0.0, ">= 1e-13"),
     ("numerics.publish", "", "should be non-empty"),
     ("numerics", _DELETE, "required"),
+    ("fig_beads_per_rod.beads", [1, 4], "must divide aspect_ratio"),
+    ("fig_beads_per_rod.beads", [1], "too short"),
+    ("fig_beads_per_rod.aspect_ratio", 1, ">= 2"),
+    ("fig_drift_orientation.stiffness", [3e3], "stiffness of one of ensembles.cases"),
+    ("fig_drift_reynolds.Re", [0.1, 0.0], "> 0"),
+    ("fig_drift_reynolds.t_end", 50.0, "> 100"),
+    ("fig_drift_reynolds.n_fibres", 2, ">= 4"),
+    ("fig_modulus_ratio.A_over_L", [], "should be non-empty"),
+    ("fig_modulus_ratio.aspect_ratio_range", [5.0], "too short"),
 ]
 
 

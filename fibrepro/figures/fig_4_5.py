@@ -162,7 +162,8 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     for ax in axes[-1]:
         ax.set_xlabel("time [1/gamma_dot]")
     axes[0, 0].set_ylim(-0.4, 1.0)
-    axes[0, 0].legend(ncol=3, fontsize=6, loc="upper right")
-    fig.tight_layout()
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.tight_layout(rect=(0.0, 0.1, 1.0, 1.0))
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, frameon=False)
     save(fig, paths)
     plt.close(fig)

@@ -7,7 +7,8 @@ type: object
 additionalProperties: false
 required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fig_3_3, fig_3_4,
            fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
-           processed_part, numerics]
+           processed_part, numerics, fig_drift_orientation, fig_drift_reynolds,
+           fig_modulus_ratio, fig_beads_per_rod]
 
 $defs:
   tolerance:
@@ -390,6 +391,94 @@ properties:
         minItems: 1
         maxItems: 10
         uniqueItems: true
+      source: {$ref: "#/$defs/source"}
+  fig_modulus_ratio:
+    description: influence of waviness and aspect ratio against Ef/Em (Sec. 4.4.1's claim)
+    type: object
+    additionalProperties: false
+    required: [Ef_over_Em, A_over_L, aspect_ratio, aspect_ratio_range]
+    properties:
+      Ef_over_Em:
+        description: log grid of Ef/Em (start and stop above 1)
+        $ref: "#/$defs/log_grid"
+      A_over_L:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        minItems: 1
+        maxItems: 20
+      aspect_ratio: {$ref: "#/$defs/aspect_ratio"}
+      aspect_ratio_range:
+        type: array
+        items: {$ref: "#/$defs/aspect_ratio"}
+        minItems: 2
+        maxItems: 2
+      source: {$ref: "#/$defs/source"}
+  fig_beads_per_rod:
+    description: rigid-fibre period against beads per rod at a fixed aspect ratio
+    type: object
+    additionalProperties: false
+    required: [aspect_ratio, beads, stiffness, p0, periods, save_interval]
+    properties:
+      aspect_ratio:
+        description: N Nr, the same for every N (each N must divide it)
+        type: integer
+        minimum: 2
+        maximum: 1000
+      beads:
+        type: array
+        items: {$ref: "#/$defs/beads"}
+        minItems: 2
+        maxItems: 20
+        uniqueItems: true
+      stiffness: {$ref: "#/$defs/stiffness"}
+      p0: {$ref: "#/$defs/direction"}
+      periods: {type: number, exclusiveMinimum: 1, maximum: 100}
+      save_interval: {type: number, exclusiveMinimum: 0, maximum: 10}
+      source: {$ref: "#/$defs/source"}
+  fig_drift_orientation:
+    description: per-fibre orbit drift against the initial orbit constant (Sec. 4.3's claims)
+    type: object
+    additionalProperties: false
+    required: [stiffness]
+    properties:
+      stiffness:
+        description: the ensembles read (each the stiffness of one of ensembles.cases)
+        type: array
+        items: {$ref: "#/$defs/stiffness"}
+        minItems: 1
+        maxItems: 10
+        uniqueItems: true
+      source: {$ref: "#/$defs/source"}
+  fig_drift_reynolds:
+    description: orbit drift of a small ensemble at smaller particle Reynolds numbers
+    type: object
+    additionalProperties: false
+    required: [Re, stiffness, n_fibres, t_end]
+    properties:
+      Re:
+        description: particle Reynolds numbers to run (the largest first is not required)
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1000}
+        minItems: 2
+        maxItems: 10
+        uniqueItems: true
+      stiffness:
+        description: E/(eta gamma_dot) of the fibres; the largest is the rigid control
+        type: array
+        items: {$ref: "#/$defs/stiffness"}
+        minItems: 2
+        maxItems: 10
+        uniqueItems: true
+      n_fibres:
+        description: size of the sample drawn (its first half is run; even)
+        type: integer
+        minimum: 4
+        maximum: 100000
+      t_end:
+        description: simulated time [1/gamma_dot]; longer than the 100-unit drift window
+        type: number
+        exclusiveMinimum: 100
+        maximum: 100000
       source: {$ref: "#/$defs/source"}
   processed_part:
     description: the part cured at each moment of one ensemble (Figs. 4.10-4.12)

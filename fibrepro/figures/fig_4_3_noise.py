@@ -1,0 +1,135 @@
+"""The noise on Fig. 4.3's curves (Sec. 4.3), measured on Fig. 4.3's own runs.
+
+Sec. 4.3 says the curves of the less flexible fibre (``E / (eta gamma_dot) = 1e4``) carry
+a "disturbance or noise", and explains it by the bending of the fibre's ends, which moves
+the end-to-end vector faster than the fibre turns. The noise is measured here as the
+part of the end-to-end vector that a smooth curve does not follow: the residual of a
+Savitzky-Golay fit (cubic, over :data:`WINDOW` flow units, a few per cent of an orbit)
+to each component, its root mean square over time and components. A flip is smooth, but
+fast: the cubic leaves a residual there too, so the rigid fibre (the stiffest run), whose
+motion has no noise, is the reference. The residual's RMS over blocks of :data:`BLOCK`
+flow units shows where the noise is; the measure is the share of the run's blocks above
+:data:`NOISE_FLOOR`, which flips enter only for a few blocks each.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from numpy.typing import NDArray
+from scipy.signal import savgol_filter
+
+import fibrepro.figures.fig_4_3 as fig_4_3
+import fibrepro.figures.single_fibre as sf
+from fibrepro.figures.common import Finding, save
+
+NAME = "fig_4_3_noise"
+SECTIONS = fig_4_3.SECTIONS
+DERIVED_FROM = fig_4_3.NAME
+TITLE = "noise on the end-to-end vector of Fig. 4.3's fibres"
+
+#: the smoothing window [flow units]: long against the saved frames (0.1), short
+#: against a flip of the rigid fibre (about 10 flow units)
+WINDOW = 2.0
+#: blocks over which the residual's RMS is shown against time [flow units]
+BLOCK = 10.0
+#: a block of time is noisy when its RMS residual exceeds this: between flips the smooth
+#: runs stay below 1e-6 (the rigid fibre's residual reaches ~2e-3 only at its flips)
+NOISE_FLOOR = 1.0e-3
+#: "noise": the share of noisy blocks exceeds the rigid fibre's (its flips) by this
+NOISE_SHARE = 0.25
+#: the fibre the thesis names
+NOISY = 1.0e4
+
+
+def residual(t: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``p`` (time x 3) minus its cubic Savitzky-Golay fit over :data:`WINDOW`."""
+    n = max(5, round(WINDOW / float(t[1] - t[0])) | 1)
+    return p - savgol_filter(p, n, 3, axis=0, mode="interp")
+
+
+def derive(runs: xr.Dataset) -> xr.Dataset:
+    """RMS residual per (variant, stiffness), overall and per block of time."""
+    t = runs["time"].values
+    edges = np.arange(t[0], t[-1] + 1e-9, BLOCK)
+    mids = 0.5 * (edges[:-1] + edges[1:])
+    rms = np.empty((runs.sizes["variant"], runs.sizes["stiffness"]))
+    blocks = np.empty((*rms.shape, mids.size))
+    for i, v in enumerate(runs["variant"].values):
+        for j, E in enumerate(runs["stiffness"].values):
+            r2 = np.sum(residual(t, runs["p_end_to_end"].sel(variant=v, stiffness=E).values)
+                        ** 2, axis=-1)
+            rms[i, j] = float(np.sqrt(np.mean(r2) / 3.0))
+            idx = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, mids.size - 1)
+            blocks[i, j] = [np.sqrt(np.mean(r2[idx == k]) / 3.0) for k in range(mids.size)]
+    return xr.Dataset(
+        {"noise_share": (("variant", "stiffness"), (blocks > NOISE_FLOOR).mean(axis=-1), {
+            "long_name": f"share of the {BLOCK:g}-unit blocks whose RMS residual exceeds "
+                         f"{NOISE_FLOOR:g}", "units": "1"}),
+         "noise_rms": (("variant", "stiffness"), rms, {
+            "long_name": f"RMS residual of p about its cubic Savitzky-Golay fit over "
+                         f"{WINDOW:g} flow units", "units": "1"}),
+         "noise_rms_block": (("variant", "stiffness", "block"), blocks, {
+             "long_name": f"the same over blocks of {BLOCK:g} flow units", "units": "1"})},
+        coords={"variant": runs["variant"], "stiffness": runs["stiffness"],
+                "block": ("block", mids, {"long_name": "block centre time",
+                                          "units": "1/gamma_dot (flow-time units)"})},
+        attrs={**runs.attrs, "title": f"Sec. 4.3: {TITLE}",
+               "derived_from": "fig_4_3 (the same runs)", "window": WINDOW, "block": BLOCK,
+               "noise_floor": NOISE_FLOOR})
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """The artifact from the configuration (runs Fig. 4.3's simulations)."""
+    return derive(fig_4_3.compute(config))
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """The 1e4 fibre's curves are noisy: more of its run is noisy than the rigid fibre's."""
+    stiff = [float(E) for E in ds["stiffness"].values]
+    if NOISY not in stiff:
+        return []
+    rigid = max(stiff)
+    excess = {str(v): float(ds.noise_share.sel(variant=v, stiffness=NOISY)
+                            - ds.noise_share.sel(variant=v, stiffness=rigid))
+              for v in ds["variant"].values}
+    text = {str(v): "share of noisy blocks " + ", ".join(
+        f"{float(ds.noise_share.sel(variant=v, stiffness=E)):.2f} at {E:.0e}" for E in stiff)
+        + f"; RMS residual over the run {float(ds.noise_rms.sel(variant=v, stiffness=NOISY)):.1e}"
+        f" at {NOISY:.0e}" for v in ds["variant"].values}
+    return [Finding(
+        claim=(f"The end-to-end vector of the fibre with E/(eta gamma_dot) = {NOISY:.0e} "
+               "carries noise (Sec. 4.3, Fig. 4.3)."),
+        measured=sf.per_variant(text) + ".",
+        criterion=(f"the share of {ds.attrs['block']:g}-unit blocks whose RMS residual about "
+                   f"a cubic Savitzky-Golay fit over {ds.attrs['window']:g} flow units exceeds "
+                   f"{ds.attrs['noise_floor']:g} is larger than the rigid fibre's (its flips) "
+                   f"by at least {NOISE_SHARE:g}; numerical error: the thesis variant's runs "
+                   "part under a halved step once the fibre folds (see Fig. 4.3's page)"),
+        verdict=sf.over_variants({v: x >= NOISE_SHARE for v, x in excess.items()}))]
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """The residual's RMS per block of time, one panel per variant."""
+    import matplotlib.pyplot as plt
+
+    variants = list(ds["variant"].values)
+    fig, axes = plt.subplots(1, len(variants), figsize=(5.5 * len(variants), 3.4),
+                             sharey=True, squeeze=False, layout="constrained")
+    for ax, v in zip(axes[0], variants, strict=True):
+        for k, E in enumerate(ds["stiffness"].values):
+            ax.semilogy(ds.block.values, ds.noise_rms_block.sel(variant=v, stiffness=E),
+                        color=("C2", "C0", "C1", "C4", "C5")[k % 5],
+                        label=f"$E/\\eta\\dot\\gamma$ = {float(E):.0e}")
+        ax.axhline(ds.attrs["noise_floor"], color="0.5", lw=0.7, ls=":")
+        ax.set_title(f"{v} variant (dotted: the noise floor)", fontsize=9)
+        ax.set_xlabel(r"time $\dot\gamma t$")
+    axes[0, 0].set_ylabel(f"RMS residual per {ds.attrs['block']:g} flow units")
+    axes[0, 0].legend(fontsize=7, frameon=False)
+    fig.suptitle(f"{TITLE} (residual about a cubic fit over {ds.attrs['window']:g} flow "
+                 "units)", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)

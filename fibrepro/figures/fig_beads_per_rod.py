@@ -1,0 +1,113 @@
+"""Not a thesis figure: beads per rod at a fixed aspect ratio, "N = 1 for most accuracy"?
+
+Sec. 3.2 says all its simulations use one bead per rod (``N = 1``) "in order to maintain
+the most accuracy". At a fixed aspect ratio ``ar = N Nr`` a larger ``N`` means fewer,
+longer rods. This figure runs rigid fibres (``stiffness``) of one aspect ratio with each
+configured ``N`` (``Nr = ar / N``) and measures the period of the first orbit, against
+the reference the thesis itself compares with, Jeffery's period (Eq. 2.10) at Eq. 2.8's
+equivalent aspect ratio of a cylinder of aspect ratio ``ar``, and against the chain's own
+rigid limit ``2 pi (ae + 1/ae)`` with ``ae = sqrt(2 Nr^2 - 1)``
+(:mod:`fibrepro.rodchain.rigid_limit`), which depends on ``Nr`` alone. Only the rigid
+orbit is measured here; how well a chain of ``Nr`` rods resolves bending is not.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.fig_4_3 as fig_4_3
+import fibrepro.figures.single_fibre as sf
+from fibrepro.figures.common import Finding, save
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain.rigid_limit import chain_period
+
+NAME = "fig_beads_per_rod"
+SECTIONS = ("rod_chain", NAME)
+TITLE = "rigid-fibre period against beads per rod at a fixed aspect ratio"
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """First-orbit period per (variant, N) with Nr = ar / N; both references."""
+    sec = config[NAME]
+    ar = int(sec["aspect_ratio"])
+    beads = [int(n) for n in sec["beads"]]
+    p0 = sf.unit(sec["p0"])
+    names = sf.variants(config)
+    period = np.full((len(names), len(beads)), np.nan)
+    for i, v in enumerate(names):
+        for j, N in enumerate(beads):
+            Nr = ar // N
+            ds = sf.run(config, p0, Nr=Nr, N=N, stiffness=float(sec["stiffness"]),
+                        t_end=float(sec["periods"]) * float(chain_period(Nr)),
+                        save_interval=float(sec["save_interval"]), variant=v)
+            period[i, j] = fig_4_3.first_period(ds["time"].values,
+                                                ds["p_end_to_end"].values)
+    rods = np.array([ar // N for N in beads])
+    return xr.Dataset(
+        {"period": (("variant", "N"), period, {
+            "long_name": "period of the first orbit of the end-to-end vector",
+            "units": "1/gamma_dot"}),
+         "period_rigid_chain": (("N",), chain_period(rods), {
+             "long_name": "rigid chain's own period (lambda = 1 - 1/Nr^2)",
+             "units": "1/gamma_dot"})},
+        coords={"variant": ("variant", names, sf.VARIANT),
+                "N": ("N", beads, {"long_name": "beads per rod", "units": "1"}),
+                "Nr": ("N", rods, {"long_name": "rods per fibre, ar / N", "units": "1"})},
+        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "aspect_ratio": ar,
+               "period_eq_2_8": sf.period_cylinder(ar),
+               **provenance_attrs({s: config[s] for s in SECTIONS},
+                                  **sf.numerical_settings(config))})
+
+
+def errors(ds: xr.Dataset) -> np.ndarray:
+    """|T / T_Eq.2.8 - 1| per (variant, N)."""
+    return np.abs(ds.period.values / ds.attrs["period_eq_2_8"] - 1.0)
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """N = 1 gives the period closest to Eq. 2.8's cylinder?"""
+    err = errors(ds)
+    beads = [int(n) for n in ds.N.values]
+    holds, text = {}, {}
+    for i, v in enumerate(map(str, ds.variant.values)):
+        best = beads[int(np.nanargmin(err[i]))] if np.any(np.isfinite(err[i])) else None
+        holds[v] = best == 1
+        text[v] = ", ".join(f"N = {N} (Nr = {int(ds.Nr.values[j])}): {ds.period.values[i, j]:.1f}"
+                            f" ({err[i, j]:.0%} off)" for j, N in enumerate(beads))
+    return [Finding(
+        claim=(f"One bead per rod (N = 1) gives the most accurate fibre (Sec. 3.2), here: the "
+               f"rigid fibre of aspect ratio {ds.attrs['aspect_ratio']} turns closest to "
+               "Jeffery's period with N = 1."),
+        measured=(f"first periods against Eq. 2.10 at Eq. 2.8's ae "
+                  f"({ds.attrs['period_eq_2_8']:.1f}): " + sf.per_variant(text)
+                  + "; the chain's own limit: " + ", ".join(
+                      f"{x:.1f}" for x in ds.period_rigid_chain.values) + "."),
+        criterion=("N = 1 has the smallest |T / T_Eq.2.8 - 1| among the configured N (an "
+                   "exact rigid limit: the measured periods agree with the chain's own to the "
+                   "scheme's error); bending resolution is not measured"),
+        verdict=sf.over_variants(holds))]
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Period against N: each variant, the chain's own limit, Eq. 2.8's cylinder."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.0, 4.0), layout="constrained")
+    N = ds.N.values
+    for i, v in enumerate(ds.variant.values):
+        ax.plot(N, ds.period.values[i], "o" if i == 0 else "x", ms=7, label=f"{v} variant")
+    ax.plot(N, ds.period_rigid_chain.values, "k:", label=r"rigid chain, $2\pi(a_e + 1/a_e)$")
+    ax.axhline(ds.attrs["period_eq_2_8"], color="C3", ls="--",
+               label="Jeffery, Eq. 2.8 (cylinder)")
+    ax.set_xlabel("beads per rod N (Nr = ar / N)")
+    ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
+    ax.set_xticks(N)
+    ax.legend(fontsize=8, frameon=False)
+    ax.set_title(f"aspect ratio {ds.attrs['aspect_ratio']}", fontsize=9)
+    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)

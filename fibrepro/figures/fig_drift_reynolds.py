@@ -1,0 +1,182 @@
+"""Not a thesis figure: is the orbit drift inertial or elastic? A smaller-Reynolds control.
+
+Sec. 4.3 of the thesis attributes the drift of the flexible fibres' orbits to their
+flexibility. The rod chain carries particle inertia (``Re = 0.1``: the prefactors
+``3 pi / (8 Re N^3)`` and ``pi / (2 N Re)`` of the angular and translational momentum
+balances, Eqs. 2.77-2.78 in the listing's form), and inertia alone makes a rigid fibre's
+orbit drift. This control runs the same sampled fibres at smaller ``Re`` for a flexible
+and a rigid stiffness: a drift that stays as ``Re`` falls while the rigid fibres' vanishes
+is elastic; one that falls with ``Re`` is inertial.
+
+Only the corrected variant runs here: its ODE form is integrated by the implicit Radau
+IIA of ``ensembles.corrected``, which takes the inertial relaxation (time scale ~ ``Re``)
+in its stride. The thesis variant's explicit scheme is stable only for steps proportional
+to ``Re`` (``dt = 1e-3`` at ``Re = 0.1``, Sec. 3.1), so each decade of ``Re`` costs ten
+times its run time; it is not run. The fibres are the first ``n_fibres / 2`` directions of
+the ensembles' seeded sample with ``drift_reynolds.n_fibres`` (independent draws: the
+mirror images are not needed, ``C`` is even in ``p2``), run as one shard of
+:func:`fibrepro.ensemble.run.run_shard`; the drift is that of
+:func:`fibrepro.figures.ensemble_common.orbit_drift`.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.single_fibre as sf
+from fibrepro.ensemble.design import EnsembleCase
+from fibrepro.ensemble.run import run_shard
+from fibrepro.figures.common import Finding, Verdict, save
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_drift_reynolds"
+SECTIONS = ("rod_chain", "ensembles", NAME)
+TITLE = "orbit drift against the particle Reynolds number"
+VARIANT = "corrected"
+#: confidence multiplier of the intervals (about 95 %)
+Z = 2.0
+
+
+def control_config(config: Mapping[str, Any], Re: float, stiffness: float
+                   ) -> tuple[dict[str, Any], EnsembleCase]:
+    """The ensemble configuration of one control run: ``Re``, this section's fibre count
+    and span, one shard holding every simulated fibre."""
+    sec = config[NAME]
+    cfg = {s: copy.deepcopy(config[s]) for s in ("rod_chain", "ensembles")}
+    cfg["rod_chain"]["Re"] = float(Re)
+    n = int(sec["n_fibres"])
+    cfg["ensembles"].update(n_fibres=n, shard_size=n, t_end=float(sec["t_end"]),
+                            cases=[{"stiffness": float(stiffness), "thesis_dt": 1.0e-3}])
+    return cfg, EnsembleCase(float(stiffness), 1.0e-3)
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Per (Re, stiffness): each fibre's end-to-end vector, and the mean drift of arctan C
+    with its standard error (fibres independent)."""
+    sec = config[NAME]
+    Re = [float(x) for x in sec["Re"]]
+    stiffness = [float(x) for x in sec["stiffness"]]
+    Nr = int(config["ensembles"]["Nr"])
+    drift = np.empty((len(Re), len(stiffness), 2))
+    per_fibre = []
+    work = np.empty((len(Re), len(stiffness)))
+    t = p0 = None
+    for i, r in enumerate(Re):
+        row = []
+        for j, E in enumerate(stiffness):
+            cfg, case = control_config(config, r, E)
+            ds = run_shard(cfg, VARIANT, case, 0, progress=False)
+            t, p0 = ds.time.values, ds.p0.values
+            p = ds.p_end_to_end.transpose("time", "fibre", "xyz").values
+            drift[i, j] = ec.orbit_drift(t, p, Nr, paired=False)
+            psi = ec.orbit_angle(p, Nr)
+            row.append(np.median(psi[t >= t[-1] - ec.DRIFT_WINDOW], axis=0) - psi[0])
+            work[i, j] = float(ds.total_rhs.values.sum())
+        per_fibre.append(row)
+    unit = {"units": "1"}
+    return xr.Dataset(
+        {"orbit_drift": (("Re", "stiffness", "estimate"), drift, {
+            "long_name": "mean drift of the orbit angle arctan C (Eq. 2.9, the chain's ae) "
+                         "over the last window, and its standard error", "units": "rad"}),
+         "fibre_drift": (("Re", "stiffness", "fibre"), np.array(per_fibre), {
+             "long_name": "each fibre's drift of arctan C", "units": "rad"}),
+         "total_rhs": (("Re", "stiffness"), work, {
+             "long_name": "right-hand side evaluations of the run (its cost)", **unit}),
+         "p0": (("fibre", "xyz"), p0, {"long_name": "initial directions", **unit})},
+        coords={"Re": ("Re", Re, {"long_name": "particle Reynolds number", **unit}),
+                "stiffness": ("stiffness", stiffness,
+                              {"long_name": "fibre stiffness E/(eta gamma_dot)", **unit}),
+                "estimate": ("estimate", ["mean", "se"],
+                             {"long_name": "value, standard error", **unit}),
+                "fibre": ("fibre", np.arange(p0.shape[0]), {"long_name": "fibre", **unit}),
+                "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ)},
+        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "variant": VARIANT,
+               "Nr": Nr, "t_end": float(t[-1]), "drift_window": ec.DRIFT_WINDOW,
+               **provenance_attrs({s: config[s] for s in SECTIONS},
+                                  corrected=dict(config["ensembles"]["corrected"]))})
+
+
+def _interval(ds: xr.Dataset, Re: float, E: float) -> tuple[float, float, float]:
+    mean, se = (float(x) for x in ds.orbit_drift.sel(Re=Re, stiffness=E).values)
+    return mean, mean - Z * se, mean + Z * se
+
+
+def judge(flexible: tuple[float, float, float], rigid: tuple[float, float, float]
+          ) -> Verdict:
+    """Elastic drift at the smallest Re: ``holds`` when the flexible fibres' interval
+    clears +-DRIFT_MIN and the rigid fibres' lies inside it; ``does not hold`` when the
+    flexible fibres' lies inside it (the drift went with the inertia); else ``undecided``."""
+    m = ec.DRIFT_MIN
+    _, lo, hi = flexible
+    _, rlo, rhi = rigid
+    if not all(np.isfinite(x) for x in (lo, hi, rlo, rhi)):
+        return "undecided"
+    if (lo > m or hi < -m) and -m < rlo and rhi < m:
+        return "holds"
+    if -m < lo and hi < m:
+        return "does not hold"
+    return "undecided"
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """The drift of each flexible stiffness is elastic (against the stiffest as control)."""
+    Re = sorted((float(x) for x in ds.Re.values), reverse=True)
+    stiff = [float(x) for x in ds.stiffness.values]
+    rigid = max(stiff)
+
+    def series(E: float) -> str:
+        return ", ".join(f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}] at Re = {r:g}"
+                         for r in Re for m, lo, hi in [_interval(ds, r, E)])
+
+    out = []
+    for E in stiff:
+        if E == rigid:
+            continue
+        out.append(Finding(
+            claim=(f"The orbit drift of the flexible fibres (E/(eta gamma_dot) = {E:g}) comes "
+                   "from their flexibility (Sec. 4.3), not from particle inertia."),
+            measured=(f"{VARIANT} variant, {ds.sizes['fibre']} fibres, mean drift of arctan C "
+                      f"with +-{Z:g} SE: {series(E)}; rigid control ({rigid:g}): "
+                      f"{series(rigid)}."),
+            criterion=(f"at the smallest Re the flexible fibres' interval clears "
+                       f"+-{ec.DRIFT_MIN:g} rad and the rigid fibres' lies within it "
+                       f"(holds); the flexible fibres' within +-{ec.DRIFT_MIN:g} (does not "
+                       "hold)"),
+            verdict=judge(_interval(ds, Re[-1], E), _interval(ds, Re[-1], rigid))))
+    return out
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Mean drift of arctan C (+-2 SE) against Re, one line per stiffness; each fibre's
+    drift as faint points."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.5, 4.2), layout="constrained")
+    Re = ds.Re.values
+    for j, E in enumerate(ds.stiffness.values):
+        mean, se = ds.orbit_drift.sel(stiffness=E).values.T
+        ax.errorbar(Re, mean, yerr=Z * se, fmt="-o", color=f"C{j}", capsize=3, ms=4,
+                    label=f"E/(eta gamma_dot) = {float(E):g}")
+        for i, r in enumerate(Re):
+            y = ds.fibre_drift.values[i, j]
+            ax.plot(np.full(y.size, r) * (1.0 + 0.04 * (j - 0.5)), y, ".", ms=2,
+                    color=f"C{j}", alpha=0.3)
+    for m in (-ec.DRIFT_MIN, ec.DRIFT_MIN):
+        ax.axhline(m, color="0.5", lw=0.7, ls=":")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xscale("log")
+    ax.set_xlabel("particle Reynolds number Re")
+    ax.set_ylabel("drift of arctan C [rad]")
+    ax.set_title(f"{ds.attrs['variant']} variant, {ds.sizes['fibre']} fibres, "
+                 f"{ds.attrs['t_end']:g} flow units; dotted: +-{ec.DRIFT_MIN:g} rad",
+                 fontsize=9)
+    ax.legend(fontsize=7, frameon=False)
+    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)

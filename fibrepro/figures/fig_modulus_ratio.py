@@ -1,0 +1,134 @@
+"""Not a thesis figure: does waviness (and aspect ratio) matter more as Ef/Em grows?
+
+Sec. 4.4.1 of the thesis closes its discussion of Figs. 4.7 and 4.8 with "the influence
+of the fiber aspect ratio and waviness will come into play more when the ratio Ef/Em
+becomes larger", shown for one ratio only (Ef/Em = 100). This sweep measures both
+influences over a log grid of Ef/Em with the other phase properties of ``materials``:
+
+* waviness: the relative loss of the lamina's modulus along the end-to-end direction,
+  ``1 - E_x'(A/L) / E_x'(0)`` (Hsiao-Daniel, Eqs. 4.8-4.9, on the Tandon-Weng lamina of
+  Eqs. 2.106-2.117 at ``aspect_ratio``), at each configured ``A/L``;
+* aspect ratio: the relative gain of the straight lamina's ``E11`` from the shortest to
+  the longest configured aspect ratio, ``E11(ar_max) / E11(ar_min) - 1`` (Tandon-Weng).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from fibrepro.figures.common import Finding, log_grid, materials, save
+from fibrepro.micromechanics import (
+    hsiao_daniel_constants,
+    tandon_weng_constants,
+    transversely_isotropic_compliance,
+)
+from fibrepro.provenance import provenance_attrs
+
+NAME = "fig_modulus_ratio"
+SECTIONS = ("materials", NAME)
+TITLE = "influence of waviness and aspect ratio against the modulus ratio Ef/Em"
+
+
+def lamina_compliance(mat: Mapping[str, float], ratio: float, ar: float) -> np.ndarray:
+    """Voigt compliance of the straight Tandon-Weng lamina at ``Ef = ratio * Em``."""
+    return transversely_isotropic_compliance(
+        tandon_weng_constants(ar=ar, **{**mat, "Ef": ratio * mat["Em"]}))
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Waviness loss (ratio x A/L) and aspect-ratio gain (ratio) over the Ef/Em grid."""
+    sec = config[NAME]
+    mat = materials(config)
+    ratios = log_grid(sec["Ef_over_Em"])
+    waves = np.array([float(x) for x in sec["A_over_L"]])
+    ar = float(sec["aspect_ratio"])
+    ar_lo, ar_hi = (float(x) for x in sec["aspect_ratio_range"])
+    loss = np.empty((ratios.size, waves.size))
+    gain = np.empty(ratios.size)
+    for i, r in enumerate(ratios):
+        S = lamina_compliance(mat, r, ar)
+        straight = float(hsiao_daniel_constants(S, 0.0).E_x)
+        loss[i] = [1.0 - float(hsiao_daniel_constants(S, w).E_x) / straight for w in waves]
+        E = [float(tandon_weng_constants(ar=a, **{**mat, "Ef": r * mat["Em"]}).E11)
+             for a in (ar_lo, ar_hi)]
+        gain[i] = E[1] / E[0] - 1.0
+    unit = {"units": "1"}
+    return xr.Dataset(
+        {"waviness_loss": (("Ef_over_Em", "A_over_L"), loss, {
+            "long_name": "relative loss of E_x' by waviness, 1 - E_x'(A/L)/E_x'(0) "
+                         "(Hsiao-Daniel on the Tandon-Weng lamina)", **unit}),
+         "aspect_ratio_gain": (("Ef_over_Em",), gain, {
+             "long_name": f"relative gain of E11 from aspect ratio {ar_lo:g} to {ar_hi:g}, "
+                          "E11(ar_max)/E11(ar_min) - 1 (Tandon-Weng)", **unit})},
+        coords={"Ef_over_Em": ("Ef_over_Em", ratios,
+                               {"long_name": "fibre/matrix modulus ratio Ef/Em", **unit}),
+                "A_over_L": ("A_over_L", waves,
+                             {"long_name": "waviness amplitude / wavelength A/L", **unit})},
+        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "aspect_ratio": ar,
+               "aspect_ratio_range": [ar_lo, ar_hi],
+               **provenance_attrs({s: config[s] for s in SECTIONS})})
+
+
+def increasing(x: np.ndarray) -> bool:
+    """Strictly increasing along the grid (NaN: not increasing)."""
+    return bool(np.all(np.isfinite(x)) and np.all(np.diff(x) > 0))
+
+
+def findings(ds: xr.Dataset) -> list[Finding]:
+    """The waviness loss and the aspect-ratio gain grow with Ef/Em."""
+    r = ds.Ef_over_Em.values
+    waves = ds.A_over_L.values
+    loss = ds.waviness_loss.values
+    gain = ds.aspect_ratio_gain.values
+
+    def ends(x: np.ndarray) -> str:
+        return f"{x[0]:.3f} at Ef/Em = {r[0]:g}, {x[-1]:.3f} at {r[-1]:g}"
+
+    lo, hi = ds.attrs["aspect_ratio_range"]
+    return [
+        Finding(claim=("The influence of the fibre waviness grows as Ef/Em grows "
+                       "(Sec. 4.4.1)."),
+                measured="; ".join(f"A/L = {w:g}: loss of E_x' {ends(loss[:, k])}"
+                                   + ("" if increasing(loss[:, k]) else " (not monotonic)")
+                                   for k, w in enumerate(waves)) + ".",
+                criterion=("the relative loss 1 - E_x'(A/L)/E_x'(0) increases at every step "
+                           f"of the Ef/Em grid, for every A/L (aspect ratio "
+                           f"{ds.attrs['aspect_ratio']:g}); an exact computation, no "
+                           "statistical error"),
+                verdict="holds" if all(increasing(loss[:, k]) for k in range(waves.size))
+                else "does not hold"),
+        Finding(claim=("The influence of the fibre aspect ratio grows as Ef/Em grows "
+                       "(Sec. 4.4.1)."),
+                measured=f"E11(ar = {hi:g}) / E11(ar = {lo:g}) - 1: {ends(gain)}"
+                         + ("" if increasing(gain) else " (not monotonic)") + ".",
+                criterion="the relative gain increases at every step of the Ef/Em grid",
+                verdict="holds" if increasing(gain) else "does not hold"),
+    ]
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """Two panels against Ef/Em: the waviness loss per A/L, the aspect-ratio gain."""
+    import matplotlib.pyplot as plt
+
+    r = ds.Ef_over_Em.values
+    fig, (ax_w, ax_a) = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
+    for k, w in enumerate(ds.A_over_L.values):
+        ax_w.plot(r, ds.waviness_loss.values[:, k], "-o", ms=3, label=f"A/L = {w:g}")
+    ax_a.plot(r, ds.aspect_ratio_gain.values, "-o", ms=3, color="C3")
+    lo, hi = ds.attrs["aspect_ratio_range"]
+    ax_w.set_ylabel(r"$1 - E_{x'}(A/L)/E_{x'}(0)$")
+    ax_w.set_title(f"waviness (Hsiao-Daniel, aspect ratio {ds.attrs['aspect_ratio']:g})",
+                   fontsize=9)
+    ax_a.set_ylabel(f"$E_{{11}}(a_r = {hi:g}) / E_{{11}}(a_r = {lo:g}) - 1$")
+    ax_a.set_title("aspect ratio (Tandon-Weng, straight fibres)", fontsize=9)
+    for ax in (ax_w, ax_a):
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$E_f/E_m$")
+    ax_w.legend(fontsize=8, frameon=False)
+    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
+    save(fig, paths)
+    plt.close(fig)
