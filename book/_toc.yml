@@ -13,19 +13,25 @@ parts:
       - file: fig_3_4
       - file: fig_3_6
       - file: fig_4_3
+      - file: fig_4_3_noise
       - file: fig_4_4
       - file: fig_period_vs_stiffness
+      - file: fig_beads_per_rod
   - caption: Ensembles
     chapters:
       - file: ensembles
       - file: fig_3_5
       - file: fig_4_5
+      - file: fig_drift_orientation
+      - file: fig_drift_reynolds
   - caption: Micromechanics and the processed part
     chapters:
       - file: fig_4_7
       - file: fig_4_8
+      - file: fig_modulus_ratio
       - file: fig_4_10
       - file: fig_4_11
+      - file: fig_4_11_tangent
       - file: fig_4_12
   - caption: How to
     chapters:

@@ -267,12 +267,12 @@ fig_drift_orientation:
 fig_drift_reynolds:
   Re: [0.1, 0.01, 0.001]
   stiffness: [5.0e+3, 1.0e+4, 2.0e+5]
-  n_fibres: 60
+  n_fibres: 40
   t_end: 300.0
   source:
     Re: "chosen: the thesis's Re = 0.1 (captions of Figs. 4.3-4.5) and two decades below it, toward the Re -> 0 limit"
     stiffness: "chosen: the flexible stiffnesses of Sec. 4.3's drift claims and the rigid fibre (2e5) as the inertia-only control"
-    n_fibres: "chosen: 30 independent fibres per run (the first half of a 60-fibre sample of the ensembles' seed), enough for a 2-SE interval of about 0.05 rad on the mean drift; 270 fibre runs in all"
+    n_fibres: "chosen: 20 independent fibres per run (the first half of a 40-fibre sample of the ensembles' seed): 180 fibre runs in all, a few minutes on two cores"
     t_end: "chosen: the ensembles' span (ensembles.t_end), so the drift window is the same"
 
 # Figs. 4.10-4.12: the processed part cured at each moment of one ensemble.
