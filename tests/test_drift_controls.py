@@ -65,16 +65,26 @@ def test_rule_and_independence_verdicts():
     assert [f.verdict for f in found] == ["undecided", "undecided"]
 
 
-@pytest.mark.parametrize("flexible, rigid, verdict", [
-    ((0.3, 0.25, 0.35), (0.0, -0.02, 0.02), "holds"),
-    ((-0.3, -0.35, -0.25), (0.01, -0.05, 0.07), "holds"),
-    ((0.3, 0.25, 0.35), (0.2, 0.15, 0.25), "undecided"),      # the rigid ones drift too
-    ((0.02, -0.03, 0.07), (0.0, -0.02, 0.02), "does not hold"),
-    ((0.1, 0.05, 0.15), (0.0, -0.02, 0.02), "undecided"),     # straddles the threshold
+@pytest.mark.parametrize("kept, rigid, verdict", [
+    ((1.0, 0.9, 1.1), (0.0, -0.02, 0.02), "holds"),
+    ((0.6, 0.55, 0.65), (0.01, -0.05, 0.07), "holds"),
+    ((1.0, 0.9, 1.1), (0.2, 0.15, 0.25), "undecided"),      # the rigid ones drift too
+    ((0.1, 0.0, 0.2), (0.0, -0.02, 0.02), "does not hold"),  # the drift left with inertia
+    ((0.5, 0.4, 0.6), (0.0, -0.02, 0.02), "undecided"),      # straddles the threshold
     ((np.nan, np.nan, np.nan), (0.0, -0.02, 0.02), "undecided"),
 ])
-def test_reynolds_judge(flexible, rigid, verdict):
-    assert reyn.judge(flexible, rigid) == verdict
+def test_reynolds_judge(kept, rigid, verdict):
+    assert reyn.judge(kept, rigid) == verdict
+
+
+def test_retained_share_is_paired_over_the_same_fibres():
+    drift = np.array([[[0.2, 0.3, 0.4], [0.0, 0.01, -0.01]],      # Re = 0.1
+                      [[0.1, 0.15, 0.2], [0.0, 0.0, 0.0]]])       # Re = 0.001: half left
+    ds = xr.Dataset({"fibre_drift": (("Re", "stiffness", "fibre"), drift)},
+                    coords={"Re": [0.1, 0.001], "stiffness": [5e3, 2e5]})
+    kept = reyn.retained(ds, 5e3)
+    assert kept[0] == pytest.approx(0.5)
+    assert kept[1] < 0.5 < kept[2]
 
 
 def test_reynolds_control_runs_a_tiny_sample(thesis_config):

@@ -102,24 +102,41 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                   corrected=dict(config["ensembles"]["corrected"]))})
 
 
+#: the drift "comes from flexibility" when at least this fraction of it is left at the
+#: smallest Re (inertia gone by two decades) and the rigid fibres' stays below DRIFT_MIN
+RETAINED = 0.5
+
+
 def _interval(ds: xr.Dataset, Re: float, E: float) -> tuple[float, float, float]:
     mean, se = (float(x) for x in ds.orbit_drift.sel(Re=Re, stiffness=E).values)
     return mean, mean - Z * se, mean + Z * se
 
 
-def judge(flexible: tuple[float, float, float], rigid: tuple[float, float, float]
-          ) -> Verdict:
-    """Elastic drift at the smallest Re: ``holds`` when the flexible fibres' interval
-    clears +-DRIFT_MIN and the rigid fibres' lies inside it; ``does not hold`` when the
-    flexible fibres' lies inside it (the drift went with the inertia); else ``undecided``."""
+def retained(ds: xr.Dataset, E: float) -> tuple[float, float, float]:
+    """The share of the drift at the largest Re left at the smallest, with an interval
+    from the paired per-fibre change (the same fibres at each Re): ``1 + change / drift``."""
+    hi, lo = max(ds.Re.values), min(ds.Re.values)
+    first = ds.fibre_drift.sel(Re=hi, stiffness=E).values
+    change = ds.fibre_drift.sel(Re=lo, stiffness=E).values - first
+    ref = float(first.mean())
+    se = float(change.std(ddof=1) / np.sqrt(change.size)) if change.size > 1 else np.nan
+    m = float(change.mean())
+    return 1 + m / ref, 1 + (m - Z * se) / ref, 1 + (m + Z * se) / ref
+
+
+def judge(kept: tuple[float, float, float], rigid: tuple[float, float, float]) -> Verdict:
+    """Elastic drift: ``holds`` when the interval of the share kept at the smallest Re
+    lies above :data:`RETAINED` and the rigid fibres' drift interval there inside
+    +-DRIFT_MIN; ``does not hold`` when the kept share's interval lies below RETAINED;
+    else (or with NaN) ``undecided``."""
     m = ec.DRIFT_MIN
-    _, lo, hi = flexible
+    _, lo, hi = kept
     _, rlo, rhi = rigid
     if not all(np.isfinite(x) for x in (lo, hi, rlo, rhi)):
         return "undecided"
-    if (lo > m or hi < -m) and -m < rlo and rhi < m:
+    if lo > RETAINED and -m < rlo and rhi < m:
         return "holds"
-    if -m < lo and hi < m:
+    if hi < RETAINED:
         return "does not hold"
     return "undecided"
 
@@ -138,17 +155,19 @@ def findings(ds: xr.Dataset) -> list[Finding]:
     for E in stiff:
         if E == rigid:
             continue
+        kept = retained(ds, E)
         out.append(Finding(
             claim=(f"The orbit drift of the flexible fibres (E/(eta gamma_dot) = {E:g}) comes "
                    "from their flexibility (Sec. 4.3), not from particle inertia."),
             measured=(f"{VARIANT} variant, {ds.sizes['fibre']} fibres, mean drift of arctan C "
-                      f"with +-{Z:g} SE: {series(E)}; rigid control ({rigid:g}): "
-                      f"{series(rigid)}."),
-            criterion=(f"at the smallest Re the flexible fibres' interval clears "
-                       f"+-{ec.DRIFT_MIN:g} rad and the rigid fibres' lies within it "
-                       f"(holds); the flexible fibres' within +-{ec.DRIFT_MIN:g} (does not "
-                       "hold)"),
-            verdict=judge(_interval(ds, Re[-1], E), _interval(ds, Re[-1], rigid))))
+                      f"with +-{Z:g} SE: {series(E)}; share kept at Re = {Re[-1]:g}: "
+                      f"{kept[0]:.3f} [{kept[1]:.3f}, {kept[2]:.3f}] (paired); rigid control "
+                      f"({rigid:g}): {series(rigid)}."),
+            criterion=(f"at the smallest Re the share of the drift kept (paired over the same "
+                       f"fibres, +-{Z:g} SE) above {RETAINED:g} and the rigid fibres' drift "
+                       f"within +-{ec.DRIFT_MIN:g} rad (holds); the share kept below "
+                       f"{RETAINED:g} (does not hold)"),
+            verdict=judge(kept, _interval(ds, Re[-1], rigid))))
     return out
 
 
