@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
+import fibrepro.figures.common as fc
 from fibrepro.figures import fig_drift_orientation as orient
 from fibrepro.figures import fig_drift_reynolds as reyn
+from fibrepro.figures.common import Quantity
 
 
 def test_direction_codes_use_the_factor_two_of_fig_4_3():
@@ -47,34 +49,43 @@ def _dataset(C0: np.ndarray, late: np.ndarray) -> xr.Dataset:
         {"C0": (dims, C0[None, None]), "C_late": (dims, late[None, None]),
          "direction": (dims, orient.direction_codes(C0, late)[None, None]),
          "paired": (("variant", "case"), [[0]])},
-        coords={"variant": ["corrected"], "case": ["5e3"], "stiffness": ("case", [5e3])})
+        coords={"variant": ["corrected"], "case": ["5e3"], "stiffness": ("case", [5e3])},
+        attrs={"Nr": 30, "aspect_ratio": 30})
+
+
+def _verdicts(ds):
+    return [f.verdict for f in fc.findings(orient, ds)]
 
 
 def test_rule_and_independence_verdicts():
     n = 200
     C0 = np.r_[np.full(n, 0.01), np.full(n, 1.0)]
     # every fibre to C = infinity whatever C0: rule fails for small C, independence holds
-    found = orient.findings(_dataset(C0, 10 * C0))
-    assert [f.verdict for f in found] == ["does not hold", "holds"]
+    assert _verdicts(_dataset(C0, 10 * C0)) == ["does not hold", "holds"]
     # the cited rule exactly: small C0 to 0, large to infinity; clearly dependent
     late = np.where(C0 < orient.C_LOW, C0 / 10, C0 * 10)
-    found = orient.findings(_dataset(C0, late))
-    assert [f.verdict for f in found] == ["holds", "does not hold"]
+    assert _verdicts(_dataset(C0, late)) == ["holds", "does not hold"]
     # no fibre in the small class: nothing to decide
-    found = orient.findings(_dataset(np.full(n, 1.0), np.full(n, 10.0)))
-    assert [f.verdict for f in found] == ["undecided", "undecided"]
+    assert _verdicts(_dataset(np.full(n, 1.0), np.full(n, 10.0))) == ["undecided",
+                                                                      "undecided"]
+    # no fibre drifts at all: independence is moot
+    assert _verdicts(_dataset(C0, C0))[1] == "undecided"
 
 
 @pytest.mark.parametrize("kept, rigid, verdict", [
-    ((1.0, 0.9, 1.1), (0.0, -0.02, 0.02), "holds"),
-    ((0.6, 0.55, 0.65), (0.01, -0.05, 0.07), "holds"),
-    ((1.0, 0.9, 1.1), (0.2, 0.15, 0.25), "undecided"),      # the rigid ones drift too
-    ((0.1, 0.0, 0.2), (0.0, -0.02, 0.02), "does not hold"),  # the drift left with inertia
-    ((0.5, 0.4, 0.6), (0.0, -0.02, 0.02), "undecided"),      # straddles the threshold
-    ((np.nan, np.nan, np.nan), (0.0, -0.02, 0.02), "undecided"),
+    ((1.0, 0.05), (0.0, 0.01), "holds"),
+    ((0.6, 0.02), (0.01, 0.03), "holds"),
+    ((1.0, 0.05), (0.2, 0.02), "undecided"),      # the rigid ones drift too
+    ((0.1, 0.05), (0.0, 0.01), "does not hold"),  # the drift left with inertia
+    ((0.5, 0.05), (0.0, 0.01), "undecided"),      # straddles the threshold
+    ((np.nan, 0.0), (0.0, 0.01), "undecided"),
 ])
 def test_reynolds_judge(kept, rigid, verdict):
-    assert reyn.judge(kept, rigid) == verdict
+    m = {"5000_kept": Quantity(*kept), "200000_kept": Quantity(1.0),
+         "5000_drift_Re0.1": Quantity(0.2, 0.01), "5000_drift_Re0.001": Quantity(0.2, 0.01),
+         "200000_drift_Re0.1": Quantity(*rigid), "200000_drift_Re0.001": Quantity(*rigid),
+         "fibres": Quantity(20.0)}
+    assert [f.verdict for f in reyn.judge(m)] == [verdict]
 
 
 def test_retained_share_is_paired_over_the_same_fibres():
@@ -98,17 +109,17 @@ def test_reynolds_control_runs_a_tiny_sample(thesis_config):
     ds = reyn.compute(c)
     assert ds.orbit_drift.shape == (2, 2, 2) and ds.sizes["fibre"] == 2
     assert np.all(np.isfinite(ds.orbit_drift.sel(estimate="mean").values))
-    assert len(reyn.findings(ds)) == 1
+    assert len(fc.findings(reyn, ds)) == 1
 
 
-@pytest.mark.parametrize("diff, err, limit, verdict", [
-    ([0.1, 0.2], [0.1, 0.1], 1.0, "holds"),
-    ([0.1, 2.0], [0.1, 0.1], 1.0, "does not hold"),
-    ([0.1, 0.95], [0.1, 0.1], 1.0, "undecided"),
-    ([0.1, np.nan], [0.1, 0.1], 1.0, "undecided"),
-    ([0.1, 0.2], [0.1, 0.1], 0.0, "undecided"),
+@pytest.mark.parametrize("upper, lower, limit, verdict", [
+    ((0.2, 0.05), (0.2, 0.05), 1.0, "holds"),
+    ((2.0, 0.05), (2.0, 0.05), 1.0, "does not hold"),
+    ((0.95, 0.05), (0.95, 0.05), 1.0, "undecided"),
+    ((np.nan, 0.05), (np.nan, 0.05), 1.0, "undecided"),
+    ((0.2, 0.05), (0.2, 0.05), 0.0, "undecided"),
 ])
-def test_tangent_against_sine_judge(diff, err, limit, verdict):
+def test_tangent_against_sine_judge(upper, lower, limit, verdict):
     from fibrepro.figures import fig_4_11_tangent as tangent
 
-    assert tangent.judge(np.array(diff), np.array(err), limit) == verdict
+    assert tangent.captures(Quantity(*upper), Quantity(*lower), limit) == verdict

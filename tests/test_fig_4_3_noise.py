@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 from fibrepro.figures import fig_4_3_noise as fig
 
 
@@ -29,6 +30,6 @@ def test_noise_on_half_the_run_is_found_and_smooth_curves_are_not_noisy():
     share = ds.noise_share.sel(variant="thesis").values
     assert share[0] < 0.05 and share[2] < 0.05      # smooth: below the floor everywhere
     assert 0.45 < share[1] <= 0.55                   # the noisy half
-    assert fig.findings(ds)[0].verdict == "holds"
+    assert fc.findings(fig, ds)[0].verdict == "holds"
     quiet = fig.derive(_runs({2e5: 0.0, 1e4: 1e-5, 5e3: 0.0}))
-    assert fig.findings(quiet)[0].verdict == "does not hold"
+    assert fc.findings(fig, quiet)[0].verdict == "does not hold"

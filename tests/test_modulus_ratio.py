@@ -7,6 +7,7 @@ import copy
 import numpy as np
 import pytest
 
+import fibrepro.figures.common as fc
 from fibrepro.figures import fig_modulus_ratio as fig
 
 
@@ -30,16 +31,19 @@ def test_sweep_renders_and_judges(thesis_config, tmp_path):
     for var in ds.variables.values():
         assert var.attrs["units"] and var.attrs["long_name"], var.name
     fig.render(ds, [str(tmp_path / "a.png")])
-    found = fig.findings(ds)
+    found = fc.findings(fig, ds)
     assert [f.verdict for f in found] == ["holds", "holds"]
     flat = ds.copy(deep=True)
     flat["waviness_loss"].values[2, 0] = flat["waviness_loss"].values[1, 0]
-    assert fig.findings(flat)[0].verdict == "does not hold"
+    assert fc.findings(fig, flat)[0].verdict == "undecided"      # a flat step: no growth
+    flat["waviness_loss"].values[2, 0] = 0.0
+    assert fc.findings(fig, flat)[0].verdict == "does not hold"
     flat["aspect_ratio_gain"].values[1] = np.nan
-    assert fig.findings(flat)[1].verdict == "does not hold"
+    assert fc.findings(fig, flat)[1].verdict == "undecided"
 
 
-@pytest.mark.parametrize("x, expected", [([1, 2, 3], True), ([1, 1, 2], False),
-                                         ([1, np.nan, 3], False), ([3, 2], False)])
-def test_increasing(x, expected):
-    assert fig.increasing(np.asarray(x, dtype=float)) is expected
+@pytest.mark.parametrize("x, expected", [([1, 2, 4], 1.0), ([1, 1, 2], 0.0),
+                                         ([3, 2], -1.0)])
+def test_smallest_step(x, expected):
+    assert fig.smallest_step(np.asarray(x, dtype=float)) == expected
+    assert np.isnan(fig.smallest_step(np.array([1.0, np.nan])))

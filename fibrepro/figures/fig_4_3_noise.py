@@ -22,9 +22,9 @@ import xarray as xr
 from numpy.typing import NDArray
 from scipy.signal import savgol_filter
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
-import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 
 NAME = "fig_4_3_noise"
 SECTIONS = fig_4_3.SECTIONS
@@ -87,29 +87,41 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     return derive(fig_4_3.compute(config))
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """The 1e4 fibre's curves are noisy: more of its run is noisy than the rigid fibre's."""
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant: the share of noisy blocks at each stiffness and the excess of the
+    noisy fibre's share over the rigid fibre's; whether the noisy fibre bends."""
     stiff = [float(E) for E in ds["stiffness"].values]
+    out: Measured = {"bent": Quantity(fc.bends(NOISY, float(ds.attrs.get("aspect_ratio",
+                                                                            30))))}
     if NOISY not in stiff:
-        return []
+        return out
     rigid = max(stiff)
-    excess = {str(v): float(ds.noise_share.sel(variant=v, stiffness=NOISY)
-                            - ds.noise_share.sel(variant=v, stiffness=rigid))
-              for v in ds["variant"].values}
-    text = {str(v): "share of noisy blocks " + ", ".join(
-        f"{float(ds.noise_share.sel(variant=v, stiffness=E)):.2f} at {E:.0e}" for E in stiff)
-        + f"; RMS residual over the run {float(ds.noise_rms.sel(variant=v, stiffness=NOISY)):.1e}"
-        f" at {NOISY:.0e}" for v in ds["variant"].values}
-    return [Finding(
-        claim=(f"The end-to-end vector of the fibre with E/(eta gamma_dot) = {NOISY:.0e} "
-               "carries noise (Sec. 4.3, Fig. 4.3)."),
-        measured=sf.per_variant(text) + ".",
-        criterion=(f"the share of {ds.attrs['block']:g}-unit blocks whose RMS residual about "
-                   f"a cubic Savitzky-Golay fit over {ds.attrs['window']:g} flow units exceeds "
-                   f"{ds.attrs['noise_floor']:g} is larger than the rigid fibre's (its flips) "
-                   f"by at least {NOISE_SHARE:g}; numerical error: the thesis variant's runs "
-                   "part under a halved step once the fibre folds (see Fig. 4.3's page)"),
-        verdict=sf.over_variants({v: x >= NOISE_SHARE for v, x in excess.items()}))]
+    for v in fc.variant_names(ds):
+        share = {E: float(ds.noise_share.sel(variant=v, stiffness=E)) for E in stiff}
+        for E, x in share.items():
+            out[f"{v}/share_{E:.0e}"] = Quantity(x)
+        out[f"{v}/excess"] = Quantity(share[NOISY] - share[rigid])
+        out[f"{v}/rms"] = Quantity(float(ds.noise_rms.sel(variant=v, stiffness=NOISY)))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The 1e4 fibre's curves are noisy: more of its run is noisy than the rigid fibre's."""
+    out = []
+    for v, q in fc.by_variant(m).items():
+        shares = ", ".join(f"{x.value:.2f} at {k.removeprefix('share_')}" for k, x in q.items()
+                           if k.startswith("share_"))
+        out.append(Finding(
+            claim=(f"The end-to-end vector of the fibre with E/(eta gamma_dot) = {NOISY:.0e} "
+                   "carries noise (Sec. 4.3, Fig. 4.3)."),
+            variant=v, verdict=fc.above(q["excess"], NOISE_SHARE), estimate=q["excess"],
+            criterion=(f"the share of {BLOCK:g}-unit blocks whose RMS residual about a cubic "
+                       f"Savitzky-Golay fit over {WINDOW:g} flow units exceeds {NOISE_FLOOR:g}, "
+                       f"minus the rigid fibre's (its flips), above {NOISE_SHARE:g}"),
+            measured=f"share of noisy blocks {shares}; RMS residual over the run "
+                     f"{q['rms'].value:.1e}",
+            converged=fc.converged(v, m["bent"].value)))
+    return out
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:

@@ -19,9 +19,10 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, save
+from fibrepro.figures.common import Finding, Measured, Quantity, save
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_period
 
@@ -68,28 +69,45 @@ def errors(ds: xr.Dataset) -> np.ndarray:
     return np.abs(ds.period.values / ds.attrs["period_eq_2_8"] - 1.0)
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """N = 1 gives the period closest to Eq. 2.8's cylinder?"""
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant and N the relative period error against Eq. 2.8's cylinder, and N = 1's
+    error minus the smallest of the others (negative: N = 1 is the closest)."""
     err = errors(ds)
     beads = [int(n) for n in ds.N.values]
-    holds, text = {}, {}
-    for i, v in enumerate(map(str, ds.variant.values)):
-        best = beads[int(np.nanargmin(err[i]))] if np.any(np.isfinite(err[i])) else None
-        holds[v] = best == 1
-        text[v] = ", ".join(f"N = {N} (Nr = {int(ds.Nr.values[j])}): {ds.period.values[i, j]:.1f}"
-                            f" ({err[i, j]:.0%} off)" for j, N in enumerate(beads))
-    return [Finding(
-        claim=(f"One bead per rod (N = 1) gives the most accurate fibre (Sec. 3.2), here: the "
-               f"rigid fibre of aspect ratio {ds.attrs['aspect_ratio']} turns closest to "
-               "Jeffery's period with N = 1."),
-        measured=(f"first periods against Eq. 2.10 at Eq. 2.8's ae "
-                  f"({ds.attrs['period_eq_2_8']:.1f}): " + sf.per_variant(text)
-                  + "; the chain's own limit: " + ", ".join(
-                      f"{x:.1f}" for x in ds.period_rigid_chain.values) + "."),
-        criterion=("N = 1 has the smallest |T / T_Eq.2.8 - 1| among the configured N (an "
-                   "exact rigid limit: the measured periods agree with the chain's own to the "
-                   "scheme's error); bending resolution is not measured"),
-        verdict=sf.over_variants(holds))]
+    out: Measured = {"period_eq_2_8": Quantity(float(ds.attrs["period_eq_2_8"])),
+                     "aspect_ratio": Quantity(float(ds.attrs["aspect_ratio"]))}
+    for i, v in enumerate(fc.variant_names(ds)):
+        for j, N in enumerate(beads):
+            out[f"{v}/error_N{N}"] = Quantity(float(err[i, j]))
+            out[f"{v}/period_N{N}"] = Quantity(float(ds.period.values[i, j]))
+        others = [err[i, j] for j, N in enumerate(beads) if N != 1]
+        out[f"{v}/N1_minus_best_other"] = Quantity(
+            float(err[i, beads.index(1)] - np.min(others)) if 1 in beads and others
+            else float("nan"))
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """N = 1 gives the period closest to Eq. 2.8's cylinder?"""
+    out = []
+    for v, q in fc.by_variant(m).items():
+        beads = sorted(int(k.removeprefix("error_N")) for k in q if k.startswith("error_N"))
+        out.append(Finding(
+            claim=(f"One bead per rod (N = 1) gives the most accurate fibre (Sec. 3.2), here: "
+                   f"the rigid fibre of aspect ratio {m['aspect_ratio'].value:g} turns closest "
+                   "to Jeffery's period with N = 1."),
+            variant=v, verdict=fc.below(q["N1_minus_best_other"], 0.0),
+            estimate=q["N1_minus_best_other"],
+            criterion=("|T / T_Eq.2.8 - 1| of N = 1 minus the smallest of the other N below 0 "
+                       "(the rigid limit is exact: the periods agree with the chain's own "
+                       "2 pi (ae + 1/ae) to the scheme's error); bending resolution is not "
+                       "measured"),
+            measured=(f"first periods against Eq. 2.8's cylinder "
+                      f"({m['period_eq_2_8'].value:.1f}): " + ", ".join(
+                          f"N = {N}: {q[f'period_N{N}'].value:.1f} "
+                          f"({q[f'error_N{N}'].value:.0%} off)" for N in beads)),
+            converged=fc.converged(v, 0.0), reference="Eq. 2.8's cylinder"))
+    return out
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:

@@ -28,11 +28,11 @@ import numpy as np
 import xarray as xr
 from numpy.typing import NDArray
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, save
-from fibrepro.figures.interval_verdicts import combine, interval_verdict
+from fibrepro.figures.common import Finding, Measured, Quantity, Verdict, Z, save
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio
@@ -47,8 +47,6 @@ C_HIGH, C_LOW = 0.2, 0.05
 #: a fibre's drift has a direction when its late median C differs from C0 by this factor
 #: (the criterion of Fig. 4.3's single fibres)
 DRIFT_FACTOR = 2.0
-#: confidence multiplier of every interval on this page (about 95 %)
-Z = 2.0
 #: "independent of the initial orientation": the share of fibres drifting toward
 #: C = infinity differs between the large-C0 and the small-C0 class by less than this
 #: (a quarter of the full 0-to-1 contrast the cited rule predicts)
@@ -139,6 +137,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
                                "units": "1"}),
                 "fibre": ("fibre", np.arange(n), {"long_name": "fibre index", "units": "1"})},
         attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "Nr": Nr,
+               "aspect_ratio": Nr * int(config["rod_chain"]["N"]),
                "drift_window": ec.DRIFT_WINDOW, "t_end": float(first.time.values[-1]),
                **provenance_attrs({s: config[s] for s in SECTIONS},
                                   **ec.ensemble_settings(ensembles))})
@@ -200,62 +199,96 @@ def class_shares(ds: xr.Dataset, variant: str, case: str) -> dict[str, Any]:
     return out
 
 
-def _share_text(s: tuple[float, float, float, int]) -> str:
-    mean, lo, hi, n = s
-    return f"{mean:.2f} [{lo:.2f}, {hi:.2f}] ({n} units)" if n else "no fibres"
+def _share_text(q: Measured, case: str, key: str) -> str:
+    """``share [low, high] (n units)`` of one class, or ``no fibres``."""
+    n = int(q[f"{case}_{key}_units"].value)
+    lo, hi = q[f"{case}_{key}"].interval
+    return (f"{q[f'{case}_{key}_share'].value:.2f} [{lo:.2f}, {hi:.2f}] ({n} units)" if n
+            else "no fibres")
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """The cited C0 rule (each class) and independence of the initial orientation, per
-    stiffness."""
-    out: list[Finding] = []
-    for case in ds.case.values:
+def _bounds(low: float, high: float) -> Quantity:
+    """An interval ``[low, high]`` as a Quantity whose :attr:`Quantity.interval` it is
+    (centre and half-width / Z): the Wilson and Newcombe intervals are not centred on the
+    share itself, which the measured text gives."""
+    return Quantity((low + high) / 2, (high - low) / (2 * Z))
+
+
+def measure(ds: xr.Dataset) -> Measured:
+    """Per case and variant: the shares of the cited rule's two classes drifting the
+    stated way and the difference between the classes' shares drifting to C = infinity,
+    each as its interval (raw shares alongside), and whether any fibre drifts."""
+    out: Measured = {}
+    for case in map(str, ds.case.values):
         E = float(ds.stiffness.sel(case=case))
-        rule, indep, rule_text, indep_text = {}, {}, {}, {}
-        for v in map(str, ds.variant.values):
-            s = class_shares(ds, v, str(case))
-            hi = s[CLASSES[2]]["C = infinity"]
-            lo = s[CLASSES[0]]["C = 0"]
-            parts = [interval_verdict(m[1], m[2], (0.5, 1.0), (0.0, 0.5)) for m in (hi, lo)]
-            rule[v] = ("holds" if all(x == "holds" for x in parts) else
-                       "does not hold" if "does not hold" in parts else "undecided")
-            rule_text[v] = (f"C0 > {C_HIGH:g}: share drifting to C = infinity "
-                            f"{_share_text(hi)}; C0 < {C_LOW:g}: share drifting to C = 0 "
-                            f"{_share_text(lo)}")
-            a, b = s[CLASSES[2]]["C = infinity"], s[CLASSES[0]]["C = infinity"]
-            diff, low, high = difference(a, b)
-            drifting = any(x[0] > 0 for row in s.values()
-                           for name, x in row.items() if name != "none")
-            indep[v] = (interval_verdict(low, high, (-EQUIVALENCE, EQUIVALENCE),
-                                         (-np.inf, -1e-300) if diff < 0 else (1e-300, np.inf))
-                        if drifting else "undecided")
-            indep_text[v] = (f"share drifting to C = infinity: {a[0]:.2f} (C0 > {C_HIGH:g}) "
-                             f"minus {b[0]:.2f} (C0 < {C_LOW:g}) = {diff:+.2f} "
-                             f"[{low:+.2f}, {high:+.2f}]"
-                             + ("" if drifting else ", but no fibre drifts") + "; "
-                             "by class " + "; ".join(
-                                 f"{name}: " + ", ".join(
-                                     f"{dname} {x[0]:.2f}" for dname, x in row.items())
-                                 for name, row in s.items()))
-        out.append(Finding(
-            claim=(f"At E/(eta gamma_dot) = {E:g}, orbits with C > {C_HIGH:g} drift toward "
-                   f"C = infinity and orbits with C < {C_LOW:g} toward C = 0 (the rule Sec. "
-                   "4.3 cites from [22])."),
-            measured=sf.per_variant(rule_text),
-            criterion=(f"in each class the share of fibres drifting the stated way (late "
-                       f"median C at least {DRIFT_FACTOR:g} times larger or smaller than "
-                       f"C0) with its Wilson interval (z = {Z:g}) above 1/2 (holds) or "
-                       "below 1/2 (does not hold)"),
-            verdict=combine(rule)))
-        out.append(Finding(
-            claim=(f"At E/(eta gamma_dot) = {E:g} the orbit drift does not depend on the "
-                   "initial orientation (Sec. 4.3)."),
-            measured=sf.per_variant(indep_text),
-            criterion=(f"the share drifting to C = infinity in the C0 > {C_HIGH:g} class "
-                       f"minus that in the C0 < {C_LOW:g} class, with Newcombe's interval "
-                       f"(z = {Z:g}): within +-{EQUIVALENCE:g} (holds), clear of 0 (does not "
-                       "hold); undecided where no fibre drifts"),
-            verdict=combine(indep)))
+        out[f"stiffness_{case}"] = Quantity(E)
+        out[f"bent_{case}"] = Quantity(fc.bends(E, float(ds.attrs.get("aspect_ratio",
+                                                                         ds.attrs["Nr"]))))
+        for v in fc.variant_names(ds):
+            s = class_shares(ds, v, case)
+            for key, share in (("high", s[CLASSES[2]]["C = infinity"]),
+                               ("low", s[CLASSES[0]]["C = 0"])):
+                out[f"{v}/{case}_{key}"] = _bounds(share[1], share[2])
+                out[f"{v}/{case}_{key}_share"] = Quantity(share[0])
+                out[f"{v}/{case}_{key}_units"] = Quantity(float(share[3]))
+            diff, low, high = difference(s[CLASSES[2]]["C = infinity"],
+                                         s[CLASSES[0]]["C = infinity"])
+            out[f"{v}/{case}_difference"] = _bounds(low, high)
+            out[f"{v}/{case}_difference_value"] = Quantity(diff)
+            out[f"{v}/{case}_drifting"] = Quantity(float(any(
+                x[0] > 0 for row in s.values() for name, x in row.items() if name != "none")))
+    return out
+
+
+def independence(q: Quantity, drifting: bool) -> Verdict:
+    """``holds`` when the interval of the class difference lies within +-EQUIVALENCE,
+    ``does not hold`` when it clears 0, ``undecided`` otherwise or with no drift at all."""
+    if not drifting:
+        return "undecided"
+    if fc.all_of(fc.below(q, EQUIVALENCE), fc.above(q, -EQUIVALENCE)) == "holds":
+        return "holds"
+    if "holds" in (fc.above(q, 0.0), fc.below(q, 0.0)):
+        return "does not hold"
+    return "undecided"
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The cited C0 rule (both classes) and independence of the initial orientation, per
+    stiffness and variant."""
+    out: list[Finding] = []
+    cases = {k.removeprefix("stiffness_"): q.value for k, q in m.items()
+             if k.startswith("stiffness_")}
+    for v, q in fc.by_variant(m).items():
+        for case, E in cases.items():
+            conv = fc.converged(v, m[f"bent_{case}"].value)
+
+            rule = fc.all_of(fc.above(q[f"{case}_high"], 0.5), fc.above(q[f"{case}_low"], 0.5))
+            out.append(Finding(
+                claim=(f"At E/(eta gamma_dot) = {E:g}, orbits with C > {C_HIGH:g} drift toward "
+                       f"C = infinity and orbits with C < {C_LOW:g} toward C = 0 (the rule "
+                       "Sec. 4.3 cites from [22])."),
+                variant=v, verdict=rule, estimate=q[f"{case}_low"],
+                criterion=(f"in each class the share of fibres drifting the stated way (late "
+                           f"median C at least {DRIFT_FACTOR:g} times larger or smaller than "
+                           f"C0), Wilson interval (z = {Z:g}), above 1/2; the estimate is the "
+                           f"C0 < {C_LOW:g} class's interval"),
+                measured=(f"C0 > {C_HIGH:g}: share drifting to C = infinity "
+                          f"{_share_text(q, case, 'high')}; C0 < {C_LOW:g}: share drifting "
+                          f"to C = 0 {_share_text(q, case, 'low')}"),
+                converged=conv))
+            drifting = bool(q[f"{case}_drifting"].value)
+            out.append(Finding(
+                claim=(f"At E/(eta gamma_dot) = {E:g} the orbit drift does not depend on the "
+                       "initial orientation (Sec. 4.3)."),
+                variant=v, verdict=independence(q[f"{case}_difference"], drifting),
+                estimate=q[f"{case}_difference"],
+                criterion=(f"the share drifting to C = infinity in the C0 > {C_HIGH:g} class "
+                           f"minus that in the C0 < {C_LOW:g} class, Newcombe's interval "
+                           f"(z = {Z:g}): within +-{EQUIVALENCE:g} (holds), clear of 0 (does "
+                           "not hold); undecided where no fibre drifts"),
+                measured=(f"difference {q[f'{case}_difference_value'].value:+.2f}"
+                          + ("" if drifting else "; no fibre drifts")),
+                converged=conv))
     return out
 
 

@@ -28,19 +28,18 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
 from fibrepro.ensemble.design import EnsembleCase
 from fibrepro.ensemble.run import run_shard
-from fibrepro.figures.common import Finding, Verdict, save
+from fibrepro.figures.common import Finding, Measured, Quantity, Z, save
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_drift_reynolds"
 SECTIONS = ("rod_chain", "ensembles", NAME)
 TITLE = "orbit drift against the particle Reynolds number"
 VARIANT = "corrected"
-#: confidence multiplier of the intervals (about 95 %)
-Z = 2.0
 
 
 def control_config(config: Mapping[str, Any], Re: float, stiffness: float
@@ -124,50 +123,53 @@ def retained(ds: xr.Dataset, E: float) -> tuple[float, float, float]:
     return 1 + m / ref, 1 + (m - Z * se) / ref, 1 + (m + Z * se) / ref
 
 
-def judge(kept: tuple[float, float, float], rigid: tuple[float, float, float]) -> Verdict:
-    """Elastic drift: ``holds`` when the interval of the share kept at the smallest Re
-    lies above :data:`RETAINED` and the rigid fibres' drift interval there inside
-    +-DRIFT_MIN; ``does not hold`` when the kept share's interval lies below RETAINED;
-    else (or with NaN) ``undecided``."""
-    m = ec.DRIFT_MIN
-    _, lo, hi = kept
-    _, rlo, rhi = rigid
-    if not all(np.isfinite(x) for x in (lo, hi, rlo, rhi)):
-        return "undecided"
-    if lo > RETAINED and -m < rlo and rhi < m:
-        return "holds"
-    if hi < RETAINED:
-        return "does not hold"
-    return "undecided"
+def measure(ds: xr.Dataset) -> Measured:
+    """Per stiffness: the share of the drift kept at the smallest Re (paired interval) and
+    the mean drift at each Re; the stiffest is the rigid control."""
+    out: Measured = {}
+    for E in map(float, ds.stiffness.values):
+        kept = retained(ds, E)
+        out[f"{E:g}_kept"] = Quantity(kept[0], (kept[2] - kept[1]) / (2 * Z))
+        for r in map(float, ds.Re.values):
+            mean, se = (float(x) for x in ds.orbit_drift.sel(Re=r, stiffness=E).values)
+            out[f"{E:g}_drift_Re{r:g}"] = Quantity(mean, se)
+    out["fibres"] = Quantity(float(ds.sizes["fibre"]))
+    return out
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
+def judge(m: Measured) -> list[Finding]:
     """The drift of each flexible stiffness is elastic (against the stiffest as control)."""
-    Re = sorted((float(x) for x in ds.Re.values), reverse=True)
-    stiff = [float(x) for x in ds.stiffness.values]
+    stiff = sorted({float(k.split("_")[0]) for k in m if k.endswith("_kept")})
+    Re = sorted({float(k.split("_Re")[1]) for k in m if "_drift_Re" in k}, reverse=True)
     rigid = max(stiff)
 
     def series(E: float) -> str:
-        return ", ".join(f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}] at Re = {r:g}"
-                         for r in Re for m, lo, hi in [_interval(ds, r, E)])
+        return ", ".join(f"{m[f'{E:g}_drift_Re{r:g}'].value:+.3f} +- "
+                         f"{Z * m[f'{E:g}_drift_Re{r:g}'].se:.3f} at Re = {r:g}" for r in Re)
 
     out = []
     for E in stiff:
         if E == rigid:
             continue
-        kept = retained(ds, E)
+        kept = m[f"{E:g}_kept"]
+        control = m[f"{rigid:g}_drift_Re{Re[-1]:g}"]
+        verdict = fc.all_of(fc.above(kept, RETAINED), fc.below(control, ec.DRIFT_MIN),
+                            fc.above(control, -ec.DRIFT_MIN))
+        if fc.below(kept, RETAINED) == "holds":
+            verdict = "does not hold"
+        elif verdict == "does not hold":   # only the control failed: no decision
+            verdict = "undecided"
         out.append(Finding(
             claim=(f"The orbit drift of the flexible fibres (E/(eta gamma_dot) = {E:g}) comes "
                    "from their flexibility (Sec. 4.3), not from particle inertia."),
-            measured=(f"{VARIANT} variant, {ds.sizes['fibre']} fibres, mean drift of arctan C "
-                      f"with +-{Z:g} SE: {series(E)}; share kept at Re = {Re[-1]:g}: "
-                      f"{kept[0]:.3f} [{kept[1]:.3f}, {kept[2]:.3f}] (paired); rigid control "
-                      f"({rigid:g}): {series(rigid)}."),
-            criterion=(f"at the smallest Re the share of the drift kept (paired over the same "
-                       f"fibres, +-{Z:g} SE) above {RETAINED:g} and the rigid fibres' drift "
-                       f"within +-{ec.DRIFT_MIN:g} rad (holds); the share kept below "
-                       f"{RETAINED:g} (does not hold)"),
-            verdict=judge(kept, _interval(ds, Re[-1], rigid))))
+            variant=VARIANT, verdict=verdict, estimate=kept,
+            criterion=(f"the share of the drift kept at Re = {Re[-1]:g} (paired over the same "
+                       f"fibres) above {RETAINED:g} and the rigid fibres' drift there within "
+                       f"+-{ec.DRIFT_MIN:g} rad (holds); the share kept below {RETAINED:g} "
+                       "(does not hold)"),
+            measured=(f"{int(m['fibres'].value)} fibres, mean drift of arctan C: {series(E)}; "
+                      f"rigid control ({rigid:g}): {series(rigid)}"),
+            converged="yes"))
     return out
 
 

@@ -20,7 +20,8 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from fibrepro.figures.common import Finding, log_grid, materials, save
+import fibrepro.figures.common as fc
+from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, materials, save
 from fibrepro.micromechanics import (
     hsiao_daniel_constants,
     tandon_weng_constants,
@@ -73,40 +74,52 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                **provenance_attrs({s: config[s] for s in SECTIONS})})
 
 
-def increasing(x: np.ndarray) -> bool:
-    """Strictly increasing along the grid (NaN: not increasing)."""
-    return bool(np.all(np.isfinite(x)) and np.all(np.diff(x) > 0))
+def smallest_step(x: np.ndarray) -> float:
+    """The smallest increase between neighbouring grid points (NaN anywhere: NaN)."""
+    return float(np.min(np.diff(x))) if np.all(np.isfinite(x)) else float("nan")
 
 
-def findings(ds: xr.Dataset) -> list[Finding]:
-    """The waviness loss and the aspect-ratio gain grow with Ef/Em."""
+def measure(ds: xr.Dataset) -> Measured:
+    """The smallest step of the waviness loss along the Ef/Em grid, per A/L, and of the
+    aspect-ratio gain, with the values at both ends (exact: no error)."""
+    out: Measured = {}
+    for k, w in enumerate(ds.A_over_L.values):
+        x = ds.waviness_loss.values[:, k]
+        out[f"loss_step_{w:g}"] = Quantity(smallest_step(x))
+        out[f"loss_first_{w:g}"], out[f"loss_last_{w:g}"] = Quantity(x[0]), Quantity(x[-1])
+    g = ds.aspect_ratio_gain.values
+    out["gain_step"] = Quantity(smallest_step(g))
+    out["gain_first"], out["gain_last"] = Quantity(g[0]), Quantity(g[-1])
     r = ds.Ef_over_Em.values
-    waves = ds.A_over_L.values
-    loss = ds.waviness_loss.values
-    gain = ds.aspect_ratio_gain.values
-
-    def ends(x: np.ndarray) -> str:
-        return f"{x[0]:.3f} at Ef/Em = {r[0]:g}, {x[-1]:.3f} at {r[-1]:g}"
-
+    out["ratio_first"], out["ratio_last"] = Quantity(r[0]), Quantity(r[-1])
     lo, hi = ds.attrs["aspect_ratio_range"]
+    out["ar_low"], out["ar_high"] = Quantity(lo), Quantity(hi)
+    return out
+
+
+def judge(m: Measured) -> list[Finding]:
+    """The waviness loss (every A/L) and the aspect-ratio gain grow at every step."""
+    ends = f"Ef/Em = {m['ratio_first'].value:g} to {m['ratio_last'].value:g}"
+    waves = [k.removeprefix("loss_step_") for k in m if k.startswith("loss_step_")]
+    steps = [m[f"loss_step_{w}"] for w in waves]
+    verdict = fc.all_of(*(fc.above(q, 0.0) for q in steps))
+    worst = min(steps, key=lambda q: q.value if np.isfinite(q.value) else -np.inf)
     return [
-        Finding(claim=("The influence of the fibre waviness grows as Ef/Em grows "
-                       "(Sec. 4.4.1)."),
-                measured="; ".join(f"A/L = {w:g}: loss of E_x' {ends(loss[:, k])}"
-                                   + ("" if increasing(loss[:, k]) else " (not monotonic)")
-                                   for k, w in enumerate(waves)) + ".",
-                criterion=("the relative loss 1 - E_x'(A/L)/E_x'(0) increases at every step "
-                           f"of the Ef/Em grid, for every A/L (aspect ratio "
-                           f"{ds.attrs['aspect_ratio']:g}); an exact computation, no "
-                           "statistical error"),
-                verdict="holds" if all(increasing(loss[:, k]) for k in range(waves.size))
-                else "does not hold"),
-        Finding(claim=("The influence of the fibre aspect ratio grows as Ef/Em grows "
-                       "(Sec. 4.4.1)."),
-                measured=f"E11(ar = {hi:g}) / E11(ar = {lo:g}) - 1: {ends(gain)}"
-                         + ("" if increasing(gain) else " (not monotonic)") + ".",
-                criterion="the relative gain increases at every step of the Ef/Em grid",
-                verdict="holds" if increasing(gain) else "does not hold"),
+        Finding(claim="The influence of the fibre waviness grows as Ef/Em grows (Sec. 4.4.1).",
+                variant="-", verdict=verdict, estimate=worst,
+                criterion=("the smallest step of the relative loss 1 - E_x'(A/L)/E_x'(0) "
+                           "along the Ef/Em grid above 0, for every A/L"),
+                measured="; ".join(f"A/L = {w}: loss {m[f'loss_first_{w}'].value:.3f} to "
+                                   f"{m[f'loss_last_{w}'].value:.3f} over {ends}"
+                                   for w in waves)),
+        Finding(claim="The influence of the fibre aspect ratio grows as Ef/Em grows "
+                      "(Sec. 4.4.1).",
+                variant="-", verdict=fc.above(m["gain_step"], 0.0), estimate=m["gain_step"],
+                criterion="the smallest step of E11(ar_max)/E11(ar_min) - 1 along the Ef/Em "
+                          "grid above 0",
+                measured=f"E11(ar = {m['ar_high'].value:g}) / E11(ar = {m['ar_low'].value:g}) "
+                         f"- 1: {m['gain_first'].value:.3f} to {m['gain_last'].value:.3f} over "
+                         f"{ends}"),
     ]
 
 
