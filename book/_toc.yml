@@ -33,6 +33,9 @@ parts:
       - file: fig_4_11
       - file: fig_4_11_tangent
       - file: fig_4_12
+  - caption: Macroscopic models
+    chapters:
+      - file: fig_tensor_models
   - caption: How to
     chapters:
       - file: howto

@@ -285,6 +285,16 @@ processed_part:
     aspect_ratio: "stated: caption of Fig. 4.11 (ar = 30)"
     jackknife_groups: "chosen: the engineering constants are non-linear in the mean stiffness; 20 groups of 50 fibres (25 mirror pairs)"
 
+# Beyond the thesis: orientation-tensor models and closures against every ensemble.
+tensor_models:
+  closures: [linear, quadratic, hybrid, ibof, exact]
+  fit_closure: ibof         # closure of the fitted Folgar-Tucker, RSC and Strautins-Latz models
+  rtol: 1.0e-6              # relative tolerance of the tensor-model integrations
+  source:
+    closures: "chosen: the closures industry uses (linear, quadratic, hybrid, IBOF) and the exact closure for Jeffery's equation"
+    fit_closure: "chosen: IBOF, the closest of the approximate closures to the ensembles' a4 (measured on the page)"
+    rtol: "chosen: far below the Monte Carlo error of a_ij (about 1e-2); the fits' finite-difference Jacobian uses a relative step of 1e-3"
+
 # ---------------------------------------------------------------------------------------
 # Numerics (book page "Numerics and performance"; not part of the default target: run
 # `snakemake --cores 2 numerics`, which publishes its tables to benchmarks/results/).

@@ -8,7 +8,7 @@ additionalProperties: false
 required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fig_3_3, fig_3_4,
            fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
            processed_part, numerics, fig_drift_orientation, fig_drift_reynolds,
-           fig_modulus_ratio, fig_beads_per_rod]
+           fig_modulus_ratio, fig_beads_per_rod, tensor_models]
 
 $defs:
   tolerance:
@@ -493,6 +493,27 @@ properties:
         type: integer
         minimum: 2
         maximum: 1000
+      source: {$ref: "#/$defs/source"}
+  tensor_models:
+    description: orientation-tensor models and closures against the ensembles (fig_tensor_models)
+    type: object
+    additionalProperties: false
+    required: [closures, fit_closure, rtol]
+    properties:
+      closures:
+        description: closures of a4 compared (fibrepro.orientation_models.closures)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [linear, quadratic, hybrid, ibof, exact]}
+      fit_closure:
+        description: closure of the fitted models
+        enum: [linear, quadratic, hybrid, ibof, exact]
+      rtol:
+        description: relative tolerance of the tensor-model integrations
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e-3
       source: {$ref: "#/$defs/source"}
   numerics:
     description: numerical studies of the book's Numerics page (target numerics)

@@ -1,0 +1,362 @@
+"""Beyond the thesis: the orientation-tensor models and closures of industry, against the
+ensembles, and the part's stiffness predicted from ``a2`` alone.
+
+For every ensemble (each stiffness of ``ensembles.cases``, each variant):
+
+* the closure error on the ensemble's own moments: ``max_ijkl |closure(a2) - a4|`` at
+  every frame, ``a2`` and ``a4`` both sampled (thesis Eq. 3.3; Eq. 2.6 for ``a4``);
+* Jeffery's tensor equation with each closure from the ensemble's first ``a2``, beside
+  the ``a2`` of Jeffery's exact fibres from the same initial directions (the closure
+  error alone) and the ensemble's (closure plus flexibility), with the chain's own shape
+  factor ``1 - 1/Nr^2`` (:mod:`fibrepro.rodchain.rigid_limit`);
+* Folgar-Tucker (``C_I``), RSC (``C_I``, ``kappa``) and Strautins-Latz (``k``) fitted to
+  the ensemble's ``a2`` (:mod:`fibrepro.orientation_models.fitting`), with linearised
+  jackknife errors and the residual;
+* the straight-fibre part stiffness: the sample mean of Eq. 4.12 (the Voigt, iso-strain
+  average), the Reuss (iso-stress) average of the same aggregates, and Advani-Tucker
+  averaging (Eqs. 2.118-2.119) with each closure's ``a4`` of the sample's ``a2``; with the
+  sample's own ``a4`` Advani-Tucker equals the sample mean exactly, so its difference
+  from the sample mean is the closure's alone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from numpy.typing import NDArray
+
+import fibrepro.figures.common as fc
+import fibrepro.figures.ensemble_common as ec
+from fibrepro.ensemble.design import case_id
+from fibrepro.ensemble.statistics import group_indices, orientation_moments
+from fibrepro.figures.common import Finding, Measured, Quantity, materials, save
+from fibrepro.flow import simple_shear_gradient
+from fibrepro.jeffery import exact_orientation
+from fibrepro.micromechanics import (
+    tandon_weng_constants,
+    transversely_isotropic_stiffness,
+)
+from fibrepro.micromechanics.averaging import (
+    advani_tucker_stiffness,
+    engineering_constants,
+    global_stiffness,
+)
+from fibrepro.micromechanics.voigt import mandel_to_voigt, voigt_to_mandel
+from fibrepro.orientation import pair_means
+from fibrepro.orientation_models.closures import closure as closure_by_name
+from fibrepro.orientation_models.fitting import fit_model
+from fibrepro.orientation_models.tensor_models import integrate
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain.rigid_limit import chain_shape_factor
+from fibrepro.shapes import angles_from_direction, rotation_matrix
+
+NAME = "fig_tensor_models"
+SECTIONS = ("materials", "rod_chain", "ensembles", "processed_part", "tensor_models")
+TITLE = "orientation-tensor models and closures against the ensembles"
+FITTED = {"folgar_tucker": ("C_I",), "rsc": ("C_I", "kappa_rsc"),
+          "strautins_latz": ("k_bend",)}
+PARAMETERS = ("C_I", "kappa_rsc", "k_bend")
+BOUND = ("voigt", "reuss")
+#: "within the Monte Carlo noise": the largest |a_ij difference| over frames and components
+#: below this many SE of the same frame and component (the maximum of a few hundred
+#: correlated normal deviates reaches 3 by chance; a systematic error of a closure is
+#: tens of SE at the thesis's 1000 fibres)
+NOISE_SE = 4.0
+#: a fitted model "reproduces" the ensemble when its rms residual is below this many rms SE
+REPRODUCES_SE = 2.0
+#: "within 1 %": the largest relative error of E11, E22 from a2 alone
+STIFFNESS_TOL = 0.01
+
+
+def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
+    return ec.needed(config, [float(c["stiffness"]) for c in config["ensembles"]["cases"]])
+
+
+def _groups(ds: xr.Dataset, wanted: int) -> NDArray[np.int64]:
+    paired = bool(ds.attrs["paired"])
+    units = ds.sizes["fibre"] // (2 if paired else 1)
+    g = min(wanted, units)
+    while units % g:
+        g -= 1
+    return group_indices(ds.sizes["fibre"], g, paired)
+
+
+def leave_out_a2(p: NDArray[np.float64], idx: NDArray[np.int64]) -> NDArray[np.float64]:
+    """``a2`` (G, time, 3, 3) of the sample ``p`` (time, fibre, 3) without each group."""
+    f = np.einsum("tni,tnj->tnij", p, p)
+    total = f.sum(axis=1)
+    n = p.shape[1]
+    return np.stack([(total - f[:, g].sum(axis=1)) / (n - g.size) for g in idx])
+
+
+def a4_standard_error(p: NDArray[np.float64], paired: bool) -> NDArray[np.float64]:
+    """Largest Monte Carlo standard error over the components of the sampled ``a4`` (time)."""
+    f = np.einsum("tni,tnj,tnk,tnl->tnijkl", p, p, p, p)
+    if paired:
+        f = pair_means(f, axis=1)
+    return (f.std(axis=1, ddof=1) / np.sqrt(f.shape[1])).max(axis=(1, 2, 3, 4))
+
+
+def _part_stiffness(p: NDArray[np.float64], beta: NDArray[np.float64], C_local: NDArray,
+                    a2: NDArray, closures: list[str]) -> dict[str, NDArray[np.float64]]:
+    """E11, E22 (time, estimate) of the Voigt and Reuss averages and Advani-Tucker per closure."""
+    theta, phi = angles_from_direction(p)
+    Cg = global_stiffness(C_local, rotation_matrix(theta, phi, beta))   # (time, fibre, 6, 6)
+    voigt = Cg.mean(axis=1)
+    reuss = mandel_to_voigt(np.linalg.inv(np.linalg.inv(voigt_to_mandel(Cg)).mean(axis=1)))
+    out = {"voigt": voigt, "reuss": reuss}
+    for name in closures:
+        out[name] = advani_tucker_stiffness(C_local, a2, closure_by_name(name)(a2))
+    return {k: np.stack([engineering_constants(v).E11, engineering_constants(v).E22], -1)
+            for k, v in out.items()}
+
+
+def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
+            ) -> xr.Dataset:
+    tmc = config["tensor_models"]
+    closures = [str(c) for c in tmc["closures"]]
+    fit_closure, rtol = str(tmc["fit_closure"]), float(tmc["rtol"])
+    cases = [case_id(float(c["stiffness"])) for c in config["ensembles"]["cases"]]
+    variants = fc.variants(config)
+    Nr = int(config["ensembles"]["Nr"])
+    lam = float(chain_shape_factor(Nr))
+    kappa = simple_shear_gradient(1.0)
+    t = ensembles[(variants[0], cases[0])].time.values
+    shape = (len(cases), len(variants))
+    a = np.full((*shape, t.size, 6), np.nan)
+    se, a_jf = np.full_like(a, np.nan), np.full_like(a, np.nan)
+    a_tensor = np.full((*shape, len(closures), t.size, 6), np.nan)
+    a4_err = np.full((*shape, len(closures), t.size), np.nan)
+    a4_se = np.full((*shape, t.size), np.nan)
+    a_fit = np.full((*shape, len(FITTED), t.size, 6), np.nan)
+    params = np.full((*shape, len(FITTED), len(PARAMETERS), 2), np.nan)
+    rms = np.full((*shape, len(FITTED)), np.nan)
+    stiff_names = [*BOUND, *closures]
+    stiff = np.full((*shape, len(stiff_names), t.size, 2), np.nan)
+    mat = materials(config)
+    lamina = tandon_weng_constants(ar=float(config["processed_part"]["aspect_ratio"]), **mat)
+    C_local = transversely_isotropic_stiffness(lamina) / mat["Em"]
+    wanted_groups = int(config["processed_part"]["jackknife_groups"])
+    for i, case in enumerate(cases):
+        for j, v in enumerate(variants):
+            ds = ensembles[(v, case)]
+            m = orientation_moments(ds)
+            a2, a4 = m["a2"], m["a4"]
+            a[i, j], se[i, j] = ec.component(a2), ec.component(m["a2_se"])
+            pj = exact_orientation(ds.p0.values, t, kappa, lam)
+            a_jf[i, j] = ec.component(np.einsum("tni,tnj->tij", pj, pj) / pj.shape[1])
+            for k, name in enumerate(closures):
+                a4_err[i, j, k] = np.abs(closure_by_name(name)(a2) - a4).max(axis=(1, 2, 3, 4))
+                a_tensor[i, j, k] = ec.component(integrate("jeffery", a2[0], t, kappa, lam,
+                                                           name, rtol=rtol, atol=rtol * 1e-2))
+            p = ds.p_end_to_end.transpose("time", "fibre", "xyz").values
+            a4_se[i, j] = a4_standard_error(p, bool(ds.attrs["paired"]))
+            loo = leave_out_a2(p, _groups(ds, wanted_groups))
+            for k, model in enumerate(FITTED):
+                fit = fit_model(model, t, a2, loo, kappa, lam, fit_closure, rtol=rtol,
+                                names=FITTED[model])
+                a_fit[i, j, k] = ec.component(fit.a2)
+                rms[i, j, k] = fit.rms
+                for name, value, err in zip(fit.names, fit.values, fit.errors, strict=True):
+                    params[i, j, k, PARAMETERS.index(name)] = (value, err)
+            beta = ds.beta.transpose("time", "fibre").values
+            s = _part_stiffness(p, beta, C_local, a2, closures)
+            stiff[i, j] = np.stack([s[n] for n in stiff_names])
+    unit = {"units": "1"}
+    comp = ("case", "variant", "time", "component")
+    out = xr.Dataset(
+        {"a": (comp, a, {"long_name": "a_ij of the rod chains (Eq. 3.3)", **unit}),
+         "a_se": (comp, se, {"long_name": "Monte Carlo standard error of a_ij", **unit}),
+         "a_jeffery_fibres": (comp, a_jf, {"long_name": "a_ij of Jeffery's exact fibres "
+                                           "from the same directions (chain's lambda)",
+                                           **unit}),
+         "a_tensor": (("case", "variant", "closure", "time", "component"), a_tensor,
+                      {"long_name": "Jeffery's tensor equation with the closure, from the "
+                                    "ensemble's first a_ij", **unit}),
+         "a4_closure_error": (("case", "variant", "closure", "time"), a4_err,
+                              {"long_name": "max_ijkl |closure(a2) - a4| on the ensemble's "
+                                            "own a2, a4", **unit}),
+         "a4_se": (("case", "variant", "time"), a4_se,
+                   {"long_name": "largest Monte Carlo standard error of the sampled a4's "
+                                 "components", **unit}),
+         "a_fit": (("case", "variant", "model", "time", "component"), a_fit,
+                   {"long_name": "a_ij of the fitted model", **unit}),
+         "fit_parameter": (("case", "variant", "model", "parameter", "estimate"), params,
+                       {"long_name": "fitted parameter and its linearised jackknife "
+                                     "standard error (NaN: not a parameter of the model)",
+                        **unit}),
+         "fit_rms": (("case", "variant", "model"), rms,
+                     {"long_name": "rms residual of the fit over frames and components",
+                      **unit}),
+         "stiffness": (("case", "variant", "average", "time", "modulus"), stiff,
+                       {"long_name": "modulus / Em of the straight-fibre part: Voigt "
+                                     "(sample mean, Eq. 4.12), Reuss, Advani-Tucker with "
+                                     "each closure", **unit})},
+        coords={"case": ("case", cases, {"long_name": "stiffness label", **unit}),
+                "fibre_stiffness": ("case", [float(ensembles[(variants[0], c)].attrs[
+                    "stiffness"]) for c in cases],
+                    {"long_name": "fibre stiffness E/(eta gamma_dot)", **unit}),
+                "variant": ("variant", variants, fc.VARIANT),
+                "time": ("time", t, fc.TIME),
+                "component": ("component", list(ec.COMPONENTS),
+                              {"long_name": "tensor component ij", **unit}),
+                "closure": ("closure", closures, {"long_name": "closure of a4", **unit}),
+                "model": ("model", list(FITTED), {"long_name": "fitted tensor model", **unit}),
+                "parameter": ("parameter", list(PARAMETERS),
+                              {"long_name": "model parameter (C_I: Folgar-Tucker "
+                                            "interaction, kappa_rsc: RSC strain reduction, "
+                                            "k_bend: Strautins-Latz bending resistance / "
+                                            "gamma_dot)", **unit}),
+                "estimate": ("estimate", ["value", "se"], {"long_name": "value, standard "
+                                                          "error", **unit}),
+                "average": ("average", stiff_names,
+                            {"long_name": "orientation average: voigt (sample mean of the "
+                                          "stiffnesses), reuss (of the compliances), or "
+                                          "Advani-Tucker with the named closure", **unit}),
+                "modulus": ("modulus", ["E11", "E22"], {"long_name": "modulus", **unit})})
+    sections = {s: config[s] for s in SECTIONS}
+    out.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles),
+                                      standard_errors="linearised delete-one-group "
+                                                      "jackknife (fits)"),
+                     figure=NAME, title=TITLE, shape_factor=lam, fit_closure=fit_closure)
+    return out
+
+
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant, over every ensemble: the exact closure's largest gap to Jeffery's
+    fibres in standard errors, each closure's mean error on the sampled ``a4`` and IBOF's
+    margin over the best other approximate closure, each fitted model's largest rms
+    residual in rms standard errors and its parameters per case, and the largest relative
+    error of E11, E22 from ``a2`` with each closure against the sample mean."""
+    closures = [str(c) for c in ds.closure.values]
+    out: Measured = {}
+    for v in fc.variant_names(ds):
+        d = ds.sel(variant=v)
+        if "exact" in closures:
+            diff = np.abs(d.a_tensor.sel(closure="exact") - d.a_jeffery_fibres)
+            out[f"{v}/exact_gap_se"] = Quantity(float((diff / (d.a_se + 1e-9)).max()))
+            out[f"{v}/exact_gap"] = Quantity(float(diff.max()))
+        err = {c: float(d.a4_closure_error.sel(closure=c).mean()) for c in closures}
+        for c in closures:
+            out[f"{v}/a4_error_{c}"] = Quantity(err[c])
+        others = [err[c] for c in closures if c not in ("ibof", "exact")]
+        if "ibof" in closures and others:
+            out[f"{v}/ibof_margin"] = Quantity(min(others) - err["ibof"])
+        out[f"{v}/a4_se"] = Quantity(float(d.a4_se.mean()))
+        rms_se = np.sqrt((d.a_se**2).mean(dim=("time", "component")))
+        for m in d.model.values:
+            out[f"{v}/fit_ratio_{m}"] = Quantity(float((d.fit_rms.sel(model=m) / rms_se).max()))
+            par = d.fit_parameter.sel(model=m)
+            for p in PARAMETERS:
+                for c in d.case.values:
+                    value = float(par.sel(parameter=p, estimate="value", case=c))
+                    if np.isfinite(value):
+                        out[f"{v}/{m}_{p}_{c}"] = Quantity(
+                            value, float(par.sel(parameter=p, estimate="se", case=c)))
+        s = d.stiffness
+        ref = s.sel(average="voigt")
+        for c in closures:
+            out[f"{v}/stiffness_error_{c}"] = Quantity(
+                float((np.abs(s.sel(average=c) - ref) / ref).max()))
+        out[f"{v}/voigt_reuss_gap"] = Quantity(
+            float(((ref - s.sel(average="reuss")) / ref).max()))
+    return out
+
+
+def _fit_text(q: Mapping[str, Quantity]) -> str:
+    parts = []
+    for m in FITTED:
+        if f"fit_ratio_{m}" not in q:
+            continue
+        vals = ", ".join(f"{k.removeprefix(m + '_')} {x.value:.3g} +- {x.se:.2g}"
+                         for k, x in q.items() if k.startswith(m + "_"))
+        parts.append(f"{m}: rms / rms SE {q[f'fit_ratio_{m}'].value:.2g} ({vals})")
+    return "; ".join(parts)
+
+
+def judge(m: Measured) -> list[Finding]:
+    """Exact closure against Jeffery's fibres; IBOF the best approximate closure; the
+    fitted models within the noise; the stiffness from a2 with IBOF within 1 %."""
+    out = []
+    for v, q in fc.by_variant(m).items():
+        closures = [k.removeprefix("a4_error_") for k in q if k.startswith("a4_error_")]
+        if "exact_gap_se" in q:
+            out.append(Finding(
+                claim="Jeffery's tensor equation with the exact closure of Montgomery-Smith "
+                      "et al. (2011) reproduces Jeffery's fibres from the same start.",
+                variant=v, verdict=fc.below(q["exact_gap_se"], NOISE_SE),
+                estimate=q["exact_gap_se"],
+                criterion=f"largest |a_ij difference| over frames, components and ensembles "
+                          f"below {NOISE_SE:g} Monte Carlo SE of the same frame and component "
+                          "(the start is a finite sample, not exactly isotropic)",
+                measured=f"largest difference {q['exact_gap'].value:.3g}"))
+        out.append(Finding(
+            claim="Of the approximate closures, IBOF (Chung & Kwon 2002) is the closest to "
+                  "the ensembles' own a4.",
+            variant=v, verdict=fc.above(q.get("ibof_margin", Quantity(float("nan"))), 0.0),
+            estimate=q.get("ibof_margin", Quantity(float("nan"))),
+            criterion="mean error of the best other approximate closure minus IBOF's, "
+                      "above 0",
+            measured="mean over frames and ensembles of max |closure(a2) - a4|: "
+                     + ", ".join(f"{c} {q[f'a4_error_{c}'].value:.3g}" for c in closures)
+                     + f" (sampling error of a4: {q['a4_se'].value:.2g})"))
+        worst = fc.largest(q[k].value for k in q if k.startswith("fit_ratio_"))
+        out.append(Finding(
+            claim="A fitted Folgar-Tucker, RSC or Strautins-Latz model reproduces the "
+                  "flexible fibres' a_ij.",
+            variant=v, verdict=fc.below(worst, REPRODUCES_SE), estimate=worst,
+            criterion=f"largest rms residual over models and ensembles below "
+                      f"{REPRODUCES_SE:g} x the rms Monte Carlo SE",
+            measured=_fit_text(q)))
+        ibof = q.get("stiffness_error_ibof", Quantity(float("nan")))
+        out.append(Finding(
+            claim="The part's stiffness predicted from a2 with the IBOF closure "
+                  "(Advani-Tucker) is within 1 % of the sample mean of Eq. 4.12.",
+            variant=v, verdict=fc.below(ibof, STIFFNESS_TOL), estimate=ibof,
+            criterion=f"largest relative error of E11 and E22 over frames and ensembles "
+                      f"below {STIFFNESS_TOL:g} (straight fibres)",
+            measured="largest relative error from a2 alone: " + ", ".join(
+                f"{c} {q[f'stiffness_error_{c}'].value:.2%}" for c in closures)
+                     + f"; Voigt - Reuss gap up to {q['voigt_reuss_gap'].value:.1%}"))
+    return out
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    import matplotlib.pyplot as plt
+
+    t = ds.time.values
+    cases, variants = list(ds.case.values), list(ds.variant.values)
+    fig, axes = plt.subplots(len(cases), 4, figsize=(15, 2.9 * len(cases)), squeeze=False)
+    for i, case in enumerate(cases):
+        for j, v in enumerate(variants):
+            d = ds.sel(case=case, variant=v)
+            ax = axes[i, 2 * j]
+            y, e = d.a.sel(component="11").values, d.a_se.sel(component="11").values
+            ax.fill_between(t, y - 2 * e, y + 2 * e, color="0.7", lw=0)
+            ax.plot(t, y, "k", lw=1.5, label="ensemble a11")
+            ax.plot(t, d.a_jeffery_fibres.sel(component="11"), "k:", lw=1,
+                    label="Jeffery's fibres")
+            for k, c in enumerate(ds.closure.values):
+                ax.plot(t, d.a_tensor.sel(closure=c, component="11"), color=f"C{k}",
+                        lw=0.9, label=f"Jeffery + {c}")
+            ax.set_title(f"{v}, E = {float(d.fibre_stiffness):g}: Jeffery's tensor equation",
+                         fontsize=8)
+            ax = axes[i, 2 * j + 1]
+            ax.fill_between(t, y - 2 * e, y + 2 * e, color="0.7", lw=0)
+            ax.plot(t, y, "k", lw=1.5, label="ensemble a11")
+            for k, m in enumerate(ds.model.values):
+                ax.plot(t, d.a_fit.sel(model=m, component="11"), color=f"C{k + 5}", lw=1,
+                        label=f"fitted {m}")
+            ax.set_title(f"{v}, E = {float(d.fibre_stiffness):g}: fitted models", fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [1/gamma_dot]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("a11")
+    axes[0, 0].legend(fontsize=6)
+    axes[0, 1].legend(fontsize=6)
+    fig.tight_layout()
+    save(fig, paths)
+    plt.close(fig)

@@ -1,0 +1,73 @@
+"""The tensor-model figure on a synthetic ensemble of rigid Jeffery fibres.
+
+The fibres follow Jeffery's equation exactly with the chain's own shape factor, so every
+model must fit with no interaction and no bending, the exact closure must reproduce them,
+and the Voigt average must bound the Reuss average from above.
+"""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import fibrepro.figures.common as fc
+import fibrepro.figures.fig_tensor_models as fig
+from fibrepro.config import deep_merge, load_config
+from fibrepro.flow import simple_shear_gradient
+from fibrepro.jeffery import exact_orientation
+from fibrepro.rodchain.rigid_limit import chain_shape_factor
+from fibrepro.sampling import isotropic_orientations, mirror_pairs
+from tests.conftest import ROOT
+
+
+def _jeffery_ensemble(n: int, t: np.ndarray, Nr: int, stiffness: float) -> xr.Dataset:
+    p0 = mirror_pairs(isotropic_orientations(n // 2, np.random.default_rng(5)))
+    p = exact_orientation(p0, t, simple_shear_gradient(1.0), float(chain_shape_factor(Nr)))
+    zeros = np.zeros((n, t.size))
+    return xr.Dataset(
+        {"p_end_to_end": (("fibre", "time", "xyz"), np.swapaxes(p, 0, 1)),
+         "A_over_L": (("fibre", "time"), zeros), "beta": (("fibre", "time"), zeros),
+         "p0": (("fibre", "xyz"), p0)},
+        coords={"fibre": np.arange(n), "time": t, "xyz": ["x1", "x2", "x3"]},
+        attrs={"paired": 1, "stiffness": stiffness, "numerical_settings": "{}"})
+
+
+@pytest.fixture(scope="module")
+def artifact():
+    config = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
+    config = deep_merge(config, {
+        "rod_chain": {"variants": ["corrected"]},
+        "ensembles": {"n_fibres": 400, "t_end": 30.0,
+                      "cases": [{"stiffness": 2.0e5, "thesis_dt": 1.0e-3}]},
+        "tensor_models": {"closures": ["hybrid", "ibof", "exact"]}})
+    t = np.linspace(0.0, 30.0, 31)
+    ens = {("corrected", "2e5"): _jeffery_ensemble(400, t, int(config["ensembles"]["Nr"]),
+                                                   2.0e5)}
+    return fig.compute(config, ens)
+
+
+def test_jeffery_fibres_fit_with_no_interaction(artifact):
+    par = artifact.fit_parameter.sel(case="2e5", variant="corrected")
+    ci = par.sel(parameter="C_I", estimate="value").sel(model=["folgar_tucker", "rsc"])
+    assert float(ci.max()) < 1e-3
+    assert float(par.sel(model="strautins_latz", parameter="k_bend",
+                         estimate="value")) < 1e-2
+    assert np.all(np.isfinite(par.sel(model="folgar_tucker", parameter="C_I")))
+
+
+def test_exact_closure_follows_the_fibres(artifact):
+    d = artifact.sel(case="2e5", variant="corrected")
+    # the ensemble *is* Jeffery's fibres here
+    assert np.abs(d.a - d.a_jeffery_fibres).max() < 1e-12
+    exact = np.abs(d.a_tensor.sel(closure="exact") - d.a).max()
+    hybrid = np.abs(d.a_tensor.sel(closure="hybrid") - d.a).max()
+    assert exact < 3 * float(d.a_se.max()) and exact < hybrid
+    exact_finding = next(f for f in fc.findings(fig, artifact) if "exact closure" in f.claim)
+    assert exact_finding.verdict == "holds"
+
+
+def test_voigt_bounds_reuss_and_ibof_closure_error_is_small(artifact):
+    s = artifact.stiffness.sel(case="2e5", variant="corrected")
+    assert np.all(s.sel(average="voigt") >= s.sel(average="reuss"))
+    rel = np.abs(s.sel(average="ibof") - s.sel(average="voigt")) / s.sel(average="voigt")
+    assert 0.0 < float(rel.max()) < 0.1
+
