@@ -304,24 +304,28 @@ def judge(m: Measured) -> list[Finding]:
                      + ", ".join(f"{c} {q[f'a4_error_{c}'].value:.3g}" for c in closures)
                      + f" (sampling error of a4: {q['a4_se'].value:.2g})"))
         worst = fc.largest(q[k].value for k in q if k.startswith("fit_ratio_"))
-        out.append(Finding(
-            claim="A fitted Folgar-Tucker, RSC or Strautins-Latz model reproduces the "
-                  "flexible fibres' a_ij.",
-            variant=v, verdict=fc.below(worst, REPRODUCES_SE), estimate=worst,
-            criterion=f"largest rms residual over models and ensembles below "
-                      f"{REPRODUCES_SE:g} x the rms Monte Carlo SE",
-            measured=_fit_text(q)))
-        ibof = q.get("stiffness_error_ibof", Quantity(float("nan")))
-        out.append(Finding(
-            claim="The part's stiffness predicted from a2 with the IBOF closure "
-                  "(Advani-Tucker) is within 1 % of the sample mean of Eq. 4.12.",
-            variant=v, verdict=fc.below(ibof, STIFFNESS_TOL), estimate=ibof,
-            criterion=f"largest relative error of E11 and E22 over frames and ensembles "
-                      f"below {STIFFNESS_TOL:g} (straight fibres)",
-            measured="largest relative error from a2 alone: " + ", ".join(
+        out.append(_below(
+            "A fitted Folgar-Tucker, RSC or Strautins-Latz model reproduces the flexible "
+            "fibres' a_ij.", v, worst, REPRODUCES_SE,
+            f"largest rms residual over models and ensembles below {REPRODUCES_SE:g} x the "
+            "rms Monte Carlo SE", _fit_text(q)))
+        out.append(_below(
+            "The part's stiffness predicted from a2 with the IBOF closure (Advani-Tucker) "
+            "is within 1 % of the sample mean of Eq. 4.12.", v,
+            q.get("stiffness_error_ibof", Quantity(float("nan"))), STIFFNESS_TOL,
+            f"largest relative error of E11 and E22 over frames and ensembles below "
+            f"{STIFFNESS_TOL:g} (straight fibres)",
+            "largest relative error from a2 alone: " + ", ".join(
                 f"{c} {q[f'stiffness_error_{c}'].value:.2%}" for c in closures)
-                     + f"; Voigt - Reuss gap up to {q['voigt_reuss_gap'].value:.1%}"))
+            + f"; Voigt - Reuss gap up to {q['voigt_reuss_gap'].value:.1%}"))
     return out
+
+
+def _below(claim: str, variant: str, estimate: Quantity, tol: float, criterion: str,
+           measured: str) -> Finding:
+    """A finding that holds when ``estimate`` lies below ``tol``."""
+    return Finding(claim=claim, variant=variant, verdict=fc.below(estimate, tol),
+                   estimate=estimate, criterion=criterion, measured=measured)
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
