@@ -135,7 +135,7 @@ def test_claims_page_lists_every_finding_with_its_verdict(build):
     from fibrepro.figures.registry import figure_module
 
     html = (build / "results" / "book" / "_build" / "html" / "claims.html").read_text(
-        encoding="utf-8")
+        encoding="utf-8").replace("\u2019", "'")  # Sphinx's smart apostrophes
     bodies = html.split("<tbody")[1:]
     rows = sum(b[:b.index("</tbody>")].count("<tr") for b in bodies)
     expected = 0
