@@ -5,7 +5,7 @@ Modules
 voigt
     Voigt / Mandel forms of fourth-order tensors, rotation, isotropic stiffness.
 eshelby
-    Closed-form Eshelby tensor of a prolate spheroid (thesis Eq. 2.116-2.117).
+    Eshelby tensor of a spheroid, any aspect ratio > 0 (thesis Eq. 2.116-2.117).
 eshelby_alternatives
     Mura's quadrature for a general ellipsoid; the printed-text variants of Eq. 2.116.
 tandon_weng

@@ -1,4 +1,4 @@
-"""Mori-Tanaka stiffness of aligned spheroidal fibres, from tensors.
+"""Mori-Tanaka stiffness of aligned spheroids (fibres, spheres, platelets), from tensors.
 
 The second, independent route to the Tandon-Weng lamina (thesis Section 2.4.1.2 and
 2.4.1.5): it builds the strain-concentration tensors from the Eshelby tensor and the phase
@@ -64,7 +64,7 @@ def mori_tanaka_stiffness(
     Vf: ArrayLike,
     ar: ArrayLike,
 ) -> NDArray[np.float64]:
-    """Voigt 6x6 Mori-Tanaka stiffness of isotropic spheroids aligned with x1.
+    """Voigt 6x6 Mori-Tanaka stiffness of isotropic spheroids aligned with x1 (any ``ar > 0``).
 
     Parameters
     ----------
@@ -73,8 +73,8 @@ def mori_tanaka_stiffness(
     Vf : array_like
         Fibre volume fraction in [0, 1] (``0`` gives the matrix, ``1`` the fibre).
     ar : array_like
-        Aspect ratio > 1 (closed-form Eshelby tensor of
-        :func:`fibrepro.micromechanics.eshelby.eshelby_tensor`).
+        Aspect ratio, finite and > 0: > 1 fibres, 1 spheres, < 1 platelets (Eshelby tensor
+        of :func:`fibrepro.micromechanics.eshelby.eshelby_tensor`).
 
     Returns
     -------

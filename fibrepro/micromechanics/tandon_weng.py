@@ -1,8 +1,11 @@
 """Tandon-Weng elastic constants of a unidirectional short-fibre lamina.
 
 Thesis Section 2.4.1.5, Eq. 2.106-2.117 (Tandon & Weng 1984, in the closed form of Tucker
-& Liang 1999); the thesis's own implementation is listing App. B 2.3. The fibres are
-aligned prolate spheroids along x1, so the lamina is transversely isotropic about x1.
+& Liang 1999); the thesis's own implementation is listing App. B 2.3. The inclusions are
+aligned spheroids with axis x1, so the lamina is transversely isotropic about x1: fibres
+(prolate, ``ar > 1``) as in the thesis, and also spheres (``ar = 1``) and platelets
+(oblate, ``ar < 1``), for which the same Mori-Tanaka algebra holds with the Eshelby tensor
+of :mod:`fibrepro.micromechanics.eshelby` (exact at and near the sphere).
 
 Where the printed equations and the listing disagree this module follows the listing,
 each choice being checked against the independent Mori-Tanaka computation of
@@ -113,7 +116,8 @@ def tandon_weng_constants(
     Vf : array_like
         Fibre volume fraction in [0, 1); ``Vf = 0`` returns the matrix.
     ar : array_like
-        Fibre aspect ratio (length / diameter), > 1.
+        Aspect ratio (length along x1 / diameter), finite and > 0: > 1 fibres, 1 spheres,
+        < 1 platelets.
     nu12_form : {"tucker_liang", "thesis_listing"}
         ``"tucker_liang"`` (default): ``nu12 = (nu_m A - Vf (A3 - nu_m A4)) /
         (A + Vf (A1 + 2 nu_m A2))``. ``"thesis_listing"``: the same with ``nu_f`` in place
@@ -139,7 +143,7 @@ def tandon_weng_constants(
     validate_phase(Ef, nu_f, "fibre")
     validate_phase(Em, nu_m, "matrix")
     validate_volume_fraction(Vf)
-    _require(np.isfinite(ar) & (ar > 1.0), f"aspect ratio ar must be finite and > 1, got {ar}")
+    _require(np.isfinite(ar) & (ar > 0.0), f"aspect ratio ar must be finite and > 0, got {ar}")
     if nu12_form not in ("tucker_liang", "thesis_listing"):
         raise ValueError(f"nu12_form must be 'tucker_liang' or 'thesis_listing', got {nu12_form!r}")
 

@@ -160,9 +160,9 @@ class TestTensorStructure:
         np.testing.assert_array_equal(S[1, 2], eshelby_tensor(20.0, 0.4))
 
 
-@pytest.mark.parametrize("ar", [1.0, 0.5, -3.0, np.inf, np.nan])
+@pytest.mark.parametrize("ar", [0.0, -3.0, np.inf, np.nan])
 def test_rejects_bad_aspect_ratio(ar: float) -> None:
-    with pytest.raises(ValueError, match=r"aspect ratio ar .*> 1"):
+    with pytest.raises(ValueError, match=r"aspect ratio ar .*> 0"):
         eshelby_tensor(ar, 0.3)
 
 

@@ -135,5 +135,5 @@ def test_vectorised() -> None:
 def test_validation() -> None:
     with pytest.raises(ValueError, match=r"volume fraction Vf .*\[0, 1\]"):
         mori_tanaka_stiffness(10.0, 0.3, 1.0, 0.3, 1.2, 10.0)
-    with pytest.raises(ValueError, match="aspect ratio"):
-        mori_tanaka_stiffness(10.0, 0.3, 1.0, 0.3, 0.2, 0.9)
+    with pytest.raises(ValueError, match=r"aspect ratio ar must be finite and > 0"):
+        mori_tanaka_stiffness(10.0, 0.3, 1.0, 0.3, 0.2, 0.0)

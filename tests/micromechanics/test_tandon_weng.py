@@ -212,7 +212,7 @@ class TestLaminaMatrices:
     [
         (dict(Vf=1.0), r"volume fraction Vf .*\[0, 1\)"),
         (dict(Vf=-0.1), r"volume fraction Vf"),
-        (dict(ar=1.0), r"aspect ratio ar .*> 1"),
+        (dict(ar=0.0), r"aspect ratio ar .*> 0"),
         (dict(Ef=0.0), r"fibre Young's modulus .*> 0"),
         (dict(Em=-1.0), r"matrix Young's modulus"),
         (dict(nu_f=0.5), r"fibre Poisson ratio .*\(-1, 0\.5\)"),
