@@ -91,7 +91,6 @@ def main(argv: list[str] | None = None) -> int:
         args = argparse.Namespace(command="preflight", snakemake_args=argv[1:])
     else:
         args = _parser().parse_args(argv)
-    from fibrepro.artifacts import ArtifactError
     from fibrepro.config import ConfigError
 
     try:
@@ -120,7 +119,7 @@ def main(argv: list[str] | None = None) -> int:
                                  f"'snakemake --cores 2 {args.figure}'")
             write_dataset(module.compute(config), args.out)
         elif args.command == "render":
-            from fibrepro.artifacts import read_dataset
+            from fibrepro.artifacts import ArtifactError, read_dataset
 
             bad = [o for o in args.out
                    if Path(o).suffix.lower() not in {".png", ".svg", ".pdf"}]
@@ -137,7 +136,14 @@ def main(argv: list[str] | None = None) -> int:
             from fibrepro.book import stage_book
 
             stage_book(args.book, args.results, args.out)
-    except (ConfigError, ArtifactError, ValueError, OSError) as err:
+    except Exception as err:
+        # fibrepro.artifacts (numpy, xarray) is loaded only by the commands that read or
+        # write artifacts, so its error class is looked up, not imported
+        artifacts = sys.modules.get("fibrepro.artifacts")
+        known = (ConfigError, ValueError, OSError) + (
+            (artifacts.ArtifactError,) if artifacts else ())
+        if not isinstance(err, known):
+            raise
         print(f"fibrepro {args.command}: error: {err}", file=sys.stderr)
         return 2
     return 0

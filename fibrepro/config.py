@@ -33,7 +33,8 @@ class ConfigError(ValueError):
 def load_schema() -> dict[str, Any]:
     """The JSON schema shipped with the package."""
     text = files("fibrepro").joinpath("schema", SCHEMA_FILE).read_text(encoding="utf-8")
-    return yaml.safe_load(text)
+    # our own file: libyaml's loader where built (several times faster than PyYAML's)
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def load_config(*paths: str | Path) -> dict[str, Any]:
