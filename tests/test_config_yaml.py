@@ -72,10 +72,10 @@ CASES = [
     ("too-many-shards", "ensembles:\n  n_fibres: 20002\n  shard_size: 1\n"
      "processed_part: {jackknife_groups: 73}\n", "config",
      "shards (accepted: at most 10000, the four digits of shard_NNNN.nc)"),
-    ("dt-above-stability", "ensembles:\n  cases:\n    - {stiffness: 2e5, thesis_dt: 1e-2}\n"
-     "fig_4_5: {stiffness: [2e5]}\nfig_3_5: {stiffness: 2e5}\nprocessed_part: "
-     "{stiffness: 2e5}\n", "warn",
-     "ensembles.cases[0].thesis_dt: 0.01 is above the largest stable step of the thesis "
+    ("dt-above-stability", "ensembles:\n  cases:\n    - {stiffness: 2e3, thesis_dt: 1e-3}\n"
+     "    - {stiffness: 5e3, thesis_dt: 1e-3}\n    - {stiffness: 1e4, thesis_dt: 1e-3}\n"
+     "    - {stiffness: 2e5, thesis_dt: 1e-2, thesis_fibres: 100}\n", "warn",
+     "ensembles.cases[3].thesis_dt: 0.01 is above the largest stable step of the thesis "
      "scheme, 0.002 at stiffness 100000 and Nr = 30"),
     ("rod-chain-dt-above-stability", "rod_chain:\n  dt: 5e-3\n", "warn",
      "rod_chain.dt (for fig_3_1): 0.005 is above the largest stable step"),
