@@ -4,6 +4,7 @@
 #   snakemake --cores 2 fig_4_7         one figure (any module fibrepro/figures/fig_*.py)
 #   snakemake --cores 2 ensembles       every merged ensemble, no figures
 #   snakemake --cores 2 dt_check        the thesis variant's ensembles at dt = 1e-3 (not in all)
+#   snakemake --cores 2 validation      the rod chain against the linearised elastica
 #   snakemake --cores 2 numerics        remeasure the stability map (slow; not in `all`)
 #   snakemake --profile workflow/profiles/ci     the small CI profile
 #
@@ -40,6 +41,7 @@ def figure_code(name):
 
 include: "workflow/rules/ensembles.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/validation.smk"
 include: "workflow/rules/dt_check.smk"
 include: "workflow/rules/render.smk"
 include: "workflow/rules/numerics.smk"

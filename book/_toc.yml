@@ -36,6 +36,11 @@ parts:
   - caption: Macroscopic models
     chapters:
       - file: fig_tensor_models
+  - caption: Validation
+    chapters:
+      - file: validation
+      - file: fig_validation_continuum
+      - file: fig_validation_growth
   - caption: How to
     chapters:
       - file: howto

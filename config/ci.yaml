@@ -21,6 +21,19 @@ fig_period_vs_stiffness:
     start: 1.0e+2
     stop: 1.0e+6
     num: 3
+fig_validation_continuum:
+  mu:
+    start: 1.0e+1
+    stop: 1.0e+4
+    num: 4
+  fd_intervals: 200
+  thresholds: 1
+fig_validation_growth:
+  mu: [60.0, 250.0]
+  Nr: [8, 16]
+  fit_Nr: [8]
+  Re_sweep: [1.0e-1, 1.0e-5]
+  sweep_Nr: 8
 # Ensembles: 40 fibres over 60 flow units, two shards per ensemble; two stiffnesses of
 # Fig. 4.5 only. Checks the wiring and the statistics, not the physics.
 ensembles:

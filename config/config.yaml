@@ -197,6 +197,59 @@ fig_period_vs_stiffness:
     periods: "chosen: enough for two downward zero crossings of p1 at the rigid period"
     save_interval: "chosen: resolves the zero crossings; not a model parameter"
 
+# Not in the thesis: validation against the linearised elastica (targets fig_validation_continuum,
+# fig_validation_growth; `snakemake --cores 2 validation`). Book chapter "Validation against
+# elastica theory".
+fig_validation_continuum:
+  drag_ratios: [1.0, 0.5]   # zeta_par / zeta_perp
+  mu:                       # log-spaced grid of mu = zeta_perp eps_dot L^4 / B
+    start: 1.0e+1
+    stop: 1.0e+4
+    num: 16
+  rates: 4                  # leading rates kept per parity
+  thresholds: 4             # thresholds kept (both parities together)
+  fd_intervals: 200         # coarser finite-difference grid (Richardson with twice as many)
+  source:
+    drag_ratios: "chosen: 1 is the rod chain's bead drag (Eq. 2.73); 1/2 local slender-body theory, as in Becker & Shelley (2001)"
+    mu: "chosen: three decades around the first thresholds (123.5 and 153.2)"
+    rates: "chosen: the rigid motion and the first bending modes of each parity"
+    thresholds: "chosen: the first two C-shaped and two S-shaped modes"
+    fd_intervals: "chosen: measured to agree with the Chebyshev rates to 1e-6 on this grid"
+fig_validation_growth:
+  mu: [40.0, 80.0, 110.0, 140.0, 250.0, 500.0, 1000.0]
+  Nr: [10, 20, 40, 80]      # linear rates (Jacobian) of the corrected chain
+  fit_Nr: [10, 20]          # seeded runs, both variants
+  Re: 1.0e-5                # the convergence study's Reynolds number (corrected chain)
+  thesis_Re: 1.0e-3         # the thesis variant's seeded runs
+  thesis_dt: 5.0e-5         # the thesis variant's explicit step (halved on instability)
+  amplitude: 1.0e-6         # seeded joint displacement, in units of L (corrected)
+  thesis_amplitude: 1.0e-4  # the same for the thesis variant
+  e_folds: 5.0              # run length in e-folds of the continuum rate
+  max_time: 6.0             # longest run [1/eps_dot]
+  frames: 41                # saved frames per run
+  rtol: 1.0e-8              # Radau tolerances of the corrected runs
+  atol: 1.0e-13
+  Re_sweep: [1.0e-1, 1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5]
+  sweep_Nr: 40
+  sweep_mu: 250.0
+  source:
+    mu: "chosen: seven values from a third of the first threshold (123.5) to eight times it"
+    Nr: "chosen: the issue's 10, 20, 40, 80"
+    fit_Nr: "chosen: the explicit scheme's cost grows like Nr^5 at fixed mu (stiffness ~ Nr^4)"
+    Re: "chosen: a rod's rotation relaxes in 4 Re / (3 pi) = 4e-6, negligible against the rates"
+    thesis_Re: "chosen: lets the explicit scheme take steps of 5e-5; compared with the corrected chain at the same Re"
+    thesis_dt: "chosen: stable for the thesis variant at thesis_Re for these stiffnesses"
+    amplitude: "chosen: the issue's 1e-6 of the length"
+    thesis_amplitude: "chosen: at 1e-6 the listing's acos bending angle (with its 10 eps guard) loses the bend once joint angles fall below ~1e-7 rad (see the book)"
+    e_folds: "chosen: growth by e^5 keeps a 1e-4 seed linear"
+    max_time: "chosen: bounds the runs near the threshold, where the rate is small"
+    frames: "chosen: enough points for the least-squares fit"
+    rtol: "chosen: resolves a 1e-6 bend on a unit direction"
+    atol: "chosen: as rtol"
+    Re_sweep: "chosen: from the thesis's 0.1 (Sec. 2.3.4) down to the convergence study's"
+    sweep_Nr: "chosen: a resolved chain"
+    sweep_mu: "chosen: twice the first threshold"
+
 # ---------------------------------------------------------------------------------------
 # Ensembles (thesis Secs. 3.3, 4.3 and 4.4.2; Figs. 3.5, 4.5, 4.10-4.12): initially
 # isotropic fibres, each run as a single rod chain, split into shards (one Snakemake job

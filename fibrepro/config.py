@@ -163,7 +163,7 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
     of time steps ``rod_chain.dt`` and no longer than the run; the initial direction is
     not the zero vector; snapshot times and frame windows fit in the run.
     """
-    for section in ("fig_4_7", "fig_4_8", "fig_period_vs_stiffness"):
+    for section in ("fig_4_7", "fig_4_8", "fig_period_vs_stiffness", "fig_validation_continuum"):
         for name, grid in (config.get(section) or {}).items():
             if isinstance(grid, Mapping) and {"start", "stop"} <= grid.keys():
                 start, stop = grid["start"], grid["stop"]
@@ -201,6 +201,20 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
             if float(sec["frame_interval"]) < interval:
                 yield (f"fig_3_6.frame_interval: {sec['frame_interval']!r} is invalid: it must "
                        f"be at least save_interval ({interval})")
+
+
+def _validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """fig_validation_growth: ``Nr`` ascending, every ``fit_Nr`` among the ``Nr``."""
+    sec = config.get("fig_validation_growth")
+    if not isinstance(sec, Mapping):
+        return
+    rods = [int(n) for n in sec["Nr"]]
+    if rods != sorted(rods):
+        yield f"fig_validation_growth.Nr: {sec['Nr']!r} is invalid: it must be ascending"
+    missing = sorted(set(int(n) for n in sec["fit_Nr"]) - set(rods))
+    if missing:
+        yield (f"fig_validation_growth.fit_Nr: {sec['fit_Nr']!r} is invalid: {missing} not in "
+               f"fig_validation_growth.Nr {rods} (the fits are compared with those linear rates)")
 
 
 #: the sections that pick an integrator (the schema's ``$defs/integrator``)
@@ -324,6 +338,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
     if not problems:  # cross-field checks assume the types are right
         problems += list(_grid_errors(config))
         problems += list(_integrator_errors(config))
+        problems += list(_validation_errors(config))
         problems += list(_ensemble_errors(config))
         problems += list(_numerics_errors(config))
         problems += list(_beads_errors(config))

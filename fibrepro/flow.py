@@ -58,6 +58,24 @@ def simple_shear_gradient(shear_rate: float = 1.0) -> NDArray[np.float64]:
     return kappa
 
 
+def planar_extension_gradient(strain_rate: float = 1.0) -> NDArray[np.float64]:
+    """Velocity gradient of planar extension ``v = eps_dot (-x1, x2, 0)``.
+
+    Compression along x1, extension along x2, nothing along x3; irrotational, with
+    ``shear_rate(kappa) = 2 |eps_dot|``. The flow of the buckling problem of
+    :mod:`fibrepro.elastica` (a fibre along x1 is compressed). Not used by the thesis.
+
+    Parameters
+    ----------
+    strain_rate : float
+        ``eps_dot``; any finite real (negative: extension along x1).
+    """
+    eps = float(strain_rate)
+    if not np.isfinite(eps):
+        raise ValueError(f"strain_rate must be a finite real number, got {strain_rate!r}")
+    return eps * np.diag([-1.0, 1.0, 0.0])
+
+
 def rate_of_strain(kappa: ArrayLike) -> NDArray[np.float64]:
     """Rate-of-deformation tensor ``D = (kappa + kappa^T) / 2``.
 

@@ -45,6 +45,11 @@ _DELETE = object()
 
 # (field, bad value, words the message must contain besides the field path)
 BAD = [
+    ("fig_validation_growth.fit_Nr", [30], "not in fig_validation_growth.Nr"),
+    ("fig_validation_growth.Nr", [20, 10], "ascending"),
+    ("fig_validation_growth.Re", 0.0, "minimum"),
+    ("fig_validation_continuum.drag_ratios", [0.0], "0"),
+    ("fig_validation_continuum.mu.stop", 5.0, "smaller than stop"),
     ("materials.Vf", 0.0, "> 0"),
     ("materials.Vf", 1.0, "< 1"),
     ("materials.Vf", -0.2, "> 0"),

@@ -22,11 +22,12 @@ from . import chebyshev, finite_difference
 from .problem import PARITIES, ElasticaProblem
 
 #: the discretisations by name: each maps (problem, parity) to rates, largest first
-Solver = Callable[[ElasticaProblem, str], NDArray[np.complex128]]
+Solver = Callable[[ElasticaProblem, str, int | None], NDArray[np.complex128]]
 SOLVERS: dict[str, Solver] = {
-    "chebyshev": lambda problem, parity: chebyshev.eigenvalues(problem, parity=parity),
-    "finite_difference": lambda problem, parity: finite_difference.eigenvalues(
-        problem, count=8, parity=parity),
+    "chebyshev": lambda problem, parity, n: chebyshev.eigenvalues(
+        problem, n=n or chebyshev.DEFAULT_N, parity=parity),
+    "finite_difference": lambda problem, parity, n: finite_difference.eigenvalues(
+        problem, n=n or finite_difference.DEFAULT_N, count=8, parity=parity),
 }
 
 
@@ -37,30 +38,32 @@ def _solver(method: str) -> Solver:
 
 
 def bending_rate(mu: float, drag_ratio: float, parity: str, k: int,
-                 method: str = "chebyshev") -> float:
+                 method: str = "chebyshev", n: int | None = None) -> float:
     """Real part of the ``(k + 1)``-th largest rate of the class: the ``k``-th bending mode.
 
     ``k >= 1``; positive exactly when at least ``k`` bending modes of that parity grow.
+    ``n``: the discretisation's size (default its module's ``DEFAULT_N``).
     """
     if parity not in PARITIES:
         raise ValueError(f"parity must be one of {PARITIES}, got {parity!r}")
     if isinstance(k, bool) or not isinstance(k, int) or k < 1:
         raise ValueError(f"k (bending mode number) must be an integer >= 1, got {k!r}")
-    rates = _solver(method)(ElasticaProblem(mu, drag_ratio), parity)
+    rates = _solver(method)(ElasticaProblem(mu, drag_ratio), parity, n)
     return float(rates[k].real)
 
 
 def threshold(drag_ratio: float, parity: str, k: int, method: str = "chebyshev",
-              bracket: tuple[float, float] = (1.0, 1.0e5), rtol: float = 1e-10) -> float:
+              bracket: tuple[float, float] = (1.0, 1.0e5), rtol: float = 1e-10,
+              n: int | None = None) -> float:
     """The ``mu`` at which the ``k``-th bending mode of ``parity`` becomes unstable.
 
     Brent's method in ``log mu`` on ``bracket`` (the rate must change sign across it);
-    ``rtol`` is the relative tolerance on ``mu``.
+    ``rtol`` is the relative tolerance on ``mu``; ``n`` as in :func:`bending_rate`.
     """
     lo, hi = (math.log(b) for b in bracket)
 
     def f(log_mu: float) -> float:
-        return bending_rate(math.exp(log_mu), drag_ratio, parity, k, method)
+        return bending_rate(math.exp(log_mu), drag_ratio, parity, k, method, n)
 
     f_lo, f_hi = f(lo), f(hi)
     if not (f_lo < 0.0 < f_hi):

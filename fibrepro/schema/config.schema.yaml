@@ -8,7 +8,8 @@ additionalProperties: false
 required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fig_3_3, fig_3_4,
            fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
            processed_part, numerics, fig_drift_orientation, fig_drift_reynolds,
-           fig_modulus_ratio, fig_beads_per_rod, tensor_models]
+           fig_modulus_ratio, fig_beads_per_rod, tensor_models, fig_validation_continuum,
+           fig_validation_growth]
 
 $defs:
   tolerance:
@@ -281,6 +282,72 @@ properties:
       p0: {$ref: "#/$defs/direction"}
       t_end: {$ref: "#/$defs/t_end"}
       save_interval: {$ref: "#/$defs/save_interval"}
+      source: {$ref: "#/$defs/source"}
+  fig_validation_continuum:
+    description: the linearised elastica's rates and thresholds (not in the thesis)
+    type: object
+    additionalProperties: false
+    required: [drag_ratios, mu, rates, thresholds, fd_intervals]
+    properties:
+      drag_ratios:
+        description: zeta_par / zeta_perp, one panel each
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 10}
+        minItems: 1
+        maxItems: 4
+        uniqueItems: true
+      mu: {$ref: "#/$defs/log_grid"}
+      rates: {type: integer, minimum: 2, maximum: 8}
+      thresholds: {type: integer, minimum: 1, maximum: 6}
+      fd_intervals: {type: integer, minimum: 50, maximum: 1000}
+      source: {$ref: "#/$defs/source"}
+  fig_validation_growth:
+    description: the rod chain's bending growth rate against the elastica (not in the thesis)
+    type: object
+    additionalProperties: false
+    required: [mu, Nr, fit_Nr, Re, thesis_Re, thesis_dt, amplitude, thesis_amplitude, e_folds,
+               max_time, frames, rtol, atol, Re_sweep, sweep_Nr, sweep_mu]
+    properties:
+      mu:
+        description: values of mu = zeta_perp eps_dot L^4 / B
+        type: array
+        items: {type: number, minimum: 1.0, maximum: 1.0e+5}
+        minItems: 1
+        maxItems: 20
+        uniqueItems: true
+      Nr:
+        description: rods per fibre of the linear rates, ascending
+        type: array
+        items: {type: integer, minimum: 4, maximum: 160}
+        minItems: 2
+        maxItems: 8
+        uniqueItems: true
+      fit_Nr:
+        description: rods per fibre of the seeded runs (each also in Nr)
+        type: array
+        items: {type: integer, minimum: 4, maximum: 160}
+        minItems: 1
+        maxItems: 4
+        uniqueItems: true
+      Re: {type: number, minimum: 1.0e-8, maximum: 1.0}
+      thesis_Re: {type: number, minimum: 1.0e-8, maximum: 1.0}
+      thesis_dt: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
+      amplitude: {type: number, minimum: 1.0e-9, maximum: 1.0e-2}
+      thesis_amplitude: {type: number, minimum: 1.0e-9, maximum: 1.0e-2}
+      e_folds: {type: number, minimum: 1.0, maximum: 10.0}
+      max_time: {type: number, exclusiveMinimum: 0, maximum: 50.0}
+      frames: {type: integer, minimum: 8, maximum: 1000}
+      rtol: {$ref: "#/$defs/tolerance"}
+      atol: {$ref: "#/$defs/tolerance"}
+      Re_sweep:
+        description: Reynolds numbers of the inertia sweep
+        type: array
+        items: {type: number, minimum: 1.0e-8, maximum: 1.0}
+        minItems: 2
+        maxItems: 10
+        uniqueItems: true
+      sweep_Nr: {type: integer, minimum: 4, maximum: 160}
+      sweep_mu: {type: number, minimum: 1.0, maximum: 1.0e+5}
       source: {$ref: "#/$defs/source"}
   fig_period_vs_stiffness:
     description: first-orbit period against stiffness (not in the thesis)

@@ -1,0 +1,352 @@
+"""Validation, rod-chain side: the bending mode's growth rate against the elastica.
+
+Not a thesis figure. A chain of ``Nr`` rods (``N = 1``) lies along the compressional axis of
+planar extension (``eps_dot = 1``), its stiffness set so that its ``mu``
+(:func:`fibrepro.validation.mapping.stiffness_for_mu`) takes each value of the grid. Three
+measurements of the growth rate of the even (C-shaped) bending mode:
+
+* ``linear``: the corrected chain's own linear rate, the eigenvalue of its Jacobian at the
+  straight state (:func:`fibrepro.validation.growth.linear_rates`) whose eigenvector bends
+  the chain like the seeded shape, for every ``Nr``;
+* ``fit``: seeded runs (:mod:`fibrepro.validation.growth`) of the corrected variant (Radau
+  IIA) and of the thesis variant (its explicit scheme) for the ``fit_Nr``, the rate fitted
+  after the rigid motion is removed, with the fit's standard error;
+* the continuum's rate for the chain's isotropic drag (:mod:`fibrepro.elastica`).
+
+The continuum is inertialess and the chain is not (``Re``, Sec. 2.3.4): a rod's rotation
+relaxes in ``4 Re / (3 pi)`` flow units, which shifts a rate ``sigma`` by about
+``sigma * 4 Re / (3 pi)``. The convergence study runs at a small ``Re``; the thesis's
+``Re`` is shown by a sweep of the linear rate over ``Re``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+import fibrepro.figures.common as fc
+from fibrepro.elastica import chebyshev
+from fibrepro.elastica.problem import ElasticaProblem
+from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.flow import planar_extension_gradient
+from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain import ode
+from fibrepro.rodchain.parameters import RodChainParameters
+from fibrepro.rodchain.simulate import RodChainUnstable
+from fibrepro.validation import growth, mapping
+
+NAME = "fig_validation_growth"
+SECTIONS = (NAME,)
+TITLE = "growth rate of the rod chain's bending mode against the elastica"
+
+VARIANTS = ("corrected", "thesis")
+#: a Jacobian eigenvector counts as the seeded mode when its shape correlates this well
+SHAPE_CORRELATION = 0.9
+#: the corrected chain at its largest Nr must be within this relative error of the
+#: continuum (of max(1, |sigma|))
+TOLERANCE = 2e-3
+#: how many times the explicit scheme's step is halved on instability
+MAX_HALVINGS = 4
+
+
+def _kappa() -> tuple[tuple[float, ...], ...]:
+    return tuple(tuple(float(x) for x in row) for row in planar_extension_gradient(1.0))
+
+
+def _params(Nr: int, mu: float, Re: float, variant: str, dt: float, t_end: float,
+            frames: int) -> RodChainParameters:
+    save_every = max(1, round(t_end / (frames - 1) / dt))
+    return RodChainParameters(Nr=Nr, N=1, Re=Re, stiffness=mapping.stiffness_for_mu(mu, Nr),
+                              kappa=_kappa(), dt=dt, t_end=save_every * (frames - 1) * dt,
+                              save_every=save_every, variant=variant)
+
+
+def linear_bending_rate(params: RodChainParameters, seeded: np.ndarray) -> float:
+    """The chain's Jacobian eigenvalue of largest real part that bends it like ``seeded``.
+
+    Among the real eigenvalues whose eigenvector lies in the plane of bending (its x2
+    direction components carry more than :data:`SHAPE_CORRELATION` of the norm of the
+    direction, twist and centre blocks: not the rigid translation or an out-of-plane
+    rotation), bends (less than 1e3 of it is the rigid rotation, a straight line) and
+    correlates with the seeded shape better than :data:`SHAPE_CORRELATION`. NaN if none.
+    """
+    sigma, vectors = growth.linear_eigenpairs(params)
+    layout = ode.Layout(params.Nr)
+    shape = growth.bending_shape(seeded)
+    best = float("nan")
+    for k in range(sigma.size):
+        if abs(sigma[k].imag) > 1e-9 * max(1.0, abs(sigma[k])):
+            continue
+        v = vectors[:, k].real
+        dp = np.zeros((params.Nr, 3))
+        dp[:, 1] = v[layout.p][1::3]
+        rest = np.concatenate([v[layout.p], v[layout.theta], v[layout.x_cm], v[layout.v_cm]])
+        bent = growth.bending_shape(dp)
+        if (np.linalg.norm(dp) < SHAPE_CORRELATION * np.linalg.norm(rest)
+                or np.linalg.norm(bent) < 1e-3 * np.linalg.norm(growth.joint_displacements(dp))):
+            continue
+        correlation = abs(bent @ shape) / (np.linalg.norm(bent) * np.linalg.norm(shape))
+        if correlation > SHAPE_CORRELATION and not sigma[k].real <= best:
+            best = float(sigma[k].real)
+    return best
+
+
+def _fit(variant: str, Nr: int, mu: float, sigma: float, section: Mapping[str, Any],
+         thesis_amplitude: float | None = None) -> tuple[float, float, float]:
+    """Fitted rate, its standard error and the step used (NaN for Radau).
+
+    ``thesis_amplitude``: the thesis variant's seed (default the section's).
+    """
+    problem = ElasticaProblem(mu, mapping.DRAG_RATIO)
+    _, phi = growth.seed_shape(problem)
+    t_end = min(float(section["max_time"]), float(section["e_folds"]) / max(abs(sigma), 1e-3))
+    frames = int(section["frames"])
+    if variant == "corrected":
+        amplitude = float(section["amplitude"])
+        d = growth.seeded_directions(Nr, phi, amplitude)
+        params = _params(Nr, mu, float(section["Re"]), variant, t_end / (frames - 1), t_end,
+                         frames)
+        t = np.linspace(0.0, params.t_end, frames)
+        p = growth.run_corrected(params, d, t, float(section["rtol"]), float(section["atol"]))
+        return (*growth.fit_rate(t, growth.bending_amplitude(p, d)), float("nan"))
+    seed = float(section["thesis_amplitude"]) if thesis_amplitude is None else thesis_amplitude
+    d = growth.seeded_directions(Nr, phi, seed)
+    dt = float(section["thesis_dt"])
+    for _ in range(MAX_HALVINGS + 1):
+        params = _params(Nr, mu, float(section["thesis_Re"]), variant, dt, t_end, frames)
+        try:
+            t, p = growth.run_thesis(params, d)
+        except RodChainUnstable:
+            dt /= 2.0
+            continue
+        return (*growth.fit_rate(t, growth.bending_amplitude(p, d)), dt)
+    return float("nan"), float("nan"), float("nan")
+
+
+def compute(config: Mapping[str, Any]) -> xr.Dataset:
+    """Continuum, linear and fitted rates on the (mu, Nr) grid; the Re sweep."""
+    section = config[NAME]
+    mus = np.array(section["mu"], dtype=float)
+    rods = np.array(section["Nr"], dtype=int)
+    fit_rods = np.array(section["fit_Nr"], dtype=int)
+    re_sweep = np.array(section["Re_sweep"], dtype=float)
+    continuum = np.array([growth.seed_shape(ElasticaProblem(m, mapping.DRAG_RATIO))[0].real
+                          for m in mus])
+    linear = np.full((rods.size, mus.size), np.nan)
+    linear_thesis_re = np.full((fit_rods.size, mus.size), np.nan)
+    for j, mu in enumerate(mus):
+        _, phi = growth.seed_shape(ElasticaProblem(mu, mapping.DRAG_RATIO))
+        for i, Nr in enumerate(rods):
+            linear[i, j] = linear_bending_rate(
+                _params(int(Nr), mu, float(section["Re"]), "corrected", 1e-3, 1.0, 2),
+                growth.seeded_directions(int(Nr), phi, 1e-6))
+        for i, Nr in enumerate(fit_rods):
+            linear_thesis_re[i, j] = linear_bending_rate(
+                _params(int(Nr), mu, float(section["thesis_Re"]), "corrected", 1e-3, 1.0, 2),
+                growth.seeded_directions(int(Nr), phi, 1e-6))
+    fit = np.full((len(VARIANTS), fit_rods.size, mus.size), np.nan)
+    fit_err, fit_dt = np.full_like(fit, np.nan), np.full_like(fit, np.nan)
+    for v, variant in enumerate(VARIANTS):
+        for i, Nr in enumerate(fit_rods):
+            for j, mu in enumerate(mus):
+                fit[v, i, j], fit_err[v, i, j], fit_dt[v, i, j] = _fit(
+                    variant, int(Nr), float(mu), float(continuum[j]), section)
+    small_seed = _fit("thesis", int(fit_rods[0]), float(mus[0]), float(continuum[0]), section,
+                      thesis_amplitude=float(section["amplitude"]))
+    sweep_Nr, sweep_mu = int(section["sweep_Nr"]), float(section["sweep_mu"])
+    _, phi = growth.seed_shape(ElasticaProblem(sweep_mu, mapping.DRAG_RATIO))
+    seeded = growth.seeded_directions(sweep_Nr, phi, 1e-6)
+    sweep = np.array([linear_bending_rate(_params(sweep_Nr, sweep_mu, Re, "corrected", 1e-3,
+                                                  1.0, 2), seeded) for Re in re_sweep])
+    rigid = np.array([growth.linear_eigenpairs(_params(int(Nr), float(mus[0]),
+                                                       float(section["Re"]), "corrected",
+                                                       1e-3, 1.0, 2))[0][0].real
+                      for Nr in rods])
+    rate = {"long_name": "growth rate of the even bending mode", "units": "eps_dot"}
+    return xr.Dataset(
+        {
+            "continuum": ("mu", continuum, {**rate, "long_name": "continuum growth rate of "
+                                            "the fastest even bending mode (Chebyshev)"}),
+            "linear": (("Nr", "mu"), linear, {**rate, "long_name": "corrected chain's "
+                                              "linear rate (Jacobian eigenvalue) at Re"}),
+            "linear_thesis_Re": (("fit_Nr", "mu"), linear_thesis_re, {
+                **rate, "long_name": "corrected chain's linear rate at thesis_Re"}),
+            "fit": (("variant", "fit_Nr", "mu"), fit, {**rate, "long_name": "rate fitted to "
+                                                       "a seeded run"}),
+            "fit_stderr": (("variant", "fit_Nr", "mu"), fit_err, {
+                **rate, "long_name": "standard error of the fitted rate"}),
+            "fit_dt": (("variant", "fit_Nr", "mu"), fit_dt, {
+                "long_name": "explicit scheme's step (NaN: Radau IIA)", "units": "1/eps_dot"}),
+            "rigid_rotation": ("Nr", rigid, {
+                "long_name": "largest Jacobian eigenvalue (the rigid rotation in the plane)",
+                "units": "eps_dot"}),
+            "rigid_rotation_expected": ("Nr", [mapping.rigid_rotation_rate(int(n))
+                                               for n in rods], {
+                "long_name": "2 (1 - 1/Nr^2), the chain's Jeffery factor", "units": "eps_dot"}),
+            "re_sweep_rate": ("Re", sweep, {**rate, "long_name": f"linear rate at Nr = "
+                                            f"{sweep_Nr}, mu = {sweep_mu:g} against Re"}),
+        },
+        coords={
+            "mu": ("mu", mus, {"long_name": "mu = zeta_perp eps_dot L^4 / B", "units": "1"}),
+            "Nr": ("Nr", rods, {"long_name": "rods per fibre", "units": "1"}),
+            "fit_Nr": ("fit_Nr", fit_rods, {"long_name": "rods per fibre of the seeded runs",
+                                            "units": "1"}),
+            "variant": ("variant", list(VARIANTS), {"long_name": "rod-chain variant",
+                                                    "units": "1"}),
+            "Re": ("Re", re_sweep, {"long_name": "particle Reynolds number", "units": "1"}),
+        },
+        attrs={
+            "title": f"{TITLE} (not in the thesis)",
+            "thesis_small_seed_rate": small_seed[0],
+            "thesis_small_seed_stderr": small_seed[1],
+            "sweep_continuum": float(growth.seed_shape(
+                ElasticaProblem(sweep_mu, mapping.DRAG_RATIO))[0].real),
+            **provenance_attrs({s: config[s] for s in SECTIONS},
+                               corrected="Radau IIA (fibrepro.rodchain.integrators)",
+                               thesis=f"explicit scheme, halved up to {MAX_HALVINGS} times "
+                                      "on instability",
+                               chebyshev_intervals=chebyshev.DEFAULT_N),
+        },
+    )
+
+
+def relative(rate: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``|rate - reference| / max(1, |reference|)``: relative, or absolute for small rates."""
+    return np.abs(rate - reference) / np.maximum(1.0, np.abs(reference))
+
+
+def errors(ds: xr.Dataset) -> np.ndarray:
+    """Relative error of the linear rate against the continuum (:func:`relative`), (Nr, mu)."""
+    return relative(ds["linear"].values, ds["continuum"].values)
+
+
+def observed_orders(ds: xr.Dataset) -> np.ndarray:
+    """``log(e_i / e_{i+1}) / log(Nr_{i+1} / Nr_i)`` per consecutive Nr pair, (pair, mu)."""
+    e = errors(ds)
+    n = ds["Nr"].values.astype(float)
+    return np.log(e[:-1] / e[1:]) / np.log(n[1:] / n[:-1])[:, None]
+
+
+def render(ds: xr.Dataset, paths: list[str]) -> None:
+    """(a) rates against mu; (b) error against Nr; (c) the linear rate against Re."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), layout="constrained")
+    mu = ds["mu"].values
+    ax = axes[0]
+    ax.plot(mu, ds["continuum"].values, "k-", lw=1.5, label="elastica (continuum)")
+    for i, Nr in enumerate(ds["Nr"].values):
+        ax.plot(mu, ds["linear"].values[i], "o", mfc="none", ms=3 + i, color=f"C{i}",
+                label=f"corrected chain, linear, Nr = {Nr}")
+    for v, variant in enumerate(ds["variant"].values):
+        for i, Nr in enumerate(ds["fit_Nr"].values):
+            ax.errorbar(mu, ds["fit"].values[v, i], yerr=ds["fit_stderr"].values[v, i],
+                        fmt="x" if variant == "thesis" else "+", ms=6, color=f"C{4 + v}",
+                        label=f"{variant}, seeded fit, Nr = {Nr}" if i == 0 else None)
+    ax.axhline(0.0, color="0.5", lw=0.6)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$\mu$")
+    ax.set_ylabel(r"growth rate $\sigma / \dot\epsilon$")
+    ax.set_title("(a) even bending mode, planar extension", fontsize=9)
+    ax.legend(fontsize=6)
+    ax = axes[1]
+    e = errors(ds)
+    n = ds["Nr"].values
+    for j, m in enumerate(mu):
+        ax.loglog(n, e[:, j], "-o", ms=3, label=rf"$\mu$ = {m:g}")
+    ref = e[0, 0] * (n / n[0]) ** -2.0
+    ax.loglog(n, ref, "k:", label="slope -2")
+    ax.set_xlabel("Nr")
+    ax.set_ylabel("relative error of the linear rate")
+    ax.set_title("(b) corrected chain against the elastica", fontsize=9)
+    ax.legend(fontsize=6)
+    ax = axes[2]
+    ax.semilogx(ds["Re"].values, ds["re_sweep_rate"].values, "o-", label="corrected chain")
+    ax.axhline(float(ds.attrs["sweep_continuum"]), color="k", lw=1.0, label="elastica")
+    ax.set_xlabel("Re")
+    ax.set_ylabel(r"$\sigma / \dot\epsilon$")
+    ax.set_title("(c) inertia: the linear rate against Re", fontsize=9)
+    ax.legend(fontsize=7)
+    save(fig, paths)
+    plt.close(fig)
+
+
+def measure(ds: xr.Dataset) -> Measured:
+    """The corrected chain's largest error against the elastica at its largest Nr and the
+    observed orders of the last Nr pair; the seeded fits against the linear rates (both
+    variants, and the thesis variant at the small seed); the inertia shift at the largest
+    Re against the discretisation error at the smallest."""
+    e = errors(ds)
+    order = observed_orders(ds)[-1]
+    fit, err = ds["fit"], ds["fit_stderr"]
+    lin = ds["linear"].sel(Nr=ds["fit_Nr"].values).values
+    sweep = ds["re_sweep_rate"].values
+    cont = float(ds.attrs["sweep_continuum"])
+    lowest, highest = int(np.argmin(ds["Re"].values)), int(np.argmax(ds["Re"].values))
+    scale = max(1.0, abs(cont))
+    small_ref = float(ds["linear_thesis_Re"].values[0, 0])
+    small = float(ds.attrs["thesis_small_seed_rate"])
+    return {
+        "corrected/error": fc.largest(e[-1]),
+        "corrected/order_min": fc.smallest(order),
+        "corrected/order_max": fc.largest(order),
+        "corrected/fit_deviation": fc.largest(
+            relative(fit.sel(variant="corrected").values, lin).ravel()),
+        "corrected/fit_stderr": fc.largest(err.sel(variant="corrected").values.ravel()),
+        "thesis/fit_deviation": fc.largest(
+            relative(fit.sel(variant="thesis").values, ds["linear_thesis_Re"].values).ravel()),
+        "thesis/small_seed_deviation": Quantity(
+            float(relative(np.array(small), np.array(small_ref))),
+            float(ds.attrs["thesis_small_seed_stderr"]) / max(1.0, abs(small_ref))),
+        "corrected/inertia_excess": Quantity(
+            float((abs(sweep[highest] - sweep[lowest]) - abs(sweep[lowest] - cont)) / scale)),
+        "Nr_max": Quantity(float(ds["Nr"].values[-1])),
+        "Re_max": Quantity(float(ds["Re"].values[highest])),
+    }
+
+
+def judge(m: Measured) -> list[Finding]:
+    """Convergence at second order; fits equal to the linear rates; inertia; small seeds."""
+    n = f"{m['Nr_max'].value:.0f}"
+    return [
+        Finding(claim="Validation (not in the thesis): the corrected chain's bending growth "
+                      "rate converges to the elastica's",
+                variant="corrected", verdict=fc.below(m["corrected/error"], TOLERANCE),
+                estimate=m["corrected/error"],
+                criterion=f"largest relative error over mu at Nr = {n} below {TOLERANCE:g}",
+                measured=f"observed order {m['corrected/order_min'].value:.2f} to "
+                         f"{m['corrected/order_max'].value:.2f} at the largest Nr pair"),
+        Finding(claim="Validation: the chain's error against the elastica falls at second "
+                      "order in 1/Nr",
+                variant="corrected",
+                verdict=fc.all_of(fc.above(m["corrected/order_min"], 1.5),
+                                  fc.below(m["corrected/order_max"], 2.5)),
+                estimate=m["corrected/order_min"],
+                criterion="observed orders of the largest Nr pair between 1.5 and 2.5"),
+        Finding(claim="Validation: the rate fitted to a seeded run is the chain's linear rate",
+                variant="corrected", verdict=fc.below(m["corrected/fit_deviation"], 1e-3),
+                estimate=m["corrected/fit_deviation"],
+                criterion="largest relative difference below 1e-3",
+                measured=f"fit standard errors up to {m['corrected/fit_stderr'].value:.1e}; "
+                         "the fit also carries the slower decay of the next even mode"),
+        Finding(claim="Validation: the thesis variant's seeded bending mode grows at the "
+                      "corrected chain's linear rate (same Re, same Nr)",
+                variant="thesis", verdict=fc.below(m["thesis/fit_deviation"], 1e-2),
+                estimate=m["thesis/fit_deviation"],
+                criterion="largest relative difference below 1e-2"),
+        Finding(claim="Validation: seeded at 1e-6 of the length, the thesis variant's bend "
+                      "still relaxes at the chain's linear rate",
+                variant="thesis", verdict=fc.below(m["thesis/small_seed_deviation"], 1e-2),
+                estimate=m["thesis/small_seed_deviation"],
+                criterion="relative difference below 1e-2 (listing's acos angle and its "
+                          "10 eps guard)"),
+        Finding(claim="Validation: at the thesis's Re the chain's inertia moves the bending "
+                      "rate further than its discretisation does",
+                variant="corrected", verdict=fc.above(m["corrected/inertia_excess"], 0.0),
+                estimate=m["corrected/inertia_excess"],
+                criterion=f"shift of the rate from the smallest Re to Re = "
+                          f"{m['Re_max'].value:g}, less the discretisation error, above 0"),
+    ]

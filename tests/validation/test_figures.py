@@ -1,0 +1,47 @@
+"""Figure-level checks of the validation figures on small grids: artifacts, renders, verdicts."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+import fibrepro.figures.common as fc
+import fibrepro.figures.fig_validation_continuum as continuum
+import fibrepro.figures.fig_validation_growth as growth_fig
+
+
+def test_growth_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
+    ds = growth_fig.compute(ci_config)
+    # second-order convergence of the corrected chain between the two CI rod counts
+    order = growth_fig.observed_orders(ds)
+    assert np.all((order > 1.8) & (order < 2.2))
+    # the chain's rigid rotation rate is 2 (1 - 1/Nr^2) (inertia at Re = 1e-5 ~ 1e-6)
+    np.testing.assert_allclose(ds["rigid_rotation"], ds["rigid_rotation_expected"], rtol=1e-4)
+    found = fc.findings(growth_fig, ds)
+
+    def verdict(start: str) -> str:
+        return next(f.verdict for f in found if f.claim.startswith(f"Validation: {start}"))
+
+    assert verdict("the rate fitted to a seeded run") == "holds"
+    assert verdict("the chain's error against the elastica falls at second") == "holds"
+    assert verdict("the thesis variant's seeded bending mode") == "holds"
+    paths = [str(tmp_path / "g.png")]
+    growth_fig.render(ds, paths)
+    assert (tmp_path / "g.png").stat().st_size > 0
+
+
+def test_continuum_figure_on_a_small_grid(ci_config, tmp_path) -> None:
+    config = copy.deepcopy(ci_config)
+    section = config[continuum.NAME]
+    section.update(mu={"start": 3.0e1, "stop": 3.0e3, "num": 3}, thresholds=1)
+    ds = continuum.compute(config)
+    found = fc.findings(continuum, ds)
+    assert found[0].verdict == "holds"  # the two discretisations agree to 1e-4
+    assert found[-1].verdict == "holds"  # the first mode to buckle is the C mode
+    # the rigid motions grow at 1 (even) and 2 (odd) on every grid and drag ratio
+    for parity, rate in (("even", 1.0), ("odd", 2.0)):
+        rates = ds["rate"].sel(discretisation="finite_difference", parity=parity).values
+        assert np.all(np.abs(rates - rate).min(axis=-1) < 1e-6), parity
+    continuum.render(ds, [str(tmp_path / "c.png")])
+    assert (tmp_path / "c.png").stat().st_size > 0
