@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fibrepro.elastica.problem import ElasticaProblem
 import fibrepro.figures.fig_validation_growth as fig
+from fibrepro.elastica.problem import ElasticaProblem
 from fibrepro.validation import growth, mapping
 
 
