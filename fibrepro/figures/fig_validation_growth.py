@@ -95,10 +95,12 @@ def linear_bending_rate(params: RodChainParameters, seeded: np.ndarray) -> float
 
 
 def _fit(variant: str, Nr: int, mu: float, sigma: float, section: Mapping[str, Any],
-         thesis_amplitude: float | None = None) -> tuple[float, float, float]:
+         thesis_amplitude: float | None = None, fixes: frozenset[str] = frozenset()
+         ) -> tuple[float, float, float]:
     """Fitted rate, its standard error and the step used (NaN for Radau).
 
-    ``thesis_amplitude``: the thesis variant's seed (default the section's).
+    ``thesis_amplitude``: the thesis variant's seed (default the section's); ``fixes``:
+    as :func:`fibrepro.validation.growth.run_thesis`.
     """
     problem = ElasticaProblem(mu, mapping.DRAG_RATIO)
     _, phi = growth.seed_shape(problem)
@@ -118,7 +120,7 @@ def _fit(variant: str, Nr: int, mu: float, sigma: float, section: Mapping[str, A
     for _ in range(MAX_HALVINGS + 1):
         params = _params(Nr, mu, float(section["thesis_Re"]), variant, dt, t_end, frames)
         try:
-            t, p = growth.run_thesis(params, d)
+            t, p = growth.run_thesis(params, d, fixes)
         except RodChainUnstable:
             dt /= 2.0
             continue
@@ -156,6 +158,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                     variant, int(Nr), float(mu), float(continuum[j]), section)
     small_seed = _fit("thesis", int(fit_rods[0]), float(mus[0]), float(continuum[0]), section,
                       thesis_amplitude=float(section["amplitude"]))
+    small_atan2 = _fit("thesis", int(fit_rods[0]), float(mus[0]), float(continuum[0]), section,
+                       thesis_amplitude=float(section["amplitude"]),
+                       fixes=frozenset({"angles"}))
     sweep_Nr, sweep_mu = int(section["sweep_Nr"]), float(section["sweep_mu"])
     _, phi = growth.seed_shape(ElasticaProblem(sweep_mu, mapping.DRAG_RATIO))
     seeded = growth.seeded_directions(sweep_Nr, phi, 1e-6)
@@ -202,6 +207,8 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "title": f"{TITLE} (not in the thesis)",
             "thesis_small_seed_rate": small_seed[0],
             "thesis_small_seed_stderr": small_seed[1],
+            "thesis_small_seed_atan2_rate": small_atan2[0],
+            "thesis_small_seed_atan2_stderr": small_atan2[1],
             "sweep_continuum": float(growth.seed_shape(
                 ElasticaProblem(sweep_mu, mapping.DRAG_RATIO))[0].real),
             **provenance_attrs({s: config[s] for s in SECTIONS},
@@ -301,6 +308,10 @@ def measure(ds: xr.Dataset) -> Measured:
         "thesis/small_seed_deviation": Quantity(
             float(relative(np.array(small), np.array(small_ref))),
             float(ds.attrs["thesis_small_seed_stderr"]) / max(1.0, abs(small_ref))),
+        "thesis/small_seed_atan2_deviation": Quantity(
+            float(relative(np.array(float(ds.attrs["thesis_small_seed_atan2_rate"])),
+                           np.array(small_ref))),
+            float(ds.attrs["thesis_small_seed_atan2_stderr"]) / max(1.0, abs(small_ref))),
         "corrected/inertia_excess": Quantity(
             float((abs(sweep[highest] - sweep[lowest]) - abs(sweep[lowest] - cont)) / scale)),
         "Nr_max": Quantity(float(ds["Nr"].values[-1])),
@@ -343,6 +354,12 @@ def judge(m: Measured) -> list[Finding]:
                 estimate=m["thesis/small_seed_deviation"],
                 criterion="relative difference below 1e-2 (listing's acos angle and its "
                           "10 eps guard)"),
+        Finding(claim="Validation: with atan2 joint angles (the corrected variant's 'angles' "
+                      "fix) alone, the thesis variant's 1e-6 bend relaxes at the linear rate",
+                variant="thesis",
+                verdict=fc.below(m["thesis/small_seed_atan2_deviation"], 1e-2),
+                estimate=m["thesis/small_seed_atan2_deviation"],
+                criterion="relative difference below 1e-2: the acos angle is the cause"),
         Finding(claim="Validation: at the thesis's Re the chain's inertia moves the bending "
                       "rate further than its discretisation does",
                 variant="corrected", verdict=fc.above(m["corrected/inertia_excess"], 0.0),

@@ -126,22 +126,27 @@ def run_corrected(params: RodChainParameters, directions: NDArray[np.float64],
     return layout.unpack(states)["p"]
 
 
-def run_thesis(params: RodChainParameters, directions: NDArray[np.float64]
+def run_thesis(params: RodChainParameters, directions: NDArray[np.float64],
+               fixes: frozenset[str] = frozenset()
                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Times and rod directions ``(time, Nr, 3)`` of the thesis variant's explicit scheme.
 
     Started as :func:`fibrepro.rodchain.kernels.initialise` starts a straight fibre, with
     the rods then turned to ``directions`` and the centres, loads and constraint forces of
-    that bent state recomputed (the listing's ``get_r``, loads and ``get_X``).
+    that bent state recomputed (the listing's ``get_r``, loads and ``get_X``). ``fixes``:
+    ``frozenset()`` (the listing) or ``{"angles"}`` (its ``atan2`` angles without guards,
+    an ablation); the others change the centre or twist and are refused.
     """
-    arrays, c = initialise(params, directions[0], BODY_VECTOR, fixes=frozenset())
+    if not fixes <= {"angles"}:
+        raise ValueError(f"fixes must be empty or {{'angles'}}, got {sorted(fixes)}")
+    arrays, c = initialise(params, directions[0], BODY_VECTOR, fixes=fixes)
     arrays.p[:] = directions
     arrays.u[:] = BODY_VECTOR
     N = c[kernels.N_BEADS]
     kernels.rod_centres(arrays.rm, arrays.p, N, arrays.r)
     kernels.rod_loads_variant(arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v,
                               params.kappa_hat, params.omega_inf, N, c[kernels.K_BEND],
-                              c[kernels.K_TWIST], False, False, arrays.Fh, arrays.Th,
+                              c[kernels.K_TWIST], False, "angles" in fixes, arrays.Fh, arrays.Th,
                               arrays.Tb, arrays.Tt)
     kernels.constraint_forces(arrays.p, arrays.omega, arrays.Fh, arrays.Th, arrays.Tb,
                               arrays.Tt, N, c[kernels.RE], arrays.X, *arrays.work)
