@@ -9,22 +9,42 @@
 #   snakemake --profile workflow/profiles/ci     the small CI profile
 #
 # The rules only wire files; the work is done by the fibrepro package.
+import os
 import sys
 from pathlib import Path
 
 import fibrepro.figures.registry as REGISTRY
-from fibrepro.config import ConfigError, validate_config
+from fibrepro.artifacts import REMOVE_DAMAGED_ENV, remove_damaged, unwritable_folder
+from fibrepro.config import ConfigError, validate_config, workflow_config
+from fibrepro.preflight import config_warnings
 from fibrepro.sources import source_files
 
 configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
+# the same files read again by fibrepro's strict loader (YAML 1.2 numbers, duplicated keys
+# refused, ...), replacing what Snakemake's YAML 1.1 reader made of them
 try:
-    validate_config(config)
+    _settings = workflow.config_settings
+    _config = workflow_config(Path(workflow.basedir) / "config" / "config.yaml",
+                              workflow.overwrite_configfiles, _settings.config,
+                              _settings.replace_workflow_config)
+    validate_config(_config)
 except ConfigError as err:
     sys.stderr.write(f"fibrepro: {err}\n")
     sys.exit(1)
+config.clear()
+config.update(_config)
+for _line in config_warnings(config):
+    sys.stderr.write(f"fibrepro: warning: {_line}\n")
 
 RESULTS = config["results"]
+if (_blocked := unwritable_folder(RESULTS)) is not None:
+    sys.stderr.write(f"fibrepro: cannot write the results folder {RESULTS}: {_blocked} is "
+                     "read-only or not yours (set results: in a config file to another)\n")
+    sys.exit(1)
+# a truncated artifact is removed (and so regenerated) whatever its modification time
+remove_damaged(Path(RESULTS).rglob("*.nc"))
+os.environ[REMOVE_DAMAGED_ENV] = "1"  # and a job's read_dataset removes what fails to read
 ROOT = Path(workflow.basedir)
 FIGURES = list(REGISTRY.FIGURES)  # every fibrepro/figures/fig_*.py
 IMAGE_FORMATS = ["png", "svg"]

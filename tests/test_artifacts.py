@@ -2,15 +2,29 @@
 
 from __future__ import annotations
 
+import errno
+import io
 import json
 import os
+import socket
 import stat
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from fibrepro.artifacts import ArtifactError, read_dataset, write_dataset
+from fibrepro.artifacts import (
+    REMOVE_DAMAGED_ENV,
+    ArtifactError,
+    is_truncated,
+    read_dataset,
+    recorded_length,
+    remove_damaged,
+    write_dataset,
+)
 from fibrepro.provenance import provenance_attrs
 
 
@@ -99,3 +113,130 @@ def test_artifacts_are_readable_by_the_group_like_any_file(tmp_path):
     finally:
         os.umask(umask)
     assert stat.S_IMODE(path.stat().st_mode) == 0o644
+
+
+# ------------------------------------------------------------------ integrity (issue 18)
+
+def test_every_dimensioned_variable_carries_a_checksum(tmp_path):
+    import netCDF4
+
+    path = write_dataset(_dataset(), tmp_path / "a.nc")
+    with netCDF4.Dataset(path) as nc:
+        assert all(nc[v].filters()["fletcher32"] for v in nc.variables if nc[v].ndim)
+
+
+def _flip_a_data_bit(path, ds) -> None:
+    """Flip one bit inside the stored values of ``y`` (found by their bytes)."""
+    data = bytearray(path.read_bytes())
+    start = data.find(ds["y"].values.astype("<f8").tobytes())
+    assert start > 0
+    data[start + 8 * 3 + 6] ^= 0x10  # an exponent bit of y[3]
+    path.write_bytes(bytes(data))
+
+
+def test_a_flipped_bit_in_the_data_is_detected_and_removed_in_a_workflow(tmp_path,
+                                                                           monkeypatch):
+    ds = _dataset()
+    path = write_dataset(ds, tmp_path / "a.nc")
+    _flip_a_data_bit(path, ds)
+    with pytest.raises(ArtifactError, match=r"a\.nc is corrupt or truncated .*delete it"):
+        read_dataset(path)
+    assert path.exists()  # outside a workflow only named
+    monkeypatch.setenv(REMOVE_DAMAGED_ENV, "1")
+    with pytest.raises(ArtifactError, match=r"a\.nc is corrupt .*removed it; rerun"):
+        read_dataset(path)
+    assert not path.exists()
+
+
+def test_truncated_artifacts_are_found_and_removed_whatever_their_mtime(tmp_path):
+    good = write_dataset(_dataset(), tmp_path / "good.nc")
+    bad = write_dataset(_dataset(), tmp_path / "bad.nc")
+    stamp = bad.stat().st_mtime
+    bad.write_bytes(bad.read_bytes()[:-100])
+    os.utime(bad, (stamp, stamp))  # the old modification time: Snakemake sees nothing new
+    assert recorded_length(good) == good.stat().st_size
+    assert not is_truncated(good) and is_truncated(bad)
+    report = io.StringIO()
+    assert remove_damaged([good, bad, tmp_path / "absent.nc"], report=report) == [bad]
+    assert good.exists() and not bad.exists()
+    assert f"removed the damaged artifact {bad}" in report.getvalue()
+
+
+def test_a_killed_writers_temporary_file_is_removed_by_the_next_write(tmp_path):
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    pid = int(dead.stdout)
+    host = socket.gethostname().replace(".", "_")
+    stale = tmp_path / f".a.nc.{host}.{pid}.x1y2.tmp"
+    live = tmp_path / f".a.nc.{host}.{os.getpid()}.z3.tmp"  # a writer that still runs
+    foreign = tmp_path / f".a.nc.otherhost.{pid}.q.tmp"  # another machine's
+    for tmp in (stale, live, foreign):
+        tmp.write_bytes(b"partial")
+    write_dataset(_dataset(), tmp_path / "a.nc")
+    assert not stale.exists() and live.exists() and foreign.exists()
+
+
+@pytest.mark.parametrize("values", [[1.0, np.inf, 2.0], [np.nan, np.nan, np.nan]],
+                         ids=["infinity", "all-nan"])
+def test_non_finite_data_is_refused(tmp_path, values):
+    ds = _dataset()
+    ds["bad"] = ("z", np.array(values), {"units": "1", "long_name": "bad"})
+    with pytest.raises(ArtifactError, match=r"variables \['bad'\] hold an infinity or no "
+                                            "finite value"):
+        write_dataset(ds, tmp_path / "a.nc")
+    assert not list(tmp_path.iterdir())
+
+
+def test_some_nan_is_allowed(tmp_path):
+    """Missing entries (e.g. a fibre that went unstable) are NaN in a finite variable."""
+    ds = _dataset()
+    ds["partly"] = ("z", np.array([1.0, np.nan]), {"units": "1", "long_name": "partly"})
+    write_dataset(ds, tmp_path / "a.nc")
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
+def test_read_only_folder_is_one_line_naming_the_path(tmp_path):
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    folder.chmod(0o555)
+    try:
+        with pytest.raises(ArtifactError) as info:
+            write_dataset(_dataset(), folder / "a.nc")
+    finally:
+        folder.chmod(0o755)
+    assert str(folder / "a.nc") in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(("code", "words"), [(errno.ENOSPC, "the disk is full"),
+                                             (errno.EROFS, "the file system is read-only"),
+                                             (errno.EACCES, "permission denied")])
+def test_write_failures_are_one_line_naming_the_path(tmp_path, monkeypatch, code, words):
+    def fail(self, *args, **kwargs):
+        raise OSError(code, os.strerror(code))
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", fail)
+    with pytest.raises(ArtifactError) as info:
+        write_dataset(_dataset(), tmp_path / "a.nc")
+    message = str(info.value)
+    assert message.startswith(f"cannot write artifact {tmp_path / 'a.nc'}: {words}")
+    assert "\n" not in message
+    assert not list(tmp_path.iterdir())
+
+
+def test_netcdf_hdf_error_on_write_is_named(tmp_path, monkeypatch):
+    """netCDF4 reports a full disk as RuntimeError('NetCDF: HDF error')."""
+    def fail(self, *args, **kwargs):
+        raise RuntimeError("NetCDF: HDF error")
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", fail)
+    with pytest.raises(ArtifactError, match=r"cannot write artifact .*a\.nc: NetCDF: HDF "
+                                            r"error \(is the disk of .* full\?\)"):
+        write_dataset(_dataset(), tmp_path / "a.nc")
+
+
+def test_unwritable_folder_names_the_nearest_existing_parent(tmp_path, monkeypatch):
+    from fibrepro.artifacts import unwritable_folder
+
+    assert unwritable_folder(tmp_path / "new" / "deeper") is None
+    monkeypatch.setattr(os, "access", lambda path, mode: Path(path) != tmp_path)
+    assert unwritable_folder(tmp_path / "new" / "deeper") == tmp_path
