@@ -14,6 +14,9 @@ from fibrepro.config import load_config
 from fibrepro.figures.registry import FIGURES as REGISTRY_FIGURES
 
 ROOT = Path(__file__).resolve().parent.parent
+#: wall-clock bound of one workflow run in a test: the whole CI profile builds in minutes
+#: on a 2-core host; hosts up to 5x slower (README, Performance) must still finish
+WORKFLOW_TIMEOUT_S = 2700
 #: the figures the CI profile builds: every figure of the registry
 FIGURES = list(REGISTRY_FIGURES)
 
@@ -46,8 +49,8 @@ def snakemake(workdir: Path, *args: str, extra_config: Path | None = None,
            "--cores", "2", *args, "--configfile", *configs]
     env = {**os.environ, "MPLBACKEND": "Agg", **(env or {})}
     workdir.mkdir(parents=True, exist_ok=True)
-    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900,
-                          cwd=workdir)
+    return subprocess.run(cmd, capture_output=True, text=True, env=env,
+                          timeout=WORKFLOW_TIMEOUT_S, cwd=workdir)
 
 
 @pytest.fixture(scope="session")

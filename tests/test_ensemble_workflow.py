@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 
 from fibrepro.artifacts import read_dataset
-from tests.conftest import ROOT
+from tests.conftest import ROOT, WORKFLOW_TIMEOUT_S
 
 pytestmark = pytest.mark.workflow
 
@@ -39,7 +39,7 @@ def _env() -> dict[str, str]:
 def _run(workdir: Path, cores: int, *targets: str) -> subprocess.CompletedProcess:
     workdir.mkdir(parents=True, exist_ok=True)
     return subprocess.run(_command(workdir, cores, *targets), capture_output=True, text=True,
-                          env=_env(), timeout=900, cwd=workdir)
+                          env=_env(), timeout=WORKFLOW_TIMEOUT_S, cwd=workdir)
 
 
 def _ensemble_files(root: Path) -> list[Path]:

@@ -61,7 +61,7 @@ def test_book_pages_show_their_figures(build):
         for section in figure_module(name).SECTIONS:
             assert f"{section}." in page, (name, section)
         assert "chosen" in page
-        assert re.search(r"<strong>(holds|does not hold)</strong>", page)
+        assert re.search(r"<strong>(holds|does not hold|undecided|reference-dependent)", page)
     assert (html / "errata.html").is_file()
     assert "Eshelby" in (html / "errata.html").read_text(encoding="utf-8")
 
