@@ -68,13 +68,20 @@ def remove_stale_temporaries(path: str | Path) -> list[Path]:
     return removed
 
 
+#: attribute of a variable whose NaN is a value, not a failure: what a NaN there means
+#: (e.g. "no step went unstable"); such a variable may hold no finite value at all
+NAN_MEANS = "nan_means"
+
+
 def _non_finite_variables(ds: xr.Dataset) -> list[str]:
-    """Floating data variables that hold an infinity or no finite value at all."""
+    """Floating data variables that hold an infinity, or no finite value at all without a
+    :data:`NAN_MEANS` attribute saying what their NaN stands for."""
     bad = []
     for name, var in ds.data_vars.items():
         if var.size and np.issubdtype(var.dtype, np.floating):
             values = np.asarray(var.values)
-            if np.isinf(values).any() or not np.isfinite(values).any():
+            empty = not np.isfinite(values).any() and NAN_MEANS not in var.attrs
+            if np.isinf(values).any() or empty:
                 bad.append(str(name))
     return bad
 
@@ -96,7 +103,8 @@ def write_dataset(ds: xr.Dataset, path: str | Path) -> Path:
 
     Refuses (:class:`ArtifactError` naming the path) a dataset without provenance, a
     variable without units or long name, a floating data variable with an infinity or
-    without any finite value, and a folder that cannot be written (full disk, read-only,
+    without any finite value (unless its :data:`NAN_MEANS` attribute says what NaN means
+    there), and a folder that cannot be written (full disk, read-only,
     no permission), in one line.
     """
     path = Path(path)

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from fibrepro.artifacts import NAN_MEANS
 from fibrepro.provenance import provenance_attrs
 
 from .stability import (
@@ -44,6 +45,19 @@ FIELDS: dict[str, tuple[str, str]] = {
     "centre_drift": ("drift of the centre of mass from the origin", "fibre radii"),
     "rungs_tried": ("runs made for the cell", "1"),
     "wall_s": ("wall time of all the cell's runs (indicative)", "s"),
+}
+#: what a NaN means in the fields that have none in some cells (a whole block may have none)
+NAN_MEANING = {
+    "step": "no ladder step was stable",
+    "smallest_unstable_step": "no ladder step went unstable",
+    "earliest_blow_up": "no run went unstable",
+    "budget_step": "every ladder step was run",
+    "t_reached": "no stable run",
+    "n_steps": "no stable run",
+    "n_rhs": "no stable run",
+    "unit_error": "no stable run",
+    "joint_gap": "no stable run",
+    "centre_drift": "no stable run",
 }
 STATUS = {"long_name": "outcome: stable, unstable (every rung), budget (cost bound hit)",
           "units": "1"}
@@ -76,7 +90,8 @@ def _block_dataset(rows: dict[tuple[float, str], dict[str, object]],
             for j, o in enumerate(orientations):
                 values[i, j] = float(rows[(float(E), o)][name])  # type: ignore[arg-type]
         data[name] = (("stiffness", "orientation"), values,
-                      {"long_name": long_name, "units": units})
+                      {"long_name": long_name, "units": units}
+                      | ({NAN_MEANS: NAN_MEANING[name]} if name in NAN_MEANING else {}))
     status = np.array([[str(rows[(float(E), o)]["status"]) for o in orientations]
                        for E in stiffness])
     data["status"] = (("stiffness", "orientation"), status, STATUS)
@@ -154,7 +169,7 @@ def long_recheck(settings: Mapping[str, Any], rod_chain: Mapping[str, Any], meth
                                 "units": "1"})
     ds["short_step"] = ("stiffness", sub["step"].min("orientation").values,
                         {"long_name": f"largest stable step over {settings['t_end']} units",
-                         "units": "1/gamma_dot"})
+                         "units": "1/gamma_dot", NAN_MEANS: NAN_MEANING["step"]})
     ds = ds.expand_dims(integrator=[method])
     ds["integrator"].attrs = {"long_name": "integrator", "units": "1"}
     ds.attrs.update(block_attrs(settings, rod_chain, method))
