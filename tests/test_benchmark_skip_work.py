@@ -27,8 +27,10 @@ def test_skip_work_quick_mode_agrees_and_writes_its_files(tmp_path):
         assert r["agrees"], r
         for name, check in r["checks"].items():
             assert check["max_difference"] <= check["tolerance"], (r["compared"], name)
-    # every saving but the shared ensembles (one file by construction) is checked numerically
-    assert sum(not r["checks"] for r in rows) <= 1
+    # every saving but the shared ensembles (one file per case, read by every figure that
+    # needs it, by construction) is checked numerically
+    unchecked = [r["compared"] for r in rows if not r["checks"]]
+    assert all(c.startswith("ensemble ") and " read by " in c for c in unchecked), unchecked
     assert "| saving | what is compared | measure | with | without | ratio | agreement |" \
         in markdown
     assert "DISAGREES" not in markdown and "Quick mode" in markdown
