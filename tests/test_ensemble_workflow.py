@@ -103,17 +103,16 @@ def test_a_build_killed_mid_ensemble_resumes_and_matches(build, tmp_path):
     _assert_same_as_build(tmp_path, build)
 
 
-def test_a_corrupt_shard_stops_the_merge_by_name_and_a_rerun_regenerates_it(build, tmp_path):
+def test_a_truncated_shard_is_named_removed_and_regenerated(build, tmp_path):
+    """Truncated and newer than its merge: the workflow names it, removes it before
+    scheduling and regenerates it in the same run, with the build's data."""
     work = tmp_path / "copy"
     shutil.copytree(build / "results" / "ensembles", work / "results" / "ensembles")
     shard = next((work / "results" / "ensembles" / "thesis").rglob("shard_0001.nc"))
     data = shard.read_bytes()
-    shard.write_bytes(data[: len(data) // 2])  # truncated, and newer than its merge
-    first = _run(work, 2, "ensembles")
-    assert first.returncode != 0
-    assert f"{shard.name} is corrupt or truncated" in first.stderr + first.stdout
-    assert "was deleted: rerun snakemake" in first.stderr + first.stdout
-    assert not shard.exists()
-    second = _run(work, 2, "ensembles")
-    assert second.returncode == 0, second.stderr[-3000:]
+    shard.write_bytes(data[: len(data) // 2])
+    run = _run(work, 2, "ensembles")
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert f"removed the damaged artifact {shard.relative_to(work)}" in run.stderr + run.stdout
+    assert shard.exists()
     _assert_same_as_build(work, build)
