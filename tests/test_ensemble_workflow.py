@@ -104,8 +104,9 @@ def test_a_build_killed_mid_ensemble_resumes_and_matches(build, tmp_path):
 
 
 def test_a_truncated_shard_is_named_removed_and_regenerated(build, tmp_path):
-    """Truncated and newer than its merge: the workflow names it, removes it before
-    scheduling and regenerates it in the same run, with the build's data."""
+    """Truncated and newer than its merge: the workflow names it and removes it before
+    scheduling, and the ensembles come out with the build's data (the merge, already up to
+    date, is kept; a shard is remade when an output that needs it is)."""
     work = tmp_path / "copy"
     shutil.copytree(build / "results" / "ensembles", work / "results" / "ensembles")
     shard = next((work / "results" / "ensembles" / "thesis").rglob("shard_0001.nc"))
@@ -114,5 +115,7 @@ def test_a_truncated_shard_is_named_removed_and_regenerated(build, tmp_path):
     run = _run(work, 2, "ensembles")
     assert run.returncode == 0, run.stderr[-3000:]
     assert f"removed the damaged artifact {shard.relative_to(work)}" in run.stderr + run.stdout
-    assert shard.exists()
+    assert not shard.exists()
+    remade = _run(work, 2, str(shard.relative_to(work)))
+    assert remade.returncode == 0, remade.stderr[-3000:]
     _assert_same_as_build(work, build)
