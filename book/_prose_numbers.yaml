@@ -3,6 +3,7 @@
 # the committed result the number is read from; the test checks it is still there.
 claims.md:
   "95": "definition: two standard errors make a 95 % interval for a normal estimate"
+  "1": "code: fibrepro.figures.common.CONVERGED_FRACTION, the fraction of the estimate a converged number's error stays under"
 errata_ensembles.md:
   "81": "definition: a fourth-order tensor in three dimensions has 3^4 components"
   "2.57": "the thesis's printed value of b_2, a statement of the thesis"
@@ -23,3 +24,141 @@ numerics.md:
   "15.5": "benchmarks/results/work_precision.json: the speed-up at equal error at 2e5"
   "106": "the blow-up time of the thesis variant at Nr = 100 in the committed stability map (benchmarks/results/stability_map.nc)"
   "307": "the blow-up time of the thesis variant at Nr = 100 in the committed stability map (benchmarks/results/stability_map.nc)"
+# A reason that starts with "one-off:" quotes a measurement of a run or a formula
+# variant the build does not make (a diagnostic experiment described in the sentence):
+# no artifact or test holds it, so it is not checked; the test caps how many there are.
+ensembles.md:
+  "13": "benchmarks/results/dt_check.md: the largest curve difference over its SE, rounded"
+  "25": "definition: 20 jackknife groups of the 500 mirror pairs (config) hold 25 pairs each"
+errata.md:
+  "4.75": "the thesis's printed critical aspect ratio (captions of Figs. 3.2b and 3.5), a statement of the thesis"
+  "0.577": "one-off: A/L of the listing's formula on the hooked fibre of tests/test_shapes.py::test_listing_folds_joints_beyond_the_head"
+  "0.192": "one-off: A/L of the sine fit on the hooked fibre of tests/test_shapes.py::test_listing_folds_joints_beyond_the_head"
+errata_micromechanics.md:
+  "67": &micro "one-off: the text's formula against the listing's at the page's stated lamina (fibrepro.micromechanics evaluated once; not in an artifact)"
+  "95": *micro
+  "1.8": *micro
+  "18": *micro
+  "13": *micro
+  "49": *micro
+  "0.38": *micro
+  "2.7": *micro
+  "32": *micro
+  "44": *micro
+  "63": *micro
+  "81": *micro
+  "0.0518": *micro
+  "0.0442": *micro
+  "0.438": *micro
+  "0.243": *micro
+  "0.2480": *micro
+  "0.2518": *micro
+  "0.084": *micro
+  "0.304": *micro
+  "4.3": *micro
+  "36": *micro
+  "0.368": *micro
+  "0.338": *micro
+  "1.5": *micro
+errata_rodchain.md:
+  "12": &rod "one-off: a diagnostic run of the listing's equations or of one fix described in the sentence (tests/rodchain/ check the behaviour, not this number)"
+  "0.95": *rod
+  "1.7": *rod
+  "0.49": *rod
+  "106": "the blow-up time of the thesis variant at Nr = 100 in the committed stability map (benchmarks/results/stability_map.nc)"
+  "3.84": *rod
+  "7.67": *rod
+  "0.021": *rod
+  "0.28": *rod
+  "0.996": *rod
+  "0.999": *rod
+  "1.9": *rod
+  "0.11": *rod
+  "0.77": *rod
+  "28.5": *rod
+  "39.8": *rod
+  "0.19": *rod
+fig_3_1.md:
+  "0.011": &half "one-off: the same figure's run at half the thesis's step, made once to check the step (not an artifact of the build)"
+  "0.0099": *half
+fig_3_2.md:
+  "117.8": *half
+  "117.2": *half
+  "0.06": "one-off: the lag of the rigid chain behind Jeffery's solution, measured once on this figure's run (tests/rodchain/test_rigid_limit.py checks its scaling with Re)"
+  "0.015": "one-off: the rigid chain against the chain's own Jeffery solution after that lag, measured once on this figure's run"
+fig_3_3.md:
+  "1.188": *half
+  "1.156": *half
+  "13": *half
+  "7": *half
+  "4.01": *half
+  "3.89": *half
+fig_3_6.md:
+  "0.15": *half
+  "22": "the index of a rod that passes through another, read from the figure's frames (a label, with rod 9)"
+  "61.18": *half
+fig_4_3.md:
+  "134.6": *half
+  "125.5": *half
+  "134.4": *half
+  "125.4": *half
+fig_4_4.md:
+  "0.52": *half
+  "0.87": *half
+  "0.84": *half
+  "2.26": *half
+  "1.27": *half
+  "2.03": *half
+  "1.48": *half
+  "10.4": *half
+  "18.4": *half
+  "7.6": *half
+  "19.8": *half
+fig_drift_orientation.md:
+  "2.6": &classes "one-off: the share of an isotropic sample in each orbit class by Monte Carlo over 400 000 directions (stated on the page), and the fibres of a 1000-fibre ensemble it gives"
+  "88": *classes
+  "26": *classes
+  "13": *classes
+fig_drift_reynolds.md:
+  "810": "one-off: a wall time of one build on the shared machine (a cost note, not a result)"
+  "7": "one-off: the growth of right-hand sides per run over the Re range, read once from the solver statistics"
+fig_period_vs_stiffness.md:
+  "27": "definition: the thesis-resolution grid, 3 aspect ratios by 9 stiffnesses (config) of one variant"
+fig_validation_continuum.md:
+  "48": "code: fibrepro.elastica.chebyshev.DEFAULT_N, the collocation's default resolution"
+  "87": "citation: the volume of Phys. Rev. Lett. of Becker & Shelley (2001)"
+  "198301": "citation: the article number of Becker & Shelley (2001) in Phys. Rev. Lett."
+fig_validation_growth.md:
+  "0.9": "code: fibrepro.figures.fig_validation_growth.SHAPE_CORRELATION, the criterion's threshold"
+howto_cluster.md:
+  "120": "definition: three times the profile's 40 s (the plugin's rule, stated in the sentence)"
+  "180": "the SLURM plugin's longest wait between status checks, a property of the plugin"
+  "310": &slurm "one-off: measured once while the SLURM test ran (tests/test_slurm.py), memory or time of that run"
+  "51": "definition: 4 x 5 + 3 x 10 + 1 shard jobs of the default configuration (stated in the sentence)"
+  "8": "definition: one merge per (variant, case), 2 x 4 in the default configuration"
+  "22.05": "the version of Debian's SLURM package the test ran with"
+  "1.6": *slurm
+  "22": *slurm
+  "25": *slurm
+  "82": *slurm
+  "84": *slurm
+  "107": *slurm
+  "111": *slurm
+  "105": *slurm
+  "234": *slurm
+intro.md:
+  "3.11": "the oldest Python the project supports (pyproject.toml's requires-python)"
+performance.md:
+  "128": "definition: the fibre counts of the benchmark run described (2000 steps, 32 or 128 fibres)"
+  "1.97": &perf "one-off: a timing measured once on this machine, quoted as the history of the kernel (the current numbers are the included benchmark tables)"
+  "22": "a count of the operations in the thesis variant's step (fibrepro.rodchain.kernels), not a timing"
+  "1.5": *perf
+  "1.2": *perf
+  "3900": *perf
+  "17.3": *perf
+  "15.5": *perf
+  "2.7": *perf
+  "15.1": *perf
+  "0.27": *perf
+rodchain.md:
+  "0.99996": *rod

@@ -295,3 +295,31 @@ def test_fig_4_11_is_judged_on_every_ensemble():
     assert finding(soft, "follows a11", "thesis/x").verdict == NOT
     assert finding([f for f in found if "= 5000]" in f.claim], "follows a11",
                    "thesis/x").verdict == HOLDS
+
+
+def test_the_numerical_error_from_a_refined_run():
+    # first order, step halved: the error of q(h) is 2 |q(h) - q(h/2)| (Richardson)
+    assert fc.refined(1.0, 0.9, 2.0).num == pytest.approx(0.2)
+    assert fc.refined(1.0, 1.1, 10.0).num == pytest.approx(0.1 / 0.9)
+    assert fc.refined(1.0, 0.9, 2.0, order=2).num == pytest.approx(0.1 / 0.75)
+    assert math.isnan(fc.refined(1.0, float("nan"), 2.0).num)
+    with pytest.raises(ValueError, match="ratio"):
+        fc.refined(1.0, 0.9, 1.0)
+    assert fc.converged_from(Q(1.0, 0.0, 0.01)) == "yes"
+    assert fc.converged_from(Q(1.0, 0.0, 0.0101)) == "no"
+    assert fc.converged_from(Q(0.0, 0.05, 0.04)) == "yes"  # below the sampling error
+    assert fc.converged_from(Q(1.0, 0.0, float("nan"))) == "no"
+    assert fc.least_converged("yes", "n/a", "no") == "no"
+    assert fc.least_converged("n/a", "n/a") == "n/a"
+
+
+@pytest.mark.parametrize("figure", list(BASE))
+def test_no_non_converged_row_reads_as_plain(figure):
+    """Every row of every figure, converged or not: a "no" never reads holds / does not
+    hold without saying so."""
+    import dataclasses
+
+    for f in judge(figure, BASE[figure]):
+        g = dataclasses.replace(f, converged="no")
+        assert g.reading not in (HOLDS, NOT)
+        assert f.converged in get_args(fc.Converged)

@@ -52,3 +52,37 @@ def test_refinement_leaves_a_rigid_chain_in_place_and_marks_only_moving_points()
     assert fig.step_moves(moved)[0, 0].tolist() == [True, True]
     moved["period"].values[0, 0, 1] = np.nan           # no period at all: not marked
     assert fig.step_moves(moved)[0, 0].tolist() == [True, False]
+
+
+def _grid(period, refined, dt):
+    """A one-aspect-ratio artifact of the figure with the given periods (by hand)."""
+    import xarray as xr
+
+    dims = ("variant", "aspect_ratio", "stiffness")
+    shape = (1, 1, len(period))
+    return xr.Dataset(
+        {"period": (dims, np.reshape(period, shape)),
+         "period_refined": (dims, np.reshape(refined, shape)),
+         "dt": (dims, np.full(shape, dt)),
+         "period_rigid_chain": ("aspect_ratio", [100.0]),
+         "buckling_stiffness": ("aspect_ratio", [1e3])},
+        coords={"variant": ["thesis"], "aspect_ratio": [10], "stiffness": [1e2, 1e3, 1e4]})
+
+
+def test_the_numerical_error_is_the_refined_change_times_richardsons_factor():
+    # changes from one stiffness to the next: (80 - 50) / 80 = 0.375 and 0.2; refined
+    # (80 - 60) / 80 = 0.25 and 0.2. Halved step, first order: num = 2 |difference|.
+    m = fig.measure(_grid([50.0, 80.0, 100.0], [60.0, 80.0, 100.0], 1e-3))
+    assert m["thesis/smallest_change"] == pytest.approx((0.2, 0.0, 0.0))
+    assert m["thesis/largest_change"] == pytest.approx((0.375, 0.0, 2 * 0.125))
+    found = {f.claim[:20]: f for f in fig.judge(m)}
+    assert found["The period falls as "].converged == "yes"
+    assert found["The period is invers"].converged == "no"
+    # an adaptive integrator (no step) refined by TOL_REFINE: num = |d| / (1 - 1/10)
+    m = fig.measure(_grid([50.0, 80.0, 100.0], [60.0, 80.0, 100.0], np.nan))
+    assert m["thesis/largest_change"].num == pytest.approx(0.125 / 0.9)
+    # a refined run without a period leaves the error unknown: not converged
+    m = fig.measure(_grid([50.0, 80.0, 100.0], [np.nan, np.nan, np.nan], 1e-3))
+    assert np.isnan(m["thesis/largest_change"].num)
+    assert "refinement" in fig.refinement(_grid([50.0, 80.0, 100.0],
+                                                [60.0, 80.0, 100.0], 1e-3)).lower()

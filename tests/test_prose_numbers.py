@@ -11,11 +11,15 @@ every number outside math, code, includes and references (Eq., Sec., Fig., ...) 
 * on the page's allowlist in ``book/_prose_numbers.yaml`` with the reason it cannot go
   stale (a count of the thesis's, a definition, an example); a reason that starts with
   ``benchmarks/results/<file>:`` names the committed result it is read from, and the
-  number must be in that file to its printed digits.
+  number must be in that file to its printed digits; one that starts with
+  ``code: <module>.<NAME>`` names a constant of the code, which must print as the number.
+
+* a closed-form value of the thesis's own formulas at its parameters
+  (:func:`derived_values`: Jeffery's periods of Eq. 2.10 with each shape factor), which
+  the page must print to its digits.
 
 Numbers measured on an artifact belong in a generated include (a figure's ``SNIPPETS``
-or its findings), never in the prose. ``CHECKED`` names the pages held to this; the
-others are not yet.
+or its findings), never in the prose. Every page of ``book/`` is held to this.
 """
 
 from __future__ import annotations
@@ -29,21 +33,27 @@ import yaml
 from tests.conftest import ROOT
 
 BOOK = ROOT / "book"
-#: the pages whose prose numbers are all accounted for
-CHECKED = ["claims.md", "errata_ensembles.md", "fig_3_5.md", "fig_4_5.md", "fig_4_10.md",
-           "fig_4_11.md", "fig_4_12.md", "numerics.md"]
+#: every page of the book: each one's prose numbers are accounted for
+CHECKED = sorted(p.name for p in BOOK.glob("*.md"))
 
 NUMBER = re.compile(r"(?<![\w.\-])-?\d+(?:\.\d+)?(?:e[-+]?\d+)?(?![\w.]\d)")
 REFERENCE = re.compile(
     r"\b(?:Eqs?|Secs?|Figs?|Tables?|Appendix|App|Chapter|Section|[Ii]ssue|Ref)\.?\s+"
-    r"(?:[A-Z]\s+)?[\dA-Z][\d.]*[a-z]?(?:\s*(?:-|–|,|and|to|or)\s*\d[\d.]*[a-z]?)*")
+    r"(?:[A-Z]\s+)?[\dA-Z][\d.]*[a-z]?(?:\s*\([a-z]\))?"
+    r"(?:\s*(?:-|–|,|and|to|or)\s*\d[\d.]*[a-z]?(?:\s*\([a-z]\))?)*")
+
+
+#: a year of a citation: "(2006)", "(2001, ...", "et al. 2006", "Tucker and Liang 1999"
+CITATION = (r"\((?:19|20)\d\d[),]|\bal\. (?:19|20)\d\d\b"
+            r"|\b[A-Z][a-z]+ (?:19|20)\d\d\b(?!\.\d)")
 
 
 def prose(text: str) -> str:
     """The page without code, includes, math, inline code, link targets, roles and
     references to equations, sections, figures and tables."""
-    for pattern in (r"```.*?```", r"\$\$.*?\$\$", r"\$[^$\n]*\$", r"\{[a-z]+\}`[^`]*`",
-                    r"`[^`\n]*`", r"\]\([^)]*\)", r"<[^>\n]*>", r"\((?:19|20)\d\d\)"):
+    for pattern in (r"```.*?```", r"\$\$.*?\$\$", r"\$(?:[^$\n]|\n(?!\n))*?\$",
+                    r"\{[a-z]+\}`[^`]*`", r"`[^`\n]*`", r"\]\([^)]*\)", r"<[^>\n]*>",
+                    CITATION):
         text = re.sub(pattern, " ", text, flags=re.S)
     return REFERENCE.sub(" ", text)
 
@@ -66,6 +76,23 @@ def _values(node: object) -> list[float]:
 
 def config_values() -> list[float]:
     return _values(yaml.safe_load((ROOT / "config" / "config.yaml").read_text()))
+
+
+#: the thesis's aspect ratios (= rods per fibre, N = 1) of its single-fibre figures
+ASPECT_RATIOS = (10, 30)
+
+
+def derived_values() -> list[float]:
+    """Closed-form values of the thesis's formulas at its aspect ratios: Jeffery's period
+    (Eq. 2.10) with Eq. 2.8's cylinder and with the rigid chain's own shape factor, and
+    that chain's effective aspect ratio (both formulas are tested against independent
+    solutions in ``tests/test_jeffery.py`` and ``tests/rodchain/test_rigid_limit.py``)."""
+    from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
+    from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio, chain_period
+
+    return [float(x) for ar in ASPECT_RATIOS for x in (
+        jeffery_period(effective_aspect_ratio(ar)), chain_period(ar),
+        chain_effective_aspect_ratio(ar))]
 
 
 def file_values(names: list[str]) -> list[float]:
@@ -95,17 +122,26 @@ def unaccounted(name: str) -> list[str]:
     text = (BOOK / name).read_text(encoding="utf-8")
     allow = yaml.safe_load((BOOK / "_prose_numbers.yaml").read_text(encoding="utf-8"))
     listed = {str(k): v for k, v in (allow.get(name) or {}).items()}
-    known = config_values() + table_values(text)
+    known = config_values() + derived_values() + table_values(text)
     out = []
     for t in numbers(text):
         if any(matches(t, v) for v in known):
             continue
         reason = listed.get(t)
         source = re.match(r"benchmarks/results/([\w.-]+):", reason or "")
+        constant = re.match(r"code: ([\w.]+)\.(\w+)\b", reason or "")
         if reason is None or (source and not any(matches(t, v) for v in
-                                                 file_values([source.group(1)]))):
+                                                 file_values([source.group(1)]))) or (
+                constant and not matches(t, code_value(*constant.groups()))):
             out.append(t)
     return out
+
+
+def code_value(module: str, name: str) -> float:
+    """The constant ``module.name`` of the code (a reason ``code: module.NAME ...``)."""
+    import importlib
+
+    return float(getattr(importlib.import_module(module), name))
 
 
 @pytest.mark.parametrize("name", CHECKED)
@@ -141,6 +177,39 @@ def test_a_number_typed_by_hand_fails(tmp_path, monkeypatch):
         page + "\n$0.1234$ and `0.1234` and Eq. 4.12 and Figs. 4.10-4.12.\n",
         encoding="utf-8")
     assert unaccounted("fig_4_11.md") == []
+
+
+#: (page, number on it, the number changed by hand): one of each kind of accounted
+#: number, a configuration value, a closed-form period, a benchmark table the page
+#: includes, an allowlisted result file and an allowlisted code constant
+CHANGED_BY_HAND = [("fig_3_2.md", "500", "520"), ("jeffery.md", "89.1", "89.3"),
+                   ("fig_3_2.md", "266.6", "266.9"), ("fig_4_10.md", "13", "19"),
+                   ("numerics.md", "15.5", "15.8"), ("fig_validation_growth.md", "0.9", "0.8")]
+
+
+@pytest.mark.parametrize(("name", "number", "changed"), CHANGED_BY_HAND)
+def test_a_number_changed_by_hand_fails(tmp_path, monkeypatch, name, number, changed):
+    """Each kind of accounted number, changed by hand on a copy of its page, is named."""
+    page = (BOOK / name).read_text(encoding="utf-8")
+    assert number in numbers(page) and number not in unaccounted(name)
+    token = rf"(?<![\w.\-]){re.escape(number)}(?![\w.]\d)"
+    monkeypatch.setattr(f"{__name__}.BOOK", tmp_path)
+    (tmp_path / "_prose_numbers.yaml").write_text(
+        (ROOT / "book" / "_prose_numbers.yaml").read_text(encoding="utf-8"), encoding="utf-8")
+    (tmp_path / name).write_text(re.sub(token, changed, page), encoding="utf-8")
+    assert changed in unaccounted(name)
+
+
+#: the most "one-off:" reasons the allowlist may hold: measurements of runs the build does
+#: not make, unchecked; a new measured number goes into an artifact and a snippet instead
+MAX_ONE_OFF = 98
+
+
+def test_one_off_numbers_do_not_grow():
+    allow = yaml.safe_load((BOOK / "_prose_numbers.yaml").read_text(encoding="utf-8"))
+    count = sum(str(r).startswith("one-off:") for entries in allow.values()
+                for r in (entries or {}).values())
+    assert count <= MAX_ONE_OFF, f"{count} one-off numbers; generate new ones instead"
 
 
 def test_a_remeasured_benchmark_table_makes_its_prose_stale():

@@ -31,8 +31,17 @@ Z = 2.0
 
 class Quantity(NamedTuple):
     """A measured number with its Monte Carlo standard error ``se`` and an estimate of
-    its numerical error ``num`` (both 0 where there is none: a deterministic quantity of
-    a converged computation)."""
+    its numerical error ``num``.
+
+    ``num`` comes from the same quantity measured again at a refined step or tolerance
+    (:func:`refined`): for an error proportional to ``h**p`` and a refinement by ``r``,
+    Richardson's argument puts the error of ``q(h)`` at
+    ``|q(h) - q(h / r)| / (1 - r**-p)`` (``2 |q(dt) - q(dt/2)|`` for the first-order
+    explicit scheme halved, ``10/9 |q(tol) - q(tol/10)|`` for Radau, whose error is
+    proportional to its tolerance). Where no refined run exists ``num`` is 0 and the
+    *converged* column carries what is known; ``se`` is 0 for a quantity without
+    sampling error.
+    """
 
     value: float
     se: float = 0.0
@@ -48,6 +57,41 @@ class Quantity(NamedTuple):
 
 #: ``measure(ds)``'s result: the named numbers the findings rest on
 Measured = dict[str, Quantity]
+
+#: a numerical error at most this fraction of the value (or of the Monte Carlo error,
+#: where there is one) counts as converged: the 1 % a period must move by to count as a
+#: departure in the period figure, so that a converged number cannot carry that verdict
+CONVERGED_FRACTION = 0.01
+
+
+def refined(value: float, finer: float, ratio: float, order: float = 1.0,
+            se: float = 0.0) -> Quantity:
+    """``value`` measured at step (or tolerance) ``h``, with its Richardson error estimate
+    from ``finer``, the same quantity at ``h / ratio``: ``num = |value - finer| /
+    (1 - ratio**-order)`` (:class:`Quantity`). ``finer`` NaN (the refined run failed or
+    has no such number) makes ``num`` NaN: the interval is then unknown and a criterion
+    on it undecided. ``ratio`` must exceed 1."""
+    if not ratio > 1.0:
+        raise ValueError(f"refinement ratio must be > 1, got {ratio}")
+    num = abs(float(value) - float(finer)) / (1.0 - float(ratio) ** -float(order))
+    return Quantity(float(value), float(se), num)
+
+
+def converged_from(q: Quantity) -> Converged:
+    """``yes`` when the numerical error ``q.num`` is at most :data:`CONVERGED_FRACTION`
+    of ``|q.value|`` or at most ``q.se`` (the step moves the number less than sampling
+    does); ``no`` otherwise, and where ``num`` is unknown (NaN)."""
+    if not np.isfinite(q.num):
+        return "no"
+    return "yes" if q.num <= max(CONVERGED_FRACTION * abs(q.value), q.se) else "no"
+
+
+def least_converged(*states: Converged) -> Converged:
+    """The convergence of a finding resting on several numbers: ``no`` if any is not,
+    ``n/a`` if none involves an integration, else ``yes``."""
+    if "no" in states:
+        return "no"
+    return "n/a" if all(s == "n/a" for s in states) else "yes"
 
 
 @dataclass(frozen=True)

@@ -248,33 +248,50 @@ def step_moves(ds: xr.Dataset) -> np.ndarray:
         return np.isfinite(T) & ~(np.abs(R / T - 1) <= STEP_MOVE)
 
 
-def measure(ds: xr.Dataset) -> Measured:
-    """Per variant over every aspect ratio: the smallest and largest relative change of
-    the period from one stiffness to the next stiffer one, the measured points, and
-    how far (in decades, 0 inside) the stiffest point that departs from the rigid
-    chain's period lies outside the grid step below Eq. 3.1's onset; how many points move
-    under refinement (:func:`step_moves`)."""
+def _trends(ds: xr.Dataset, periods: np.ndarray, iv: int) -> tuple[Quantity, ...]:
+    """One variant's smallest and largest relative change of ``periods`` from one
+    stiffness to the next stiffer one over every aspect ratio, and the onset gap of
+    :func:`measure` (each NaN where there is nothing to measure)."""
     E = ds["stiffness"].values
     step = float(np.log10(E[1] / E[0]))
+    changes, gaps = [], []
+    for ia in range(ds.sizes["aspect_ratio"]):
+        T = periods[iv, ia]
+        ok = np.isfinite(T)
+        changes += list(np.diff(T[ok]) / T[ok][1:])
+        departed = np.abs(T / float(ds["period_rigid_chain"][ia]) - 1) > DEPARTURE
+        onset = float(ds["buckling_stiffness"][ia])
+        x = (np.log10(float(E[departed].max()) / onset) if departed.any()
+             else float("nan"))
+        gaps.append(float(np.max([x, -step - x])))  # NaN: no point departs
+    return fc.smallest(changes), fc.largest(changes), fc.largest(gaps)
+
+
+def refinement_ratio(ds: xr.Dataset, iv: int) -> float:
+    """How much finer the refined runs of variant ``iv`` are: 2 (half the step) for the
+    explicit scheme (a finite ``dt``), :data:`TOL_REFINE` for the adaptive integrator."""
+    return 2.0 if np.isfinite(ds["dt"].values[iv]).any() else TOL_REFINE
+
+
+def measure(ds: xr.Dataset) -> Measured:
+    """Per variant over every aspect ratio: the smallest and largest relative change of
+    the period from one stiffness to the next stiffer one, and how far (in decades, 0
+    inside) the stiffest point that departs from the rigid chain's period lies outside
+    the grid step below Eq. 3.1's onset, each with its numerical error from the same
+    number measured on the refined periods (:func:`fibrepro.figures.common.refined`,
+    first order in the step or tolerance); the measured points, and how many points move
+    under refinement (:func:`step_moves`)."""
     moves = step_moves(ds)
     out: Measured = {}
     for iv, variant in enumerate(fc.variant_names(ds)):
         out[f"{variant}/moved"] = Quantity(float(moves[iv].sum()))
-        changes, gaps, measured = [], [], 0
-        for ia in range(ds.sizes["aspect_ratio"]):
-            T = ds["period"].values[iv, ia]
-            ok = np.isfinite(T)
-            measured += int(ok.sum())
-            changes += list(np.diff(T[ok]) / T[ok][1:])
-            departed = np.abs(T / float(ds["period_rigid_chain"][ia]) - 1) > DEPARTURE
-            onset = float(ds["buckling_stiffness"][ia])
-            x = (np.log10(float(E[departed].max()) / onset) if departed.any()
-                 else float("nan"))
-            gaps.append(float(np.max([x, -step - x])))  # NaN: no point departs
-        out[f"{variant}/smallest_change"] = fc.smallest(changes)
-        out[f"{variant}/largest_change"] = fc.largest(changes)
-        out[f"{variant}/onset_gap"] = fc.largest(gaps)
-        out[f"{variant}/points"] = Quantity(float(measured))
+        ratio = refinement_ratio(ds, iv)
+        base = _trends(ds, ds["period"].values, iv)
+        finer = _trends(ds, ds["period_refined"].values, iv)
+        for key, q, f in zip(("smallest_change", "largest_change", "onset_gap"), base,
+                             finer, strict=True):
+            out[f"{variant}/{key}"] = fc.refined(q.value, f.value, ratio)
+        out[f"{variant}/points"] = Quantity(float(np.isfinite(ds["period"].values[iv]).sum()))
     out["grid_points"] = Quantity(float(ds["period"].isel(variant=0).size))
     return out
 
@@ -284,7 +301,6 @@ def judge(m: Measured) -> list[Finding]:
     whether Eq. 3.1 marks where the period departs from the rigid chain's."""
     out = []
     for v, q in fc.by_variant(m).items():
-        ok = "no" if q["moved"].value > 0 else "yes"
         points = (f"periods measured at {q['points'].value:.0f} of "
                   f"{m['grid_points'].value:.0f} grid points; {q['moved'].value:.0f} move by "
                   f"more than {STEP_MOVE:.0%} under refinement")
@@ -296,7 +312,7 @@ def judge(m: Measured) -> list[Finding]:
                     criterion=(f"the smallest relative change of the period from one "
                                f"stiffness to the next stiffer one, over every aspect ratio, "
                                f"above -{PERIOD_RESOLUTION:g} (the measurement resolution)"),
-                    measured=points, converged=ok),
+                    measured=points, converged=fc.converged_from(q["smallest_change"])),
             Finding(claim="The period is inversely proportional to the fibre stiffness "
                           "(Chapter One).",
                     variant=v, verdict=fc.below(q["largest_change"], 0.0),
@@ -304,7 +320,7 @@ def judge(m: Measured) -> list[Finding]:
                     criterion=("the period decreases as the stiffness increases: the largest "
                                "relative change from one stiffness to the next stiffer one "
                                "below 0"),
-                    measured=points, converged=ok),
+                    measured=points, converged=fc.converged_from(q["largest_change"])),
             Finding(claim="Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a "
                           "given aspect ratio stops behaving as rigid.",
                     variant=v, verdict=fc.below(q["onset_gap"], 0.0),
@@ -313,5 +329,36 @@ def judge(m: Measured) -> list[Finding]:
                                f"chain's by more than {DEPARTURE:.0%} lies within one grid "
                                "step below the Eq. 3.1 onset: its distance outside that step, "
                                "in decades, over the aspect ratios, below 0"),
-                    converged=ok)]
+                    measured=points, converged=fc.converged_from(q["onset_gap"]))]
     return out
+
+
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the points that move under refinement, per variant, the
+    largest moves first (at most three), every number from the artifact."""
+    moves = step_moves(ds)
+    T, R = ds["period"].values, ds["period_refined"].values
+    parts = []
+    for iv, variant in enumerate(fc.variant_names(ds)):
+        where = np.argwhere(moves[iv])
+        how = "half the step" if refinement_ratio(ds, iv) == 2.0 else (
+            f"a {TOL_REFINE:g}th of the tolerances")
+        if not where.size:
+            parts.append(f"{variant} variant: no period moves by more than {STEP_MOVE:.0%} "
+                         f"at {how}")
+            continue
+        with np.errstate(invalid="ignore"):
+            size = [abs(R[iv, ia, ie] / T[iv, ia, ie] - 1) if np.isfinite(R[iv, ia, ie])
+                    else np.inf for ia, ie in where]
+        shown = [where[k] for k in np.argsort(size)[::-1][:3]]
+        listed = ", ".join(
+            (f"{R[iv, ia, ie]:.1f} instead of {T[iv, ia, ie]:.1f}"
+             if np.isfinite(R[iv, ia, ie]) else f"none instead of {T[iv, ia, ie]:.1f}")
+            + f" (a_r = {int(ds.aspect_ratio[ia])}, E/(eta gamma_dot) = "
+              f"{float(ds.stiffness[ie]):.3g})" for ia, ie in shown)
+        parts.append(f"{variant} variant: {where.shape[0]} of {T[iv].size} periods move by "
+                     f"more than {STEP_MOVE:.0%} at {how}, the most {listed}")
+    return "Under refinement: " + "; ".join(parts) + ".\n"
+
+
+SNIPPETS = {"refinement": refinement}
