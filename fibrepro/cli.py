@@ -61,11 +61,33 @@ def _snakemake_configs(args: list[str]) -> tuple[list[Path], list[str]]:
     return files, entries
 
 
+#: a word of a snakemake command line that names a figure's rule (``fig_4_7``,
+#: ``fig_4_7_artifact``): no path, no suffix
+_FIGURE_TARGET = re.compile(r"fig_\w+$")
+
+
+def _figure_names() -> list[str]:
+    """Every figure, as the registry finds them (``fibrepro/figures/fig_*.py``), unimported."""
+    return sorted(p.stem for p in (Path(__file__).parent / "figures").glob("fig_*.py"))
+
+
+def _unknown_figures(args: list[str]) -> list[str]:
+    """The words of ``args`` that look like a figure's rule but name no figure."""
+    names = set(_figure_names())
+    rules = names | {f"{n}_artifact" for n in names}
+    return [a for a in args if _FIGURE_TARGET.match(a) and a not in rules]
+
+
 def _preflight(args: list[str]) -> list[str]:
     """Validate the configuration a snakemake command line would use; its warnings."""
     from fibrepro.config import ConfigError, load_config, validate_config
     from fibrepro.preflight import config_warnings
 
+    unknown = _unknown_figures(args)
+    if unknown:
+        raise ConfigError(f"target {', '.join(map(repr, unknown))}: no such figure (accepted: "
+                          f"{', '.join(_figure_names())}, each also as NAME_artifact; or "
+                          "all, ensembles, validation, numerics, dt_check, or a file path)")
     files, entries = _snakemake_configs(args)
     for entry in entries:
         key = entry.partition("=")[0]

@@ -177,8 +177,11 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
         if not isinstance(sec, Mapping):
             continue
         interval = float(sec["save_interval"])
-        steps = interval / dt
-        if abs(steps - round(steps)) > 1e-9 * max(1.0, steps) or round(steps) < 1:
+        if interval / dt > MAX_STEPS:
+            yield (f"rod_chain.dt: {dt!r} is invalid: {section}.save_interval ({interval}) "
+                   f"would be more than {MAX_STEPS:.0f} steps (2**53, the integers a float "
+                   "counts exactly)")
+        elif not _whole_multiple(interval, dt):
             yield (f"{section}.save_interval: {interval!r} is invalid: it must be a whole "
                    f"number (>= 1) of time steps rod_chain.dt = {dt!r}")
         spans = ({f"{section}.{p}.t_end": float(sec[p]["t_end"]) for p in ("panel_a", "panel_b")}
@@ -240,8 +243,15 @@ def _integrator_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        "(accepted: a number >= 1e-13 and <= 0.1)")
 
 
+#: most steps in one save interval: beyond 2**53 a float no longer counts them exactly
+MAX_STEPS = float(2**53)
+
+
 def _whole_multiple(value: float, unit: float) -> bool:
+    """``value`` is ``n * unit`` for a whole ``1 <= n <= MAX_STEPS`` (to 1e-9 relative)."""
     n = value / unit
+    if not n <= MAX_STEPS:  # also inf and nan: a subnormal unit
+        return False
     return round(n) >= 1 and abs(n - round(n)) <= 1e-9 * max(1.0, n)
 
 
@@ -282,7 +292,8 @@ def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
         dt = float(case["thesis_dt"])
         if not _whole_multiple(interval, dt):
             yield (f"ensembles.cases[{k}].thesis_dt: {dt!r} is invalid: save_interval "
-                   f"({interval}) must be a whole number of steps")
+                   f"({interval}) must be a whole number of steps, at most "
+                   f"{MAX_STEPS:.0f}")
         m = case.get("thesis_fibres")
         if m is not None and (m > n or (paired and m % 2)):
             yield (f"ensembles.cases[{k}].thesis_fibres: {m!r} is invalid: it must be at most "
@@ -329,6 +340,16 @@ def _numerics_errors(config: Mapping[str, Any]) -> Iterator[str]:
                f"one of numerics.stability_map.Nr {smap['Nr']}")
 
 
+def _results_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """``results`` is a folder name without control characters (line breaks, tabs, NUL),
+    which Snakemake's job lines and the shell would split or cut."""
+    results = str(config["results"])
+    bad = sorted({f"#x{ord(c):02x}" for c in results if ord(c) < 0x20 or ord(c) == 0x7F})
+    if bad:
+        yield (f"results: {results!r} is invalid: it holds the control character(s) "
+               f"{', '.join(bad)} (accepted: a folder name of printable characters)")
+
+
 def validate_config(config: Mapping[str, Any]) -> None:
     """Check a merged configuration; raise :class:`ConfigError` listing every problem."""
     if not isinstance(config, Mapping):
@@ -342,6 +363,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
         problems += list(_ensemble_errors(config))
         problems += list(_numerics_errors(config))
         problems += list(_beads_errors(config))
+        problems += list(_results_errors(config))
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 

@@ -73,8 +73,12 @@ class _Loader(yaml.SafeLoader):
         assert isinstance(node, MappingNode)
         seen: dict[str, Node] = {}
         for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
             name = self.name
+            if not isinstance(key_node, ScalarNode):  # a complex key: "? [a, b]" or "{a: 1}: x"
+                kind = "a list" if isinstance(key_node, SequenceNode) else "a mapping"
+                raise StrictYAMLError(f"{_where(name, key_node)}: a key is {kind}, not a "
+                                      "string (accepted: section and field names)")
+            key = self.construct_object(key_node, deep=deep)
             if not isinstance(key, str):
                 raise StrictYAMLError(f"{_where(name, key_node)}: key {key!r} is not a string "
                                       "(accepted: section and field names)")
@@ -87,15 +91,28 @@ class _Loader(yaml.SafeLoader):
 
     def construct_yaml_int(self, node: Node) -> int:
         text = str(self.construct_scalar(node))
+        if not _INT.match(text):  # an explicit !!int on a non-integer
+            raise StrictYAMLError(f"{_where(self.name, node)}: {text!r} tagged !!int is not "
+                                  "an integer (accepted: 12, -3, 0o17, 0x1F)")
         if text.startswith("0o"):
             return int(text[2:], 8)
         return int(text, 16) if text.startswith("0x") else int(text, 10)
 
     def construct_yaml_float(self, node: Node) -> float:
-        text = str(self.construct_scalar(node)).lower()
+        text = str(self.construct_scalar(node))
+        if not (_FLOAT.match(text) or _INT.match(text)):  # an explicit !!float
+            raise StrictYAMLError(f"{_where(self.name, node)}: {text!r} tagged !!float is "
+                                  "not a number (accepted: 2e-3, 1.5, .5, .inf, .nan)")
+        text = text.lower()
         if text.lstrip("+-") == ".inf":
             return float("-inf") if text.startswith("-") else float("inf")
+        if text.startswith(("0o", "0x")):
+            return float(self.construct_yaml_int(node))
         return float("nan") if text == ".nan" else float(text)
+
+
+_INT = re.compile(rf"^(?:{_CORE['tag:yaml.org,2002:int']})$")
+_FLOAT = re.compile(rf"^(?:{_CORE['tag:yaml.org,2002:float']})$")
 
 
 for _tag, _pattern in _CORE.items():
@@ -142,8 +159,9 @@ def load_mapping(path: str | Path) -> dict[str, Any]:
         raise StrictYAMLError(f"{path}: {size} bytes is too large for a configuration file "
                               f"(accepted: at most {MAX_BYTES} bytes)")
     with open(path, encoding="utf-8") as handle:
-        loader = _Loader(handle)
+        loader = None
         try:
+            loader = _Loader(handle)  # reads the first block: NUL and control bytes
             root = loader.get_single_node()
             if root is None:
                 raise StrictYAMLError(f"{path}, line 1: the file is empty (accepted: a mapping "
@@ -155,6 +173,11 @@ def load_mapping(path: str | Path) -> dict[str, Any]:
                 raise StrictYAMLError(f"{_where(path, root)}: the top level must be a mapping "
                                       f"of sections (key: value), not {kind}")
             return loader.construct_document(root)
+        except yaml.reader.ReaderError as err:  # a NUL or other control character
+            line = Path(path).read_text(encoding="utf-8")[:err.position].count("\n") + 1
+            raise StrictYAMLError(f"{path}, line {line}: not valid YAML: the character "
+                                  f"#x{err.character:04x} is not allowed (accepted: "
+                                  "printable text, tabs and line breaks)") from err
         except yaml.MarkedYAMLError as err:
             mark = err.problem_mark or err.context_mark
             line = f", line {mark.line + 1}" if mark else ""
@@ -163,4 +186,5 @@ def load_mapping(path: str | Path) -> dict[str, Any]:
         except yaml.YAMLError as err:
             raise StrictYAMLError(f"{path}: not valid YAML: {err}") from err
         finally:
-            loader.dispose()
+            if loader is not None:
+                loader.dispose()
