@@ -340,11 +340,11 @@ processed_part:
 
 # Beyond the thesis: orientation-tensor models and closures against every ensemble.
 tensor_models:
-  closures: [linear, quadratic, hybrid, ibof, exact]
+  closures: [linear, quadratic, hybrid, ibof, orf, exact]
   fit_closure: ibof         # closure of the fitted Folgar-Tucker, RSC and Strautins-Latz models
   rtol: 1.0e-6              # relative tolerance of the tensor-model integrations
   source:
-    closures: "chosen: the closures industry uses (linear, quadratic, hybrid, IBOF) and the exact closure for Jeffery's equation"
+    closures: "chosen: the closures industry uses (linear, quadratic, hybrid, IBOF, ORF) and the exact closure for Jeffery's equation"
     fit_closure: "chosen: IBOF, the closest of the approximate closures to the ensembles' a4 (measured on the page)"
     rtol: "chosen: far below the Monte Carlo error of a_ij (about 1e-2); the fits' finite-difference Jacobian uses a relative step of 1e-3"
 

@@ -172,7 +172,7 @@ BAD = [
     ("fig_drift_reynolds.n_fibres", 2, ">= 4"),
     ("fig_modulus_ratio.A_over_L", [], "should be non-empty"),
     ("fig_modulus_ratio.aspect_ratio_range", [5.0], "too short"),
-    ("tensor_models.closures", ["orf"], "is not one of"),
+    ("tensor_models.closures", ["ort"], "is not one of"),
     ("tensor_models.closures", [], "should be non-empty"),
     ("tensor_models.closures", ["ibof", "ibof"], "non-unique"),
     ("tensor_models.fit_closure", "orw3", "is not one of"),

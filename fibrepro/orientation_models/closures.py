@@ -15,6 +15,9 @@ it. Every closure here takes ``a2`` of shape (..., 3, 3) and returns (..., 3, 3,
   polynomials in the invariants ``II = (1 - a:a)/2`` and ``III = det a`` with the
   published coefficients (:data:`IBOF_COEFFICIENTS`), ``b1, b2, b5`` fixed by
   ``a_ijkk = a_ij`` and full symmetry.
+* :func:`orf_closure`, the orthotropic fitted closure of Cintra & Tucker (1995, J.
+  Rheol. 39:1095): orthotropic in the principal axes of ``a2``, its three principal
+  ``a_iiii`` fitted quadratics of the two largest eigenvalues.
 * :func:`exact_closure`, the exact closure for Jeffery's equation (Montgomery-Smith, He,
   Jack & Smith 2011, J. Fluid Mech. 680:321): Jeffery's equation maps an isotropic
   sample to the angular central Gaussian distribution ``p = B x / |B x|`` (``x``
@@ -42,8 +45,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from .states import check_a2, symmetrize4
 
-__all__ = ["CLOSURES", "IBOF_COEFFICIENTS", "Closure", "closure", "exact_closure",
-           "hybrid_closure", "ibof_closure", "linear_closure", "quadratic_closure"]
+__all__ = ["CLOSURES", "IBOF_COEFFICIENTS", "ORF_COEFFICIENTS", "Closure", "closure",
+           "exact_closure", "hybrid_closure", "ibof_closure", "linear_closure",
+           "orf_closure", "quadratic_closure"]
 
 Closure = Callable[[NDArray[np.float64]], NDArray[np.float64]]
 
@@ -95,32 +99,36 @@ def _hybrid(a: NDArray[np.float64]) -> NDArray[np.float64]:
     return (1.0 - f) * _linear(a) + f * _quadratic(a)
 
 
-#: Chung & Kwon (2002), Appendix: rows b3, b4, b6; column m multiplies the m-th monomial
-#: of :func:`_ibof_monomials` (1, II, II^2, III, III^2, II III, II^2 III, II III^2, II^3,
+#: Chung & Kwon (2002, J. Rheol. 46:169), Appendix, the fit to flows of Folgar-Tucker
+#: fibres: rows b3, b4, b6; column m multiplies the m-th monomial of
+#: :func:`_ibof_monomials` (1, II, II^2, III, III^2, II III, II^2 III, II III^2, II^3,
 #: III^3, II^3 III, II^2 III^2, II III^3, II^4, III^4, II^4 III, II^3 III^2, II^2 III^3,
-#: II III^4, II^5, III^5)
+#: II III^4, II^5, III^5). Checked digit for digit against two independent transcriptions
+#: of the paper's table (C. L. Tucker's Fiber-Orientation-Tools, closeA4.m; fiberoripy,
+#: closures.py); a third table in circulation (Elmer/Ice's IBOF.f90, leading coefficient
+#: 21.777...) is a different fit and is not Chung & Kwon's.
 IBOF_COEFFICIENTS = np.array([
-    [0.217774509809788e+02, -0.297570854171128e+03, 0.188686077307885e+04,
-     -0.272941724578513e+03, 0.417148493642195e+03, 0.152038182241196e+04,
-     -0.137643852992708e+04, -0.628895857556395e+03, -0.526081007711996e+04,
-     -0.266096234984017e+03, -0.196278098216953e+04, -0.505266963449819e+03,
-     -0.110483041928547e+03, 0.430488193758786e+04, -0.139197970442470e+02,
-     -0.144351781922013e+04, -0.265701301773249e+03, -0.428821699139210e+02,
-     -0.443236656693991e+01, 0.309742340203200e+04, 0.386473912295113e+00],
-    [-0.514850598717222e+00, 0.213316362570669e+02, -0.302865564916568e+03,
-     -0.198569416607029e+02, -0.460306750911640e+02, 0.270825710321281e+01,
-     0.184510695601404e+03, 0.156537424620061e+03, 0.190613131168980e+04,
-     0.277006550460850e+03, -0.568117055198608e+02, 0.428921546783467e+03,
-     0.142494945404341e+03, -0.541945228489881e+04, 0.233351898912768e+02,
-     0.104183218654671e+04, 0.331489412844667e+03, 0.660002154209991e+02,
-     0.997500770521877e+01, 0.560508628472486e+04, 0.209909225990756e+01],
-    [0.203814051719994e+02, -0.283958093739548e+03, 0.173908241235198e+04,
-     -0.195566197110461e+03, -0.138012943339611e+03, 0.523629892715050e+03,
-     0.859266451736379e+03, -0.805606471979730e+02, -0.468711180560599e+04,
-     0.889580760829066e+01, -0.782994158054881e+02, -0.437214580089117e+02,
-     0.112996386047623e+01, 0.401746416262936e+04, 0.104927789918320e+01,
-     -0.139340154288711e+03, -0.170995948015951e+02, 0.545784716783902e+00,
-     0.971126767581517e+00, 0.141909512967882e+04, 0.994142892628410e+00],
+    [2.494090816578600e+01, -4.351011531603290e+02, 3.723893356638770e+03,
+     7.034436579164760e+03, 8.239951873661060e+05, -1.339319298942450e+05,
+     8.806835153279160e+05, -9.916306907419810e+06, -1.593923962373070e+04,
+     8.009700268497960e+06, -2.370104586892520e+06, 3.790105993552670e+07,
+     -3.370108202738210e+07, 3.222194162564170e+04, -2.572588058705670e+08,
+     2.144190903444740e+06, -4.492755918514900e+07, -2.131339202233550e+07,
+     1.570767023722040e+09, -2.321534885252980e+04, -3.957693983044730e+09],
+    [-4.972177901107540e-01, 2.349807975114050e+01, -3.910442513978380e+02,
+     1.539658205935060e+02, 1.527729507438190e+05, -2.137552487856460e+03,
+     -4.001389470928120e+03, -1.859493059223080e+06, 2.960048652758140e+03,
+     2.477178100543660e+06, 1.010139833390620e+05, 7.323414942135780e+06,
+     -1.479190276442020e+07, -1.040920721897670e+04, -6.351499296243360e+07,
+     -2.474351062102370e+05, -9.029803789292719e+06, 7.249697968073990e+06,
+     4.870934528925950e+08, 1.380886909649460e+04, -1.601621786142340e+09],
+    [2.341462915709990e+01, -4.120480433725340e+02, 3.195532003920890e+03,
+     5.732595943310150e+03, -4.852128030648130e+04, -6.050061135155920e+04,
+     -4.771737400175670e+04, 5.990664866898360e+06, -1.106569351765690e+04,
+     -4.605435806806960e+07, 2.030429603228740e+06, -5.566061567348350e+07,
+     5.674249110078371e+08, 1.289670586862040e+04, -1.527528549565140e+09,
+     -4.993217460925340e+06, 1.321248281433330e+08, -1.623599946209830e+09,
+     7.925268498822180e+09, 4.667675812929850e+03, -1.280507782794590e+10],
 ])
 
 
@@ -161,6 +169,51 @@ def _ibof(a: NDArray[np.float64]) -> NDArray[np.float64]:
     terms = (_outer(d, d), _outer(d, a), _outer(a, a), _outer(d, aa), _outer(a, aa),
              _outer(aa, aa))
     return symmetrize4(sum(bk * t for bk, t in zip(b, terms, strict=True)))
+
+
+#: Cintra & Tucker (1995, J. Rheol. 39:1095), the orthotropic fitted closure ORF: rows
+#: a_1111, a_2222, a_3333 in the principal axes of a2 (eigenvalues mu1 >= mu2 >= mu3);
+#: column m multiplies the m-th of 1, mu1, mu1^2, mu2, mu2^2, mu1 mu2. Checked against two
+#: independent transcriptions (Tucker's Fiber-Orientation-Tools, closeA4.m case 'F';
+#: fiberoripy, closures.py)
+ORF_COEFFICIENTS = np.array([
+    [0.060964, 0.371243, 0.555301, -0.369160, 0.318266, 0.371218],
+    [0.124711, -0.389402, 0.258844, 0.086169, 0.796080, 0.544992],
+    [1.228982, -2.054116, 0.821548, -2.260574, 1.053907, 1.819756],
+])
+
+
+def orf_closure(a2: ArrayLike) -> NDArray[np.float64]:
+    """Cintra & Tucker's (1995) orthotropic fitted closure ORF (:data:`ORF_COEFFICIENTS`).
+
+    In the principal axes of ``a2`` (eigenvalues ``mu1 >= mu2 >= mu3``) ``a4`` is
+    orthotropic: ``a_iiii`` are the fitted quadratics of ``mu1, mu2`` and ``a_iijj``
+    (``i != j``, with its index permutations) follow from ``a_ijkk = a_ij``:
+    ``a_2233 = (1 - 2 mu1 + a_1111 - a_2222 - a_3333) / 2`` and cyclically. Fully
+    symmetric; exact in no state (a fit): 1.4e-3 off the isotropic ``a4``, 1.25e-2 off the
+    aligned one (largest component).
+    """
+    return _orf(check_a2(a2))
+
+
+def _orf(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    mu, R = np.linalg.eigh(0.5 * (a + np.swapaxes(a, -1, -2)))
+    mu, R = mu[..., ::-1], R[..., ::-1]
+    m1, m2 = mu[..., 0], mu[..., 1]
+    mono = np.stack([np.ones_like(m1), m1, m1**2, m2, m2**2, m1 * m2], axis=-1)
+    diag = mono @ ORF_COEFFICIENTS.T                        # a_1111, a_2222, a_3333
+    total = diag.sum(axis=-1)
+    # a_iijj (i != j) from sum_j a_iijj = mu_i: a_jjkk = (mu_j + mu_k - mu_i - ...) / 2
+    off = np.empty_like(diag)                              # off[..., i]: the pair without i
+    for i in range(3):
+        off[..., i] = 0.5 * (1.0 - 2.0 * mu[..., i] - total + 2.0 * diag[..., i])
+    t = np.zeros((*a.shape[:-2], 3, 3, 3, 3))
+    for i in range(3):
+        t[..., i, i, i, i] = diag[..., i]
+        j, k = (i + 1) % 3, (i + 2) % 3
+        for p, q in ((j, k), (k, j)):
+            t[..., p, p, q, q] = t[..., p, q, p, q] = t[..., p, q, q, p] = off[..., i]
+    return np.einsum("...ip,...jq,...kr,...ls,...pqrs->...ijkl", R, R, R, R, t)
 
 
 # ---- exact closure for Jeffery's equation (Montgomery-Smith et al. 2011) -------------
@@ -262,13 +315,14 @@ def _exact(a: NDArray[np.float64]) -> NDArray[np.float64]:
 #: every closure by name (the figures loop over these)
 CLOSURES: dict[str, Closure] = {"linear": linear_closure, "quadratic": quadratic_closure,
                                 "hybrid": hybrid_closure, "ibof": ibof_closure,
-                                "exact": exact_closure}
+                                "orf": orf_closure, "exact": exact_closure}
 
 
 #: the same without the input check, for the right-hand sides of the tensor models (whose
 #: intermediate Runge-Kutta stages may leave the set of orientation tensors slightly)
 UNCHECKED: dict[str, Closure] = {"linear": _linear, "quadratic": _quadratic,
-                                 "hybrid": _hybrid, "ibof": _ibof, "exact": _exact}
+                                 "hybrid": _hybrid, "ibof": _ibof, "orf": _orf,
+                                 "exact": _exact}
 
 
 def closure(name: str, checked: bool = True) -> Closure:

@@ -17,15 +17,24 @@ add to it:
   e_i``, ``M = sum_i e_i e_i e_i e_i`` over the eigenpairs of ``a``, and the diffusion
   ``2 kappa_rsc C_I gamma (I - 3 a)``;
 * Strautins & Latz (2007, Rheol. Acta 46:1057), the bead-rod model of a semi-flexible
-  fibre (two rods ``p``, ``q`` joined at a bead, bending resistance ``k``), in the tensor
-  form of Ortman et al. (2012, Polym. Compos. 33:1360) for a homogeneous flow (the
-  velocity's second derivatives vanish): with ``B = <p q>`` and ``C = <p>``,
+  fibre: two rods ``p``, ``q`` joined at a bead, each turning as in Jeffery's equation
+  and, by the bending resistance ``k``, towards the other's opposite,
+
+      dp/dt = W p + lam (D p - (D:pp) p) - k (q - (p.q) p)   (and p <-> q),
+
+  in a homogeneous flow (the terms in the velocity's second derivatives, which bend the
+  fibre, vanish). Averaging ``pp``, ``pq`` and ``p`` with ``B = <p q>`` (symmetric: the
+  two rods are interchangeable), ``C = <p> = <q>`` and the model's closures
+  ``<(D:pp) pq> = (D:A) B``, ``<(p.q) pp> = tr(B) A``, ``<(p.q) p> = tr(B) C`` gives the
+  tensor form (as restated by Ortman et al. 2012, Polym. Compos. 33:1360)
 
       dA/dt = Jeffery(A) - 2 k (B - A tr B)            [+ Folgar-Tucker term]
       dB/dt = W B - B W + lam (D B + B D - 2 (D:A) B) - 2 k (A - B tr B)
       dC/dt = W C + lam (D C - (D:A) C) - k C (1 - tr B).
 
-  A straight fibre has ``q = -p``, ``B = -A``; then the bending terms vanish.
+  A straight fibre has ``q = -p``, ``B = -A``; then the bending terms vanish. Without
+  flow and for fibres of one opening angle the closures are exact, and the tests check
+  the tensor form against the vector equations' closed-form solution there.
 
 :func:`integrate` is the one adapter from any model to scipy's ``solve_ivp``; a
 classical fixed-step RK4 (:func:`integrate_rk4`) is the second integrator the tests use.

@@ -572,10 +572,10 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [linear, quadratic, hybrid, ibof, exact]}
+        items: {enum: [linear, quadratic, hybrid, ibof, orf, exact]}
       fit_closure:
         description: closure of the fitted models
-        enum: [linear, quadratic, hybrid, ibof, exact]
+        enum: [linear, quadratic, hybrid, ibof, orf, exact]
       rtol:
         description: relative tolerance of the tensor-model integrations
         type: number

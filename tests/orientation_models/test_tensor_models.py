@@ -91,3 +91,38 @@ def test_bad_model_and_lambda():
         tm.integrate("jeffery", A0, T, KAPPA, 1.5, "ibof")
     with pytest.raises(ValueError, match="takes parameters"):
         tm.integrate("jeffery", A0, T, KAPPA, LAM, "ibof", C_I=0.1)
+
+
+def test_strautins_latz_bending_against_the_bead_rod_vector_equations():
+    """Without flow the bead-rod's vector equations (Strautins & Latz 2007: each rod
+    turns by -k (q - (p.q) p) towards the other's opposite) close exactly for fibres that
+    all share one opening angle, so the tensor model must follow them. With the rods
+    p, q = cos(alpha) e1 +- sin(alpha) e2 (both labellings, so B = <pq> is symmetric and
+    C = <p> = <q>), c = p.q = cos(2 alpha) obeys dc/dt = -2 k (1 - c^2), solved by
+    c = tanh(atanh(c0) - 2 k t); then A = diag(cos^2, sin^2, 0), B = diag(cos^2, -sin^2, 0)
+    and C = cos(alpha) e1 in closed form."""
+    from scipy.integrate import solve_ivp
+
+    k, c0 = 0.7, 0.2
+    t = np.linspace(0.0, 2.0, 9)
+
+    def state(c):
+        cos2, sin2 = (1.0 + c) / 2.0, (1.0 - c) / 2.0
+        return {"A": np.diag([cos2, sin2, 0.0]), "B": np.diag([cos2, -sin2, 0.0]),
+                "C": np.array([np.sqrt(cos2), 0.0, 0.0])}
+
+    def rhs(_t, y):
+        r = tm.strautins_latz_rate({"A": y[:9].reshape(3, 3), "B": y[9:18].reshape(3, 3),
+                                    "C": y[18:]}, np.zeros((3, 3)), LAM,
+                                   cl.closure("ibof", checked=False), k_bend=k)
+        return np.concatenate([r["A"].ravel(), r["B"].ravel(), r["C"]])
+
+    s0 = state(c0)
+    y0 = np.concatenate([s0["A"].ravel(), s0["B"].ravel(), s0["C"]])
+    sol = solve_ivp(rhs, (0.0, t[-1]), y0, t_eval=t, rtol=1e-11, atol=1e-13)
+    for tk, y in zip(t, sol.y.T, strict=True):
+        ref = state(np.tanh(np.arctanh(c0) - 2.0 * k * tk))
+        assert np.abs(y[:9] - ref["A"].ravel()).max() < 1e-8
+        assert np.abs(y[9:18] - ref["B"].ravel()).max() < 1e-8
+        assert np.abs(y[18:] - ref["C"]).max() < 1e-8
+    assert ref["B"][1, 1] < -0.9                     # it did straighten
