@@ -97,11 +97,6 @@ fig_3_6.md:
   "0.15": *half
   "22": "the index of a rod that passes through another, read from the figure's frames (a label, with rod 9)"
   "61.18": *half
-fig_4_3.md:
-  "134.6": *half
-  "125.5": *half
-  "134.4": *half
-  "125.4": *half
 fig_4_4.md:
   "0.52": *half
   "0.87": *half

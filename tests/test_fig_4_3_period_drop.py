@@ -47,3 +47,27 @@ def test_twist_share_is_the_fraction_of_the_drop_the_ablation_removes():
     ds2 = _runs({"thesis": [260.0, 130.0, 130.0], "corrected": [260.0, 234.0, 234.0]},
                 fixed=[260.0, 234.0, 234.0])
     assert "Most of the period drop" in fig_4_3.headline(ds2)
+
+
+def test_the_refined_runs_give_each_number_its_numerical_error():
+    """Periods 260/200/150 at the figure's step and 260/210/150 at half of it (thesis
+    variant): first order, so the error of the 1e4 period is 2 x 10 = 20, and the
+    shortening 1e4 -> 5e3, 1 - 150/200 = 0.25, carries 150 x 20 / 200^2 = 0.075."""
+    ds = _runs({"thesis": [260.0, 200.0, 150.0]}, fixed=[260.0, 200.0, 150.0])
+    t = ds["time"].values
+    refined = np.array([[_orbit(t, T) for T in (260.0, 210.0, 150.0)]])
+    ds["p_end_to_end_refined"] = (("variant", "stiffness", "time", "xyz"), refined)
+    ds["refinement_ratio"] = ("variant", [2.0])
+    ds["p0"] = ("xyz", _orbit(t[:1], 260.0)[0])
+    ds["p_jeffery_eq_2_8"] = (("time", "xyz"), _orbit(t, 127.0))
+    ds["p_jeffery_chain"] = (("time", "xyz"), _orbit(t, 267.0))
+    ds.attrs.update(aspect_ratio=30, ae_chain=42.4)
+    m = fig_4_3.measure(ds)
+    assert m["thesis/first_period_10000"].num == pytest.approx(20.0, rel=1e-3)
+    assert m["thesis/first_period_5000"].num == pytest.approx(0.0, abs=0.05)
+    period = next(f for f in fig_4_3.judge(m) if "period that decreases" in f.claim)
+    # the smallest shortening is 2e5 -> 1e4: 1 - 200/260, its error 20 / 260
+    assert period.estimate.value == pytest.approx(1 - 200 / 260, rel=1e-3)
+    assert period.estimate.num == pytest.approx(20.0 / 260.0, rel=1e-2)
+    assert period.converged == "no"
+    assert "210.0 instead of 200.0" in fig_4_3.refinement(ds)

@@ -77,13 +77,16 @@ def refined(value: float, finer: float, ratio: float, order: float = 1.0,
     return Quantity(float(value), float(se), num)
 
 
-def converged_from(q: Quantity) -> Converged:
+def converged_from(q: Quantity, resolution: float = 0.0) -> Converged:
     """``yes`` when the numerical error ``q.num`` is at most :data:`CONVERGED_FRACTION`
-    of ``|q.value|`` or at most ``q.se`` (the step moves the number less than sampling
-    does); ``no`` otherwise, and where ``num`` is unknown (NaN)."""
+    of ``|q.value|``, at most ``q.se`` (the step moves the number less than sampling
+    does) or at most ``resolution``, the size below which the finding's criterion
+    reads no difference (for a number near zero); ``no`` otherwise, and where ``num``
+    is unknown (NaN)."""
     if not np.isfinite(q.num):
         return "no"
-    return "yes" if q.num <= max(CONVERGED_FRACTION * abs(q.value), q.se) else "no"
+    return "yes" if q.num <= max(CONVERGED_FRACTION * abs(q.value), q.se,
+                                 resolution) else "no"
 
 
 def least_converged(*states: Converged) -> Converged:

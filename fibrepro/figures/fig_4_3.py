@@ -69,16 +69,21 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     p0 = sf.unit(sec["p0"])
     names = sf.variants(config)
     fields: dict[str, list[list[np.ndarray]]] = {k: [] for k in (
-        "p", "length", "shape", "listing")}
+        "p", "length", "shape", "listing", "refined")}
     time = np.empty(0)
+    ratios = []
     for v in names:
         rows: dict[str, list[np.ndarray]] = {k: [] for k in fields}
+        finer, ratio = sf.refined_config(config, v)
+        ratios.append(ratio)
         for E in stiffness:
-            ds = sf.run(config, p0, Nr=Nr, stiffness=E, t_end=sec["t_end"],
-                        save_interval=sec["save_interval"], variant=v)
+            run = {"Nr": Nr, "stiffness": E, "t_end": sec["t_end"],
+                   "save_interval": sec["save_interval"], "variant": v}
+            ds = sf.run(config, p0, **run)
             time = ds["time"].values
             r, p, u = ds["r"].values, ds["p"].values, ds["u"].values
             rows["p"].append(ds["p_end_to_end"].values)
+            rows["refined"].append(sf.run(finer, p0, **run)["p_end_to_end"].values)
             rows["length"].append(ds["end_to_end_length"].values)
             rows["shape"].append(waviness(r, p, N))
             rows["listing"].append(listing_waviness(r, p, u, N))
@@ -110,6 +115,12 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "p_jeffery_chain": (("time", "xyz"), sf.jeffery(p0, time, refs["lambda_chain"]), {
                 "long_name": "Jeffery with the chain's shape factor 1 - 1/Nr^2",
                 "units": "1"}),
+            "p_end_to_end_refined": ((*dims, "xyz"), np.array(fields["refined"]), {
+                "long_name": "the same end-to-end vector at the refined step (explicit "
+                             "scheme) or tolerances (adaptive integrator)", "units": "1"}),
+            "refinement_ratio": (("variant",), np.array(ratios), {
+                "long_name": "how much finer the refined run is: step / 2 or tolerances "
+                             "/ 10", "units": "1"}),
             "p_end_to_end_twist_fixed": (("stiffness", "time", "xyz"), np.array(ablation), {
                 "long_name": "unit end-to-end vector of the listing's equations with only "
                              "the twist corrected (explicit scheme at rod_chain.dt)",
@@ -233,21 +244,41 @@ def headline(ds: xr.Dataset) -> str:
     return " ".join(parts) + "\n"
 
 
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the refined runs: per variant and stiffness the first
+    period and the C ratio at the figure's step and at the refined one, every number from
+    the artifact."""
+    parts = []
+    for iv, v in enumerate(fc.variant_names(ds)):
+        ratio = float(ds["refinement_ratio"].values[iv])
+        how = ("half the step" if v == "thesis" or ratio == sf.STEP_REFINE
+               else f"the tolerances / {ratio:g}")
+        cells = []
+        for E in sorted((float(x) for x in ds["stiffness"].values), reverse=True):
+            d, f = drift(ds, v, E), drift(ds, v, E, "p_end_to_end_refined")
+            cells.append(f"{E:.0e}: first period {f['first_period']:.1f} instead of "
+                         f"{d['first_period']:.1f}, C ratio {_c_ratio(f):.3g} instead of "
+                         f"{_c_ratio(d):.3g}")
+        parts.append(f"{v} variant at {how}: " + "; ".join(cells))
+    return "The refined runs: " + ". ".join(parts) + ".\n"
+
+
 #: book snippets made from the artifact: ``_generated/fig_4_3_<key>.md``
-SNIPPETS = {"headline": headline}
+SNIPPETS = {"headline": headline, "refinement": refinement}
 
 
-def drift(ds: xr.Dataset, variant: Any, E: float) -> dict[str, Any]:
+def drift(ds: xr.Dataset, variant: Any, E: float, field: str = "p_end_to_end"
+          ) -> dict[str, Any]:
     """Period and orbit drift of one run.
 
     ``first_period``: the mean of the first full-period estimate of p1 and of p3, before
     the orbit has drifted far; ``medians``: the median of C (Eq. 2.9, chain's ae) over each
     full period between every second zero crossing of p3; ``C0``: C of ``p0``;
     ``direction``: the trend from the first to the last full period ("undetermined" with
-    fewer than two).
+    fewer than two). ``field``: the run read (``p_end_to_end_refined``: the refined one).
     """
     t = ds["time"].values
-    p = ds["p_end_to_end"].sel(variant=variant, stiffness=E).values
+    p = ds[field].sel(variant=variant, stiffness=E).values
     C = orbit_constant(p, ds.attrs["ae_chain"])
     C0 = float(orbit_constant(ds["p0"].values, ds.attrs["ae_chain"]))
     windows = sf.full_periods(sf.crossing_times(t, p[:, 2]))
@@ -282,29 +313,55 @@ def stiffness_entries(ds: xr.Dataset) -> tuple[list[float], Measured]:
     return stiff, out
 
 
+def _c_ratio(d: Mapping[str, Any]) -> float:
+    med = d["medians"]
+    return med[-1] / med[0] if len(med) >= 2 else float("nan")
+
+
 def measure(ds: xr.Dataset) -> Measured:
     """Per variant and stiffness: the first full period, the ratio of the median C of the
     last full period to that of the first, whether the fibre bends; for the stiffest,
-    the largest distance from each Jeffery solution."""
+    the largest distance from each Jeffery solution. Each with its numerical error from
+    the same number of the refined run (:func:`fibrepro.figures.common.refined`)."""
     stiff, out = stiffness_entries(ds)
-    for v in fc.variant_names(ds):
+    for iv, v in enumerate(fc.variant_names(ds)):
+        ratio = float(ds["refinement_ratio"].values[iv])
         for E in stiff:
-            d = drift(ds, v, E)
-            med = d["medians"]
-            out[f"{v}/first_period_{E:g}"] = Quantity(d["first_period"])
-            out[f"{v}/C_ratio_{E:g}"] = Quantity(med[-1] / med[0] if len(med) >= 2
-                                                 else np.nan)
+            d, f = drift(ds, v, E), drift(ds, v, E, "p_end_to_end_refined")
+            out[f"{v}/first_period_{E:g}"] = fc.refined(d["first_period"],
+                                                        f["first_period"], ratio)
+            out[f"{v}/C_ratio_{E:g}"] = fc.refined(_c_ratio(d), _c_ratio(f), ratio)
             out[f"{v}/C0_{E:g}"] = Quantity(d["C0"])
-        rigid = drift(ds, v, stiff[0])
-        out[f"{v}/distance_eq_2_8"] = Quantity(rigid["d_eq"])
-        out[f"{v}/distance_chain"] = Quantity(rigid["d_chain"])
+            if E == stiff[0]:
+                out[f"{v}/distance_eq_2_8"] = fc.refined(d["d_eq"], f["d_eq"], ratio)
+                out[f"{v}/distance_chain"] = fc.refined(d["d_chain"], f["d_chain"], ratio)
     return out
 
 
 def _factor(q: Quantity) -> Quantity:
-    """A drift's size as a factor >= 1 (the ratio or its inverse)."""
-    return Quantity(max(q.value, 1.0 / q.value) if np.isfinite(q.value) and q.value > 0
-                    else np.nan)
+    """A drift's size as a factor >= 1 (the ratio or its inverse), its numerical error
+    carried to first order (``num / q**2`` for the inverse)."""
+    if not (np.isfinite(q.value) and q.value > 0):
+        return Quantity(np.nan)
+    if q.value >= 1.0:
+        return q
+    return Quantity(1.0 / q.value, 0.0, q.num / q.value**2)
+
+
+def _shortening(a: Quantity, b: Quantity) -> Quantity:
+    """``1 - b / a``, the relative shortening of a period ``a`` to ``b``, with the
+    numerical errors of both carried to first order and added (they need not be
+    independent)."""
+    return Quantity(1.0 - b.value / a.value, 0.0,
+                    abs(b.num / a.value) + abs(b.value * a.num / a.value**2))
+
+
+def _converged(v: str, bent: float, *numbers: Quantity) -> fc.Converged:
+    """A finding of this figure is converged when its numbers are under refinement
+    (:func:`fibrepro.figures.common.converged_from`) and the fibre is not one whose folds
+    the thesis variant does not converge on (:func:`fibrepro.figures.common.converged`):
+    a folded fibre's number can agree at two steps by chance."""
+    return fc.least_converged(fc.converged(v, bent), *map(fc.converged_from, numbers))
 
 
 def judge(m: Measured) -> list[Finding]:
@@ -325,20 +382,24 @@ def judge(m: Measured) -> list[Finding]:
                        "(the inertial lag at Re = 0.1 accounts for up to 0.065)"),
             measured=(f"{q['distance_eq_2_8'].value:.3f} from Eq. 2.8's cylinder, "
                       f"{q['distance_chain'].value:.3f} from the chain's lambda"),
-            converged=fc.converged(v, bool(m[f"bent_{rigid:g}"].value)),
+            converged=_converged(v, m[f"bent_{rigid:g}"].value, q["distance_eq_2_8"],
+                                 q["distance_chain"]),
             reference=reference))
         T = [q[f"first_period_{E:g}"].value for E in stiff]
-        steps = [1.0 - b / a for a, b in pairwise(T)]
+        steps = [_shortening(a, b) for a, b in pairwise(
+            q[f"first_period_{E:g}"] for E in stiff)]
+        shortest = min(steps, key=lambda x: x.value) if all(
+            np.isfinite(x.value) for x in steps) else Quantity(np.nan)
         out.append(Finding(
             claim=("Before their orbits drift, the fibres move periodically with a period "
                    "that decreases as the stiffness decreases (Sec. 4.3)."),
-            variant=v, verdict=fc.above(fc.smallest(steps), PERIOD_STEP),
-            estimate=fc.smallest(steps),
+            variant=v, verdict=fc.above(shortest, PERIOD_STEP),
+            estimate=shortest,
             criterion=(f"the smallest relative shortening of the first full period from "
                        f"one stiffness to the next softer one above {PERIOD_STEP:.0%}"),
             measured="first full periods " + ", ".join(
                 f"{x:.1f} at {E:.0e}" for x, E in zip(T, stiff, strict=True)),
-            converged=fc.converged(v, bent)))
+            converged=_converged(v, bent, shortest)))
         for E, expected in THESIS_DRIFT.items():
             if E not in stiff:
                 continue
@@ -355,14 +416,16 @@ def judge(m: Measured) -> list[Finding]:
                            + (f"below 1/{DRIFT_FACTOR:g}" if expected == "C = 0"
                               else f"above {DRIFT_FACTOR:g}")),
                 measured=f"C0 = {q[f'C0_{E:g}'].value:.3f}",
-                converged=fc.converged(v, bool(m[f"bent_{E:g}"].value))))
+                converged=_converged(v, m[f"bent_{E:g}"].value, ratio)))
         if len(flexible) >= 2:
-            factors = [_factor(q[f"C_ratio_{E:g}"]).value for E in flexible]
+            drifts = [_factor(q[f"C_ratio_{E:g}"]) for E in flexible]
+            factors = [x.value for x in drifts]
             # directions: is the ratio above or below 1 (NaN if any is not measured)
             sides = [q[f"C_ratio_{E:g}"].value > 1 for E in flexible]
             directions = (Quantity(float(len(set(sides)))) if np.all(np.isfinite(factors))
                           else Quantity(np.nan))
-            smallest = fc.smallest(factors)
+            smallest = (min(drifts, key=lambda x: x.value) if np.all(np.isfinite(factors))
+                        else Quantity(np.nan))
             out.append(Finding(
                 claim=("Fibres of the same aspect ratio and start drift in different "
                        "directions depending on their flexibility (Sec. 4.3)."),
@@ -375,6 +438,6 @@ def judge(m: Measured) -> list[Finding]:
                            "the same"),
                 measured="C ratios " + ", ".join(
                     f"{q[f'C_ratio_{E:g}'].value:.3g} at {E:.0e}" for E in flexible),
-                converged=fc.converged(v, bent)))
+                converged=_converged(v, bent, smallest)))
     return out
 

@@ -312,7 +312,8 @@ def judge(m: Measured) -> list[Finding]:
                     criterion=(f"the smallest relative change of the period from one "
                                f"stiffness to the next stiffer one, over every aspect ratio, "
                                f"above -{PERIOD_RESOLUTION:g} (the measurement resolution)"),
-                    measured=points, converged=fc.converged_from(q["smallest_change"])),
+                    measured=points, converged=fc.converged_from(q["smallest_change"],
+                                                             PERIOD_RESOLUTION)),
             Finding(claim="The period is inversely proportional to the fibre stiffness "
                           "(Chapter One).",
                     variant=v, verdict=fc.below(q["largest_change"], 0.0),
@@ -320,7 +321,8 @@ def judge(m: Measured) -> list[Finding]:
                     criterion=("the period decreases as the stiffness increases: the largest "
                                "relative change from one stiffness to the next stiffer one "
                                "below 0"),
-                    measured=points, converged=fc.converged_from(q["largest_change"])),
+                    measured=points, converged=fc.converged_from(q["largest_change"],
+                                                             PERIOD_RESOLUTION)),
             Finding(claim="Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a "
                           "given aspect ratio stops behaving as rigid.",
                     variant=v, verdict=fc.below(q["onset_gap"], 0.0),

@@ -140,6 +140,25 @@ def run_many(config: Mapping[str, Any], p0: ArrayLike, **kwargs: Any) -> xr.Data
     return solve_many(params, starts, integrator(config, params.variant))[0]
 
 
+#: how much finer the refined run of a single-fibre figure is: the explicit scheme's step
+#: is halved, an adaptive integrator's tolerances are divided by ten
+STEP_REFINE, TOL_REFINE = 2.0, 10.0
+
+
+def refined_config(config: Mapping[str, Any], variant: str) -> tuple[dict[str, Any], float]:
+    """``config`` with ``variant``'s integration refined, and the refinement ratio: the
+    explicit scheme at ``rod_chain.dt / STEP_REFINE``, an adaptive integrator at its
+    tolerances / ``TOL_REFINE`` (the numerical-error estimate of
+    :func:`fibrepro.figures.common.refined`)."""
+    chain = dict(config["rod_chain"])
+    if integrator(config, variant).method == SCHEME:
+        return {**config, "rod_chain": {**chain, "dt": float(chain["dt"]) / STEP_REFINE}}, (
+            STEP_REFINE)
+    how = dict(chain["corrected_integrator"])
+    how["rtol"], how["atol"] = (float(how[k]) / TOL_REFINE for k in ("rtol", "atol"))
+    return {**config, "rod_chain": {**chain, "corrected_integrator": how}}, TOL_REFINE
+
+
 def integrator_settings(config: Mapping[str, Any]) -> dict[str, Any]:
     """Per configured variant, the integrator and its step or tolerances, and ``dt``
     (the explicit scheme's step; the frames are saved at multiples of it either way)."""
