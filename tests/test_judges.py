@@ -309,6 +309,7 @@ def test_the_numerical_error_from_a_refined_run():
     assert fc.converged_from(Q(1.0, 0.0, 0.0101)) == "no"
     assert fc.converged_from(Q(0.0, 0.05, 0.04)) == "yes"  # below the sampling error
     assert fc.converged_from(Q(1.0, 0.0, float("nan"))) == "no"
+    assert fc.converged_from(Q(float("nan"), 0.0, float("nan"))) == "n/a"  # not measured
     assert fc.converged_from(Q(1e-6, 0.0, 2e-5)) == "no"
     assert fc.converged_from(Q(1e-6, 0.0, 2e-5), resolution=1e-4) == "yes"
     assert fc.least_converged("yes", "n/a", "no") == "no"

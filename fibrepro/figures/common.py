@@ -82,7 +82,10 @@ def converged_from(q: Quantity, resolution: float = 0.0) -> Converged:
     of ``|q.value|``, at most ``q.se`` (the step moves the number less than sampling
     does) or at most ``resolution``, the size below which the finding's criterion
     reads no difference (for a number near zero); ``no`` otherwise, and where ``num``
-    is unknown (NaN)."""
+    is unknown (NaN) for a measured number; ``n/a`` where the number itself could not be
+    measured (NaN: nothing to converge)."""
+    if not np.isfinite(q.value):
+        return "n/a"
     if not np.isfinite(q.num):
         return "no"
     return "yes" if q.num <= max(CONVERGED_FRACTION * abs(q.value), q.se,

@@ -356,12 +356,15 @@ def _shortening(a: Quantity, b: Quantity) -> Quantity:
                     abs(b.num / a.value) + abs(b.value * a.num / a.value**2))
 
 
-def _converged(v: str, bent: float, *numbers: Quantity) -> fc.Converged:
+def _converged(v: str, bent: float, *numbers: Quantity, resolution: float = 0.0
+               ) -> fc.Converged:
     """A finding of this figure is converged when its numbers are under refinement
-    (:func:`fibrepro.figures.common.converged_from`) and the fibre is not one whose folds
-    the thesis variant does not converge on (:func:`fibrepro.figures.common.converged`):
-    a folded fibre's number can agree at two steps by chance."""
-    return fc.least_converged(fc.converged(v, bent), *map(fc.converged_from, numbers))
+    (:func:`fibrepro.figures.common.converged_from`, ``resolution`` the criterion's) and
+    the fibre is not one whose folds the thesis variant does not converge on
+    (:func:`fibrepro.figures.common.converged`): a folded fibre's number can agree at two
+    steps by chance."""
+    return fc.least_converged(fc.converged(v, bent), *(
+        fc.converged_from(q, resolution) for q in numbers))
 
 
 def judge(m: Measured) -> list[Finding]:
@@ -383,7 +386,8 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"{q['distance_eq_2_8'].value:.3f} from Eq. 2.8's cylinder, "
                       f"{q['distance_chain'].value:.3f} from the chain's lambda"),
             converged=_converged(v, m[f"bent_{rigid:g}"].value, q["distance_eq_2_8"],
-                                 q["distance_chain"]),
+                                 q["distance_chain"],
+                                 resolution=fc.CONVERGED_FRACTION * SAME_TOL),
             reference=reference))
         T = [q[f"first_period_{E:g}"].value for E in stiff]
         steps = [_shortening(a, b) for a, b in pairwise(
