@@ -43,7 +43,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .states import check_a2, symmetrize4
+from .states import A2_TOLERANCE, check_a2, finite_array, symmetrize4
 
 __all__ = ["CLOSURES", "IBOF_COEFFICIENTS", "ORF_COEFFICIENTS", "Closure", "closure",
            "exact_closure", "hybrid_closure", "ibof_closure", "linear_closure",
@@ -140,9 +140,28 @@ def _ibof_monomials(II: NDArray[np.float64], III: NDArray[np.float64]) -> NDArra
     return np.stack([II**i * III**j for i, j in powers], axis=-1)
 
 
-def ibof_coefficients(II: NDArray[np.float64], III: NDArray[np.float64]
-                      ) -> tuple[NDArray[np.float64], ...]:
-    """``b1 .. b6`` of the IBOF closure (Chung & Kwon 2002, Eqs. 26-28 and Appendix)."""
+def ibof_coefficients(II: ArrayLike, III: ArrayLike) -> tuple[NDArray[np.float64], ...]:
+    """``b1 .. b6`` of the IBOF closure (Chung & Kwon 2002, Eqs. 26-28 and Appendix).
+
+    ``II = (1 - a:a)/2`` in ``[0, 1/3]`` and ``III = det a`` in ``[0, 1/27]``, the ranges
+    of an orientation tensor's invariants (each to :data:`A2_TOLERANCE`; ValueError
+    otherwise).
+    """
+    II = _in_range(II, "IBOF invariant II", 1.0 / 3.0)
+    III = _in_range(III, "IBOF invariant III", 1.0 / 27.0)
+    return _ibof_coefficients(II, III)
+
+
+def _in_range(x: ArrayLike, name: str, top: float) -> NDArray[np.float64]:
+    a = finite_array(x, name, ())
+    if np.any(a < -A2_TOLERANCE) or np.any(a > top + A2_TOLERANCE):
+        raise ValueError(f"{name} must lie in [0, {top:.6g}], got {a.min():.6g} .. "
+                         f"{a.max():.6g}")
+    return a
+
+
+def _ibof_coefficients(II: NDArray[np.float64], III: NDArray[np.float64]
+                       ) -> tuple[NDArray[np.float64], ...]:
     b3, b4, b6 = np.moveaxis(_ibof_monomials(II, III) @ IBOF_COEFFICIENTS.T, -1, 0)
     b1 = 3.0 / 5.0 * (-1.0 / 7.0 + b3 / 5.0 * (1.0 / 7.0 + 4.0 / 7.0 * II + 8.0 / 3.0 * III)
                       - b4 * (1.0 / 5.0 - 8.0 / 15.0 * II - 14.0 / 15.0 * III)
@@ -163,7 +182,7 @@ def ibof_closure(a2: ArrayLike) -> NDArray[np.float64]:
 def _ibof(a: NDArray[np.float64]) -> NDArray[np.float64]:
     II = 0.5 * (1.0 - np.einsum("...ij,...ij->...", a, a))
     III = np.linalg.det(a)
-    b = [x[..., None, None, None, None] for x in ibof_coefficients(II, III)]
+    b = [x[..., None, None, None, None] for x in _ibof_coefficients(II, III)]
     aa = a @ a
     d = np.broadcast_to(_D, a.shape)
     terms = (_outer(d, d), _outer(d, a), _outer(a, a), _outer(d, aa), _outer(a, aa),
@@ -226,8 +245,22 @@ EXACT_FLOOR = 1e-10
 _NEWTON_TOL = 1e-13
 
 
-def acg_a2_eigenvalues(x: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``a_ii`` of the angular central Gaussian with ``x_i = 1/c_i`` (module notes, R_D)."""
+def acg_a2_eigenvalues(x: ArrayLike) -> NDArray[np.float64]:
+    """``a_ii`` of the angular central Gaussian with ``x_i = 1/c_i`` (module notes, R_D).
+
+    ``x``: shape (..., 3), finite and > 0 (ValueError otherwise).
+    """
+    return _acg_a2(_positive3(x))
+
+
+def _positive3(x: ArrayLike) -> NDArray[np.float64]:
+    a = finite_array(x, "ACG parameters x", (3,))
+    if np.any(a <= 0.0):
+        raise ValueError(f"ACG parameters x must be > 0, got {a.min():.3g}")
+    return a
+
+
+def _acg_a2(x: NDArray[np.float64]) -> NDArray[np.float64]:
     from scipy.special import elliprd
 
     x1, x2, x3 = np.moveaxis(x, -1, 0)
@@ -236,9 +269,18 @@ def acg_a2_eigenvalues(x: NDArray[np.float64]) -> NDArray[np.float64]:
                             elliprd(x1, x2, x3)], axis=-1) / 3.0
 
 
-def acg_a4_principal(x: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``a_iijj`` (3 x 3) of the angular central Gaussian with ``x_i = 1/c_i`` (notes)."""
-    x = np.asarray(x, dtype=float)
+def acg_a4_principal(x: ArrayLike) -> NDArray[np.float64]:
+    """``a_iijj`` (3 x 3) of the angular central Gaussian with ``x_i = 1/c_i`` (notes).
+
+    ``x``: shape (3,), finite and > 0 (ValueError otherwise).
+    """
+    x = _positive3(x)
+    if x.shape != (3,):
+        raise ValueError(f"ACG parameters x must have shape (3,), got {x.shape}")
+    return _acg_a4(x)
+
+
+def _acg_a4(x: NDArray[np.float64]) -> NDArray[np.float64]:
     scale = np.exp(np.mean(np.log(x)))
     xs = x / scale                                  # the integral is scale free
     s = np.exp(_V)
@@ -260,14 +302,14 @@ def _solve_x(mu: NDArray[np.float64]) -> NDArray[np.float64]:
     z = np.log(1.0 / mu)                            # a good start: x_i ~ 1 / mu_i
     z -= z.mean()
     for _ in range(60):
-        r = acg_a2_eigenvalues(np.exp(z))[:2] - mu[:2]
+        r = _acg_a2(np.exp(z))[:2] - mu[:2]
         if np.max(np.abs(r)) < _NEWTON_TOL:
             break
         J = np.empty((2, 2))
         for k in range(2):
             dz = np.zeros(3)
             dz[k], dz[2] = 1e-7, -1e-7              # keep sum z = 0
-            J[:, k] = (acg_a2_eigenvalues(np.exp(z + dz))[:2] - mu[:2] - r) / 1e-7
+            J[:, k] = (_acg_a2(np.exp(z + dz))[:2] - mu[:2] - r) / 1e-7
         step = np.linalg.solve(J, -r)
         step = np.clip(step, -2.0, 2.0)
         z[:2] += step
@@ -300,7 +342,7 @@ def _exact(a: NDArray[np.float64]) -> NDArray[np.float64]:
     out = np.empty((flat.shape[0], 3, 3, 3, 3))
     for n, an in enumerate(flat):
         mu, R = np.linalg.eigh(an)
-        a4p = acg_a4_principal(_solve_x(mu))
+        a4p = _acg_a4(_solve_x(mu))
         t = np.zeros((3, 3, 3, 3))
         for i in range(3):
             for j in range(3):
@@ -330,6 +372,9 @@ def closure(name: str, checked: bool = True) -> Closure:
 
     ``checked=False`` returns the version without the input check (:data:`UNCHECKED`).
     """
+    if not isinstance(name, str):
+        raise ValueError(f"closure must be a name (one of {', '.join(CLOSURES)}), got "
+                         f"{name!r}")
     try:
         return CLOSURES[name] if checked else UNCHECKED[name]
     except KeyError:

@@ -20,6 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from fibrepro.checks import real_array
+
+from .states import check_a2
 from .tensor_models import MODELS, integrate
 
 __all__ = ["BOUNDS", "ModelFit", "fit_model"]
@@ -61,16 +64,19 @@ def fit_model(model: str, t: NDArray[np.float64], a2: NDArray[np.float64],
     ----------
     model : a model of :data:`~fibrepro.orientation_models.tensor_models.MODELS` with at
         least one parameter
-    t, a2 : the ensemble's frames and ``a2``
+    t, a2 : the ensemble's frames (>= 2, increasing) and ``a2`` (frames, 3, 3), each an
+        orientation tensor
     a2_leave_out : ndarray, shape (G, frames, 3, 3)
         The ensemble's ``a2`` without each of ``G >= 2`` groups (the jackknife).
     kappa, lam, closure : flow, shape factor and closure of the model
-    rtol : relative tolerance of the integrations
+    rtol : relative tolerance of the integrations, in (0, 1e-2]
     names : the parameters fitted (default: all of the model's); the others keep the
         model's defaults
     """
     from scipy.optimize import least_squares
 
+    if model not in MODELS:
+        raise ValueError(f"unknown model {model!r}; known: {', '.join(MODELS)}")
     allowed = MODELS[model][1]
     names = allowed if names is None else tuple(names)
     if set(names) - set(allowed):
@@ -81,6 +87,13 @@ def fit_model(model: str, t: NDArray[np.float64], a2: NDArray[np.float64],
             a2_leave_out.shape[1:] != a2.shape:
         raise ValueError(f"a2_leave_out must have shape (G >= 2, {a2.shape}), got "
                          f"{a2_leave_out.shape}")
+    a2 = check_a2(a2, "a2")
+    times = real_array(t, "t")
+    if a2.ndim != 3 or times.shape != (a2.shape[0],) or a2.shape[0] < 2:
+        raise ValueError(f"t must have one time per frame of a2 (frames >= 2, 3, 3); got t "
+                         f"{times.shape}, a2 {a2.shape}")
+    if not (np.isfinite(rtol) and 0.0 < rtol <= 1e-2):
+        raise ValueError(f"rtol must lie in (0, 1e-2], got {rtol}")
     target = _components(a2).ravel()
 
     def curve(theta: NDArray[np.float64]) -> NDArray[np.float64]:

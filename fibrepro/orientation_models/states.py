@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from fibrepro.checks import real_array
 
-__all__ = ["A2_TOLERANCE", "aligned_a2", "aligned_a4", "check_a2", "isotropic_a2",
+__all__ = ["A2_TOLERANCE", "aligned_a2", "aligned_a4", "check_a2", "finite_array", "isotropic_a2",
            "isotropic_a4", "planar_random_a2", "planar_random_a4", "symmetrize4"]
 
 #: tolerance of the symmetry, unit-trace and eigenvalue checks of an a2
@@ -47,6 +47,18 @@ def check_a2(a2: ArrayLike, name: str = "a2") -> NDArray[np.float64]:
     return a
 
 
+def finite_array(x: ArrayLike, name: str, trailing: tuple[int, ...]) -> NDArray[np.float64]:
+    """``x`` as a float array of shape ``(..., *trailing)``; ValueError naming ``name``
+    unless it is real, of that trailing shape and finite."""
+    a = real_array(x, name)
+    if a.ndim < len(trailing) or a.shape[a.ndim - len(trailing):] != trailing:
+        want = ", ".join(["...", *map(str, trailing)])
+        raise ValueError(f"{name} must have shape ({want}), got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite")
+    return a
+
+
 def _unit(n: ArrayLike, name: str) -> NDArray[np.float64]:
     v = real_array(n, name)
     if v.shape != (3,) or not np.all(np.isfinite(v)) or np.linalg.norm(v) == 0.0:
@@ -54,8 +66,15 @@ def _unit(n: ArrayLike, name: str) -> NDArray[np.float64]:
     return v / np.linalg.norm(v)
 
 
-def symmetrize4(t: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Full symmetric part of a fourth-order tensor: the mean over the 24 index orders."""
+def symmetrize4(t: ArrayLike) -> NDArray[np.float64]:
+    """Full symmetric part of a fourth-order tensor: the mean over the 24 index orders.
+
+    ``t``: real, shape (..., 3, 3, 3, 3) (ValueError otherwise).
+    """
+    t = real_array(t, "fourth-order tensor")
+    if t.ndim < 4 or t.shape[-4:] != (3, 3, 3, 3):
+        raise ValueError(f"fourth-order tensor must have shape (..., 3, 3, 3, 3), got "
+                         f"{t.shape}")
     lead = tuple(range(t.ndim - 4))
     return sum(np.transpose(t, (*lead, *(len(lead) + k for k in perm)))
                for perm in permutations(range(4))) / 24.0

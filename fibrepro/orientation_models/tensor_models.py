@@ -54,6 +54,7 @@ from fibrepro.flow import rate_of_strain, vorticity_tensor
 
 from .closures import Closure
 from .closures import closure as closure_by_name
+from .states import finite_array
 
 __all__ = ["MODELS", "folgar_tucker_rate", "integrate", "integrate_rk4", "jeffery_rate",
            "rsc_rate", "strautins_latz_rate"]
@@ -62,7 +63,9 @@ Array = NDArray[np.float64]
 
 
 def _flow(kappa: ArrayLike) -> tuple[Array, Array, float]:
-    k = real_array(kappa, "velocity gradient kappa")
+    k = finite_array(kappa, "velocity gradient kappa", (3, 3))
+    if k.shape != (3, 3):
+        raise ValueError(f"velocity gradient kappa must have shape (3, 3), got {k.shape}")
     D, W = rate_of_strain(k), vorticity_tensor(k)
     return D, W, float(np.sqrt(2.0 * np.sum(D * D)))
 
@@ -81,13 +84,34 @@ def _non_negative(x: float, name: str) -> float:
     return x
 
 
+def _tensor(a2: ArrayLike, name: str = "a2") -> Array:
+    """A finite real 3 x 3 (not checked as an orientation tensor: the intermediate stages
+    of an integrator may leave that set slightly)."""
+    a = finite_array(a2, name, (3, 3))
+    if a.shape != (3, 3):
+        raise ValueError(f"{name} must have shape (3, 3), got {a.shape}")
+    return a
+
+
+def _times(t: ArrayLike) -> Array:
+    times = real_array(t, "t")
+    if times.ndim != 1 or times.size < 1 or not np.all(np.isfinite(times)) \
+            or np.any(np.diff(times) <= 0.0):
+        raise ValueError("t must be a 1-D array of finite, increasing times")
+    return times
+
+
 def _jeffery_part(a: Array, a4: Array, D: Array, W: Array, lam: float) -> Array:
     return W @ a - a @ W + lam * (D @ a + a @ D - 2.0 * np.einsum("ijkl,kl->ij", a4, D))
 
 
 def jeffery_rate(a2: Array, kappa: ArrayLike, lam: float, closure: Closure) -> Array:
-    """``da/dt`` of Jeffery's tensor equation (module notes), ``a4 = closure(a2)``."""
+    """``da/dt`` of Jeffery's tensor equation (module notes), ``a4 = closure(a2)``.
+
+    ``a2``, ``kappa``: finite real 3 x 3; ``lam`` in [-1, 1] (ValueError otherwise).
+    """
     D, W, _ = _flow(kappa)
+    a2 = _tensor(a2)
     return _jeffery_part(a2, closure(a2), D, W, _check_lam(lam))
 
 
@@ -95,6 +119,7 @@ def folgar_tucker_rate(a2: Array, kappa: ArrayLike, lam: float, closure: Closure
                        C_I: float = 0.0) -> Array:
     """Folgar-Tucker: Jeffery plus ``2 C_I gamma (I - 3 a)``; ``C_I >= 0``."""
     D, W, gamma = _flow(kappa)
+    a2 = _tensor(a2)
     c = _non_negative(C_I, "C_I")
     return (_jeffery_part(a2, closure(a2), D, W, _check_lam(lam))
             + 2.0 * c * gamma * (np.eye(3) - 3.0 * a2))
@@ -107,6 +132,7 @@ def rsc_rate(a2: Array, kappa: ArrayLike, lam: float, closure: Closure, C_I: flo
     ``kappa_rsc = 1`` is Folgar-Tucker with the same ``C_I``.
     """
     D, W, gamma = _flow(kappa)
+    a2 = _tensor(a2)
     c = _non_negative(C_I, "C_I")
     k = float(kappa_rsc)
     if not 0.0 < k <= 1.0:
@@ -140,7 +166,14 @@ def strautins_latz_rate(state: Mapping[str, Array], kappa: ArrayLike, lam: float
     lam = _check_lam(lam)
     k = _non_negative(k_bend, "k_bend")
     c = _non_negative(C_I, "C_I")
-    A, B, C = state["A"], state["B"], state["C"]
+    missing = {"A", "B", "C"} - set(state)
+    if missing:
+        raise ValueError(f"Strautins-Latz state must hold A, B and C; missing "
+                         f"{sorted(missing)}")
+    A, B = _tensor(state["A"], "state A"), _tensor(state["B"], "state B")
+    C = finite_array(state["C"], "state C", (3,))
+    if C.shape != (3,):
+        raise ValueError(f"state C must have shape (3,), got {C.shape}")
     trB = np.trace(B)
     DA = float(np.sum(D * A))
     dA = (_jeffery_part(A, closure(A), D, W, lam) - 2.0 * k * (B - A * trB)
@@ -157,6 +190,10 @@ MODELS: dict[str, tuple[Callable[..., Any], tuple[str, ...]]] = {
     "rsc": (rsc_rate, ("C_I", "kappa_rsc")),
     "strautins_latz": (strautins_latz_rate, ("k_bend", "C_I")),
 }
+
+
+#: the solve_ivp methods :func:`integrate` accepts
+_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
 
 def _pack(model: str, a2: Array) -> Array:
@@ -204,12 +241,12 @@ def integrate(model: str, a2_0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: 
         Initial orientation tensor (for Strautins-Latz, straight fibres: ``B = -a2_0``,
         ``C = 0``).
     t : array_like, shape (n,)
-        Increasing output times, in units of ``1/gamma``.
+        Finite, increasing output times, in units of ``1/gamma``.
     kappa, lam, closure
         Velocity gradient, shape factor, closure (name in
         :data:`~fibrepro.orientation_models.closures.CLOSURES` or a function).
     rtol, atol, method
-        Passed to ``solve_ivp``.
+        Passed to ``solve_ivp``: tolerances in (0, 1), a method of ``solve_ivp``.
     **params
         The model's parameters (:data:`MODELS`).
 
@@ -222,9 +259,12 @@ def integrate(model: str, a2_0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: 
     from .states import check_a2
 
     a0 = check_a2(a2_0, "a2_0")
-    times = real_array(t, "t")
-    if times.ndim != 1 or times.size < 1 or np.any(np.diff(times) <= 0.0):
-        raise ValueError("t must be a 1-D array of increasing times")
+    times = _times(t)
+    for name, tol in (("rtol", rtol), ("atol", atol)):
+        if not (np.isfinite(tol) and 0.0 < tol < 1.0):
+            raise ValueError(f"{name} must lie in (0, 1), got {tol}")
+    if method not in _METHODS:
+        raise ValueError(f"method must be one of {', '.join(_METHODS)}, got {method!r}")
     clos = closure_by_name(closure, checked=False) if isinstance(closure, str) else closure
     rhs = _rhs(model, kappa, lam, clos, params)
     sol = solve_ivp(rhs, (times[0], times[-1]), _pack(model, a0), t_eval=times,
@@ -238,11 +278,16 @@ def integrate(model: str, a2_0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: 
 def integrate_rk4(model: str, a2_0: ArrayLike, t: ArrayLike, kappa: ArrayLike, lam: float,
                   closure: str | Closure, *, steps_per_interval: int = 20,
                   **params: float) -> Array:
-    """The same as :func:`integrate` by classical fixed-step RK4 (the second integrator)."""
+    """The same as :func:`integrate` by classical fixed-step RK4 (the second integrator),
+    ``steps_per_interval`` (an integer >= 1) equal steps between successive ``t``."""
     from .states import check_a2
 
     a0 = check_a2(a2_0, "a2_0")
-    times = real_array(t, "t")
+    times = _times(t)
+    if isinstance(steps_per_interval, bool) or not isinstance(steps_per_interval, int) \
+            or steps_per_interval < 1:
+        raise ValueError(f"steps_per_interval must be an integer >= 1, got "
+                         f"{steps_per_interval!r}")
     clos = closure_by_name(closure, checked=False) if isinstance(closure, str) else closure
     rhs = _rhs(model, kappa, lam, clos, params)
     y = _pack(model, a0)
