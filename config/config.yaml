@@ -65,6 +65,7 @@ rod_chain:
   nu: 0.3                   # fibre Poisson ratio (sets the torsion constant)
   dt: 1.0e-3                # time step [1/gamma_dot]
   variants: [thesis, corrected]  # rod-chain model variants to run and compare (fibrepro.rodchain)
+  drag_law: beads           # the corrected variant's drag: beads (Eqs. 2.73-2.74) or slender_body (fibrepro.rodchain.drag)
   corrected_integrator:     # how the single-fibre figures integrate the corrected variant
     method: radau           # radau or dopri5 (fibrepro.rodchain.integrate), or scheme (explicit scheme at dt)
     rtol: 1.0e-6
@@ -75,6 +76,7 @@ rod_chain:
     nu: "stated: the Appendix A listing; the text gives no value"
     dt: "stated: Sec. 3.1, the largest stable step for runs up to 1000 flow units"
     variants: "chosen: 'thesis' is Appendix A as printed, 'corrected' fixes its twist, centre, angles and body vector (see the errata); each figure plots every variant listed"
+    drag_law: "stated: the thesis's bead drag (Eqs. 2.73-2.74); slender_body is this package's option for the corrected variant (Keller & Rubinow 1976 coefficients, book Validation page), the thesis variant always keeps the beads"
     corrected_integrator: "chosen: Radau IIA (numba) at rtol = atol = 1e-6, the loosest tolerance that keeps the error in R/L (end-to-end vector over contour length) under 1e-4 on every run of the single-fibre figures against Radau at 1e-10 (tests/test_single_fibre_integrator.py checks Figs. 3.1, 3.2a and 3.6, benchmarks/work_precision_figures.py Figs. 4.3-4.4); method: scheme runs the explicit scheme at dt instead, as the thesis variant always does"
 
 # Fig. 3.1: orbits of an effectively rigid fibre for several initial angles.

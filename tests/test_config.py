@@ -94,6 +94,8 @@ BAD = [
     ("rod_chain.variants.0", "listing", "is not one of"),
     ("rod_chain.variants", "thesis", "not of type 'array'"),
     ("rod_chain.variants", _DELETE, "required"),
+    ("rod_chain.drag_law", "cylinder", "is not one of"),
+    ("rod_chain.drag_law", 1, "not of type 'string'"),
     ("rod_chain.tolerance", 1e-3, "unknown key"),
     ("rod_chain.corrected_integrator", _DELETE, "required"),
     ("rod_chain.corrected_integrator.method", "rk4", "is not one of"),

@@ -43,6 +43,7 @@ from tqdm import tqdm
 
 from fibrepro.ensemble.design import EnsembleCase, initial_directions, shard_fibres
 from fibrepro.provenance import provenance_attrs
+from fibrepro.rodchain.drag import drag_law_for
 from fibrepro.rodchain.frames import rod_centres
 from fibrepro.rodchain.lockstep import BATCH
 from fibrepro.rodchain.parameters import RodChainParameters
@@ -78,7 +79,8 @@ def _parameters(config: Mapping[str, Any], variant: str, case: EnsembleCase, dt:
     return RodChainParameters(
         Nr=int(ens["Nr"]), N=int(rc["N"]), Re=float(rc["Re"]), stiffness=case.stiffness,
         nu=float(rc["nu"]), dt=dt, t_end=float(ens["t_end"]),
-        save_every=round(interval / dt), variant=variant)
+        save_every=round(interval / dt), variant=variant,
+        drag_law=drag_law_for(variant, rc.get("drag_law", "beads")))
 
 
 def shard_settings(config: Mapping[str, Any], variant: str, case: EnsembleCase

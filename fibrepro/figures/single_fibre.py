@@ -47,6 +47,7 @@ from fibrepro.jeffery import (
     shape_factor,
 )
 from fibrepro.rodchain import Integrator, RodChainParameters, solve, solve_many
+from fibrepro.rodchain.drag import drag_law_for
 from fibrepro.rodchain.frames import BODY_INTERVAL
 from fibrepro.rodchain.rigid_limit import (
     chain_effective_aspect_ratio,
@@ -87,7 +88,8 @@ def parameters(config: Mapping[str, Any], *, Nr: int, stiffness: float, t_end: f
     return RodChainParameters(
         Nr=int(Nr), N=int(rc["N"] if N is None else N), Re=float(rc["Re"]),
         stiffness=float(stiffness), nu=float(rc["nu"]), dt=dt, t_end=float(t_end),
-        save_every=steps_per_save(float(save_interval), dt), variant=variant)
+        save_every=steps_per_save(float(save_interval), dt), variant=variant,
+        drag_law=drag_law_for(variant, rc.get("drag_law", "beads")))
 
 
 #: the methods ``rod_chain.corrected_integrator.method`` may name (the schema's

@@ -40,6 +40,10 @@ run alone; with all flags off the kernels perform the listing's arithmetic exact
 * ``FIX_ANGLES`` (step 6): angles by ``atan2`` of sine and cosine, no ``10 eps`` guards
   (:func:`bending_torques_atan2`).
 
+A further flag, ``DRAG_SLENDER``, replaces the bead drag of step 6 by slender-body drag
+(:func:`slender_body_loads`, :mod:`fibrepro.rodchain.drag`); with it off the loads are
+Eqs. 2.73-2.74 exactly as before.
+
 Floating-point operations of the thesis variant follow the listing's order where that is
 cheap (sums are left to right as the listing writes them), so that the kernels agree with
 the listing to round-off. No ``fastmath``: the NaN checks and the reproducibility need
@@ -60,7 +64,10 @@ GUARD = 10.0 * float(np.finfo(np.float64).eps)
 DT, RE, N_BEADS, K_BEND, K_TWIST, OMEGA_BOUND = range(6)
 #: positions of the variant's flags (1.0 on, 0.0 off; all off for the thesis variant)
 FIX_TWIST, FIX_CENTRE, FIX_ANGLES = range(6, 9)
-N_CONSTANTS = 9
+#: the drag-law flag (1.0: slender-body drag, 0.0: the beads of Eqs. 2.73-2.74) and a
+#: rod's slender-body resistances (:func:`fibrepro.rodchain.drag.rod_coefficients`)
+DRAG_SLENDER, F_PAR, F_PERP, R_LINE, R_THICK, R_SPIN = range(9, 15)
+N_CONSTANTS = 15
 #: the state tuple of one fibre, in order (:func:`initialise`, :func:`step`, :func:`run`)
 STATE = ("p", "u", "omega", "r", "v", "rm", "vm", "Fh", "Th", "Tb", "Tt", "X")
 #: the work tuple of the constraint solve (:func:`constraint_forces`), in order
@@ -177,6 +184,60 @@ def hydrodynamic_loads(
             flow = kappa[c, 0] * r[i, 0] + kappa[c, 1] * r[i, 1] + kappa[c, 2] * r[i, 2]
             Fh[i, c] = six_N * (flow - v[i, c])
             Th[i, c] = minus_two_N3 * (omega[i, c] - omega_inf[c])
+
+
+@njit(cache=True)
+def slender_body_loads(
+    p: np.ndarray,
+    omega: np.ndarray,
+    r: np.ndarray,
+    v: np.ndarray,
+    kappa: np.ndarray,
+    omega_inf: np.ndarray,
+    f_par: float,
+    f_perp: float,
+    r_line: float,
+    r_thick: float,
+    r_spin: float,
+    Fh: np.ndarray,
+    Th: np.ndarray,
+) -> None:
+    """Slender-body force and torque on every rod, in place (:mod:`fibrepro.rodchain.drag`).
+
+    With ``w = kappa . r[i] - v[i]``, ``D = (kappa + kappa^T) / 2`` and
+    ``d = omega[i] - omega_inf``:
+    ``Fh[i] = F_perp w + (F_par - F_perp) (p . w) p``;
+    ``Th[i] = -(R_line + R_thick) (d - (p . d) p) + R_line p x (D p) - R_spin (p . d) p``,
+    with a rod's resistances ``f_par ... r_spin`` of
+    :func:`fibrepro.rodchain.drag.rod_coefficients`.
+    """
+    r_across = r_line + r_thick
+    for i in range(r.shape[0]):
+        a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+        w0 = kappa[0, 0] * r[i, 0] + kappa[0, 1] * r[i, 1] + kappa[0, 2] * r[i, 2] - v[i, 0]
+        w1 = kappa[1, 0] * r[i, 0] + kappa[1, 1] * r[i, 1] + kappa[1, 2] * r[i, 2] - v[i, 1]
+        w2 = kappa[2, 0] * r[i, 0] + kappa[2, 1] * r[i, 1] + kappa[2, 2] * r[i, 2] - v[i, 2]
+        g = (f_par - f_perp) * (a0 * w0 + a1 * w1 + a2 * w2)
+        Fh[i, 0] = f_perp * w0 + g * a0
+        Fh[i, 1] = f_perp * w1 + g * a1
+        Fh[i, 2] = f_perp * w2 + g * a2
+        # D p, then p x (D p)
+        e0 = kappa[0, 0] * a0 + 0.5 * ((kappa[0, 1] + kappa[1, 0]) * a1
+                                       + (kappa[0, 2] + kappa[2, 0]) * a2)
+        e1 = kappa[1, 1] * a1 + 0.5 * ((kappa[1, 0] + kappa[0, 1]) * a0
+                                       + (kappa[1, 2] + kappa[2, 1]) * a2)
+        e2 = kappa[2, 2] * a2 + 0.5 * ((kappa[2, 0] + kappa[0, 2]) * a0
+                                       + (kappa[2, 1] + kappa[1, 2]) * a1)
+        x0 = a1 * e2 - a2 * e1
+        x1 = a2 * e0 - a0 * e2
+        x2 = a0 * e1 - a1 * e0
+        d0 = omega[i, 0] - omega_inf[0]
+        d1 = omega[i, 1] - omega_inf[1]
+        d2 = omega[i, 2] - omega_inf[2]
+        dp = a0 * d0 + a1 * d1 + a2 * d2
+        Th[i, 0] = -r_across * (d0 - dp * a0) + r_line * x0 - r_spin * dp * a0
+        Th[i, 1] = -r_across * (d1 - dp * a1) + r_line * x1 - r_spin * dp * a1
+        Th[i, 2] = -r_across * (d2 - dp * a2) + r_line * x2 - r_spin * dp * a2
 
 
 @njit(cache=True)
@@ -405,6 +466,13 @@ def rod_loads_variant(
     Both false: exactly the listing's arithmetic.
     """
     hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
+    elastic_torques(p, u, k_b, k_t, fix_twist, fix_angles, Tb, Tt)
+
+
+@njit(cache=True)
+def elastic_torques(p: np.ndarray, u: np.ndarray, k_b: float, k_t: float, fix_twist: bool,
+                    fix_angles: bool, Tb: np.ndarray, Tt: np.ndarray) -> None:
+    """Bending and twisting torques of :func:`rod_loads_variant` (its flags), in place."""
     if fix_angles:
         bending_torques_atan2(p, k_b, Tb)
     else:
@@ -413,6 +481,26 @@ def rod_loads_variant(
         twist_torques_transport(p, u, k_t, Tt)
     else:
         twist_torques_listing(p, u, k_t, not fix_angles, Tt)
+
+
+@njit(cache=True)
+def loads(p: np.ndarray, u: np.ndarray, omega: np.ndarray, r: np.ndarray, v: np.ndarray,
+          kappa: np.ndarray, omega_inf: np.ndarray, constants: np.ndarray, Fh: np.ndarray,
+          Th: np.ndarray, Tb: np.ndarray, Tt: np.ndarray) -> None:
+    """Every rod's loads as the flags of ``constants`` select them (step 6 of one step).
+
+    The drag law by ``DRAG_SLENDER`` (:func:`slender_body_loads` or
+    :func:`hydrodynamic_loads`), then :func:`elastic_torques` by ``FIX_TWIST`` and
+    ``FIX_ANGLES``; with every flag off, :func:`rod_loads`.
+    """
+    if constants[DRAG_SLENDER] != 0.0:
+        slender_body_loads(p, omega, r, v, kappa, omega_inf, constants[F_PAR],
+                           constants[F_PERP], constants[R_LINE], constants[R_THICK],
+                           constants[R_SPIN], Fh, Th)
+    else:
+        hydrodynamic_loads(omega, r, v, kappa, omega_inf, constants[N_BEADS], Fh, Th)
+    elastic_torques(p, u, constants[K_BEND], constants[K_TWIST], constants[FIX_TWIST] != 0.0,
+                    constants[FIX_ANGLES] != 0.0, Tb, Tt)
 
 
 @njit(cache=True)
@@ -683,9 +771,7 @@ def initialise(p0: np.ndarray, u0: np.ndarray, centre: np.ndarray, state: tuple,
         centre_of_mass_chain(rm, p, N, r)
     else:
         rod_centres(rm, p, N, r)
-    rod_loads_variant(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND],
-                      constants[K_TWIST], constants[FIX_TWIST] != 0.0,
-                      constants[FIX_ANGLES] != 0.0, Fh, Th, Tb, Tt)
+    loads(p, u, omega, r, v, kappa, omega_inf, constants, Fh, Th, Tb, Tt)
     constraint_forces(p, omega, Fh, Th, Tb, Tt, N, constants[RE], X,
                       lower, diag, upper, rhs, work_c, work_d)
 
@@ -824,9 +910,7 @@ def step(state: tuple, kappa: np.ndarray, omega_inf: np.ndarray, constants: np.n
         for c in range(3):
             v[i, c] = (r[i, c] - r_old[i, c]) / dt
     # 6.-7. loads and constraint forces at the new state
-    rod_loads_variant(p, u, omega, r, v, kappa, omega_inf, N, constants[K_BEND],
-                      constants[K_TWIST], fix_twist, constants[FIX_ANGLES] != 0.0,
-                      Fh, Th, Tb, Tt)
+    loads(p, u, omega, r, v, kappa, omega_inf, constants, Fh, Th, Tb, Tt)
     constraint_forces(p, omega, Fh, Th, Tb, Tt, N, Re, X, lower, diag, upper, rhs, work_c, work_d)
     return omega_max2
 

@@ -48,6 +48,7 @@ from numba import njit, prange
 
 from . import kernels
 from .kernels import (
+    DRAG_SLENDER,
     DT,
     FIX_ANGLES,
     FIX_CENTRE,
@@ -542,8 +543,9 @@ def simulate_lockstep(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps,
     must be off.
     """
     if (constants[FIX_TWIST] != 0.0 or constants[FIX_CENTRE] != 0.0
-            or constants[FIX_ANGLES] != 0.0):
-        raise ValueError("simulate_lockstep runs the thesis variant only (all fixes off)")
+            or constants[FIX_ANGLES] != 0.0 or constants[DRAG_SLENDER] != 0.0):
+        raise ValueError("simulate_lockstep runs the thesis variant only (all fixes off, "
+                         "bead drag)")
     n_fibres = p0.shape[0]
     n_batches = (n_fibres + BATCH - 1) // BATCH
     for j in prange(n_batches):

@@ -91,7 +91,10 @@ from .simulate import _centre, initial_vectors
 
 #: positions in the float constants vector of the right-hand side
 C_N, C_RE, C_KB, C_KT, C_ROT, C_TRANS = range(6)
-N_ODE_CONSTANTS = 6
+#: the drag-law flag (1.0: slender-body drag) and a rod's slender-body resistances, as the
+#: kernels' ``DRAG_SLENDER``, ``F_PAR`` ... ``R_SPIN``
+C_SLENDER, C_FPAR, C_FPERP, C_RLINE, C_RTHICK, C_RSPIN = range(6, 12)
+N_ODE_CONSTANTS = 12
 
 
 # ----------------------------------------------------------------------------- layout
@@ -162,6 +165,8 @@ def ode_constants(params: RodChainParameters) -> NDArray[np.float64]:
     c[C_KT] = params.torsion_constant
     c[C_ROT] = params.angular_prefactor
     c[C_TRANS] = params.translational_prefactor
+    c[C_SLENDER] = float(params.drag_law == "slender_body")
+    c[C_FPAR], c[C_FPERP], c[C_RLINE], c[C_RTHICK], c[C_RSPIN] = params.slender_body_resistances
     return c
 
 
@@ -220,7 +225,11 @@ def rhs(y: np.ndarray, kappa: np.ndarray, omega_inf: np.ndarray, c: np.ndarray,
     # rod centres and their exact velocities: the chain map and its time derivative
     kernels.centre_of_mass_chain(x_cm, p, N, r)
     kernels.centre_of_mass_chain(v_cm, q, N, v)
-    kernels.hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
+    if c[C_SLENDER] != 0.0:
+        kernels.slender_body_loads(p, omega, r, v, kappa, omega_inf, c[C_FPAR], c[C_FPERP],
+                                   c[C_RLINE], c[C_RTHICK], c[C_RSPIN], Fh, Th)
+    else:
+        kernels.hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
     for k in range(3):
         Tb[0, k] = 0.0
         Tb[Nr, k] = 0.0
@@ -285,7 +294,10 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
       s / (1 + c)``, ``d/dp_{i-1} = w / (1 + c) - (s . w) p_i / (1 + c)^2`` and the same
       with ``i - 1`` and ``i`` exchanged;
     * ``x_cm' = v_cm``; ``v_cm' = 6 N alpha_t (kappa . x_cm - v_cm)``, because the mean
-      of the rod centres is ``x_cm`` and that of their velocities ``v_cm``.
+      of the rod centres is ``x_cm`` and that of their velocities ``v_cm`` (bead drag;
+      under slender-body drag the mean drag depends on the rod directions and the
+      differences of the rod drags on the centre's slip, so the ``omega`` and ``v_cm``
+      rows are forward differences over every column, 6 evaluations more).
 
     The ``omega`` rows (Eq. 2.78 through the constraint solve of Eq. 2.80, which couples
     every rod to every other) are dense; they are forward differences of :func:`rhs`,
@@ -306,13 +318,18 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
     root_eps = 1.4901161193847656e-08  # sqrt(2^-52)
     for i in range(n):
         y_work[i] = y[i]
-    for j in range(cm_off):
+    slender = c[C_SLENDER] != 0.0
+    n_fd = n if slender else cm_off
+    for j in range(n_fd):
         step = root_eps * max(1.0, abs(y[j]))
         y_work[j] = y[j] + step
         step = y_work[j] - y[j]  # the step actually taken
         rhs(y_work, kappa, omega_inf, c, ws, f_work)
         for i in range(w_off, th_off):
             J[i, j] = (f_work[i] - f0[i]) / step
+        if slender:
+            for i in range(cm_off + 3, n):
+                J[i, j] = (f_work[i] - f0[i]) / step
         y_work[j] = y[j]
     # p rows
     for i in range(Nr):
@@ -351,17 +368,24 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
             J[row, a + k] = w_k - sw * y[b + k] * inv * inv
             J[row, b + k] = w_k - sw * y[a + k] * inv * inv
     # centre of mass rows
-    drag = 6.0 * c[C_N] * c[C_TRANS]
     for k in range(3):
         J[cm_off + k, cm_off + 3 + k] = 1.0
+    if slender:
+        return n_fd
+    drag = 6.0 * c[C_N] * c[C_TRANS]
+    for k in range(3):
         for m in range(3):
             J[cm_off + 3 + k, cm_off + m] = drag * kappa[k, m]
         J[cm_off + 3 + k, cm_off + 3 + k] = -drag
     return cm_off
 
 
-def jacobian_sparsity(Nr: int) -> NDArray[np.bool_]:
+def jacobian_sparsity(Nr: int, slender_body: bool = False) -> NDArray[np.bool_]:
     """Pattern of the Jacobian (True where an entry can be nonzero), ``(n, n)``.
+
+    ``slender_body``: under slender-body drag the mean drag on the centre of mass depends
+    on the rod directions and rotations, and the rods' drags differ by their directions
+    on the centre's slip, so the ``omega`` and ``v_cm`` rows are full.
 
     The ``omega`` rows are full in the ``p``, ``omega`` and ``theta`` columns: the
     constraint forces are the solution of a block-tridiagonal system whose inverse, a
@@ -386,6 +410,9 @@ def jacobian_sparsity(Nr: int) -> NDArray[np.bool_]:
             S[row, 3 * Nr + 3 * rod:3 * Nr + 3 * rod + 3] = True
     S[cm_off:cm_off + 3, cm_off + 3:] = True
     S[cm_off + 3:, cm_off:] = True
+    if slender_body:
+        S[cm_off + 3:, :] = True
+        S[layout.omega, :] = True
     return S
 
 

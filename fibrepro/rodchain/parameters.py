@@ -19,7 +19,10 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from .drag import DRAG_LAWS, rod_coefficients
+
 Variant = Literal["thesis", "corrected"]
+DragLaw = Literal["beads", "slender_body"]
 
 #: the variants: ``"thesis"`` is Appendix A as printed, ``"corrected"`` has every fix below
 VARIANTS: tuple[str, ...] = ("thesis", "corrected")
@@ -120,6 +123,11 @@ class RodChainParameters:
         :attr:`fixes` and the errata page of the book): a signed twist angle from parallel
         transport, a centre of mass driven by the hydrodynamic force, ``atan2`` angles and
         a mirror-symmetric default body vector. Both use the listing's constants.
+    drag_law : {"beads", "slender_body"}
+        The hydrodynamic loads (:mod:`fibrepro.rodchain.drag`): ``"beads"`` is Eqs.
+        2.73-2.74 (isotropic Stokes beads, the thesis's); ``"slender_body"`` is
+        anisotropic slender-body drag with the strain torque on each rod, for variant
+        ``"corrected"`` only.
     """
 
     Nr: int = 30
@@ -133,6 +141,7 @@ class RodChainParameters:
     t_end: float = 10.0
     save_every: int = 100
     variant: Variant = "thesis"
+    drag_law: DragLaw = "beads"
 
     def __post_init__(self) -> None:
         _check_integer("Nr", self.Nr, 1)
@@ -152,6 +161,11 @@ class RodChainParameters:
                              f"t_end={self.t_end} and dt={self.dt}")
         if self.variant not in VARIANTS:
             raise ValueError(f"variant must be one of {VARIANTS}, got {self.variant!r}")
+        if self.drag_law not in DRAG_LAWS:
+            raise ValueError(f"drag_law must be one of {DRAG_LAWS}, got {self.drag_law!r}")
+        if self.drag_law != "beads" and self.variant != "corrected":
+            raise ValueError(f"drag_law {self.drag_law!r} needs variant 'corrected' (the "
+                             f"thesis variant has the bead drag only), got {self.variant!r}")
         try:
             kappa = np.array(self.kappa, dtype=np.float64)
         except (TypeError, ValueError) as error:
@@ -170,6 +184,15 @@ class RodChainParameters:
     def fixes(self) -> frozenset[str]:
         """The corrections this variant applies (a subset of :data:`FIXES`)."""
         return VARIANT_FIXES[self.variant]
+
+    @property
+    def slender_body_resistances(self) -> tuple[float, float, float, float, float]:
+        """A rod's ``(F_par, F_perp, R_line, R_thick, R_spin)`` under slender-body drag.
+
+        :func:`fibrepro.rodchain.drag.rod_coefficients` at ``N`` and the fibre's aspect
+        ratio ``N Nr``, whatever :attr:`drag_law` is.
+        """
+        return rod_coefficients(self.N, self.aspect_ratio)
 
     # ------------------------------------------------------------------ flow
     @property

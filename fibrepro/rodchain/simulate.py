@@ -161,7 +161,8 @@ def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUN
 
     ``fixes`` (None: the variant's, ``params.fixes``) sets the kernels' flags
     ``FIX_TWIST``, ``FIX_CENTRE``, ``FIX_ANGLES``; ``"u0"`` acts on the initial vectors
-    only (:func:`initial_vectors`).
+    only (:func:`initial_vectors`). ``params.drag_law`` sets ``DRAG_SLENDER``; the rod's
+    slender-body resistances are filled in either way (unused with the bead drag).
     """
     omega_bound = _check_omega_bound(omega_bound)
     chosen = resolve_fixes(params, fixes)
@@ -175,6 +176,9 @@ def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUN
     c[kernels.FIX_TWIST] = float("twist" in chosen)
     c[kernels.FIX_CENTRE] = float("centre" in chosen)
     c[kernels.FIX_ANGLES] = float("angles" in chosen)
+    c[kernels.DRAG_SLENDER] = float(params.drag_law == "slender_body")
+    (c[kernels.F_PAR], c[kernels.F_PERP], c[kernels.R_LINE], c[kernels.R_THICK],
+     c[kernels.R_SPIN]) = params.slender_body_resistances
     return c
 
 

@@ -171,6 +171,14 @@ properties:
         items: {type: string, enum: [thesis, corrected]}
         minItems: 1
         uniqueItems: true
+      drag_law:
+        description: >-
+          hydrodynamic loads of the corrected variant (fibrepro.rodchain.drag): beads, the
+          thesis's Stokes beads (Eqs. 2.73-2.74), or slender_body, anisotropic slender-body
+          drag with the strain torque; the thesis variant always has the beads. Default
+          beads.
+        type: string
+        enum: [beads, slender_body]
       corrected_integrator:
         description: >-
           integrator of the corrected variant in the single-fibre figures (the explicit

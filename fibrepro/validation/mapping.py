@@ -26,12 +26,22 @@ So ``mu = zeta_perp eps_dot L^4 / B = 3 eps_dot (2 N Nr)^4 / (E / 4) = 192 eps_d
 (N Nr)^4 / E``, with ``E`` the dimensionless stiffness and ``eps_dot`` the compression
 rate in units of the time scale's rate. On the compressional axis of simple shear
 ``eps_dot = 1/2`` and ``mu = 96 ar^4 / E`` (``ar = N Nr``).
+
+Under the slender-body drag law of the corrected variant (:mod:`fibrepro.rodchain.drag`)
+the drag per length is ``zeta_perp = 4 / (ln 2ar + 1/2)`` across and ``zeta_par =
+2 / (ln 2ar - 1/2)`` along, drag ratio ``r(ar)`` (0.70 at ``ar = 10``, tending to 1/2),
+and ``mu = 4 zeta_perp eps_dot L^4 / E`` (:func:`drag_per_length`, ``drag_law=``
+arguments below). Each rod then feels the strain torque, so the chain's rigid rotation
+in planar extension is ``2 lambda`` with the Jeffery factor of
+:func:`fibrepro.rodchain.rigid_limit.slender_chain_shape_factor`, short of 2 only by the
+rods' thickness resistance ``c_t``.
 """
 
 from __future__ import annotations
 
 import math
 
+from fibrepro.rodchain.drag import check_drag_law, slender_body_coefficients
 from fibrepro.rodchain.parameters import RodChainParameters
 
 #: the chain's drag per length across and along, in units of ``pi eta`` (Eq. 2.73)
@@ -62,16 +72,35 @@ def rod_rotational_drag(N: int) -> float:
     return 2.0 * N**3
 
 
+def drag_per_length(aspect_ratio: float, drag_law: str = "beads") -> tuple[float, float]:
+    """``(zeta_par, zeta_perp)`` of the chain in ``pi eta``, by drag law (module docstring)."""
+    if check_drag_law(drag_law) == "beads":
+        return DRAG_PER_LENGTH, DRAG_PER_LENGTH
+    return slender_body_coefficients(aspect_ratio)
+
+
+def drag_ratio(aspect_ratio: float, drag_law: str = "beads") -> float:
+    """``zeta_par / zeta_perp`` of the chain: 1 for the beads, ``r(ar)`` for slender-body drag."""
+    par, perp = drag_per_length(aspect_ratio, drag_law)
+    return par / perp
+
+
 def chain_mu(params: RodChainParameters, strain_rate: float = 1.0) -> float:
-    """``mu = zeta_perp eps_dot L^4 / B`` of the chain, ``eps_dot = strain_rate`` in flow units."""
+    """``mu = zeta_perp eps_dot L^4 / B`` of the chain, ``eps_dot = strain_rate`` in flow units.
+
+    ``zeta_perp`` that of ``params.drag_law`` (:func:`drag_per_length`).
+    """
     eps = _positive("strain_rate", strain_rate)
-    return DRAG_PER_LENGTH * eps * contour_length(params) ** 4 / bending_stiffness(params)
+    _, perp = drag_per_length(params.aspect_ratio, params.drag_law)
+    return perp * eps * contour_length(params) ** 4 / bending_stiffness(params)
 
 
-def stiffness_for_mu(mu: float, Nr: int, N: int = 1, strain_rate: float = 1.0) -> float:
+def stiffness_for_mu(mu: float, Nr: int, N: int = 1, strain_rate: float = 1.0,
+                     drag_law: str = "beads") -> float:
     """The dimensionless stiffness ``E / (eta gamma_dot)`` that gives the chain ``mu``.
 
-    ``E = 192 eps_dot (N Nr)^4 / mu``, the inverse of :func:`chain_mu`.
+    ``E = 4 zeta_perp eps_dot (2 N Nr)^4 / mu`` (``192 eps_dot (N Nr)^4 / mu`` for the
+    beads), the inverse of :func:`chain_mu`.
     """
     mu = _positive("mu", mu)
     eps = _positive("strain_rate", strain_rate)
@@ -79,7 +108,8 @@ def stiffness_for_mu(mu: float, Nr: int, N: int = 1, strain_rate: float = 1.0) -
         raise ValueError(f"Nr must be an integer >= 1, got {Nr!r}")
     if isinstance(N, bool) or not isinstance(N, int) or N < 1:
         raise ValueError(f"N must be an integer >= 1, got {N!r}")
-    return 4.0 * DRAG_PER_LENGTH * eps * (2.0 * N * Nr) ** 4 / mu
+    _, perp = drag_per_length(float(N * Nr), drag_law)
+    return 4.0 * perp * eps * (2.0 * N * Nr) ** 4 / mu
 
 
 def rigid_rotation_rate(Nr: int) -> float:

@@ -86,3 +86,32 @@ def test_bad_arguments_are_rejected() -> None:
         mapping.stiffness_for_mu(10.0, 0)
     with pytest.raises(ValueError, match="strain_rate"):
         mapping.chain_mu(RodChainParameters(), 0.0)
+
+
+def test_slender_body_mu_and_drag_ratio() -> None:
+    from fibrepro.rodchain.drag import slender_body_coefficients
+
+    Nr, mu = 12, 150.0
+    E = mapping.stiffness_for_mu(mu, Nr, drag_law="slender_body")
+    params = RodChainParameters(Nr=Nr, stiffness=E, variant="corrected",
+                                drag_law="slender_body")
+    assert mapping.chain_mu(params) == pytest.approx(mu, rel=1e-12)
+    par, perp = slender_body_coefficients(12.0)
+    assert E == pytest.approx(4.0 * perp * 24.0**4 / mu, rel=1e-12)
+    assert mapping.drag_ratio(12.0, "slender_body") == pytest.approx(par / perp)
+    assert mapping.drag_ratio(12.0) == 1.0
+    with pytest.raises(ValueError, match="drag_law"):
+        mapping.drag_ratio(12.0, "bead")
+
+
+@pytest.mark.parametrize("Nr", [4, 9])
+def test_slender_chain_rotates_off_the_compressional_axis_at_two_lambda(Nr: int) -> None:
+    """Under slender-body drag the Jacobian's rigid rotation is 2 lambda with the
+    slender chain's Jeffery factor (rigid_limit), derived independently of the Jacobian."""
+    from fibrepro.rodchain.rigid_limit import slender_chain_shape_factor
+
+    kappa = tuple(tuple(row) for row in planar_extension_gradient(1.0))
+    params = RodChainParameters(Nr=Nr, N=1, Re=1e-5, stiffness=1e7, kappa=kappa,
+                                variant="corrected", drag_law="slender_body")
+    sigma, _ = growth.linear_eigenpairs(params)
+    assert sigma[0].real == pytest.approx(2.0 * slender_chain_shape_factor(Nr), rel=1e-4)

@@ -147,7 +147,11 @@ def structured_factor(J: np.ndarray, sigma, Dinv: np.ndarray, Gp: np.ndarray,
     and the twist rows ``z_th = (r_th + J_thp z_p + J_thw z_w) / sigma``, both local in
     the rods; substituted into the ``omega`` rows they leave the Schur complement
     ``S = sigma I - J_ww - J_wp G_p - J_wth G_th`` (``3 Nr`` square, dense), which is
-    LU-factored in place (:func:`getrf`). The centre of mass is a separate 6x6 block.
+    LU-factored in place (:func:`getrf`). The centre of mass is a separate 6x6 block
+    (the shape drives it, as :func:`structured_solve` accounts). Under slender-body drag
+    the ``omega`` rows also depend on the centre's slip once the chain is bent
+    (:func:`.ode.jacobian_sparsity`); that coupling is left out of this Newton matrix,
+    which changes how fast Newton's iteration converges, not what it converges to.
     Outputs (arrays of :func:`factor_arrays`, of ``sigma``'s type): ``Dinv``,
     ``Gp = D J_pw``, ``Gth`` (coefficients of ``z_w`` of rods ``i - 1`` and ``i`` in
     ``z_th_i``), the factors of ``S`` and of the centre-of-mass block with their pivots.
@@ -253,6 +257,11 @@ def structured_solve(J: np.ndarray, sigma, Dinv: np.ndarray, Gp: np.ndarray,
             for k in range(3):
                 acc += Gth[i - 1, side, k] * z[b + k]
         z[row] = acc
+    # the centre of mass, driven by the shape where the drag depends on it (slender-body
+    # drag; with the bead drag those entries of J are zero)
     for q in range(6):
-        z[cm_off + q] = r[cm_off + q]
+        acc = r[cm_off + q]
+        for j in range(cm_off):
+            acc += J[cm_off + q, j] * z[j]
+        z[cm_off + q] = acc
     lu_solve(Ccm, piv_cm, z, cm_off)
