@@ -229,7 +229,8 @@ def measure(ds: xr.Dataset) -> Measured:
     """Per variant, over every ensemble: the exact closure's largest gap to Jeffery's
     fibres in standard errors, each closure's mean error on the sampled ``a4`` and IBOF's
     margin over the best other approximate closure, each fitted model's largest rms
-    residual in rms standard errors and its parameters per case, and the largest relative
+    residual in rms standard errors and its parameters per case, the fitted Folgar-Tucker
+    C_I of the softest ensemble minus the stiffest's, and the largest relative
     error of E11, E22 from ``a2`` with each closure against the sample mean."""
     closures = [str(c) for c in ds.closure.values]
     out: Measured = {}
@@ -256,6 +257,15 @@ def measure(ds: xr.Dataset) -> Measured:
                     if np.isfinite(value):
                         out[f"{v}/{m}_{p}_{c}"] = Quantity(
                             value, float(par.sel(parameter=p, estimate="se", case=c)))
+        if d.sizes["case"] >= 2 and "folgar_tucker" in d.model.values:
+            ci = d.fit_parameter.sel(model="folgar_tucker", parameter="C_I")
+            order = np.argsort(d.fibre_stiffness.values)
+            soft, stiff = d.case.values[order[0]], d.case.values[order[-1]]
+            gap = ci.sel(case=soft) - ci.sel(case=stiff)
+            se = np.hypot(float(ci.sel(case=soft, estimate="se")),
+                          float(ci.sel(case=stiff, estimate="se")))
+            out[f"{v}/ci_flexible_minus_rigid"] = Quantity(float(gap.sel(estimate="value")),
+                                                           se)
         s = d.stiffness
         ref = s.sel(average="voigt")
         for c in closures:
@@ -279,7 +289,8 @@ def _fit_text(q: Mapping[str, Quantity]) -> str:
 
 def judge(m: Measured) -> list[Finding]:
     """Exact closure against Jeffery's fibres; IBOF the best approximate closure; the
-    fitted models within the noise; the stiffness from a2 with IBOF within 1 %."""
+    fitted models within the noise; flexibility read as interaction (C_I); the stiffness
+    from a2 with IBOF within 1 %."""
     out = []
     for v, q in fc.by_variant(m).items():
         closures = [k.removeprefix("a4_error_") for k in q if k.startswith("a4_error_")]
@@ -309,6 +320,15 @@ def judge(m: Measured) -> list[Finding]:
             "fibres' a_ij.", v, worst, REPRODUCES_SE,
             f"largest rms residual over models and ensembles below {REPRODUCES_SE:g} x the "
             "rms Monte Carlo SE", _fit_text(q)))
+        if "ci_flexible_minus_rigid" in q:
+            gap = q["ci_flexible_minus_rigid"]
+            out.append(Finding(
+                claim="To Folgar-Tucker, flexibility looks like fibre interaction: the C_I "
+                      "fitted to the most flexible ensemble exceeds the stiffest one's.",
+                variant=v, verdict=fc.above(gap, 0.0), estimate=gap,
+                criterion="fitted C_I of the softest minus the stiffest ensemble, its "
+                          "interval (jackknife SEs combined) above 0",
+                measured=f"difference {gap.value:.3g} +- {gap.se:.2g}"))
         out.append(_below(
             "The part's stiffness predicted from a2 with the IBOF closure (Advani-Tucker) "
             "is within 1 % of the sample mean of Eq. 4.12.", v,
@@ -326,6 +346,56 @@ def _below(claim: str, variant: str, estimate: Quantity, tol: float, criterion: 
     """A finding that holds when ``estimate`` lies below ``tol``."""
     return Finding(claim=claim, variant=variant, verdict=fc.below(estimate, tol),
                    estimate=estimate, criterion=criterion, measured=measured)
+
+
+def _per_ensemble(ds: xr.Dataset) -> list[tuple[str, str, xr.Dataset]]:
+    return [(str(v), f"{float(ds.fibre_stiffness.sel(case=c)):g}", ds.sel(variant=v, case=c))
+            for v in ds.variant.values for c in ds.case.values]
+
+
+def closing(ds: xr.Dataset) -> str:
+    """The closing note: per ensemble, each closure's error on the sampled ``a4`` and the
+    error of the ``a2``-based stiffness against the sample mean; each fitted model's
+    parameters with their jackknife errors and its residual."""
+    closures = [str(c) for c in ds.closure.values]
+    head = ("| variant | E/(eta gamma_dot) | " + " | ".join(f"a4 error {c}" for c in closures)
+            + " | a4 SE | " + " | ".join(f"stiffness error {c}" for c in closures)
+            + " |\n|" + "---|" * (3 + 2 * len(closures)) + "\n")
+    rows = []
+    for v, e, d in _per_ensemble(ds):
+        err = d.a4_closure_error.mean("time")
+        ref = d.stiffness.sel(average="voigt")
+        rel = (np.abs(d.stiffness - ref) / ref).max(dim=("time", "modulus"))
+        rows.append(f"| {v} | {e} | " + " | ".join(f"{float(err.sel(closure=c)):.2g}"
+                                                  for c in closures)
+                    + f" | {float(d.a4_se.mean()):.2g} | "
+                    + " | ".join(f"{float(rel.sel(average=c)):.2%}" for c in closures) + " |")
+    fits = ("| variant | E/(eta gamma_dot) | " + " | ".join(ds.model.values)
+            + " |\n|" + "---|" * (2 + ds.sizes["model"]) + "\n")
+    frows = []
+    for v, e, d in _per_ensemble(ds):
+        rms_se = float(np.sqrt((d.a_se**2).mean()))
+        cells = []
+        for m in d.model.values:
+            par = d.fit_parameter.sel(model=m)
+            vals = [f"{p} = {float(par.sel(parameter=p, estimate='value')):.3g} +- "
+                    f"{float(par.sel(parameter=p, estimate='se')):.2g}"
+                    for p in PARAMETERS
+                    if np.isfinite(float(par.sel(parameter=p, estimate="value")))]
+            cells.append(", ".join(vals) + f"; rms {float(d.fit_rms.sel(model=m)) / rms_se:.2g}"
+                         " SE")
+        frows.append(f"| {v} | {e} | " + " | ".join(cells) + " |")
+    return ("Closure error: the mean over frames of max |closure(a2) - a4| on the ensemble's "
+            "own moments, beside the sampled a4's standard error; stiffness error: the "
+            "largest relative error of E11 and E22 over frames, Advani-Tucker with the "
+            "closure against the sample mean of Eq. 4.12.\n\n" + head + "\n".join(rows)
+            + "\n\nFitted parameters (linearised jackknife standard errors) and the rms "
+            "residual in rms Monte Carlo standard errors of a_ij:\n\n" + fits
+            + "\n".join(frows) + "\n")
+
+
+#: book snippets made from the artifact: ``_generated/fig_tensor_models_<key>.md``
+SNIPPETS = {"closing": closing}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:

@@ -71,3 +71,15 @@ def test_voigt_bounds_reuss_and_ibof_closure_error_is_small(artifact):
     rel = np.abs(s.sel(average="ibof") - s.sel(average="voigt")) / s.sel(average="voigt")
     assert 0.0 < float(rel.max()) < 0.1
 
+
+
+def test_closing_note_reads_the_artifact(artifact):
+    text = fig.closing(artifact)
+    d = artifact.sel(case="2e5", variant="corrected")
+    for c in artifact.closure.values:
+        assert f"a4 error {c}" in text and f"stiffness error {c}" in text
+    ci = float(d.fit_parameter.sel(model="folgar_tucker", parameter="C_I", estimate="value"))
+    assert f"C_I = {ci:.3g}" in text
+    ibof = float(d.a4_closure_error.sel(closure="ibof").mean())
+    assert f"| {ibof:.2g} |" in text
+    assert text.count("| corrected | 200000 |") == 2
