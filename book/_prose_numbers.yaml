@@ -97,18 +97,6 @@ fig_3_6.md:
   "0.15": *half
   "22": "the index of a rod that passes through another, read from the figure's frames (a label, with rod 9)"
   "61.18": *half
-fig_4_4.md:
-  "0.52": *half
-  "0.87": *half
-  "0.84": *half
-  "2.26": *half
-  "1.27": *half
-  "2.03": *half
-  "1.48": *half
-  "10.4": *half
-  "18.4": *half
-  "7.6": *half
-  "19.8": *half
 fig_drift_orientation.md:
   "2.6": &classes "one-off: the share of an isotropic sample in each orbit class by Monte Carlo over 400 000 directions (stated on the page), and the fibres of a 1000-fibre ensemble it gives"
   "88": *classes

@@ -328,3 +328,16 @@ def test_no_non_converged_row_reads_as_plain(figure):
         g = dataclasses.replace(f, converged="no")
         assert g.reading not in (HOLDS, NOT)
         assert f.converged in get_args(fc.Converged)
+
+
+def test_a_numerical_error_widens_the_derived_criteria():
+    """Fig. 4.4: the rise 0.1 -> 0.2 of the largest A/L is 1.0; an error of 0.06 in the
+    softer peak carries 0.06 / 0.1 = 0.6 into it, so 2 x 0.6 reaches below 0: undecided;
+    an error of 0.2 in the time in flexure makes 0.4 - 0.2 = 0.2 undecided too."""
+    rise = {**BASE["fig_4_4"], "corrected/peak_5000": Q(0.2, 0.0, 0.06)}
+    assert finding(judge("fig_4_4", rise), "largest waviness", "corrected/x").verdict == UND
+    assert finding(judge("fig_4_4", rise), "largest waviness",
+                   "corrected/x").estimate.num == pytest.approx(0.6)
+    flex = {**BASE["fig_4_4"], "corrected/flexed_5000": Q(0.2, 0.0, 0.2)}
+    assert finding(judge("fig_4_4", flex), "more time", "corrected/x").verdict == UND
+    assert finding(judge("fig_4_4", flex), "more time", "corrected/x").converged == "no"

@@ -69,7 +69,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     p0 = sf.unit(sec["p0"])
     names = sf.variants(config)
     fields: dict[str, list[list[np.ndarray]]] = {k: [] for k in (
-        "p", "length", "shape", "listing", "refined")}
+        "p", "length", "shape", "listing", "refined", "shape_refined", "listing_refined")}
     time = np.empty(0)
     ratios = []
     for v in names:
@@ -83,7 +83,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             time = ds["time"].values
             r, p, u = ds["r"].values, ds["p"].values, ds["u"].values
             rows["p"].append(ds["p_end_to_end"].values)
-            rows["refined"].append(sf.run(finer, p0, **run)["p_end_to_end"].values)
+            fine = sf.run(finer, p0, **run)
+            rows["refined"].append(fine["p_end_to_end"].values)
+            rows["shape_refined"].append(waviness(fine["r"].values, fine["p"].values, N))
+            rows["listing_refined"].append(listing_waviness(
+                fine["r"].values, fine["p"].values, fine["u"].values, N))
             rows["length"].append(ds["end_to_end_length"].values)
             rows["shape"].append(waviness(r, p, N))
             rows["listing"].append(listing_waviness(r, p, u, N))
@@ -118,6 +122,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "p_end_to_end_refined": ((*dims, "xyz"), np.array(fields["refined"]), {
                 "long_name": "the same end-to-end vector at the refined step (explicit "
                              "scheme) or tolerances (adaptive integrator)", "units": "1"}),
+            "A_over_L_refined": (dims, np.array(fields["shape_refined"]), {
+                "long_name": "A_over_L of the refined run", "units": "1"}),
+            "A_over_L_listing_refined": (dims, np.array(fields["listing_refined"]), {
+                "long_name": "A_over_L_listing of the refined run", "units": "1"}),
             "refinement_ratio": (("variant",), np.array(ratios), {
                 "long_name": "how much finer the refined run is: step / 2 or tolerances "
                              "/ 10", "units": "1"}),
@@ -356,7 +364,7 @@ def _shortening(a: Quantity, b: Quantity) -> Quantity:
                     abs(b.num / a.value) + abs(b.value * a.num / a.value**2))
 
 
-def _converged(v: str, bent: float, *numbers: Quantity, resolution: float = 0.0
+def converged_finding(v: str, bent: float, *numbers: Quantity, resolution: float = 0.0
                ) -> fc.Converged:
     """A finding of this figure is converged when its numbers are under refinement
     (:func:`fibrepro.figures.common.converged_from`, ``resolution`` the criterion's) and
@@ -385,9 +393,9 @@ def judge(m: Measured) -> list[Finding]:
                        "(the inertial lag at Re = 0.1 accounts for up to 0.065)"),
             measured=(f"{q['distance_eq_2_8'].value:.3f} from Eq. 2.8's cylinder, "
                       f"{q['distance_chain'].value:.3f} from the chain's lambda"),
-            converged=_converged(v, m[f"bent_{rigid:g}"].value, q["distance_eq_2_8"],
-                                 q["distance_chain"],
-                                 resolution=fc.CONVERGED_FRACTION * SAME_TOL),
+            converged=converged_finding(v, m[f"bent_{rigid:g}"].value,
+                                        q["distance_eq_2_8"], q["distance_chain"],
+                                        resolution=fc.CONVERGED_FRACTION * SAME_TOL),
             reference=reference))
         T = [q[f"first_period_{E:g}"].value for E in stiff]
         steps = [_shortening(a, b) for a, b in pairwise(
@@ -403,7 +411,7 @@ def judge(m: Measured) -> list[Finding]:
                        f"one stiffness to the next softer one above {PERIOD_STEP:.0%}"),
             measured="first full periods " + ", ".join(
                 f"{x:.1f} at {E:.0e}" for x, E in zip(T, stiff, strict=True)),
-            converged=_converged(v, bent, shortest)))
+            converged=converged_finding(v, bent, shortest)))
         for E, expected in THESIS_DRIFT.items():
             if E not in stiff:
                 continue
@@ -420,7 +428,7 @@ def judge(m: Measured) -> list[Finding]:
                            + (f"below 1/{DRIFT_FACTOR:g}" if expected == "C = 0"
                               else f"above {DRIFT_FACTOR:g}")),
                 measured=f"C0 = {q[f'C0_{E:g}'].value:.3f}",
-                converged=_converged(v, m[f"bent_{E:g}"].value, ratio)))
+                converged=converged_finding(v, m[f"bent_{E:g}"].value, ratio)))
         if len(flexible) >= 2:
             drifts = [_factor(q[f"C_ratio_{E:g}"]) for E in flexible]
             factors = [x.value for x in drifts]
@@ -442,6 +450,6 @@ def judge(m: Measured) -> list[Finding]:
                            "the same"),
                 measured="C ratios " + ", ".join(
                     f"{q[f'C_ratio_{E:g}'].value:.3g} at {E:.0e}" for E in flexible),
-                converged=_converged(v, bent, smallest)))
+                converged=converged_finding(v, bent, smallest)))
     return out
 

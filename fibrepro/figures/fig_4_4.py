@@ -42,7 +42,8 @@ STRAIGHT = 0.01
 FLEXED = 0.05
 #: the two fibres the thesis compares for the time spent in flexure (Sec. 4.3)
 SEMI_RIGID, SOFT = 1.0e4, 5.0e3
-VARIABLES = ("A_over_L", "A_over_L_listing", "end_to_end_length", "critical_aspect_ratio")
+VARIABLES = ("A_over_L", "A_over_L_listing", "end_to_end_length", "critical_aspect_ratio",
+             "A_over_L_refined", "A_over_L_listing_refined", "refinement_ratio")
 
 
 def derive(runs: xr.Dataset) -> xr.Dataset:
@@ -90,18 +91,38 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     plt.close(fig)
 
 
+def _numbers(ds: xr.Dataset, v: str, E: float, suffix: str = "") -> tuple[float, ...]:
+    """The largest A/L (shape, listing) and the fraction of the time above
+    :data:`FLEXED` of one run (``suffix="_refined"``: of its refined run)."""
+    w = ds[f"A_over_L{suffix}"].sel(variant=v, stiffness=E).values
+    return (float(w.max()), float(ds[f"A_over_L_listing{suffix}"].sel(
+        variant=v, stiffness=E).max()), float(np.mean(w > FLEXED)))
+
+
 def measure(ds: xr.Dataset) -> Measured:
     """Per variant and stiffness: the largest A/L (shape and listing measures) and the
-    fraction of the time above :data:`FLEXED`; per stiffness whether the fibre bends."""
+    fraction of the time above :data:`FLEXED`, each with its numerical error from the
+    refined run of Fig. 4.3 (:func:`fibrepro.figures.common.refined`); per stiffness
+    whether the fibre bends."""
     stiff, out = fig_4_3.stiffness_entries(ds)
-    for v in fc.variant_names(ds):
+    for iv, v in enumerate(fc.variant_names(ds)):
+        ratio = float(ds["refinement_ratio"].values[iv])
         for E in stiff:
-            w = ds["A_over_L"].sel(variant=v, stiffness=E).values
-            out[f"{v}/peak_{E:g}"] = Quantity(float(w.max()))
-            out[f"{v}/peak_listing_{E:g}"] = Quantity(float(
-                ds["A_over_L_listing"].sel(variant=v, stiffness=E).max()))
-            out[f"{v}/flexed_{E:g}"] = Quantity(float(np.mean(w > FLEXED)))
+            for key, a, b in zip(("peak", "peak_listing", "flexed"), _numbers(ds, v, E),
+                                 _numbers(ds, v, E, "_refined"), strict=True):
+                out[f"{v}/{key}_{E:g}"] = fc.refined(a, b, ratio)
     return out
+
+
+def _rise(a: Quantity, b: Quantity) -> Quantity:
+    """``b / a - 1`` with the numerical errors carried to first order and added."""
+    return Quantity(b.value / a.value - 1.0, 0.0,
+                    abs(b.num / a.value) + abs(b.value * a.num / a.value**2))
+
+
+def _difference(a: Quantity, b: Quantity) -> Quantity:
+    """``a - b`` with the numerical errors added (they need not be independent)."""
+    return Quantity(a.value - b.value, 0.0, a.num + b.num)
 
 
 def judge(m: Measured) -> list[Finding]:
@@ -112,16 +133,21 @@ def judge(m: Measured) -> list[Finding]:
     bent = any(m[f"bent_{E:g}"].value for E in stiff[1:])
     out = []
     for v, q in fc.by_variant(m).items():
-        straight = fc.largest((q[f"peak_{rigid:g}"].value, q[f"peak_listing_{rigid:g}"].value))
+        peaks = (q[f"peak_{rigid:g}"], q[f"peak_listing_{rigid:g}"])
+        straight = (max(peaks, key=lambda x: x.value) if all(np.isfinite(x.value)
+                                                              for x in peaks)
+                    else Quantity(np.nan))
         out.append(Finding(
             claim=(f"The waviness of the relatively rigid fibre ({rigid:.0e}) remains zero "
                    "(Sec. 4.3)."),
             variant=v, verdict=fc.below(straight, STRAIGHT), estimate=straight,
             criterion=f"largest A/L over {span:g} flow units (both measures) below {STRAIGHT}",
-            converged=fc.converged(v, bool(m[f"bent_{rigid:g}"].value))))
-        rises = [q[f"{kind}_{b:g}"].value / q[f"{kind}_{a:g}"].value - 1.0
+            converged=fig_4_3.converged_finding(v, m[f"bent_{rigid:g}"].value, straight,
+                                                resolution=fc.CONVERGED_FRACTION * STRAIGHT)))
+        rises = [_rise(q[f"{kind}_{a:g}"], q[f"{kind}_{b:g}"])
                  for kind in ("peak", "peak_listing") for a, b in pairwise(stiff)]
-        rise = fc.smallest(rises)
+        rise = (min(rises, key=lambda x: x.value) if all(np.isfinite(x.value) for x in rises)
+                else Quantity(np.nan))
         out.append(Finding(
             claim=("As the stiffness is reduced, the largest waviness a fibre reaches "
                    "increases (Sec. 4.3)."),
@@ -131,9 +157,9 @@ def judge(m: Measured) -> list[Finding]:
             measured="largest A/L " + ", ".join(
                 f"{q[f'peak_{E:g}'].value:.3g} (listing {q[f'peak_listing_{E:g}'].value:.3g})"
                 f" at {E:.0e}" for E in stiff),
-            converged=fc.converged(v, bent)))
+            converged=fig_4_3.converged_finding(v, bent, rise)))
         if SEMI_RIGID in stiff and SOFT in stiff:
-            more = Quantity(q[f"flexed_{SEMI_RIGID:g}"].value - q[f"flexed_{SOFT:g}"].value)
+            more = _difference(q[f"flexed_{SEMI_RIGID:g}"], q[f"flexed_{SOFT:g}"])
             out.append(Finding(
                 claim=("The semi-rigid fibre (1e4) spends more time in flexure than the "
                        "flexible one (5e3) (Sec. 4.3)."),
@@ -143,6 +169,26 @@ def judge(m: Measured) -> list[Finding]:
                            "difference)"),
                 measured=(f"{q[f'flexed_{SEMI_RIGID:g}'].value:.1%} at 1e4, "
                           f"{q[f'flexed_{SOFT:g}'].value:.1%} at 5e3"),
-                converged=fc.converged(v, m[f"bent_{SOFT:g}"].value)))
+                converged=fig_4_3.converged_finding(v, m[f"bent_{SOFT:g}"].value, more)))
     return out
 
+
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the refined runs: per variant and flexible stiffness the
+    largest waviness (listing's in brackets) and the time in flexure at the refined step
+    against the figure's, every number from the artifact."""
+    stiff = sorted((float(E) for E in ds["stiffness"].values), reverse=True)
+    parts = []
+    for v in fc.variant_names(ds):
+        cells = []
+        for E in stiff[1:]:
+            a, b = _numbers(ds, v, E), _numbers(ds, v, E, "_refined")
+            cells.append(f"{E:.0e}: largest A/L {b[0]:.3g} (listing {b[1]:.3g}) instead of "
+                         f"{a[0]:.3g} ({a[1]:.3g}), time in flexure {b[2]:.1%} instead of "
+                         f"{a[2]:.1%}")
+        parts.append(f"{v} variant: " + "; ".join(cells))
+    return "At the refined step or tolerance of Fig. 4.3's runs: " + ". ".join(parts) + ".\n"
+
+
+#: book snippets made from the artifact: ``_generated/fig_4_4_<key>.md``
+SNIPPETS = {"refinement": refinement}
