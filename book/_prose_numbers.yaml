@@ -82,8 +82,6 @@ fig_3_1.md:
   "0.011": &half "one-off: the same figure's run at half the thesis's step, made once to check the step (not an artifact of the build)"
   "0.0099": *half
 fig_3_2.md:
-  "117.8": *half
-  "117.2": *half
   "0.06": "one-off: the lag of the rigid chain behind Jeffery's solution, measured once on this figure's run (tests/rodchain/test_rigid_limit.py checks its scaling with Re)"
   "0.015": "one-off: the rigid chain against the chain's own Jeffery solution after that lag, measured once on this figure's run"
 fig_3_3.md:

@@ -63,9 +63,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     for panel in PANELS:
         ps = sec[f"panel_{panel}"]
         Nr, stiffness = int(ps["Nr"]), float(ps["stiffness"])
-        runs = [sf.run(config, p0, Nr=Nr, stiffness=stiffness, t_end=ps["t_end"],
-                       save_interval=sec["save_interval"], variant=v)
-                for v in sf.variants(config)]
+        run = {"Nr": Nr, "stiffness": stiffness, "t_end": ps["t_end"],
+               "save_interval": sec["save_interval"]}
+        runs = [sf.run(config, p0, **run, variant=v) for v in sf.variants(config)]
+        finer = [sf.run(sf.refined_config(config, v)[0], p0, **run, variant=v)
+                 for v in sf.variants(config)]
         time = runs[0]["time"].values
         refs = sf.reference_attrs(Nr, N * Nr)
         tdim = f"time_{panel}"
@@ -74,6 +76,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                               np.stack([r["p_end_to_end"].values for r in runs]),
                               {"long_name": f"unit end-to-end vector, panel ({panel})",
                                "units": "1"})
+        data[f"p_{panel}_refined"] = (("variant", tdim, "xyz"),
+                                      np.stack([r["p_end_to_end"].values for r in finer]),
+                                      {"long_name": f"p_{panel} at the refined step or "
+                                                    "tolerances", "units": "1"})
         data[f"jeffery_chain_{panel}"] = ((tdim, "xyz"),
                                           sf.jeffery(p0, time, refs["lambda_chain"]),
                                           {"long_name": "Jeffery with the chain's shape "
@@ -102,6 +108,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     for key, values in scalars.items():
         data[key] = ("panel", np.asarray(values), {"long_name": names[key][0],
                                                    "units": names[key][1]})
+    data["refinement_ratio"] = ("variant", [sf.refined_config(config, v)[1]
+                                            for v in sf.variants(config)], {
+        "long_name": "how much finer the refined run is: step / 2 or tolerances / 10",
+        "units": "1"})
     return xr.Dataset(data, coords=coords, attrs={
         "title": f"Thesis Fig. 3.2: {TITLE}",
         **provenance_attrs({s: config[s] for s in SECTIONS}, **sf.numerical_settings(config)),
@@ -155,20 +165,48 @@ def measure(ds: xr.Dataset) -> Measured:
         out[f"{panel}_rc"] = Quantity(rc)
         out[f"{panel}_bent"] = Quantity(fc.bends(float(ds["stiffness"].sel(panel=panel)),
                                                  float(ds["aspect_ratio"].sel(panel=panel))))
-        t = ds[f"time_{panel}"].values
-        for v in fc.variant_names(ds):
-            p = ds[f"p_{panel}"].sel(variant=v).values
-            T, estimates = sf.orientation_period(t, p)
-            out[f"{v}/{panel}_period"] = Quantity(T)
-            out[f"{v}/{panel}_estimates"] = Quantity(float(estimates.size))
-            out[f"{v}/{panel}_spread"] = Quantity(
-                float(np.max(np.abs(estimates / T - 1.0))) if estimates.size else np.nan)
-            for ref in fc.REFERENCES:
-                out[f"{v}/{panel}_distance_{ref}"] = Quantity(float(np.max(np.linalg.norm(
-                    p - ds[f"jeffery_{ref}_{panel}"].values, axis=-1))))
-                out[f"{v}/{panel}_shortening_{ref}"] = Quantity(
-                    1.0 - T / float(ds[f"period_{ref}"].sel(panel=panel)))
+        for iv, v in enumerate(fc.variant_names(ds)):
+            ratio = float(ds["refinement_ratio"].values[iv])
+            base, finer = (_numbers(ds, panel, v, suffix) for suffix in ("", "_refined"))
+            out[f"{v}/{panel}_estimates"] = Quantity(base.pop("estimates"))
+            finer.pop("estimates")
+            for key, x in base.items():
+                out[f"{v}/{panel}_{key}"] = fc.refined(x, finer[key], ratio)
     return out
+
+
+def _numbers(ds: xr.Dataset, panel: str, v: str, suffix: str = "") -> dict[str, float]:
+    """One panel's run of variant ``v`` (``suffix="_refined"``: its refined run): period,
+    count and spread of its estimates, distance from and shortening against each Jeffery
+    reference."""
+    t = ds[f"time_{panel}"].values
+    p = ds[f"p_{panel}{suffix}"].sel(variant=v).values
+    T, estimates = sf.orientation_period(t, p)
+    out = {"period": T, "estimates": float(estimates.size),
+           "spread": float(np.max(np.abs(estimates / T - 1.0))) if estimates.size else np.nan}
+    for ref in fc.REFERENCES:
+        out[f"distance_{ref}"] = float(np.max(np.linalg.norm(
+            p - ds[f"jeffery_{ref}_{panel}"].values, axis=-1)))
+        out[f"shortening_{ref}"] = 1.0 - T / float(ds[f"period_{ref}"].sel(panel=panel))
+    return out
+
+
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the refined runs: per panel and variant the period and the
+    distance from the chain's Jeffery solution at the refined step against the figure's."""
+    parts = []
+    for panel in PANELS:
+        for v in fc.variant_names(ds):
+            a, b = _numbers(ds, panel, v), _numbers(ds, panel, v, "_refined")
+            parts.append(f"({panel}) {v} variant: period {b['period']:.1f} instead of "
+                         f"{a['period']:.1f}, largest distance from the chain's Jeffery "
+                         f"solution {b['distance_chain']:.3g} instead of "
+                         f"{a['distance_chain']:.3g}")
+    return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
+
+
+#: book snippets made from the artifact: ``_generated/fig_3_2_<key>.md``
+SNIPPETS = {"refinement": refinement}
 
 
 def judge(m: Measured) -> list[Finding]:
@@ -186,7 +224,11 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"|p - p_Jeffery| reaches {q['a_distance_eq_2_8'].value:.3f} (Eq. "
                       f"2.8), {q['a_distance_chain'].value:.3f} (chain's lambda); period "
                       f"{q['a_period'].value:.2f}"),
-            converged=fc.converged(v, bool(m["a_bent"].value)), reference=reference))
+            converged=fc.least_converged(
+                fc.converged(v, m["a_bent"].value), *(fc.converged_from(
+                    q[f"a_distance_{r}"], fc.CONVERGED_FRACTION * SAME_TOL)
+                    for r in fc.REFERENCES)),
+            reference=reference))
         periodic = fc.all_of(fc.above(q["b_estimates"], 1.5),
                              fc.below(q["b_spread"], PERIODIC_TOL))
         verdict, reference = fc.by_reference({
@@ -204,7 +246,11 @@ def judge(m: Measured) -> list[Finding]:
                       f"{q['b_spread'].value:.1%} of each other; shortening "
                       f"{q['b_shortening_eq_2_8'].value:.0%} against Eq. 2.8's cylinder, "
                       f"{q['b_shortening_chain'].value:.0%} against the chain's lambda"),
-            converged=fc.converged(v, bool(m["b_bent"].value)), reference=reference))
+            converged=fc.least_converged(
+                fc.converged(v, m["b_bent"].value),
+                fc.converged_from(q["b_spread"], fc.CONVERGED_FRACTION * PERIODIC_TOL),
+                *(fc.converged_from(q[f"b_shortening_{r}"]) for r in fc.REFERENCES)),
+            reference=reference))
     out.append(Finding(
         claim=("The critical buckle aspect ratio of Eq. 3.1 is rc = 21.13 for "
                "E/(eta gamma_dot) = 2e5 and 4.75 for 2e3 (Sec. 3.2, caption of Fig. 3.2)."),
