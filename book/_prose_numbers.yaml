@@ -84,13 +84,6 @@ fig_3_1.md:
 fig_3_2.md:
   "0.06": "one-off: the lag of the rigid chain behind Jeffery's solution, measured once on this figure's run (tests/rodchain/test_rigid_limit.py checks its scaling with Re)"
   "0.015": "one-off: the rigid chain against the chain's own Jeffery solution after that lag, measured once on this figure's run"
-fig_3_3.md:
-  "1.188": *half
-  "1.156": *half
-  "13": *half
-  "7": *half
-  "4.01": *half
-  "3.89": *half
 fig_3_6.md:
   "0.15": *half
   "22": "the index of a rod that passes through another, read from the figure's frames (a label, with rod 9)"

@@ -42,28 +42,52 @@ BENT = 0.05
 TWISTED = geo.DIAMETER
 
 
+#: the series kept for the refined run too: series key -> artifact variable
+REFINED = {"A_over_L": "A_over_L", "bending": "max_bending_angle",
+           "out_of_plane": "out_of_plane", "length": "end_to_end_length"}
+UNITS = {"A_over_L": "1", "bending": "degree", "out_of_plane": "fibre radius a",
+         "length": "fibre radius a"}
+
+
+def _series(ds: xr.Dataset, N: int) -> dict[str, np.ndarray]:
+    """A run's shape measures at every frame."""
+    r, p = ds["r"].values, ds["p"].values
+    return {"A_over_L": waviness(r, p, N),
+            "bending": np.degrees(geo.bending_angles(p).max(axis=-1)),
+            "out_of_plane": geo.out_of_plane(r, p, N),
+            "length": ds["end_to_end_length"].values}
+
+
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
     """Shape measures at every frame and the centreline at the snapshot times."""
     sec = config["fig_3_3"]
     N = int(config["rod_chain"]["N"])
     Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
-    runs = [sf.run(config, sec["p0"], Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
-                   save_interval=sec["save_interval"], variant=v)
-            for v in sf.variants(config)]
+    run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
+           "save_interval": sec["save_interval"]}
+    runs = [sf.run(config, sec["p0"], **run, variant=v) for v in sf.variants(config)]
+    finer = [sf.run(sf.refined_config(config, v)[0], sec["p0"], **run, variant=v)
+             for v in sf.variants(config)]
     time = runs[0]["time"].values
     wanted = np.asarray(sf.as_list(sec["times"]))
     frames = np.array([int(np.argmin(np.abs(time - t))) for t in wanted])
     series = {"A_over_L": [], "bending": [], "out_of_plane": [], "length": [], "shape": []}
     for ds in runs:
-        r, p = ds["r"].values, ds["p"].values
-        series["A_over_L"].append(waviness(r, p, N))
-        series["bending"].append(np.degrees(geo.bending_angles(p).max(axis=-1)))
-        series["out_of_plane"].append(geo.out_of_plane(r, p, N))
-        series["length"].append(ds["end_to_end_length"].values)
-        series["shape"].append(geo.joints(r[frames], p[frames], N))
+        for k, x in _series(ds, N).items():
+            series[k].append(x)
+        series["shape"].append(geo.joints(ds["r"].values[frames], ds["p"].values[frames], N))
+    measured = [_series(ds, N) for ds in finer]
+    refined = {k: np.stack([x[k] for x in measured]) for k in REFINED}
     vt = ("variant", "time")
     return xr.Dataset(
         {
+            **{f"{REFINED[k]}_refined": (vt, x, {
+                "long_name": f"{REFINED[k]} of the run at the refined step or tolerances",
+                "units": UNITS[k]}) for k, x in refined.items()},
+            "refinement_ratio": ("variant", [sf.refined_config(config, v)[1]
+                                             for v in sf.variants(config)], {
+                "long_name": "how much finer the refined run is: step / 2 or tolerances "
+                             "/ 10", "units": "1"}),
             "A_over_L": (vt, np.stack(series["A_over_L"]), {
                 "long_name": "waviness A/L of the sine fit (Eqs. 4.1-4.4, joints)",
                 "units": "1"}),
@@ -150,18 +174,45 @@ def measure(ds: xr.Dataset) -> Measured:
                      "contour_length": Quantity(L0),
                      "bent": Quantity(fc.bends(ds.attrs["stiffness"],
                                                ds.attrs["N"] * ds.attrs["Nr"]))}
-    for v in fc.variant_names(ds):
+    for iv, v in enumerate(fc.variant_names(ds)):
         sel = {"variant": v}
+        ratio = float(ds["refinement_ratio"].values[iv])
+        base, finer = _extremes(ds, v), _extremes(ds, v, "_refined")
+        out.update({f"{v}/{k}": fc.refined(x, finer[k], ratio) for k, x in base.items()})
         w = ds["A_over_L"].sel(sel).values
         oop = ds["out_of_plane"].sel(sel).values
-        k, j = int(np.argmax(w)), int(np.argmax(oop))
-        out.update({
-            f"{v}/max_A_over_L": Quantity(float(w[k])), f"{v}/t_max_A_over_L": Quantity(t[k]),
-            f"{v}/max_bending_angle": Quantity(float(ds["max_bending_angle"].sel(sel).max())),
-            f"{v}/min_length": Quantity(float(ds["end_to_end_length"].sel(sel).min()) / L0),
-            f"{v}/max_out_of_plane": Quantity(float(oop[j])),
-            f"{v}/t_max_out_of_plane": Quantity(t[j])})
+        out.update({f"{v}/t_max_A_over_L": Quantity(t[int(np.argmax(w))]),
+                    f"{v}/t_max_out_of_plane": Quantity(t[int(np.argmax(oop))])})
     return out
+
+
+def _extremes(ds: xr.Dataset, v: str, suffix: str = "") -> dict[str, float]:
+    """One run's largest waviness, bending angle and out-of-plane distance and its
+    smallest end-to-end length over the fibre length (``suffix="_refined"``: the refined
+    run's)."""
+    sel = {"variant": v}
+    return {"max_A_over_L": float(ds[f"A_over_L{suffix}"].sel(sel).max()),
+            "max_bending_angle": float(ds[f"max_bending_angle{suffix}"].sel(sel).max()),
+            "min_length": float(ds[f"end_to_end_length{suffix}"].sel(sel).min())
+            / ds.attrs["contour_length"],
+            "max_out_of_plane": float(ds[f"out_of_plane{suffix}"].sel(sel).max())}
+
+
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the refined runs, every number from the artifact."""
+    parts = []
+    for v in fc.variant_names(ds):
+        a, b = _extremes(ds, v), _extremes(ds, v, "_refined")
+        parts.append(f"{v} variant: largest waviness {b['max_A_over_L']:.3f} instead of "
+                     f"{a['max_A_over_L']:.3f}, end-to-end length down to "
+                     f"{b['min_length']:.0%} instead of {a['min_length']:.0%} of the fibre "
+                     f"length, centreline up to {b['max_out_of_plane']:.2f} instead of "
+                     f"{a['max_out_of_plane']:.2f} radii out of its plane")
+    return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
+
+
+#: book snippets made from the artifact: ``_generated/fig_3_3_<key>.md``
+SNIPPETS = {"refinement": refinement}
 
 
 def judge(m: Measured) -> list[Finding]:
@@ -169,7 +220,9 @@ def judge(m: Measured) -> list[Finding]:
     out = []
     rc = m["rc"].value
     for v, q in fc.by_variant(m).items():
-        ok = fc.converged(v, m["bent"].value)
+        def ok(x: Quantity, v: str = v) -> fc.Converged:
+            return fc.least_converged(fc.converged(v, m["bent"].value), fc.converged_from(x))
+
         out.append(Finding(
             claim=(f"A fibre well above its critical aspect ratio (ar = 30, rc = {rc:.2f}) "
                    "is bent significantly in the flow (Sec. 3.2, Fig. 3.3)."),
@@ -178,7 +231,7 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"largest A/L at t = {q['t_max_A_over_L'].value:g}; largest angle "
                       f"between neighbouring rods {q['max_bending_angle'].value:.0f} degrees; "
                       f"end-to-end length down to {q['min_length'].value:.0%} of the fibre's"),
-            converged=ok))
+            converged=ok(q["max_A_over_L"])))
         out.append(Finding(
             claim="The fibre is also twisted significantly (Sec. 3.2, Fig. 3.3).",
             variant=v, verdict=fc.above(q["max_out_of_plane"], TWISTED),
@@ -188,6 +241,6 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"at t = {q['t_max_out_of_plane'].value:g}, "
                       f"{q['max_out_of_plane'].value / m['contour_length'].value:.1%} of the "
                       "fibre length"),
-            converged=ok))
+            converged=ok(q["max_out_of_plane"])))
     return out
 
