@@ -101,7 +101,8 @@ BASE = {
                      ("nu12_largest_relative", 0.01), ("frames", 300.0))})},
     "fig_4_12": {**plain(bent=1.0), **both(maxima=4.0, largest=0.3, t_largest=100.0)},
     "fig_tensor_models": both(
-        exact_gap_se=1.0, exact_gap=0.01, a4_se=0.05, ibof_margin=0.03,
+        exact_gap_se=1.0, exact_gap=0.01, ibof_gap_se=1.0, ibof_gap=0.01, a4_se=0.05,
+        ibof_margin=0.03,
         **{f"a4_error_{c}": x for c, x in (("linear", 0.16), ("quadratic", 0.05),
                                            ("hybrid", 0.047), ("ibof", 0.01), ("exact", 0.01))},
         **{f"fit_ratio_{m}": 0.5 for m in ("folgar_tucker", "rsc", "strautins_latz")},
@@ -177,6 +178,7 @@ CROSSINGS = [
     ("fig_4_12", "rises and falls", "thesis/maxima", 1.5, HOLDS, NOT, UND),
     ("fig_tensor_models", "exact closure", "thesis/exact_gap_se", 4.0, NOT, HOLDS, UND),
     ("fig_tensor_models", "IBOF (Chung", "thesis/ibof_margin", 0.0, HOLDS, NOT, UND),
+    ("fig_tensor_models", "closed by IBOF", "thesis/ibof_gap_se", 4.0, NOT, HOLDS, UND),
     ("fig_tensor_models", "fitted Folgar", "corrected/fit_ratio_rsc", 2.0, NOT, HOLDS, UND),
     ("fig_tensor_models", "stiffness predicted", "thesis/stiffness_error_ibof", 0.01, NOT,
      HOLDS, UND),

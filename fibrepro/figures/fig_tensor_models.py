@@ -226,8 +226,8 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
 
 
 def measure(ds: xr.Dataset) -> Measured:
-    """Per variant, over every ensemble: the exact closure's largest gap to Jeffery's
-    fibres in standard errors, each closure's mean error on the sampled ``a4`` and IBOF's
+    """Per variant, over every ensemble: the exact and the IBOF closure's largest gap to
+    Jeffery's fibres in standard errors, each closure's mean error on the sampled ``a4`` and IBOF's
     margin over the best other approximate closure, each fitted model's largest rms
     residual in rms standard errors and its parameters per case, the fitted Folgar-Tucker
     C_I of the softest ensemble minus the stiffest's, and the largest relative
@@ -236,10 +236,11 @@ def measure(ds: xr.Dataset) -> Measured:
     out: Measured = {}
     for v in fc.variant_names(ds):
         d = ds.sel(variant=v)
-        if "exact" in closures:
-            diff = np.abs(d.a_tensor.sel(closure="exact") - d.a_jeffery_fibres)
-            out[f"{v}/exact_gap_se"] = Quantity(float((diff / (d.a_se + 1e-9)).max()))
-            out[f"{v}/exact_gap"] = Quantity(float(diff.max()))
+        for c in ("exact", "ibof"):
+            if c in closures:
+                diff = np.abs(d.a_tensor.sel(closure=c) - d.a_jeffery_fibres)
+                out[f"{v}/{c}_gap_se"] = Quantity(float((diff / (d.a_se + 1e-9)).max()))
+                out[f"{v}/{c}_gap"] = Quantity(float(diff.max()))
         err = {c: float(d.a4_closure_error.sel(closure=c).mean()) for c in closures}
         for c in closures:
             out[f"{v}/a4_error_{c}"] = Quantity(err[c])
@@ -288,7 +289,7 @@ def _fit_text(q: Mapping[str, Quantity]) -> str:
 
 
 def judge(m: Measured) -> list[Finding]:
-    """Exact closure against Jeffery's fibres; IBOF the best approximate closure; the
+    """Exact and IBOF closures against Jeffery's fibres; IBOF the best approximate closure; the
     fitted models within the noise; flexibility read as interaction (C_I); the stiffness
     from a2 with IBOF within 1 %."""
     out = []
@@ -304,6 +305,13 @@ def judge(m: Measured) -> list[Finding]:
                           f"below {NOISE_SE:g} Monte Carlo SE of the same frame and component "
                           "(the start is a finite sample, not exactly isotropic)",
                 measured=f"largest difference {q['exact_gap'].value:.3g}"))
+        if "ibof_gap_se" in q:
+            out.append(_below(
+                "Jeffery's tensor equation closed by IBOF, the closest fitted closure, "
+                "follows Jeffery's fibres from the same start.", v, q["ibof_gap_se"],
+                NOISE_SE, f"largest |a_ij difference| over frames, components and ensembles "
+                          f"below {NOISE_SE:g} Monte Carlo SE of the same frame and component",
+                f"largest difference {q['ibof_gap'].value:.3g}"))
         out.append(Finding(
             claim="Of the approximate closures, IBOF (Chung & Kwon 2002) is the closest to "
                   "the ensembles' own a4.",
