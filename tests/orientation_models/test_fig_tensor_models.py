@@ -83,3 +83,17 @@ def test_closing_note_reads_the_artifact(artifact):
     ibof = float(d.a4_closure_error.sel(closure="ibof").mean())
     assert f"| {ibof:.2g} |" in text
     assert text.count("| corrected | 200000 |") == 2
+
+
+def test_two_ensembles_are_measured_and_compared(artifact):
+    """With a softer copy of the ensemble beside it, the C_I difference is measured (zero:
+    the same fibres) and judged, and the closing note has a row per ensemble."""
+    soft = artifact.assign_coords(case=["2e3"], fibre_stiffness=("case", [2.0e3]))
+    two = xr.concat([soft, artifact], dim="case")
+    m = fig.measure(two)
+    gap = m["corrected/ci_flexible_minus_rigid"]
+    assert gap.value == 0.0 and gap.se > 0.0
+    finding = next(f for f in fig.judge(m) if "looks like fibre interaction" in f.claim)
+    assert finding.verdict == "undecided"
+    text = fig.closing(two)
+    assert text.count("| corrected | 2000 |") == 2 and text.count("| corrected | 200000 |") == 2
