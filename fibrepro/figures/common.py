@@ -1,4 +1,5 @@
-"""Shared pieces of the figure modules: findings and their verdicts, grids, plot style.
+"""Shared pieces of the figure modules: findings and their verdicts, grids (the plot
+style is :mod:`fibrepro.figures.style`).
 
 A figure's ``measure(ds) -> Measured`` takes the numbers its claims rest on from the
 artifact, each a :class:`Quantity` with its errors; ``judge(measured) -> list[Finding]``
@@ -13,8 +14,6 @@ from dataclasses import dataclass
 from typing import Any, Literal, NamedTuple
 
 import numpy as np
-
-from fibrepro.savefig import save_figure
 
 #: the verdict of one finding (the claims page explains each)
 Verdict = Literal["holds", "does not hold", "undecided", "reference-dependent"]
@@ -281,14 +280,3 @@ def log_grid(spec: Mapping[str, Any]) -> np.ndarray:
 def linear_grid(spec: Mapping[str, Any]) -> np.ndarray:
     """``num`` points from ``start`` to ``stop``, evenly spaced."""
     return np.linspace(float(spec["start"]), float(spec["stop"]), int(spec["num"]))
-
-
-def save(fig: Any, paths: list[str]) -> None:
-    """Save a matplotlib figure to every path (format from the suffix), byte-reproducibly
-    (:func:`fibrepro.savefig.save_figure`)."""
-    save_figure(fig, paths, dpi=150)
-
-
-def subsample(n: int, target: int = 15) -> slice:
-    """A slice picking about ``target`` of ``n`` points, for marker overlays."""
-    return slice(None, None, max(1, n // target))

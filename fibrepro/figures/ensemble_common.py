@@ -32,6 +32,7 @@ from scipy.signal import find_peaks
 
 import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import orientation_moments
 from fibrepro.flow import simple_shear_gradient
@@ -245,31 +246,22 @@ def window_mean(t: NDArray[np.float64], x: NDArray[np.float64], start: float) ->
 
 
 def draw_components(ax: Any, t: NDArray[np.float64], a: NDArray[np.float64],
-                    se: NDArray[np.float64] | None, names: tuple[str, ...], *,
-                    style: str = "-", label: str = "", alpha: float = 0.25,
-                    lw: float = 1.2) -> None:
-    """Curves of the chosen components with +-2 SE bands (a: time x component)."""
+                    se: NDArray[np.float64], names: tuple[str, ...], *,
+                    variant: str) -> None:
+    """Curves of the chosen components (a colour each) with +-2 SE bands, in the line
+    style of ``variant`` (``a``, ``se``: time x component)."""
     for k, name in enumerate(COMPONENTS):
-        if name not in names:
-            continue
-        color = f"C{k}"
-        ax.plot(t, a[:, k], style, color=color, lw=lw,
-                label=f"a{name} {label}".strip())
-        if se is not None:
-            ax.fill_between(t, a[:, k] - 2 * se[:, k], a[:, k] + 2 * se[:, k], color=color,
-                            alpha=alpha, lw=0)
-
-
-#: line style of each Jeffery reference on the ensemble figures
-JEFFERY_STYLE = {"eq_2_8": "-.", "chain": ":"}
-JEFFERY_LABEL = {"eq_2_8": "Jeffery, Eq. 2.8", "chain": "Jeffery, chain's 1 - 1/Nr^2"}
+        if name in names:
+            st.variant_band(ax, t, a[:, k], se[:, k], variant, color=st.series(k),
+                            label=st.component(name))
 
 
 def draw_jeffery(ax: Any, t: NDArray[np.float64], a_jeffery: xr.DataArray,
-                 names: tuple[str, ...], *, label: bool = True) -> None:
-    """Both Jeffery references (``a_jeffery``: jeffery x time x component) as thin lines:
-    Eq. 2.8's cylinder dash-dot, the chain's own shape factor dotted."""
+                 names: tuple[str, ...]) -> None:
+    """Both Jeffery references (``a_jeffery``: jeffery x time x component) of the chosen
+    components as thin lines in the references' own style (:data:`style.JEFFERY`)."""
     for m in a_jeffery.jeffery.values:
-        draw_components(ax, t, a_jeffery.sel(jeffery=m).values, None, names,
-                        style=JEFFERY_STYLE[str(m)],
-                        label=JEFFERY_LABEL[str(m)] if label else "", lw=0.8)
+        for k, name in enumerate(COMPONENTS):
+            if name in names:
+                ax.plot(t, a_jeffery.sel(jeffery=m).values[:, k],
+                        **st.jeffery(str(m), with_label=k == 0), zorder=3)

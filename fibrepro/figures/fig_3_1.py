@@ -24,8 +24,9 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
 
@@ -103,54 +104,50 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     """3-D view of the orbits on the unit sphere, and their projection along x2."""
     import matplotlib.pyplot as plt
 
-    fig = plt.figure(figsize=(11.5, 4.8), layout="constrained")
-    grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.25), wspace=0.08)
-    ax3 = fig.add_subplot(grid[0], projection="3d")
-    ax2 = fig.add_subplot(grid[1])
-    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
-    ax3.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v),
-                       color="0.85", lw=0.4)
-    ax2.add_patch(plt.Circle((0, 0), 1.0, fill=False, color="0.7", lw=0.6))
-    colours = plt.get_cmap("viridis")(np.linspace(0.0, 0.85, ds.sizes["orbit"]))
-    for k in ds["orbit"].values:
-        color = colours[k]
-        label = rf"$\alpha_0 = {float(ds['alpha_deg'][k]):g}^\circ$"
-        for v_name in ds["variant"].values:
-            p = ds["p_end_to_end"].sel(variant=v_name, orbit=k).values
-            style = sf.variant_style(str(v_name))
-            tag = label if ds.sizes["variant"] == 1 else f"{label}, {v_name}"
-            ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=color, ls=style, lw=1.4)
-            ax2.plot(p[:, 0], p[:, 2], color=color, ls=style, lw=1.4, label=tag)
-        for name, style in (("p_jeffery_chain", sf.JEFFERY_CHAIN),
-                            ("p_jeffery_eq_2_8", sf.JEFFERY_EQ_2_8)):
-            q = ds[name].sel(orbit=k).values
-            ax3.plot(q[:, 0], q[:, 1], q[:, 2], **style)
-            ax2.plot(q[:, 0], q[:, 2], **style)
-        ax3.scatter(*ds["p0"].values[k], color=color, s=12)
-    ax2.plot([], [], **sf.JEFFERY_CHAIN,
-             label=rf"Jeffery, chain's $\lambda = {ds.attrs['lambda_chain']:.3f}$")
-    ax2.plot([], [], **sf.JEFFERY_EQ_2_8,
-             label=rf"Jeffery, Eq. 2.8 ($\lambda = {ds.attrs['lambda_eq_2_8']:.3f}$)")
-    ax3.set_box_aspect((1, 1, 1))
-    ax3.view_init(elev=20, azim=-60)
-    for axis in (ax3.xaxis, ax3.yaxis, ax3.zaxis):
-        axis.set_ticks([-1, 0, 1])
-    ax3.tick_params(labelsize=7)
-    ax3.set_xlabel(r"$x_1$ (flow)")
-    ax3.set_ylabel(r"$x_2$ (vorticity)")
-    ax3.set_zlabel(r"$x_3$ (gradient)", labelpad=2)
-    ax3.set_title("end of the fibre on the unit sphere", fontsize=9)
-    ax2.set_aspect("equal")
-    ax2.set_xlim(-1.05, 1.05)
-    ax2.set_ylim(-1.05, 1.05)
-    ax2.set_xlabel(r"$p_1$ (flow)")
-    ax2.set_ylabel(r"$p_3$ (gradient)")
-    ax2.set_title(r"seen along the vorticity axis $x_2$ (the end with $p_2 > 0$)", fontsize=9)
-    ax2.legend(fontsize=7, frameon=False, loc="center left", bbox_to_anchor=(1.0, 0.5))
-    fig.suptitle(f"Fig. 3.1 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
-                 f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e})", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig = st.blank(height=4.6)
+        grid = fig.add_gridspec(1, 2, width_ratios=(1.0, 1.0))
+        ax3 = fig.add_subplot(grid[0], projection="3d")
+        ax2 = fig.add_subplot(grid[1])
+        u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
+        ax3.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v),
+                           color="0.85", lw=0.4)
+        ax2.add_patch(plt.Circle((0, 0), 1.0, fill=False, color="0.7", lw=0.6))
+        for k in ds["orbit"].values:
+            color = st.series(int(k))
+            ax2.plot([], [], color=color,
+                     label=rf"$\alpha_0 = {float(ds['alpha_deg'][k]):g}^\circ$")
+            for v_name in ds["variant"].values:
+                p = ds["p_end_to_end"].sel(variant=v_name, orbit=k).values
+                line = {**st.variant(str(v_name), colour=False), "color": color}
+                ax3.plot(p[:, 0], p[:, 1], p[:, 2], **line)
+                ax2.plot(p[:, 0], p[:, 2], **line)
+            for ref in fc.REFERENCES:
+                q = ds[f"p_jeffery_{ref}"].sel(orbit=k).values
+                ax3.plot(q[:, 0], q[:, 1], q[:, 2], **st.jeffery(ref, with_label=False))
+                ax2.plot(q[:, 0], q[:, 2], **st.jeffery(ref, with_label=k == 0))
+            ax3.scatter(*ds["p0"].values[k], color=color, s=12)
+        st.variant_key(ax2, ds["variant"].values)
+        ax3.set_box_aspect((1, 1, 1), zoom=0.9)
+        ax3.view_init(elev=20, azim=-60)
+        for axis in (ax3.xaxis, ax3.yaxis, ax3.zaxis):
+            axis.set_ticks([-1, 0, 1])
+        ax3.set_xlabel(r"$x_1$ (flow)")
+        ax3.set_ylabel(r"$x_2$ (vorticity)")
+        ax3.set_zlabel(r"$x_3$ (gradient)")
+        ax3.set_title("end of the fibre on the unit sphere")
+        ax2.set_aspect("equal")
+        ax2.set_xlim(-1.05, 1.05)
+        ax2.set_ylim(-1.05, 1.05)
+        ax2.set_xticks([-1, -0.5, 0, 0.5, 1])
+        ax2.set_yticks([-1, -0.5, 0, 0.5, 1])
+        ax2.set_xlabel(r"$p_1$ (flow)")
+        ax2.set_ylabel(r"$p_3$ (gradient)")
+        ax2.set_title(r"seen along $x_2$ (the end with $p_2 > 0$)")
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$, "
+                     f"$E/\\eta\\dot\\gamma = {st.sci(ds.attrs['stiffness'])}$)")
+        st.save(fig, paths)
 
 
 def path_distance(path: np.ndarray, reference: np.ndarray) -> float:

@@ -22,8 +22,9 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_2"
@@ -120,39 +121,33 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Two rows (panels a, b), two columns (p1, p3)."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(2, 2, figsize=(11, 6.2), layout="constrained")
-    for row, panel in enumerate(PANELS):
-        t = ds[f"time_{panel}"].values
-        sel = {"panel": panel}
-        for col, comp in enumerate((0, 2)):
-            ax = axes[row, col]
-            for v in ds["variant"].values:
-                label = "rod chain" + ("" if ds.sizes["variant"] == 1 else f" ({v})")
-                ax.plot(t, ds[f"p_{panel}"].sel(variant=v).values[:, comp], color="C0",
-                        ls=sf.variant_style(str(v)), lw=1.5, label=label)
-            ax.plot(t, ds[f"jeffery_chain_{panel}"].values[:, comp], **sf.JEFFERY_CHAIN,
-                    label=sf.LABEL_CHAIN)
-            ax.plot(t, ds[f"jeffery_eq_2_8_{panel}"].values[:, comp], **sf.JEFFERY_EQ_2_8,
-                    label=sf.LABEL_EQ_2_8)
-            ax.set_ylabel(f"$p_{comp + 1}$")
-            ax.set_ylim(-1.08, 1.08)
-            ax.set_xlim(t[0], t[-1])
-            ax.set_title(f"({panel}) $N_r$ = {int(ds['Nr'].sel(sel))}, "
-                         f"$E/\\eta\\dot\\gamma$ = {float(ds['stiffness'].sel(sel)):.0e}, "
-                         f"$r_c$ = {float(ds['critical_aspect_ratio'].sel(sel)):.2f}; "
-                         f"$\\lambda$ = {float(ds['lambda_chain'].sel(sel)):.4f} (chain), "
-                         f"{float(ds['lambda_eq_2_8'].sel(sel)):.4f} (Eq. 2.8)",
-                         fontsize=9)
-            if row == 1:
-                ax.set_xlabel(r"time $\dot\gamma t$")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=len(labels), fontsize=8,
-               frameon=False)
-    fig.suptitle(f"Fig. 3.2 replicated: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(2, 2, height=5.6)
+        for row, panel in enumerate(PANELS):
+            t = ds[f"time_{panel}"].values
+            sel = {"panel": panel}
+            for col, comp in enumerate((0, 2)):
+                ax = axes[row, col]
+                for v in ds["variant"].values:
+                    ax.plot(t, ds[f"p_{panel}"].sel(variant=v).values[:, comp],
+                            **st.variant(str(v)), label=f"rod chain, {v} variant")
+                for ref in fc.REFERENCES:
+                    ax.plot(t, ds[f"jeffery_{ref}_{panel}"].values[:, comp],
+                            **st.jeffery(ref))
+                ax.set_ylabel(f"$p_{comp + 1}$")
+                ax.set_ylim(-1.08, 1.08)
+                ax.set_xlim(t[0], t[-1])
+                if row == 1:
+                    ax.set_xlabel(st.TIME)
+            axes[row, 0].set_title(
+                f"({panel}) $N_r = {int(ds['Nr'].sel(sel))}$, "
+                f"$E/\\eta\\dot\\gamma = {st.sci(float(ds['stiffness'].sel(sel)))}$, "
+                f"$r_c = {float(ds['critical_aspect_ratio'].sel(sel)):.2f}$; "
+                f"$\\lambda = {float(ds['lambda_chain'].sel(sel)):.4f}$ (chain), "
+                f"${float(ds['lambda_eq_2_8'].sel(sel)):.4f}$ (Eq. 2.8)", loc="left")
+        st.legend_below(fig, ncol=2)
+        fig.suptitle(TITLE)
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

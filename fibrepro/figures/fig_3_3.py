@@ -25,8 +25,9 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.fibre_geometry as geo
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 from fibrepro.shapes import waviness
 
@@ -126,44 +127,44 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """A row of 3-D snapshots per variant; below, the shape measures against time."""
-    import matplotlib.pyplot as plt
-
     n_var, n_snap = ds.sizes["variant"], ds.sizes["snapshot"]
-    fig = plt.figure(figsize=(13, 2.5 * n_var + 2.8), layout="constrained")
-    top, bottom = fig.subfigures(2, 1, height_ratios=(2.5 * n_var, 2.8))
-    axes = top.subplots(n_var, n_snap, subplot_kw={"projection": "3d"}, squeeze=False)
-    half = 0.5 * ds.attrs["contour_length"]
-    for i, v in enumerate(ds["variant"].values):
-        for k in range(n_snap):
-            ax = axes[i, k]
-            sf.draw_fibre(ax, ds["centreline"].sel(variant=v).values[k])
-            title = f"t = {float(ds['snapshot_time'][k]):g}"
-            if n_var > 1 and k == 0:
-                title = f"{v}: {title}"
-            sf.fibre_axes(ax, half, title=title)
-    top.suptitle(f"Fig. 3.3 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
-                 f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e}); grey arrow: "
-                 "end-to-end vector, red dot: end 1", fontsize=10)
-    panels = bottom.subplots(1, 3)
-    t = ds["time"].values
-    specs = (("A_over_L", "waviness $A/L$", BENT),
-             ("max_bending_angle", "largest bend between rods (deg)", None),
-             ("out_of_plane", "out of plane (radii)", TWISTED))
-    for ax, (name, label, threshold) in zip(panels, specs, strict=True):
-        for v in ds["variant"].values:
-            ax.plot(t, ds[name].sel(variant=v), color="C0", ls=sf.variant_style(str(v)),
-                    label=str(v))
-        if threshold is not None:
-            ax.axhline(threshold, color="0.5", lw=0.8, ls=":")
-        for ts in ds["snapshot_time"].values:
-            ax.axvline(ts, color="0.85", lw=0.6, zorder=0)
-        ax.set_xlabel(r"time $\dot\gamma t$")
-        ax.set_ylabel(label)
-        ax.set_xlim(t[0], t[-1])
-    if n_var > 1:
-        panels[0].legend(fontsize=7, frameon=False)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig = st.blank(height=1.6 * n_var + 4.6)
+        top, bottom = fig.subfigures(2, 1, height_ratios=(1.6 * n_var, 4.6))
+        axes = top.subplots(n_var, n_snap, subplot_kw={"projection": "3d"}, squeeze=False)
+        half = 0.5 * ds.attrs["contour_length"]
+        for i, v in enumerate(ds["variant"].values):
+            for k in range(n_snap):
+                title = f"$t = {float(ds['snapshot_time'][k]):g}$"
+                if n_var > 1 and k == 0:
+                    title = f"{v}: {title}"
+                sf.draw_fibre(axes[i, k], ds["centreline"].sel(variant=v).values[k],
+                              color=st.VARIANT_COLOUR.get(str(v), "k"))
+                sf.fibre_axes(axes[i, k], half, title=title)
+        top.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$, "
+                     f"$E/\\eta\\dot\\gamma = {st.sci(ds.attrs['stiffness'])}$)\n"
+                     f"frames {ds.attrs['contour_length']:g} radii wide; grey arrow: end-to-end "
+                     "vector, red dot: end 1")
+        panels = bottom.subplots(2, 2).ravel()
+        panels[-1].set_axis_off()
+        t = ds["time"].values
+        specs = (("A_over_L", "waviness $A/L$", BENT),
+                 ("max_bending_angle", "largest bend between rods [deg]", None),
+                 ("out_of_plane", "out of plane [radii]", TWISTED))
+        for ax, (name, label, threshold) in zip(panels, specs, strict=False):
+            for v in ds["variant"].values:
+                ax.plot(t, ds[name].sel(variant=v), **st.variant(str(v)),
+                        label=f"{v} variant")
+            if threshold is not None:
+                ax.axhline(threshold, color="0.5", lw=0.8, ls=":", label="threshold")
+            for ts in ds["snapshot_time"].values:
+                ax.axvline(ts, color="0.85", lw=0.6, zorder=0)
+            ax.set_xlabel(st.TIME)
+            ax.set_ylabel(label)
+            ax.set_xlim(t[0], t[-1])
+        handles, labels = panels[0].get_legend_handles_labels()
+        panels[-1].legend(handles, labels, loc="center")
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

@@ -23,7 +23,8 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+import fibrepro.figures.style as st
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_period, chain_shape_factor
 
@@ -93,31 +94,28 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """p1, p2, p3 against time for every N, with the two Jeffery references."""
-    import matplotlib.pyplot as plt
-
     t = ds["time"].values
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6), layout="constrained", sharey=True)
-    widths = np.linspace(3.5, 1.0, ds.sizes["beads"])
-    for c, ax in enumerate(axes):
-        for v in ds["variant"].values:
-            for k, n in enumerate(ds["beads"].values):
-                tag = f"N = {n}" + ("" if ds.sizes["variant"] == 1 else f" ({v})")
-                ax.plot(t, ds["p_end_to_end"].sel(variant=v, beads=n).values[:, c],
-                        color=f"C{k}", lw=widths[k], ls=sf.variant_style(str(v)), label=tag)
-        ax.plot(t, ds["p_jeffery_chain"].values[:, c], **sf.JEFFERY_CHAIN,
-                label=r"Jeffery, $\lambda = 0$ (sphere; the chain's $1 - 1/N_r^2$)")
-        ax.plot(t, ds["p_jeffery_rod"].values[:, c], color="0.5", ls="--", lw=0.9,
-                label=(f"Jeffery, rigid rod of aspect ratio {ds.attrs['rod_aspect_ratio']} "
-                       "(Eq. 2.8)"))
-        ax.set_xlabel(r"time $\dot\gamma t$")
-        ax.set_title(f"$p_{c + 1}$", fontsize=9)
-        ax.set_xlim(t[0], t[-1])
-    handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 6),
-               fontsize=8, frameon=False)
-    fig.suptitle(f"Fig. 3.4 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']})", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(3, 1, height=6.4, sharex=True, sharey=True)
+        widths = np.linspace(3.5, 1.0, ds.sizes["beads"])
+        for c, ax in enumerate(axes[:, 0]):
+            for v in ds["variant"].values:
+                for k, n in enumerate(ds["beads"].values):
+                    ax.plot(t, ds["p_end_to_end"].sel(variant=v, beads=n).values[:, c],
+                            **{**st.variant(str(v)), "color": st.series(k)}, lw=widths[k],
+                            label=f"$N = {n}$")
+            ax.plot(t, ds["p_jeffery_chain"].values[:, c], **st.jeffery("chain", with_label=False),
+                    label=r"Jeffery, $\lambda = 0$ (sphere; the chain's $1 - 1/N_r^2$)")
+            ax.plot(t, ds["p_jeffery_rod"].values[:, c], **st.jeffery("eq_2_8", with_label=False),
+                    label=(f"Jeffery, rigid rod of aspect ratio {ds.attrs['rod_aspect_ratio']} "
+                           "(Eq. 2.8)"))
+            ax.set_ylabel(f"$p_{c + 1}$")
+            ax.set_xlim(t[0], t[-1])
+        st.variant_key(axes[0, 0], ds["variant"].values)
+        axes[-1, 0].set_xlabel(st.TIME)
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$)")
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

@@ -25,8 +25,9 @@ import xarray as xr
 import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_5"
@@ -170,23 +171,23 @@ SNIPPETS = {"summary": summary}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    import matplotlib.pyplot as plt
-
+    """One panel per variant: a11, a22, a33, a13 with +-2 SE bands and both Jeffery
+    references; the legend below the panels."""
     t = ds.time.values
-    variants = list(ds.variant.values)
-    fig, axes = plt.subplots(len(variants), 1, figsize=(7.5, 3.0 * len(variants)),
-                             sharex=True, squeeze=False)
+    variants = [str(v) for v in ds.variant.values]
     shown = ("11", "22", "33", "13")
-    for ax, v in zip(axes[:, 0], variants, strict=True):
-        ec.draw_components(ax, t, ds.a.sel(variant=v).values, ds.a_se.sel(variant=v).values,
-                           shown, label="rod chain")
-        ec.draw_jeffery(ax, t, ds.a_jeffery, shown, label=v == variants[0])
-        ax.set_ylabel("a_ij")
-        ax.set_title(f"{v} variant, E/(eta gamma_dot) = {float(ds.stiffness):g}, "
-                     f"{int(ds.n_fibres.sel(variant=v))} fibres (bands +-2 SE)", fontsize=9)
-        ax.set_ylim(-0.4, 1.0)
-    axes[0, 0].legend(ncol=3, fontsize=6, loc="upper right")
-    axes[-1, 0].set_xlabel("time [1/gamma_dot]")
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(len(variants), 1, height=2.4 * len(variants) + 1.0,
+                              sharex=True)
+        for ax, v in zip(axes[:, 0], variants, strict=True):
+            ec.draw_components(ax, t, ds.a.sel(variant=v).values,
+                               ds.a_se.sel(variant=v).values, shown, variant=v)
+            ec.draw_jeffery(ax, t, ds.a_jeffery, shown)
+            ax.set_ylabel("$a_{ij}$")
+            ax.set_title(f"{v} variant, {int(ds.n_fibres.sel(variant=v))} fibres", loc="left")
+            ax.set_ylim(-0.4, 1.0)
+        axes[-1, 0].set_xlabel(st.TIME)
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} ({st.stiffness_label(float(ds.stiffness))}; "
+                     r"bands $\pm 2$ SE)")
+        st.save(fig, paths)

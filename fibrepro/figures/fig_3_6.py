@@ -25,7 +25,8 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.fibre_geometry as geo
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+import fibrepro.figures.style as st
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_6"
@@ -143,57 +144,58 @@ def _window(ds: xr.Dataset, v: Any) -> np.ndarray:
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """A row of nine 3-D frames per variant; below, length and contact against time."""
-    import matplotlib.pyplot as plt
-
+    """Rows of 3-D frames per variant (five a row); below, length and contact."""
     n_var, n_fr = ds.sizes["variant"], ds.sizes["frame"]
-    fig = plt.figure(figsize=(14, 2.1 * n_var + 2.8), layout="constrained")
-    top, bottom = fig.subfigures(2, 1, height_ratios=(2.1 * n_var, 2.8))
-    axes = top.subplots(n_var, n_fr, subplot_kw={"projection": "3d"}, squeeze=False)
-    half = 0.5 * ds.attrs["contour_length"]
-    t = ds["time"].values
-    for i, v in enumerate(ds["variant"].values):
-        for k in range(n_fr):
-            ax = axes[i, k]
-            ft = float(ds["frame_time"].sel(variant=v)[k])
-            j = int(np.argmin(np.abs(t - ft)))
-            d = float(ds["contact_distance"].sel(variant=v)[j])
-            touching = bool(geo.overlaps(d))
-            sf.draw_fibre(ax, ds["centreline"].sel(variant=v).values[k],
-                          color="C3" if touching else "C0")
-            title = f"{k + 1}: t = {ft:.2f}" + (" (overlap)" if touching else "")
-            if n_var > 1 and k == 0:
-                title = f"{v}, {title}"
-            sf.fibre_axes(ax, half, title=title)
-    top.suptitle(f"Fig. 3.6 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
-                 f"$E/\\eta\\dot\\gamma$ = {ds.attrs['stiffness']:.0e}); red fibre: rods "
-                 "closer than a diameter; red dot: end 1", fontsize=10)
-    ax_l, ax_d = bottom.subplots(1, 2)
-    for v in ds["variant"].values:
-        style = sf.variant_style(str(v))
-        L = ds["end_to_end_length"].sel(variant=v).values / ds.attrs["contour_length"]
-        ax_l.plot(t, L, color="C0", ls=style, label=str(v))
-        ax_d.plot(t, ds["contact_distance"].sel(variant=v), color="C0", ls=style, label=str(v))
-        ft = ds["frame_time"].sel(variant=v).values
+    cols = min(n_fr, 5)
+    rows = -(-n_fr // cols)
+    with st.rc():
+        fig = st.blank(height=1.5 * rows * n_var + 3.4)
+        top, bottom = fig.subfigures(2, 1, height_ratios=(1.5 * rows * n_var, 3.4))
+        axes = top.subplots(rows * n_var, cols, subplot_kw={"projection": "3d"},
+                            squeeze=False)
+        half = 0.5 * ds.attrs["contour_length"]
+        t = ds["time"].values
+        for i, v in enumerate(ds["variant"].values):
+            for k in range(rows * cols):
+                ax = axes[i * rows + k // cols, k % cols]
+                if k >= n_fr:
+                    ax.set_axis_off()
+                    continue
+                ft = float(ds["frame_time"].sel(variant=v)[k])
+                j = int(np.argmin(np.abs(t - ft)))
+                touching = bool(geo.overlaps(float(ds["contact_distance"].sel(variant=v)[j])))
+                sf.draw_fibre(ax, ds["centreline"].sel(variant=v).values[k],
+                              color="#CC79A7" if touching else st.VARIANT_COLOUR.get(str(v), "k"))
+                title = f"{k + 1}: $t = {ft:.2f}$" + (" overlap" if touching else "")
+                if n_var > 1 and k == 0:
+                    title = f"{v}, {title}"
+                sf.fibre_axes(ax, half, title=title)
+        top.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$, "
+                     f"$E/\\eta\\dot\\gamma = {st.sci(ds.attrs['stiffness'])}$)\n"
+                     f"frames {ds.attrs['contour_length']:g} radii wide; pink: rods closer than a "
+                     "diameter; red dot: end 1")
+        ax_l, ax_d = bottom.subplots(1, 2)
+        for v in ds["variant"].values:
+            L = ds["end_to_end_length"].sel(variant=v).values / ds.attrs["contour_length"]
+            ax_l.plot(t, L, **st.variant(str(v)), label=f"{v} variant")
+            ax_d.plot(t, ds["contact_distance"].sel(variant=v), **st.variant(str(v)))
+            ft = ds["frame_time"].sel(variant=v).values
+            for ax in (ax_l, ax_d):
+                ax.axvspan(ft[0], ft[-1], color="0.92", zorder=0)
+            ev = ds["pass_through_time"].sel(variant=v).values
+            ev = ev[np.isfinite(ev)]
+            ax_d.plot(ev, np.zeros_like(ev), "v", color="#CC79A7", ms=5,
+                      label="rods pass through each other")
+        ax_d.axhline(ds.attrs["diameter"], color="0.4", lw=0.8, ls=":", label="fibre diameter")
+        ax_l.set_ylabel(r"$|\mathbf{R}|/L$")
+        ax_d.set_ylabel("closest approach [radii]")
+        ax_d.set_ylim(-0.3, 6.0)
+        first = float(ds["frame_time"].values.min())
         for ax in (ax_l, ax_d):
-            ax.axvspan(ft[0], ft[-1], color="0.92", zorder=0)
-        ev = ds["pass_through_time"].sel(variant=v).values
-        ev = ev[np.isfinite(ev)]
-        ax_d.plot(ev, np.zeros_like(ev), "v", color="C3", ms=5,
-                  label="rods pass through each other" if v == ds["variant"].values[0]
-                  else None)
-    ax_d.axhline(ds.attrs["diameter"], color="0.4", lw=0.8, ls=":",
-                 label="fibre diameter")
-    ax_l.set_ylabel("end-to-end length / fibre length")
-    ax_d.set_ylabel("closest approach of rods (radii)")
-    ax_d.set_ylim(-0.3, 6.0)
-    first = float(ds["frame_time"].values.min())
-    for ax in (ax_l, ax_d):
-        ax.set_xlabel(r"time $\dot\gamma t$ (shaded: the nine frames)")
-        ax.set_xlim(max(t[0], first - 15.0), t[-1])
-    ax_d.legend(fontsize=7, frameon=False, loc="upper left")
-    save(fig, paths)
-    plt.close(fig)
+            ax.set_xlabel(st.TIME + " (shaded: frames)")
+            ax.set_xlim(max(t[0], first - 15.0), t[-1])
+        st.legend_below(bottom, [ax_l, ax_d], ncol=2)
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

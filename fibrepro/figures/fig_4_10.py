@@ -15,8 +15,9 @@ import xarray as xr
 import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_10"
@@ -63,24 +64,23 @@ def judge(m: Measured) -> list[Finding]:
             for v, q in fc.by_variant(m).items()]
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    import matplotlib.pyplot as plt
-
+    """a11 and a22 (a panel each) against time, every variant in its colour and line
+    style with a +-2 SE band."""
     t = ds.time.values
-    fig, ax = plt.subplots(figsize=(7.5, 3.2))
-    for i, v in enumerate(ds.variant.values):
-        for name, style in (("11", "-"), ("22", "--")):
+    with st.rc():
+        fig, axes = st.figure(1, 2, height=3.2, sharey=True)
+        for ax, name in zip(axes[0], ("11", "22"), strict=True):
             k = list(ds.component.values).index(name)
-            y = ds.a.sel(variant=v).values[:, k]
-            se = ds.a_se.sel(variant=v).values[:, k]
-            color = f"C{2 * i + (name == '22')}"
-            ax.plot(t, y, style, color=color, lw=1.2, label=f"a{name}, {v} variant")
-            ax.fill_between(t, y - 2 * se, y + 2 * se, color=color, alpha=0.2, lw=0)
-    ax.axhline(1 / 3, color="0.6", lw=0.6)
-    ax.set_xlabel("time [1/gamma_dot]")
-    ax.set_ylabel("a_ij")
-    ax.set_ylim(0, 1)
-    ax.set_title(f"E/(eta gamma_dot) = {float(ds.stiffness):g} (bands +-2 SE)", fontsize=9)
-    ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+            for v in ds.variant.values:
+                st.variant_band(ax, t, ds.a.sel(variant=v).values[:, k],
+                                ds.a_se.sel(variant=v).values[:, k], str(v),
+                                label=f"{v} variant")
+            ax.axhline(1 / 3, color="0.6", lw=0.6, label="isotropic, $1/3$")
+            ax.set_xlabel(st.TIME)
+            ax.set_title(st.component(name), loc="left")
+        axes[0, 0].set_ylabel("$a_{ij}$")
+        axes[0, 0].set_ylim(0, 1)
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} ({st.stiffness_label(float(ds.stiffness))}; "
+                     r"bands $\pm 2$ SE)")
+        st.save(fig, paths)

@@ -29,6 +29,7 @@ import xarray as xr
 import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id, cases
 from fibrepro.ensemble.statistics import (
     CONSTANTS,
@@ -36,7 +37,7 @@ from fibrepro.ensemble.statistics import (
     part_stiffness,
     waviness_mean,
 )
-from fibrepro.figures.common import Finding, Measured, Quantity, materials, save
+from fibrepro.figures.common import Finding, Measured, Quantity, materials
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_11"
@@ -301,28 +302,28 @@ SNIPPETS = {"replication": replication}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """The thesis's figure: the ``processed_part.stiffness`` ensemble's part."""
-    import matplotlib.pyplot as plt
-
+    """The thesis's figure: the ``processed_part.stiffness`` ensemble's part; a row per
+    constant, a column per model, the variants in their colour and line style."""
     ds = _cases(ds)[_figure_case(ds)][1]
     t = ds.time.values
-    labels = {"E11": "E11 / Em", "E22": "E22 / Em", "nu12": "nu12"}
-    fig, axes = plt.subplots(len(CONSTANTS), 1, figsize=(7.5, 2.6 * len(CONSTANTS)),
-                             sharex=True)
-    for ax, c in zip(axes, CONSTANTS, strict=True):
-        for i, v in enumerate(ds.variant.values):
-            for model, style in (("straight", "-"), ("wavy", "--")):
-                y = ds[c].sel(variant=v, model=model).values
-                se = ds[f"{c}_se"].sel(variant=v, model=model).values
-                color = f"C{2 * i + (model == 'wavy')}"
-                ax.plot(t, y, style, color=color, lw=1.2, label=f"{v}: {MODEL[model]}")
-                ax.fill_between(t, y - 2 * se, y + 2 * se, color=color, alpha=0.2, lw=0)
-        ax.set_ylabel(labels[c])
-    axes[0].set_title(f"part cured at time t: ensemble at E/(eta gamma_dot) = "
-                      f"{ds.attrs['stiffness']:g}, ar = {ds.attrs['aspect_ratio']:g} "
-                      "(bands +-2 SE)", fontsize=9)
-    axes[0].legend(fontsize=7)
-    axes[-1].set_xlabel("cure time [1/gamma_dot]")
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+    labels = {"E11": r"$E_{11}/E_m$", "E22": r"$E_{22}/E_m$", "nu12": r"$\nu_{12}$"}
+    models = ("straight", "wavy")
+    with st.rc():
+        fig, axes = st.figure(len(CONSTANTS), len(models), height=2.0 * len(CONSTANTS) + 1.0,
+                              sharex=True, sharey="row")
+        for i, c in enumerate(CONSTANTS):
+            for j, model in enumerate(models):
+                ax = axes[i, j]
+                for v in ds.variant.values:
+                    st.variant_band(ax, t, ds[c].sel(variant=v, model=model).values,
+                                    ds[f"{c}_se"].sel(variant=v, model=model).values,
+                                    str(v), label=f"{v} variant")
+                if i == 0:
+                    ax.set_title(MODEL[model])
+            axes[i, 0].set_ylabel(labels[c])
+        for ax in axes[-1]:
+            ax.set_xlabel(r"cure time $t\,\dot\gamma$")
+        st.legend_below(fig, ncol=2)
+        fig.suptitle(f"part cured at time $t$: {st.stiffness_label(ds.attrs['stiffness'])}, "
+                     f"$a_r = {ds.attrs['aspect_ratio']:g}$ (bands $\\pm 2$ SE)")
+        st.save(fig, paths)

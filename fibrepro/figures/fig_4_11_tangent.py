@@ -23,8 +23,9 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_11 as fig_4_11
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.ensemble.statistics import CONSTANTS, jackknife_se, part_stiffness
-from fibrepro.figures.common import Finding, Measured, Quantity, Z, materials, save
+from fibrepro.figures.common import Finding, Measured, Quantity, Z, materials
 
 NAME = "fig_4_11_tangent"
 SECTIONS = fig_4_11.SECTIONS
@@ -152,28 +153,25 @@ def _shown_case(ds: xr.Dataset) -> str:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """E11 and E22 against cure time: straight, wavy (sine fit), wavy (rod tangents)."""
-    import matplotlib.pyplot as plt
-
     t = ds.time.values
-    fig, axes = plt.subplots(2, ds.sizes["variant"], figsize=(5.5 * ds.sizes["variant"], 5.2),
-                             sharex=True, squeeze=False)
     shown = _shown_case(ds)
-    for j, v in enumerate(ds.variant.values):
-        d = ds.sel(case=shown, variant=v)
-        for i, c in enumerate(("E11", "E22")):
-            ax = axes[i, j]
-            ax.plot(t, d[c].sel(model="straight"), color="C0", lw=1.1,
-                    label=fig_4_11.MODEL["straight"])
-            ax.plot(t, d[f"{c}_wavy_sine"], color="C1", ls="--", lw=1.1,
-                    label="Hsiao-Daniel, A/L of the sine fit (Fig. 4.11)")
-            ax.plot(t, d[c].sel(model="wavy"), color="C3", lw=1.1,
-                    label="Hsiao-Daniel, integrals of the rod tangents")
-            ax.set_ylabel(f"{c} / Em")
-            ax.set_title(f"{v} variant", fontsize=9)
-    for ax in axes[-1]:
-        ax.set_xlabel("cure time [1/gamma_dot]")
-    axes[0, 0].legend(fontsize=7)
-    fig.suptitle(f"{TITLE} (E/(eta gamma_dot) = {ds.attrs['stiffness']:g})", fontsize=10)
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(2, ds.sizes["variant"], height=5.0, sharex=True)
+        for j, v in enumerate(ds.variant.values):
+            d = ds.sel(case=shown, variant=v)
+            ls = st.variant(str(v))["ls"]
+            for i, c in enumerate(("E11", "E22")):
+                ax = axes[i, j]
+                ax.plot(t, d[c].sel(model="straight"), color=st.series(0), ls=ls, lw=1.1,
+                        label=fig_4_11.MODEL["straight"])
+                ax.plot(t, d[f"{c}_wavy_sine"], color=st.series(1), ls=ls, lw=1.1,
+                        label="Hsiao-Daniel, $A/L$ of the sine fit (Fig. 4.11)")
+                ax.plot(t, d[c].sel(model="wavy"), color=st.series(2), ls=ls, lw=1.1,
+                        label="Hsiao-Daniel, integrals of the rod tangents")
+                ax.set_ylabel(st.label(f"{c[0]}_{{{c[1:]}}}/E_m"))
+                ax.set_title(f"{v} variant")
+        for ax in axes[-1]:
+            ax.set_xlabel(r"cure time $t\,\dot\gamma$")
+        st.legend_below(fig, ncol=2)
+        fig.suptitle(f"{TITLE} ({st.stiffness_label(ds.attrs['stiffness'])})")
+        st.save(fig, paths)

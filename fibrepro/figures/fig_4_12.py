@@ -18,9 +18,10 @@ import xarray as xr
 import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import waviness_mean
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_12"
@@ -87,19 +88,18 @@ def judge(m: Measured) -> list[Finding]:
             for v, q in fc.by_variant(m).items()]
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    import matplotlib.pyplot as plt
-
+    """Mean A/L against time, every variant in its colour and line style, +-2 SE band."""
     t = ds.time.values
-    fig, ax = plt.subplots(figsize=(7.5, 3.0))
-    for i, v in enumerate(ds.variant.values):
-        y = ds.mean_A_over_L.sel(variant=v).values
-        se = ds.mean_A_over_L_se.sel(variant=v).values
-        ax.plot(t, y, color=f"C{i}", lw=1.2, label=f"{v} variant")
-        ax.fill_between(t, y - 2 * se, y + 2 * se, color=f"C{i}", alpha=0.25, lw=0)
-    ax.set_xlabel("time [1/gamma_dot]")
-    ax.set_ylabel("mean A/L")
-    ax.set_title(f"E/(eta gamma_dot) = {ds.attrs['stiffness']:g} (bands +-2 SE)", fontsize=9)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, 1, height=3.2)
+        ax = axes[0, 0]
+        for v in ds.variant.values:
+            st.variant_band(ax, t, ds.mean_A_over_L.sel(variant=v).values,
+                            ds.mean_A_over_L_se.sel(variant=v).values, str(v),
+                            label=f"{v} variant")
+        ax.set_xlabel(st.TIME)
+        ax.set_ylabel(r"mean waviness $\langle A/L \rangle$")
+        st.legend_below(fig, ncol=2)
+        fig.suptitle(f"{TITLE} ({st.stiffness_label(ds.attrs['stiffness'])}; "
+                     r"bands $\pm 2$ SE)")
+        st.save(fig, paths)

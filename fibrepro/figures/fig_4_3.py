@@ -30,8 +30,9 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import simulate
@@ -156,37 +157,28 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """p1, p2, p3 against time (rows), one column per variant: every stiffness and both
     Jeffery references (Eq. 2.8's cylinder, the chain's own shape factor)."""
-    import matplotlib.pyplot as plt
-
     t = ds["time"].values
     variants = [str(v) for v in ds["variant"].values]
-    fig, axes = plt.subplots(3, len(variants), figsize=(6.5 * len(variants), 8),
-                             layout="constrained", sharex=True, sharey=True, squeeze=False)
-    for j, v in enumerate(variants):
-        for c, ax in enumerate(axes[:, j]):
-            ax.plot(t, ds["p_jeffery_eq_2_8"].values[:, c], **sf.JEFFERY_EQ_2_8,
-                    label=sf.LABEL_EQ_2_8)
-            ax.plot(t, ds["p_jeffery_chain"].values[:, c], **sf.JEFFERY_CHAIN,
-                    label=sf.LABEL_CHAIN)
-            for k, E in enumerate(ds["stiffness"].values):
-                ax.plot(t, ds["p_end_to_end"].sel(variant=v, stiffness=E).values[:, c],
-                        color=("C2", "C0", "C1", "C4", "C5")[k % 5], lw=1.1,
-                        label=f"rod chain, $E/\\eta\\dot\\gamma$ = {E:.0e}")
-            ax.set_ylim(-1.05, 1.05)
-            ax.set_title(f"({'abc'[c]}{j + 1}) {v} variant, $p_{c + 1}$", fontsize=9,
-                         loc="left")
-        axes[-1, j].set_xlabel(r"time $\dot\gamma t$")
-    for c in range(3):
-        axes[c, 0].set_ylabel(f"$p_{c + 1}$")
-    axes[-1, 0].set_xlim(t[0], t[-1])
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8,
-               frameon=False)
-    fig.suptitle(f"Fig. 4.3 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}, "
-                 r"$p_0 = [1/2, 1/2, 1/\sqrt{2}]$), one column per model variant",
-                 fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(3, len(variants), height=7.0, sharex=True, sharey=True)
+        for j, v in enumerate(variants):
+            for c, ax in enumerate(axes[:, j]):
+                for ref in fc.REFERENCES:
+                    ax.plot(t, ds[f"p_jeffery_{ref}"].values[:, c], **st.jeffery(ref))
+                for k, E in enumerate(ds["stiffness"].values):
+                    ax.plot(t, ds["p_end_to_end"].sel(variant=v, stiffness=E).values[:, c],
+                            **{**st.variant(v), "color": st.series(k)}, lw=1.1,
+                            label=st.stiffness_label(E))
+                ax.set_ylim(-1.05, 1.05)
+                ax.set_title(f"({'abc'[c]}{j + 1}) {v} variant, $p_{c + 1}$", loc="left")
+            axes[-1, j].set_xlabel(st.TIME)
+        for c in range(3):
+            axes[c, 0].set_ylabel(f"$p_{c + 1}$")
+        axes[-1, 0].set_xlim(t[0], t[-1])
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$, "
+                     r"$\mathbf{p}_0 = [1/2, 1/2, 1/\sqrt{2}]$)")
+        st.save(fig, paths)
 
 
 def first_period(t: np.ndarray, p: np.ndarray) -> float:

@@ -24,7 +24,8 @@ from scipy.signal import savgol_filter
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+import fibrepro.figures.style as st
+from fibrepro.figures.common import Finding, Measured, Quantity
 
 NAME = "fig_4_3_noise"
 SECTIONS = fig_4_3.SECTIONS
@@ -126,22 +127,20 @@ def judge(m: Measured) -> list[Finding]:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """The residual's RMS per block of time, one panel per variant."""
-    import matplotlib.pyplot as plt
-
-    variants = list(ds["variant"].values)
-    fig, axes = plt.subplots(1, len(variants), figsize=(5.5 * len(variants), 3.4),
-                             sharey=True, squeeze=False, layout="constrained")
-    for ax, v in zip(axes[0], variants, strict=True):
-        for k, E in enumerate(ds["stiffness"].values):
-            ax.semilogy(ds.block.values, ds.noise_rms_block.sel(variant=v, stiffness=E),
-                        color=("C2", "C0", "C1", "C4", "C5")[k % 5],
-                        label=f"$E/\\eta\\dot\\gamma$ = {float(E):.0e}")
-        ax.axhline(ds.attrs["noise_floor"], color="0.5", lw=0.7, ls=":")
-        ax.set_title(f"{v} variant (dotted: the noise floor)", fontsize=9)
-        ax.set_xlabel(r"time $\dot\gamma t$")
-    axes[0, 0].set_ylabel(f"RMS residual per {ds.attrs['block']:g} flow units")
-    axes[0, 0].legend(fontsize=7, frameon=False)
-    fig.suptitle(f"{TITLE} (residual about a cubic fit over {ds.attrs['window']:g} flow "
-                 "units)", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    variants = [str(v) for v in ds["variant"].values]
+    with st.rc():
+        fig, axes = st.figure(1, len(variants), height=3.4, sharey=True)
+        for ax, v in zip(axes[0], variants, strict=True):
+            for k, E in enumerate(ds["stiffness"].values):
+                ax.semilogy(ds.block.values, ds.noise_rms_block.sel(variant=v, stiffness=E),
+                            **{**st.variant(v), "color": st.series(k)},
+                            label=st.stiffness_label(E))
+            ax.axhline(ds.attrs["noise_floor"], color="0.5", lw=0.7, ls=":",
+                       label="noise floor")
+            ax.set_title(f"{v} variant")
+            ax.set_xlabel(st.TIME)
+        axes[0, 0].set_ylabel(f"RMS residual per {ds.attrs['block']:g} flow units")
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} (residual about a cubic fit over {ds.attrs['window']:g} "
+                     "flow units)")
+        st.save(fig, paths)

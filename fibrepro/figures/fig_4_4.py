@@ -27,8 +27,8 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
-import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+import fibrepro.figures.style as st
+from fibrepro.figures.common import Finding, Measured, Quantity
 
 NAME = "fig_4_4"
 SECTIONS = fig_4_3.SECTIONS
@@ -64,31 +64,26 @@ COLOURS = ("C2", "C0", "C1", "C4", "C5")
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """A/L against time, one panel per waviness measure."""
-    import matplotlib.pyplot as plt
-
     t = ds["time"].values
-    fig, axes = plt.subplots(2, 1, figsize=(11, 6), layout="constrained", sharex=True,
-                             sharey=True)
-    panels = (("A_over_L", "sine fit to the shape (Eqs. 4.1-4.4)"),
-              ("A_over_L_listing", "as the Appendix B listing computes it (signs from u)"))
-    for ax, (name, title) in zip(axes, panels, strict=True):
-        for k, E in enumerate(ds["stiffness"].values):
-            for v in ds["variant"].values:
-                tag = f"$E/\\eta\\dot\\gamma$ = {E:.0e}"
-                if ds.sizes["variant"] > 1:
-                    tag += f" ({v})"
-                ax.plot(t, ds[name].sel(variant=v, stiffness=E), color=COLOURS[k % 5],
-                        ls=sf.variant_style(str(v)), lw=1.0, label=tag)
-        ax.axhline(FLEXED, color="0.5", lw=0.8, ls=":")
-        ax.set_ylabel("waviness $A/L$")
-        ax.set_title(title, fontsize=9, loc="left")
-    axes[0].legend(fontsize=8, frameon=False, loc="upper left")
-    axes[-1].set_xlabel(r"time $\dot\gamma t$")
-    axes[-1].set_xlim(t[0], t[-1])
-    fig.suptitle(f"Fig. 4.4 replicated: {TITLE} ($N_r$ = {ds.attrs['Nr']}; dotted: "
-                 f"A/L = {FLEXED})", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(2, 1, height=5.6, sharex=True, sharey=True)
+        panels = (("A_over_L", "sine fit to the shape (Eqs. 4.1-4.4)"),
+                  ("A_over_L_listing", "as the Appendix B listing computes it (signs from u)"))
+        for ax, (name, title) in zip(axes[:, 0], panels, strict=True):
+            for k, E in enumerate(ds["stiffness"].values):
+                for v in ds["variant"].values:
+                    ax.plot(t, ds[name].sel(variant=v, stiffness=E), lw=1.0,
+                            **{**st.variant(str(v)), "color": st.series(k)},
+                            label=st.stiffness_label(E))
+            ax.axhline(FLEXED, color="0.5", lw=0.8, ls=":", label=f"$A/L = {FLEXED}$")
+            ax.set_ylabel("waviness $A/L$")
+            ax.set_title(title, loc="left")
+        st.variant_key(axes[0, 0], ds["variant"].values)
+        axes[-1, 0].set_xlabel(st.TIME)
+        axes[-1, 0].set_xlim(t[0], t[-1])
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$)")
+        st.save(fig, paths)
 
 
 def _numbers(ds: xr.Dataset, v: str, E: float, suffix: str = "") -> tuple[float, ...]:

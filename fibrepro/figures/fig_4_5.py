@@ -23,8 +23,9 @@ import xarray as xr
 import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_5"
@@ -140,30 +141,27 @@ SNIPPETS = {"drifts": drifts, "rigid": rigid}
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """One row per stiffness, one column per variant: the rod chains with +-2 SE bands and
-    both Jeffery references from the same directions (thin lines)."""
-    import matplotlib.pyplot as plt
-
+    both Jeffery references from the same directions (thin lines), one legend below."""
     t = ds.time.values
-    variants = list(ds.variant.values)
+    variants = [str(v) for v in ds.variant.values]
     shown = ("11", "22", "33", "13")
     n = ds.sizes["case"]
-    fig, axes = plt.subplots(n, len(variants), figsize=(5.0 * len(variants), 2.8 * n),
-                             sharex=True, sharey=True, squeeze=False)
-    for j, v in enumerate(variants):
-        for i, case in enumerate(ds.case.values):
-            c, ax = ds.sel(case=case), axes[i, j]
-            ec.draw_components(ax, t, c.a.sel(variant=v).values,
-                               c.a_se.sel(variant=v).values, shown, label="rod chain")
-            ec.draw_jeffery(ax, t, c.a_jeffery, shown)
-            ax.set_title(f"{v}: E/(eta gamma_dot) = {float(c.stiffness):g}, "
-                         f"{int(c.n_fibres.sel(variant=v))} fibres", fontsize=9)
-    for ax in axes[:, 0]:
-        ax.set_ylabel("a_ij")
-    for ax in axes[-1]:
-        ax.set_xlabel("time [1/gamma_dot]")
-    axes[0, 0].set_ylim(-0.4, 1.0)
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.tight_layout(rect=(0.0, 0.1, 1.0, 1.0))
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, frameon=False)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(n, len(variants), height=2.1 * n + 1.0, sharex=True,
+                              sharey=True)
+        for j, v in enumerate(variants):
+            for i, case in enumerate(ds.case.values):
+                c, ax = ds.sel(case=case), axes[i, j]
+                ec.draw_components(ax, t, c.a.sel(variant=v).values,
+                                   c.a_se.sel(variant=v).values, shown, variant=v)
+                ec.draw_jeffery(ax, t, c.a_jeffery, shown)
+                ax.set_title(f"{v}: {st.stiffness_label(float(c.stiffness))}, "
+                             f"{int(c.n_fibres.sel(variant=v))} fibres", loc="left")
+        for ax in axes[:, 0]:
+            ax.set_ylabel("$a_{ij}$")
+        for ax in axes[-1]:
+            ax.set_xlabel(st.TIME)
+        axes[0, 0].set_ylim(-0.4, 1.0)
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(rf"{TITLE} (bands $\pm 2$ SE)")
+        st.save(fig, paths)

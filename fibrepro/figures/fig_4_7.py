@@ -16,14 +16,13 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.figures.common import (
     Finding,
     Measured,
     Quantity,
     log_grid,
     materials,
-    save,
-    subsample,
 )
 from fibrepro.micromechanics import (
     mori_tanaka_constants,
@@ -92,35 +91,29 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Three panels: E11/Em, E22/Em and nu12 against aspect ratio (log axis)."""
-    import matplotlib.pyplot as plt
-
     ar = ds["aspect_ratio"].values
-    every = subsample(ar.size)
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), layout="constrained")
     panels = [
-        ("E11_over_Em", "mt_E11_over_Em", r"$E_{11}/E_m$"),
-        ("E22_over_Em", "mt_E22_over_Em", r"$E_{22}/E_m$"),
-        ("nu12", "mt_nu12", r"$\nu_{12}$"),
+        ("E11_over_Em", "mt_E11_over_Em", r"E_{11}/E_m"),
+        ("E22_over_Em", "mt_E22_over_Em", r"E_{22}/E_m"),
+        ("nu12", "mt_nu12", r"\nu_{12}"),
     ]
-    for ax, (name, check, label) in zip(axes, panels, strict=True):
-        ax.plot(ar, ds[name], color="C0", label="Tandon-Weng")
-        ax.plot(ar[every], ds[check].values[every], "o", mfc="none", color="C1",
-                label="Mori-Tanaka (tensors)")
-        ax.set_xscale("log")
-        ax.set_xlabel(r"aspect ratio $a_r$")
-        ax.set_ylabel(label)
-    axes[0].axhline(float(ds["E11_over_Em_long_fibre"]), color="0.5", lw=0.8, ls=":",
-                    label="long-fibre limit")
-    axes[2].plot(ar, ds["nu12_thesis_listing"], color="C3", ls="--",
-                 label=r"App. B listing ($\nu_f$ for $V_f$)")
-    # the listing's nu12 has a pole at small aspect ratio: keep the axis on the physics
-    nu = ds["nu12"].values
-    axes[2].set_ylim(nu.min() - 0.1, nu.max() + 0.1)
-    for ax in (axes[0], axes[2]):
-        ax.legend(fontsize=8, frameon=False)
-    fig.suptitle(f"Fig. 4.7 replicated: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, 3, height=3.0)
+        for ax, (name, check, symbol) in zip(axes[0], panels, strict=True):
+            st.line_and_check(ax, ar, ds[name], ds[check], line_label="Tandon-Weng",
+                              check_label="Mori-Tanaka (tensors)", ylabel=st.label(symbol),
+                              xlabel=st.ASPECT_RATIO)
+            ax.set_xscale("log")
+        axes[0, 0].axhline(float(ds["E11_over_Em_long_fibre"]), color="0.5", lw=0.8, ls=":",
+                           label="long-fibre limit")
+        axes[0, 2].plot(ar, ds["nu12_thesis_listing"], color=st.SERIES[2], ls="--",
+                        label=r"App. B listing ($\nu_f$ for $V_f$)")
+        # the listing's nu12 has a pole at small aspect ratio: keep the axis on the physics
+        nu = ds["nu12"].values
+        axes[0, 2].set_ylim(nu.min() - 0.1, nu.max() + 0.1)
+        st.legend_below(fig, ncol=4)
+        fig.suptitle(TITLE)
+        st.save(fig, paths)
 
 
 def _relative_range(values: np.ndarray) -> float:

@@ -20,14 +20,13 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.figures.common import (
     Finding,
     Measured,
     Quantity,
     linear_grid,
     materials,
-    save,
-    subsample,
 )
 from fibrepro.micromechanics import (
     hsiao_daniel_constants,
@@ -98,25 +97,20 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Three panels: E11/Em, E22/Em and nu12 against A/L."""
-    import matplotlib.pyplot as plt
-
     x = ds["A_over_L"].values
-    every = subsample(x.size)
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), layout="constrained")
-    panels = [("E11_over_Em", r"$E_{11}/E_m$"), ("E22_over_Em", r"$E_{22}/E_m$"),
-              ("nu12", r"$\nu_{12}$")]
-    for ax, (name, label) in zip(axes, panels, strict=True):
-        ax.plot(x, ds[name], color="C0", label="Hsiao-Daniel")
-        ax.plot(x[every], ds["num_" + name].values[every], "o", mfc="none", color="C1",
-                label="numerical slice average")
-        ax.set_xlabel(r"waviness $A/L$")
-        ax.set_ylabel(label)
-    axes[1].plot(x, ds["E33_over_Em"], color="C2", ls="--", label=r"$E_{33}/E_m$ (in-plane)")
-    for ax in axes:
-        ax.legend(fontsize=8, frameon=False)
-    fig.suptitle(f"Fig. 4.8 replicated: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    panels = [("E11_over_Em", r"E_{11}/E_m"), ("E22_over_Em", r"E_{22}/E_m"),
+              ("nu12", r"\nu_{12}")]
+    with st.rc():
+        fig, axes = st.figure(1, 3, height=3.0)
+        for ax, (name, symbol) in zip(axes[0], panels, strict=True):
+            st.line_and_check(ax, x, ds[name], ds["num_" + name], line_label="Hsiao-Daniel",
+                              check_label="numerical slice average",
+                              ylabel=st.label(symbol), xlabel="waviness $A/L$")
+        axes[0, 1].plot(x, ds["E33_over_Em"], color=st.SERIES[2], ls="--",
+                        label=r"$E_{33}/E_m$ (in-plane)")
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(TITLE)
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

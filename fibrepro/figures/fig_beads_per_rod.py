@@ -22,7 +22,8 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.single_fibre as sf
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+import fibrepro.figures.style as st
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_period
 
@@ -112,20 +113,21 @@ def judge(m: Measured) -> list[Finding]:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Period against N: each variant, the chain's own limit, Eq. 2.8's cylinder."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.0, 4.0), layout="constrained")
     N = ds.N.values
-    for i, v in enumerate(ds.variant.values):
-        ax.plot(N, ds.period.values[i], "o" if i == 0 else "x", ms=7, label=f"{v} variant")
-    ax.plot(N, ds.period_rigid_chain.values, "k:", label=r"rigid chain, $2\pi(a_e + 1/a_e)$")
-    ax.axhline(ds.attrs["period_eq_2_8"], color="C3", ls="--",
-               label="Jeffery, Eq. 2.8 (cylinder)")
-    ax.set_xlabel("beads per rod N (Nr = ar / N)")
-    ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
-    ax.set_xticks(N)
-    ax.legend(fontsize=8, frameon=False)
-    ax.set_title(f"aspect ratio {ds.attrs['aspect_ratio']}", fontsize=9)
-    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, 1, height=3.6)
+        ax = axes[0, 0]
+        for i, v in enumerate(ds.variant.values):
+            ax.plot(N, ds.period.values[i], "o" if i == 0 else "x", ms=7,
+                    color=st.variant(str(v))["color"], label=f"{v} variant")
+        ax.plot(N, ds.period_rigid_chain.values, **st.jeffery("chain", with_label=False),
+                label=r"rigid chain, $2\pi(a_e + 1/a_e)$")
+        ax.axhline(ds.attrs["period_eq_2_8"], **st.jeffery("eq_2_8", with_label=False),
+                   label="Jeffery, Eq. 2.8 (cylinder)")
+        ax.set_xlabel(r"beads per rod $N$ ($N_r = a_r / N$)")
+        ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
+        ax.set_xticks(N)
+        ax.set_title(f"aspect ratio $a_r = {ds.attrs['aspect_ratio']}$")
+        st.legend_below(fig, ncol=2)
+        fig.suptitle(f"Not in the thesis: {TITLE}")
+        st.save(fig, paths)

@@ -31,8 +31,9 @@ from numpy.typing import NDArray
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
-from fibrepro.figures.common import Finding, Measured, Quantity, Verdict, Z, save
+from fibrepro.figures.common import Finding, Measured, Quantity, Verdict, Z
 from fibrepro.jeffery import orbit_constant
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio
@@ -295,32 +296,28 @@ def judge(m: Measured) -> list[Finding]:
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """One panel per (stiffness, variant): each fibre's drift of arctan C against its
     arctan C0, coloured by direction; the rule's class limits as vertical lines."""
-    import matplotlib.pyplot as plt
-
     variants, cases = list(ds.variant.values), list(ds.case.values)
-    fig, axes = plt.subplots(len(cases), len(variants),
-                             figsize=(4.6 * len(variants), 2.6 * len(cases)),
-                             sharex=True, sharey=True, squeeze=False)
-    colours = {1.0: "C3", 0.0: "0.6", -1.0: "C0"}
-    for i, c in enumerate(cases):
-        for j, v in enumerate(variants):
-            d, ax = ds.sel(case=c, variant=v), axes[i, j]
-            x, y = np.arctan(d.C0.values), d.psi_drift.values
-            for code, name in zip((1.0, 0.0, -1.0), DIRECTIONS, strict=True):
-                m = d.direction.values == code
-                ax.plot(x[m], y[m], ".", ms=2.5, color=colours[code],
-                        label=f"to {name}" if name != "none" else "no direction")
-            for limit in (C_LOW, C_HIGH):
-                ax.axvline(np.arctan(limit), color="k", lw=0.7, ls=":")
-            ax.axhline(0.0, color="k", lw=0.5)
-            ax.set_title(f"{v}: E/(eta gamma_dot) = {float(d.stiffness):g}", fontsize=9)
-    for ax in axes[-1]:
-        ax.set_xlabel("initial orbit angle arctan C0 [rad]")
-    for ax in axes[:, 0]:
-        ax.set_ylabel("drift of arctan C [rad]")
-    axes[0, 0].legend(fontsize=6, loc="lower left", markerscale=3)
-    fig.suptitle(f"Not in the thesis: {TITLE} (dotted: C = {C_LOW:g} and {C_HIGH:g})",
-                 fontsize=10)
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+    colours = {1.0: st.SERIES[1], 0.0: "0.6", -1.0: st.SERIES[0]}
+    with st.rc():
+        fig, axes = st.figure(len(cases), len(variants), height=2.2 * len(cases) + 1.0,
+                              sharex=True, sharey=True)
+        for i, c in enumerate(cases):
+            for j, v in enumerate(variants):
+                d, ax = ds.sel(case=c, variant=v), axes[i, j]
+                x, y = np.arctan(d.C0.values), d.psi_drift.values
+                for code, name in zip((1.0, 0.0, -1.0), DIRECTIONS, strict=True):
+                    m = d.direction.values == code
+                    ax.plot(x[m], y[m], ".", ms=2.5, color=colours[code],
+                            label=f"to {name}" if name != "none" else "no direction")
+                for limit in (C_LOW, C_HIGH):
+                    ax.axvline(np.arctan(limit), color="k", lw=0.7, ls=":")
+                ax.axhline(0.0, color="k", lw=0.5)
+                ax.set_title(f"{v}: {st.stiffness_label(float(d.stiffness))}")
+        for ax in axes[-1]:
+            ax.set_xlabel(r"initial orbit angle $\arctan C_0$ [rad]")
+        for ax in axes[:, 0]:
+            ax.set_ylabel(r"drift of $\arctan C$ [rad]")
+        st.legend_below(fig, ncol=3, markerscale=3)
+        fig.suptitle(f"Not in the thesis: {TITLE}\n(dotted: $C = {C_LOW:g}$ and "
+                     f"${C_HIGH:g}$)")
+        st.save(fig, paths)

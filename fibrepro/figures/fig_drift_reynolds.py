@@ -31,9 +31,10 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.single_fibre as sf
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import EnsembleCase
 from fibrepro.ensemble.run import run_shard
-from fibrepro.figures.common import Finding, Measured, Quantity, Z, save
+from fibrepro.figures.common import Finding, Measured, Quantity, Z
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_drift_reynolds"
@@ -176,28 +177,26 @@ def judge(m: Measured) -> list[Finding]:
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Mean drift of arctan C (+-2 SE) against Re, one line per stiffness; each fibre's
     drift as faint points."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.5, 4.2), layout="constrained")
     Re = ds.Re.values
-    for j, E in enumerate(ds.stiffness.values):
-        mean, se = ds.orbit_drift.sel(stiffness=E).values.T
-        ax.errorbar(Re, mean, yerr=Z * se, fmt="-o", color=f"C{j}", capsize=3, ms=4,
-                    label=f"E/(eta gamma_dot) = {float(E):g}")
-        for i, r in enumerate(Re):
-            y = ds.fibre_drift.values[i, j]
-            ax.plot(np.full(y.size, r) * (1.0 + 0.04 * (j - 0.5)), y, ".", ms=2,
-                    color=f"C{j}", alpha=0.3)
-    for m in (-ec.DRIFT_MIN, ec.DRIFT_MIN):
-        ax.axhline(m, color="0.5", lw=0.7, ls=":")
-    ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xscale("log")
-    ax.set_xlabel("particle Reynolds number Re")
-    ax.set_ylabel("drift of arctan C [rad]")
-    ax.set_title(f"{ds.attrs['variant']} variant, {ds.sizes['fibre']} fibres, "
-                 f"{ds.attrs['t_end']:g} flow units; dotted: +-{ec.DRIFT_MIN:g} rad",
-                 fontsize=9)
-    ax.legend(fontsize=7, frameon=False)
-    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, 1, height=4.0)
+        ax = axes[0, 0]
+        for j, E in enumerate(ds.stiffness.values):
+            mean, se = ds.orbit_drift.sel(stiffness=E).values.T
+            ax.errorbar(Re, mean, yerr=Z * se, fmt="-o", color=st.series(j), capsize=3, ms=4,
+                        label=st.stiffness_label(E))
+            for i, r in enumerate(Re):
+                y = ds.fibre_drift.values[i, j]
+                ax.plot(np.full(y.size, r) * (1.0 + 0.04 * (j - 0.5)), y, ".", ms=2,
+                        color=st.series(j), alpha=0.3)
+        for m in (-ec.DRIFT_MIN, ec.DRIFT_MIN):
+            ax.axhline(m, color="0.5", lw=0.7, ls=":")
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_xscale("log")
+        ax.set_xlabel(r"particle Reynolds number $\mathrm{Re}$")
+        ax.set_ylabel(r"drift of $\arctan C$ [rad]")
+        ax.set_title(f"{ds.attrs['variant']} variant, {ds.sizes['fibre']} fibres, "
+                     f"{ds.attrs['t_end']:g} flow units; dotted: $\\pm{ec.DRIFT_MIN:g}$ rad")
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"Not in the thesis: {TITLE}")
+        st.save(fig, paths)

@@ -21,7 +21,8 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
-from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, materials, save
+import fibrepro.figures.style as st
+from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, materials
 from fibrepro.micromechanics import (
     hsiao_daniel_constants,
     tandon_weng_constants,
@@ -125,23 +126,22 @@ def judge(m: Measured) -> list[Finding]:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Two panels against Ef/Em: the waviness loss per A/L, the aspect-ratio gain."""
-    import matplotlib.pyplot as plt
-
     r = ds.Ef_over_Em.values
-    fig, (ax_w, ax_a) = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
-    for k, w in enumerate(ds.A_over_L.values):
-        ax_w.plot(r, ds.waviness_loss.values[:, k], "-o", ms=3, label=f"A/L = {w:g}")
-    ax_a.plot(r, ds.aspect_ratio_gain.values, "-o", ms=3, color="C3")
     lo, hi = ds.attrs["aspect_ratio_range"]
-    ax_w.set_ylabel(r"$1 - E_{x'}(A/L)/E_{x'}(0)$")
-    ax_w.set_title(f"waviness (Hsiao-Daniel, aspect ratio {ds.attrs['aspect_ratio']:g})",
-                   fontsize=9)
-    ax_a.set_ylabel(f"$E_{{11}}(a_r = {hi:g}) / E_{{11}}(a_r = {lo:g}) - 1$")
-    ax_a.set_title("aspect ratio (Tandon-Weng, straight fibres)", fontsize=9)
-    for ax in (ax_w, ax_a):
-        ax.set_xscale("log")
-        ax.set_xlabel(r"$E_f/E_m$")
-    ax_w.legend(fontsize=8, frameon=False)
-    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, 2, height=3.4)
+        ax_w, ax_a = axes[0]
+        for k, w in enumerate(ds.A_over_L.values):
+            ax_w.plot(r, ds.waviness_loss.values[:, k], "-o", ms=3, color=st.series(k),
+                      label=f"$A/L = {w:g}$")
+        ax_a.plot(r, ds.aspect_ratio_gain.values, "-o", ms=3, color=st.series(len(ds.A_over_L)))
+        ax_w.set_ylabel(r"$1 - E_{x'}(A/L)/E_{x'}(0)$")
+        ax_w.set_title(f"waviness (Hsiao-Daniel, $a_r = {ds.attrs['aspect_ratio']:g}$)")
+        ax_a.set_ylabel(f"$E_{{11}}(a_r = {hi:g}) / E_{{11}}(a_r = {lo:g}) - 1$")
+        ax_a.set_title("aspect ratio (Tandon-Weng, straight)")
+        for ax in (ax_w, ax_a):
+            ax.set_xscale("log")
+            ax.set_xlabel(r"$E_f/E_m$")
+        st.legend_below(fig, ncol=4)
+        fig.suptitle(f"Not in the thesis: {TITLE}")
+        st.save(fig, paths)

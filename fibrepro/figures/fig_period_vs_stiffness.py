@@ -30,8 +30,9 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
-from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, save
+from fibrepro.figures.common import Finding, Measured, Quantity, log_grid
 from fibrepro.figures.single_fibre import (
     SCHEME,
     downward_crossings,
@@ -205,38 +206,42 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """Period against stiffness, one colour per aspect ratio, one line style per variant."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
-    styles = {"thesis": "-o", "corrected": "--s"}
+    """Period against stiffness, one colour per aspect ratio, the variants in their line
+    style and marker (thesis: large open circles, so that the corrected points on them
+    stay visible); a NaN period leaves a gap only at its own point."""
+    markers = {"thesis": {"marker": "o", "ms": 7, "mfc": "none"},
+               "corrected": {"marker": "s", "ms": 3.5}}
     E = ds["stiffness"].values
-    marked = False
-    for ia, ar in enumerate(ds["aspect_ratio"].values):
-        colour = f"C{ia}"
-        for iv, variant in enumerate(ds["variant"].values):
-            T = ds["period"].values[iv, ia]
-            ax.plot(E, T, styles.get(str(variant), "-x"),
-                    color=colour, ms=4, label=f"$a_r$ = {ar}, {variant}")
-            moves = step_moves(ds)[iv, ia]
-            ax.plot(E[moves], T[moves], "o", mfc="none", mec="k", ms=10, mew=1.0,
-                    label="moves under refinement" if not marked else None)
-            marked = marked or bool(moves.any())
-        ax.axhline(float(ds["period_rigid_chain"][ia]), color=colour, lw=0.8, ls=":")
-        ax.axhline(float(ds["period_jeffery_eq_2_10"][ia]), color=colour, lw=0.8, ls="-.")
-        onset = float(ds["buckling_stiffness"][ia])
-        if np.isfinite(onset):
-            ax.axvline(onset, color=colour, lw=0.8, alpha=0.6)
-    ax.set_xscale("log")
-    ax.set_xlabel(r"$E/\eta\dot\gamma$")
-    ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
-    ax.set_title("dotted: rigid chain; dash-dot: Eq. 2.10 with Eq. 2.8; vertical: Eq. 3.1 "
-                 f"buckling onset; circled: period moves by > {STEP_MOVE:.0%} at half the "
-                 "step (or tolerances / 10)", fontsize=8)
-    ax.legend(fontsize=7, frameon=False, ncol=2, loc="lower right")
-    fig.suptitle(f"Not in the thesis: {TITLE}", fontsize=10)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, 1, height=5.2)
+        ax = axes[0, 0]
+        for ia, ar in enumerate(ds["aspect_ratio"].values):
+            colour = st.series(ia)
+            ax.plot([], [], color=colour, lw=3, label=f"$a_r = {ar}$")
+            for iv, variant in enumerate(ds["variant"].values):
+                T = ds["period"].values[iv, ia]
+                ok = np.isfinite(T)
+                ax.plot(E[ok], T[ok], color=colour, ls=st.variant(str(variant))["ls"], lw=1.0,
+                        **markers.get(str(variant), {"marker": "x"}))
+                moves = step_moves(ds)[iv, ia] & ok
+                ax.plot(E[moves], T[moves], "o", mfc="none", mec="k", ms=11, mew=1.0,
+                        label="moves under refinement")
+            ax.axhline(float(ds["period_rigid_chain"][ia]), color=colour, lw=0.8, ls=":")
+            ax.axhline(float(ds["period_jeffery_eq_2_10"][ia]), color=colour, lw=0.8, ls="-.")
+            onset = float(ds["buckling_stiffness"][ia])
+            if np.isfinite(onset):
+                ax.axvline(onset, color=colour, lw=0.8, alpha=0.6)
+        for variant in ds["variant"].values:
+            ax.plot([], [], color="k", ls=st.variant(str(variant))["ls"],
+                    **markers.get(str(variant), {"marker": "x"}), label=f"{variant} variant")
+        ax.set_xscale("log")
+        ax.set_xlabel(st.STIFFNESS)
+        ax.set_ylabel(r"period of the first orbit $[\dot\gamma^{-1}]$")
+        st.legend_below(fig, ncol=3)
+        fig.suptitle(f"Not in the thesis: {TITLE}\ndotted: rigid chain; dash-dot: Eq. 2.10 "
+                     "with Eq. 2.8; vertical: Eq. 3.1 buckling onset;\ncircled: period moves "
+                     f"by > {STEP_MOVE:.0%} at half the step (or tolerances / 10)")
+        st.save(fig, paths)
 
 
 def step_moves(ds: xr.Dataset) -> np.ndarray:

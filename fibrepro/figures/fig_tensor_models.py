@@ -30,9 +30,10 @@ from numpy.typing import NDArray
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
+import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import group_indices, orientation_moments
-from fibrepro.figures.common import Finding, Measured, Quantity, materials, save
+from fibrepro.figures.common import Finding, Measured, Quantity, materials
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import exact_orientation
 from fibrepro.micromechanics import (
@@ -407,38 +408,33 @@ SNIPPETS = {"closing": closing}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    import matplotlib.pyplot as plt
-
+    """a11 of each ensemble (a row per case and variant) against Jeffery's tensor
+    equation with each closure (left) and the fitted models (right)."""
     t = ds.time.values
     cases, variants = list(ds.case.values), list(ds.variant.values)
-    fig, axes = plt.subplots(len(cases), 4, figsize=(15, 2.9 * len(cases)), squeeze=False)
-    for i, case in enumerate(cases):
-        for j, v in enumerate(variants):
+    rows = [(c, v) for c in cases for v in variants]
+    with st.rc():
+        fig, axes = st.figure(len(rows), 2, height=1.9 * len(rows) + 1.4, sharex=True,
+                              sharey="row")
+        for i, (case, v) in enumerate(rows):
             d = ds.sel(case=case, variant=v)
-            ax = axes[i, 2 * j]
             y, e = d.a.sel(component="11").values, d.a_se.sel(component="11").values
-            ax.fill_between(t, y - 2 * e, y + 2 * e, color="0.7", lw=0)
-            ax.plot(t, y, "k", lw=1.5, label="ensemble a11")
-            ax.plot(t, d.a_jeffery_fibres.sel(component="11"), "k:", lw=1,
-                    label="Jeffery's fibres")
+            left, right = axes[i]
+            for ax in (left, right):
+                st.variant_band(ax, t, y, e, str(v), color="k", label="ensemble $a_{11}$")
+            left.plot(t, d.a_jeffery_fibres.sel(component="11"),
+                      **st.jeffery("eq_2_8", with_label=False), label="Jeffery's fibres")
             for k, c in enumerate(ds.closure.values):
-                ax.plot(t, d.a_tensor.sel(closure=c, component="11"), color=f"C{k}",
-                        lw=0.9, label=f"Jeffery + {c}")
-            ax.set_title(f"{v}, E = {float(d.fibre_stiffness):g}: Jeffery's tensor equation",
-                         fontsize=8)
-            ax = axes[i, 2 * j + 1]
-            ax.fill_between(t, y - 2 * e, y + 2 * e, color="0.7", lw=0)
-            ax.plot(t, y, "k", lw=1.5, label="ensemble a11")
+                left.plot(t, d.a_tensor.sel(closure=c, component="11"), color=st.series(k),
+                          lw=0.9, label=f"Jeffery + {c}")
             for k, m in enumerate(ds.model.values):
-                ax.plot(t, d.a_fit.sel(model=m, component="11"), color=f"C{k + 5}", lw=1,
-                        label=f"fitted {m}")
-            ax.set_title(f"{v}, E = {float(d.fibre_stiffness):g}: fitted models", fontsize=8)
-    for ax in axes[-1]:
-        ax.set_xlabel("t [1/gamma_dot]")
-    for ax in axes[:, 0]:
-        ax.set_ylabel("a11")
-    axes[0, 0].legend(fontsize=6)
-    axes[0, 1].legend(fontsize=6)
-    fig.tight_layout()
-    save(fig, paths)
-    plt.close(fig)
+                right.plot(t, d.a_fit.sel(model=m, component="11"),
+                           color=st.series(k + len(ds.closure)), lw=1, label=f"fitted {m}")
+            left.set_title(f"{v}, {st.stiffness_label(float(d.fibre_stiffness))}: "
+                           "tensor equation", loc="left")
+            right.set_title("fitted models", loc="left")
+            left.set_ylabel("$a_{11}$")
+        for ax in axes[-1]:
+            ax.set_xlabel(st.TIME)
+        st.legend_below(fig, ncol=3)
+        st.save(fig, paths)

@@ -20,10 +20,11 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.elastica import chebyshev, finite_difference
 from fibrepro.elastica import thresholds as th
 from fibrepro.elastica.problem import PARITIES, ElasticaProblem
-from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, save
+from fibrepro.figures.common import Finding, Measured, Quantity, log_grid
 from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_validation_continuum"
@@ -101,31 +102,29 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Leading bending rates against mu, both parities and drag ratios, thresholds marked."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, ds.sizes["drag_ratio"], figsize=(10, 4.2),
-                             layout="constrained", sharey=True, squeeze=False)
     mu = ds["mu"].values
-    for ir, ax in enumerate(axes[0]):
-        for ip, parity in enumerate(ds["parity"].values):
-            for io in range(1, min(3, ds.sizes["order"])):
-                ax.plot(mu, ds["rate"].values[0, ir, ip, :, io], "-", color=f"C{ip}",
-                        lw=1.5 if io == 1 else 0.8,
-                        label=f"{parity}, chebyshev" if io == 1 else None)
-                ax.plot(mu[::3], ds["rate"].values[1, ir, ip, ::3, io], "o", mfc="none",
-                        color=f"C{ip}", ms=4,
-                        label=f"{parity}, finite differences" if io == 1 else None)
-        for mu_k in ds["threshold"].values[0, ir]:
-            ax.axvline(mu_k, color="0.6", lw=0.7, ls=":")
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.set_xscale("log")
-        ax.set_ylim(-20, 15)
-        ax.set_xlabel(r"$\mu = \zeta_\perp \dot\epsilon L^4 / B$")
-        ax.set_title(rf"$\zeta_\parallel/\zeta_\perp$ = {float(ds['drag_ratio'][ir]):g}")
-    axes[0, 0].set_ylabel(r"growth rate $\sigma / \dot\epsilon$ (rigid modes not shown)")
-    axes[0, 0].legend(fontsize=7)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(1, ds.sizes["drag_ratio"], height=3.8, sharey=True)
+        for ir, ax in enumerate(axes[0]):
+            for ip, parity in enumerate(ds["parity"].values):
+                for io in range(1, min(3, ds.sizes["order"])):
+                    ax.plot(mu, ds["rate"].values[0, ir, ip, :, io], "-", color=st.series(ip),
+                            lw=1.5 if io == 1 else 0.8,
+                            label=f"{parity}, Chebyshev" if io == 1 else None)
+                    ax.plot(mu[::3], ds["rate"].values[1, ir, ip, ::3, io], "o", mfc="none",
+                            color=st.series(ip), ms=4,
+                            label=f"{parity}, finite differences" if io == 1 else None)
+            for mu_k in ds["threshold"].values[0, ir]:
+                ax.axvline(mu_k, color="0.6", lw=0.7, ls=":")
+            ax.axhline(0.0, color="k", lw=0.6)
+            ax.set_xscale("log")
+            ax.set_ylim(-20, 15)
+            ax.set_xlabel(r"$\mu = \zeta_\perp \dot\epsilon L^4 / B$")
+            ax.set_title(rf"$\zeta_\parallel/\zeta_\perp = {float(ds['drag_ratio'][ir]):g}$")
+        axes[0, 0].set_ylabel(r"growth rate $\sigma / \dot\epsilon$")
+        st.legend_below(fig, ncol=2)
+        fig.suptitle(f"{TITLE} (rigid modes not shown)")
+        st.save(fig, paths)
 
 
 def _ratio_index(ds: xr.Dataset, ratio: float) -> int | None:

@@ -28,9 +28,10 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.elastica import chebyshev
 from fibrepro.elastica.problem import ElasticaProblem
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.flow import planar_extension_gradient
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import ode
@@ -239,46 +240,45 @@ def observed_orders(ds: xr.Dataset) -> np.ndarray:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """(a) rates against mu; (b) error against Nr; (c) the linear rate against Re."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), layout="constrained")
     mu = ds["mu"].values
-    ax = axes[0]
-    ax.plot(mu, ds["continuum"].values, "k-", lw=1.5, label="elastica (continuum)")
-    for i, Nr in enumerate(ds["Nr"].values):
-        ax.plot(mu, ds["linear"].values[i], "o", mfc="none", ms=3 + i, color=f"C{i}",
-                label=f"corrected chain, linear, Nr = {Nr}")
-    for v, variant in enumerate(ds["variant"].values):
-        for i, Nr in enumerate(ds["fit_Nr"].values):
-            ax.errorbar(mu, ds["fit"].values[v, i], yerr=ds["fit_stderr"].values[v, i],
-                        fmt="x" if variant == "thesis" else "+", ms=6, color=f"C{4 + v}",
-                        label=f"{variant}, seeded fit, Nr = {Nr}" if i == 0 else None)
-    ax.axhline(0.0, color="0.5", lw=0.6)
-    ax.set_xscale("log")
-    ax.set_xlabel(r"$\mu$")
-    ax.set_ylabel(r"growth rate $\sigma / \dot\epsilon$")
-    ax.set_title("(a) even bending mode, planar extension", fontsize=9)
-    ax.legend(fontsize=6)
-    ax = axes[1]
-    e = errors(ds)
-    n = ds["Nr"].values
-    for j, m in enumerate(mu):
-        ax.loglog(n, e[:, j], "-o", ms=3, label=rf"$\mu$ = {m:g}")
-    ref = e[0, 0] * (n / n[0]) ** -2.0
-    ax.loglog(n, ref, "k:", label="slope -2")
-    ax.set_xlabel("Nr")
-    ax.set_ylabel("relative error of the linear rate")
-    ax.set_title("(b) corrected chain against the elastica", fontsize=9)
-    ax.legend(fontsize=6)
-    ax = axes[2]
-    ax.semilogx(ds["Re"].values, ds["re_sweep_rate"].values, "o-", label="corrected chain")
-    ax.axhline(float(ds.attrs["sweep_continuum"]), color="k", lw=1.0, label="elastica")
-    ax.set_xlabel("Re")
-    ax.set_ylabel(r"$\sigma / \dot\epsilon$")
-    ax.set_title("(c) inertia: the linear rate against Re", fontsize=9)
-    ax.legend(fontsize=7)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(3, 1, height=9.0)
+        ax = axes[0, 0]
+        ax.plot(mu, ds["continuum"].values, "k-", lw=1.5, label="elastica (continuum)")
+        for i, Nr in enumerate(ds["Nr"].values):
+            ax.plot(mu, ds["linear"].values[i], "o", mfc="none", ms=3 + i, color=st.series(i),
+                    label=f"corrected chain, linear, $N_r = {Nr}$")
+        for v, variant in enumerate(ds["variant"].values):
+            for i, Nr in enumerate(ds["fit_Nr"].values):
+                ax.errorbar(mu, ds["fit"].values[v, i], yerr=ds["fit_stderr"].values[v, i],
+                            fmt="x" if variant == "thesis" else "+", ms=6,
+                            color=st.variant(str(variant))["color"],
+                            label=f"{variant}, seeded fit, $N_r = {Nr}$" if i == 0 else None)
+        ax.axhline(0.0, color="0.5", lw=0.6)
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$\mu$")
+        ax.set_ylabel(r"growth rate $\sigma / \dot\epsilon$")
+        ax.set_title("(a) even bending mode, planar extension", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
+        ax = axes[1, 0]
+        e = errors(ds)
+        n = ds["Nr"].values
+        for j, m in enumerate(mu):
+            ax.loglog(n, e[:, j], "-o", ms=3, color=st.series(j), label=rf"$\mu = {m:g}$")
+        ax.loglog(n, e[0, 0] * (n / n[0]) ** -2.0, "k:", label="slope $-2$")
+        ax.set_xlabel("$N_r$")
+        ax.set_ylabel("relative error of the linear rate")
+        ax.set_title("(b) corrected chain against the elastica", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), ncol=2)
+        ax = axes[2, 0]
+        ax.semilogx(ds["Re"].values, ds["re_sweep_rate"].values, "o-",
+                    color=st.VARIANT_COLOUR["corrected"], label="corrected chain")
+        ax.axhline(float(ds.attrs["sweep_continuum"]), color="k", lw=1.0, label="elastica")
+        ax.set_xlabel(r"$\mathrm{Re}$")
+        ax.set_ylabel(r"$\sigma / \dot\epsilon$")
+        ax.set_title("(c) inertia: the linear rate against Re", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

@@ -313,23 +313,18 @@ def draw_fibre(ax: Any, points: NDArray[np.float64], *, color: str = "C0",
 
 
 def fibre_axes(ax: Any, half: float, *, title: str = "") -> None:
-    """Common limits (a cube of half-width ``half``, in fibre radii ``a``), view, axis
-    labels and a scale (ticks at ``-half, 0, half`` with their values) of a fibre snapshot."""
+    """Common limits (a cube of half-width ``half``, in fibre radii ``a``) and view of a
+    fibre snapshot; no ticks (the figure's title states the frame's width), so that the
+    frames stay legible when small."""
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-half, half)
     ax.set_box_aspect((1.0, 1.0, 1.0), zoom=1.1)
     ax.view_init(elev=18.0, azim=-70.0)
-    ticks = [-half, 0.0, half]
-    names = [f"{-half:.0f}", "0", f"{half:.0f}"]
-    for axis, label in zip((ax.xaxis, ax.yaxis, ax.zaxis), ("x_1", "x_2", "x_3"),
-                           strict=True):
-        axis.set_ticks(ticks)
-        axis.set_ticklabels(names)
-        axis.set_label_text(f"${label}/a$", fontsize=6)
-        axis.labelpad = -10
-    ax.tick_params(labelsize=5, pad=-3)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_ticklabels([])
+        axis.set_ticks([-half, 0.0, half])
     if title:
-        ax.set_title(title, fontsize=8, pad=0)
+        ax.set_title(title, pad=0)
 
 
 def as_list(values: Sequence[Any]) -> list[float]:
