@@ -56,9 +56,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     ar = int(config["rod_chain"]["N"]) * Nr
     alpha = sf.as_list(sec["alpha_deg"])
     p0 = initial_directions(alpha)
-    runs = [sf.run_many(config, p0, Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
-                        save_interval=sec["save_interval"], variant=variant)
-            for variant in sf.variants(config)]
+    run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
+           "save_interval": sec["save_interval"]}
+    runs = [sf.run_many(config, p0, **run, variant=v) for v in sf.variants(config)]
+    finer = [sf.run_many(sf.refined_config(config, v)[0], p0, **run, variant=v)
+             for v in sf.variants(config)]
     time = runs[0]["time"].values
     refs = sf.reference_attrs(Nr, ar)
     chain = np.swapaxes(sf.jeffery(p0, time, refs["lambda_chain"]), 0, 1)
@@ -70,6 +72,14 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                              np.stack([r["p_end_to_end"].values for r in runs]),
                              {"long_name": "unit end-to-end vector of the rod chain",
                               "units": "1"}),
+            "p_end_to_end_refined": (("variant", *dims),
+                                     np.stack([r["p_end_to_end"].values for r in finer]),
+                                     {"long_name": "p_end_to_end at the refined step or "
+                                                   "tolerances", "units": "1"}),
+            "refinement_ratio": ("variant", [sf.refined_config(config, v)[1]
+                                             for v in sf.variants(config)], {
+                "long_name": "how much finer the refined run is: step / 2 or tolerances "
+                             "/ 10", "units": "1"}),
             "p_jeffery_chain": (dims, chain, {
                 "long_name": "Jeffery orbit with the chain's shape factor 1 - 1/Nr^2",
                 "units": "1"}),
@@ -172,18 +182,46 @@ def measure(ds: xr.Dataset) -> Measured:
     out: Measured = {"span": Quantity(float(time[-1])),
                      "bent": Quantity(fc.bends(ds.attrs["stiffness"],
                                                ds.attrs["aspect_ratio"]))}
-    for v in fc.variant_names(ds):
-        p = ds["p_end_to_end"].sel(variant=v).values  # (orbit, time, 3)
-        back = (np.linalg.norm(p[:, later] - ds["p0"].values[:, None], axis=-1).min(axis=1)
-                if later.any() else np.full(p.shape[0], np.inf))  # too short to come back
-        C = orbit_constant(p, ds.attrs["ae_chain"])
-        out[f"{v}/closure"] = Quantity(float(back.max()))
-        out[f"{v}/C_variation"] = Quantity(float(np.max(np.abs(C / C[:, :1] - 1.0))))
-        for ref in fc.REFERENCES:
-            out[f"{v}/distance_{ref}"] = fc.largest(
-                path_distance(p[k], ds[f"p_jeffery_{ref}"].values[k])
-                for k in range(p.shape[0]))
+    for iv, v in enumerate(fc.variant_names(ds)):
+        ratio = float(ds["refinement_ratio"].values[iv])
+        base, finer = _numbers(ds, v, later), _numbers(ds, v, later, "_refined")
+        out.update({f"{v}/{k}": fc.refined(x, finer[k], ratio) for k, x in base.items()})
     return out
+
+
+def _numbers(ds: xr.Dataset, v: str, later: np.ndarray, suffix: str = ""
+             ) -> dict[str, float]:
+    """One variant's runs (``suffix="_refined"``: the refined ones): the largest return
+    distance after ``later``, the largest relative change of C, and the largest distance
+    from each Jeffery orbit."""
+    p = ds[f"p_end_to_end{suffix}"].sel(variant=v).values  # (orbit, time, 3)
+    back = (np.linalg.norm(p[:, later] - ds["p0"].values[:, None], axis=-1).min(axis=1)
+            if later.any() else np.full(p.shape[0], np.inf))  # too short to come back
+    C = orbit_constant(p, ds.attrs["ae_chain"])
+    out = {"closure": float(back.max()),
+           "C_variation": float(np.max(np.abs(C / C[:, :1] - 1.0)))}
+    for ref in fc.REFERENCES:
+        out[f"distance_{ref}"] = fc.largest(
+            path_distance(p[k], ds[f"p_jeffery_{ref}"].values[k])
+            for k in range(p.shape[0])).value
+    return out
+
+
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the refined runs, every number from the artifact."""
+    later = ds["time"].values >= 0.5 * ds.attrs["period_chain"]
+    parts = []
+    for v in fc.variant_names(ds):
+        a, b = _numbers(ds, v, later), _numbers(ds, v, later, "_refined")
+        parts.append(f"{v} variant: closest return {b['closure']:.2g} instead of "
+                     f"{a['closure']:.2g}, C varies by {b['C_variation']:.2%} instead of "
+                     f"{a['C_variation']:.2%}, distance from the chain's Jeffery orbit "
+                     f"{b['distance_chain']:.3f} instead of {a['distance_chain']:.3f}")
+    return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
+
+
+#: book snippets made from the artifact: ``_generated/fig_3_1_<key>.md``
+SNIPPETS = {"refinement": refinement}
 
 
 def judge(m: Measured) -> list[Finding]:
@@ -204,7 +242,9 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"over {m['span'].value:g} flow units the end comes back to within "
                       f"{q['closure'].value:.2g} of its start; C (Eq. 2.9) varies by at most "
                       f"{q['C_variation'].value:.2%}"),
-            converged=fc.converged(v, bent)))
+            converged=fc.least_converged(fc.converged(v, bent), *(
+                fc.converged_from(q[k], fc.CONVERGED_FRACTION * CLOSED_TOL)
+                for k in ("closure", "C_variation")))))
         verdict, reference = fc.close_to_jeffery(q, "distance_", ORBIT_TOL)
         out.append(Finding(
             claim="The orbits are Jeffery's orbits of a rigid fibre of the chain's aspect "
@@ -214,5 +254,8 @@ def judge(m: Measured) -> list[Finding]:
                        f"orbit through the same start below {ORBIT_TOL}"),
             measured=(f"distance {q['distance_eq_2_8'].value:.3f} from Eq. 2.8's orbit, "
                       f"{q['distance_chain'].value:.3f} from the chain's own"),
-            converged=fc.converged(v, bent), reference=reference))
+            converged=fc.least_converged(fc.converged(v, bent), *(
+                fc.converged_from(q[f"distance_{r}"], fc.CONVERGED_FRACTION * ORBIT_TOL)
+                for r in fc.REFERENCES)),
+            reference=reference))
     return out
