@@ -3,6 +3,7 @@
 # the committed result the number is read from; the test checks it is still there.
 claims.md:
   "95": "definition: two standard errors make a 95 % interval for a normal estimate"
+  "0.01": "code: fibrepro.figures.common.INERTIA_ERROR, the inertial error of a rigid chain's path at Re = 0.1"
   "1": "code: fibrepro.figures.common.CONVERGED_FRACTION, the fraction of the estimate a converged number's error stays under"
 errata_ensembles.md:
   "81": "definition: a fourth-order tensor in three dimensions has 3^4 components"

@@ -61,6 +61,11 @@ Measured = dict[str, Quantity]
 #: where there is one) counts as converged: the 1 % a period must move by to count as a
 #: departure in the period figure, so that a converged number cannot carry that verdict
 CONVERGED_FRACTION = 0.01
+#: the trajectory error particle inertia (Re = 0.1) causes in a rigid chain, in units of
+#: the unit end-to-end vector (``tests/rodchain/test_rigid_limit.py``): the resolution
+#: of the single-fibre criteria that compare a rigid chain's path (closure, distance
+#: from Jeffery), whose thresholds are several times it
+INERTIA_ERROR = 1.0e-2
 
 
 def refined(value: float, finer: float, ratio: float, order: float = 1.0,

@@ -243,7 +243,7 @@ def judge(m: Measured) -> list[Finding]:
                       f"{q['closure'].value:.2g} of its start; C (Eq. 2.9) varies by at most "
                       f"{q['C_variation'].value:.2%}"),
             converged=fc.least_converged(fc.converged(v, bent), *(
-                fc.converged_from(q[k], fc.CONVERGED_FRACTION * CLOSED_TOL)
+                fc.converged_from(q[k], fc.INERTIA_ERROR)
                 for k in ("closure", "C_variation")))))
         verdict, reference = fc.close_to_jeffery(q, "distance_", ORBIT_TOL)
         out.append(Finding(
@@ -255,7 +255,7 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"distance {q['distance_eq_2_8'].value:.3f} from Eq. 2.8's orbit, "
                       f"{q['distance_chain'].value:.3f} from the chain's own"),
             converged=fc.least_converged(fc.converged(v, bent), *(
-                fc.converged_from(q[f"distance_{r}"], fc.CONVERGED_FRACTION * ORBIT_TOL)
+                fc.converged_from(q[f"distance_{r}"], fc.INERTIA_ERROR)
                 for r in fc.REFERENCES)),
             reference=reference))
     return out

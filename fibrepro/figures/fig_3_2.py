@@ -221,7 +221,7 @@ def judge(m: Measured) -> list[Finding]:
                       f"{q['a_period'].value:.2f}"),
             converged=fc.least_converged(
                 fc.converged(v, m["a_bent"].value), *(fc.converged_from(
-                    q[f"a_distance_{r}"], fc.CONVERGED_FRACTION * SAME_TOL)
+                    q[f"a_distance_{r}"], fc.INERTIA_ERROR)
                     for r in fc.REFERENCES)),
             reference=reference))
         periodic = fc.all_of(fc.above(q["b_estimates"], 1.5),

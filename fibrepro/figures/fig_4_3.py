@@ -387,7 +387,7 @@ def judge(m: Measured) -> list[Finding]:
                       f"{q['distance_chain'].value:.3f} from the chain's lambda"),
             converged=converged_finding(v, m[f"bent_{rigid:g}"].value,
                                         q["distance_eq_2_8"], q["distance_chain"],
-                                        resolution=fc.CONVERGED_FRACTION * SAME_TOL),
+                                        resolution=fc.INERTIA_ERROR),
             reference=reference))
         T = [q[f"first_period_{E:g}"].value for E in stiff]
         steps = [_shortening(a, b) for a, b in pairwise(
