@@ -82,10 +82,6 @@ errata_rodchain.md:
 fig_3_2.md:
   "0.06": "one-off: the lag of the rigid chain behind Jeffery's solution, measured once on this figure's run (tests/rodchain/test_rigid_limit.py checks its scaling with Re)"
   "0.015": "one-off: the rigid chain against the chain's own Jeffery solution after that lag, measured once on this figure's run"
-fig_3_6.md:
-  "0.15": &half "one-off: the same figure's run at half the thesis's step, made once to check the step (not an artifact of the build)"
-  "22": "the index of a rod that passes through another, read from the figure's frames (a label, with rod 9)"
-  "61.18": *half
 fig_drift_orientation.md:
   "2.6": &classes "one-off: the share of an isotropic sample in each orbit class by Monte Carlo over 400 000 directions (stated on the page), and the fibres of a 1000-fibre ensemble it gives"
   "88": *classes

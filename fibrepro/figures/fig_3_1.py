@@ -210,15 +210,12 @@ def _numbers(ds: xr.Dataset, v: str, later: np.ndarray, suffix: str = ""
 def refinement(ds: xr.Dataset) -> str:
     """The page's sentence on the refined runs, every number from the artifact."""
     later = ds["time"].values >= 0.5 * ds.attrs["period_chain"]
-    parts = []
-    for v in fc.variant_names(ds):
-        a, b = _numbers(ds, v, later), _numbers(ds, v, later, "_refined")
-        parts.append(f"{v} variant: closest return {b['closure']:.2g} instead of "
-                     f"{a['closure']:.2g}, C varies by {b['C_variation']:.2%} instead of "
-                     f"{a['C_variation']:.2%}, distance from the chain's Jeffery orbit "
-                     f"{b['distance_chain']:.3f} instead of {a['distance_chain']:.3f}")
-    return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
-
+    return sf.refinement_sentence(ds, lambda d, v, suffix="": _numbers(d, v, later, suffix),
+                                  lambda a, b: (
+        f"closest return {b['closure']:.2g} instead of {a['closure']:.2g}, C varies by "
+        f"{b['C_variation']:.2%} instead of {a['C_variation']:.2%}, distance from the "
+        f"chain's Jeffery orbit {b['distance_chain']:.3f} instead of "
+        f"{a['distance_chain']:.3f}"))
 
 #: book snippets made from the artifact: ``_generated/fig_3_1_<key>.md``
 SNIPPETS = {"refinement": refinement}

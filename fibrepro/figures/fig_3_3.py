@@ -201,16 +201,15 @@ def _extremes(ds: xr.Dataset, v: str, suffix: str = "") -> dict[str, float]:
 
 def refinement(ds: xr.Dataset) -> str:
     """The page's sentence on the refined runs, every number from the artifact."""
-    parts = []
-    for v in fc.variant_names(ds):
-        a, b = _extremes(ds, v), _extremes(ds, v, "_refined")
-        parts.append(f"{v} variant: largest waviness {b['max_A_over_L']:.3f} instead of "
-                     f"{a['max_A_over_L']:.3f}, end-to-end length down to "
-                     f"{b['min_length']:.0%} instead of {a['min_length']:.0%} of the fibre "
-                     f"length, centreline up to {b['max_out_of_plane']:.2f} instead of "
-                     f"{a['max_out_of_plane']:.2f} radii out of its plane")
-    return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
+    def describe(a: dict[str, float], b: dict[str, float]) -> str:
+        def pair(key: str, form: str) -> str:
+            return f"{b[key]:{form}} instead of {a[key]:{form}}"
 
+        return (f"largest waviness {pair('max_A_over_L', '.3f')}, end-to-end length down "
+                f"to {pair('min_length', '.0%')} of the fibre length, centreline up to "
+                f"{pair('max_out_of_plane', '.2f')} radii out of its plane")
+
+    return sf.refinement_sentence(ds, _extremes, describe)
 
 #: book snippets made from the artifact: ``_generated/fig_3_3_<key>.md``
 SNIPPETS = {"refinement": refinement}

@@ -63,11 +63,19 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     contour = 2.0 * N * Nr
     names = sf.variants(config)
     out: dict[str, list[Any]] = {k: [] for k in (
-        "length", "contact", "pair", "fold", "frame_time", "shape", "events")}
+        "length", "contact", "pair", "fold", "frame_time", "shape", "events",
+        "length_refined", "contact_refined", "events_refined")}
     time = np.empty(0)
+    run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
+           "save_interval": sec["save_interval"]}
     for v in names:
-        ds = sf.run(config, sec["p0"], Nr=Nr, stiffness=stiffness, t_end=sec["t_end"],
-                    save_interval=sec["save_interval"], variant=v)
+        ds = sf.run(config, sec["p0"], **run, variant=v)
+        fine = sf.run(sf.refined_config(config, v)[0], sec["p0"], **run, variant=v)
+        out["length_refined"].append(fine["end_to_end_length"].values)
+        out["contact_refined"].append(geo.self_contact(fine["r"].values, fine["p"].values,
+                                                       N).distance)
+        out["events_refined"].append([e[0] for e in geo.pass_through_events(
+            fine["time"].values, fine["r"].values, fine["p"].values, N)])
         time = ds["time"].values
         r, p = ds["r"].values, ds["p"].values
         length = ds["end_to_end_length"].values
@@ -91,9 +99,24 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         for k, (t_e, a, b) in enumerate(events):
             ev_time[i, k] = t_e
             ev_pair[i, k] = (a + 1, b + 1)
+    n_fine = max(1, max(len(e) for e in out["events_refined"]))
+    fine_time = np.full((len(names), n_fine), np.nan)
+    for i, events in enumerate(out["events_refined"]):
+        fine_time[i, :len(events)] = events
     vt = ("variant", "time")
     return xr.Dataset(
         {
+            "end_to_end_length_refined": (vt, np.stack(out["length_refined"]), {
+                "long_name": "end_to_end_length of the run at the refined step or "
+                             "tolerances", "units": "fibre radius a"}),
+            "contact_distance_refined": (vt, np.stack(out["contact_refined"]), {
+                "long_name": "contact_distance of the refined run", "units": "fibre radius a"}),
+            "pass_through_time_refined": (("variant", "event_refined"), fine_time, {
+                **sf.TIME, "long_name": "pass_through_time of the refined run (NaN: no "
+                                        "event)"}),
+            "refinement_ratio": ("variant", [sf.refined_config(config, v)[1] for v in names],
+                                 {"long_name": "how much finer the refined run is: step / 2 "
+                                               "or tolerances / 10", "units": "1"}),
             "end_to_end_length": (vt, np.stack(out["length"]), {
                 "long_name": "end-to-end distance", "units": "fibre radius a"}),
             "contact_distance": (vt, np.stack(out["contact"]), {
@@ -123,6 +146,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                       {"long_name": "frame number", "units": "1"}),
             "event": ("event", np.arange(n_events),
                       {"long_name": "pass-through event index", "units": "1"}),
+            "event_refined": ("event_refined", np.arange(n_fine),
+                              {"long_name": "pass-through event index, refined run",
+                               "units": "1"}),
             "pair": ("pair", ["i", "j"], {"long_name": "rod of the pair", "units": "1"}),
             "point": ("point", np.arange(Nr + 1),
                       {"long_name": "centreline point (0 = tail, end 1)", "units": "1"}),
@@ -201,34 +227,63 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
 def measure(ds: xr.Dataset) -> Measured:
     """Per variant, within the nine frames: the shortest end-to-end length and the
     rebound after it (fractions of the fibre length), the closest approach of two rods
-    and the number of pass-through events."""
-    L0 = ds.attrs["contour_length"]
+    and the number of pass-through events, each with its numerical error from the
+    refined run (:func:`fibrepro.figures.common.refined`)."""
     t = ds["time"].values
     out: Measured = {"diameter": Quantity(ds.attrs["diameter"]),
                      "bent": Quantity(fc.bends(ds.attrs["stiffness"],
                                                ds.attrs["N"] * ds.attrs["Nr"]))}
-    for v in fc.variant_names(ds):
+    for iv, v in enumerate(fc.variant_names(ds)):
         w = _window(ds, v)
         Lw = ds["end_to_end_length"].sel(variant=v).values[w]
         k = int(np.argmin(Lw))
         d = ds["contact_distance"].sel(variant=v).values
         ev = ds["pass_through_time"].sel(variant=v).values
-        inside = np.isfinite(ev) & (ev >= t[w][0]) & (ev <= t[w][-1])
-        out.update({f"{v}/min_length": Quantity(float(Lw[k]) / L0),
-                    f"{v}/t_min_length": Quantity(float(t[w][k])),
-                    f"{v}/rebound": Quantity(float(Lw[k:].max() - Lw[k]) / L0),
-                    f"{v}/closest": Quantity(float(d[w].min())),
+        ratio = float(ds["refinement_ratio"].values[iv])
+        base, finer = _numbers(ds, v), _numbers(ds, v, "_refined")
+        out.update({f"{v}/{key}": fc.refined(x, finer[key], ratio) for key, x in base.items()})
+        out.update({f"{v}/t_min_length": Quantity(float(t[w][k])),
                     f"{v}/overlap_frames": Quantity(float(np.sum(geo.overlaps(d[w])))),
-                    f"{v}/pass_throughs": Quantity(float(inside.sum())),
                     f"{v}/pass_throughs_run": Quantity(float(np.isfinite(ev).sum()))})
     return out
+
+
+def _numbers(ds: xr.Dataset, v: Any, suffix: str = "") -> dict[str, float]:
+    """Within the nine frames of variant ``v`` (``suffix="_refined"``: of its refined
+    run, in the same window): the shortest end-to-end length and the rebound after it
+    over the fibre length, the closest approach of two rods and the pass-through events."""
+    t, w = ds["time"].values, _window(ds, v)
+    L0 = ds.attrs["contour_length"]
+    Lw = ds[f"end_to_end_length{suffix}"].sel(variant=v).values[w]
+    k = int(np.argmin(Lw))
+    ev = ds[f"pass_through_time{suffix}"].sel(variant=v).values
+    inside = np.isfinite(ev) & (ev >= t[w][0]) & (ev <= t[w][-1])
+    return {"min_length": float(Lw[k]) / L0, "rebound": float(Lw[k:].max() - Lw[k]) / L0,
+            "closest": float(ds[f"contact_distance{suffix}"].sel(variant=v).values[w].min()),
+            "pass_throughs": float(inside.sum())}
+
+
+def refinement(ds: xr.Dataset) -> str:
+    """The page's sentence on the refined runs, every number from the artifact."""
+    return sf.refinement_sentence(ds, _numbers, lambda a, b: (
+        f"shortest end-to-end length {b['min_length']:.0%} instead of "
+        f"{a['min_length']:.0%} of the fibre length, rebound {b['rebound']:.0%} instead of "
+        f"{a['rebound']:.0%}, closest approach {b['closest']:.2f} instead of "
+        f"{a['closest']:.2f} radii, {b['pass_throughs']:.0f} instead of "
+        f"{a['pass_throughs']:.0f} pass-through event(s) within the frames"))
+
+#: book snippets made from the artifact: ``_generated/fig_3_6_<key>.md``
+SNIPPETS = {"refinement": refinement}
 
 
 def judge(m: Measured) -> list[Finding]:
     """The ends bounce back; the fibre passes through itself, within the nine frames."""
     out = []
     for v, q in fc.by_variant(m).items():
-        ok = fc.converged(v, m["bent"].value)
+        def ok(*numbers: Quantity, v: str = v) -> fc.Converged:
+            return fc.least_converged(fc.converged(v, m["bent"].value),
+                                      *map(fc.converged_from, numbers))
+
         out.append(Finding(
             claim=("After the heavy deformation the ends of the fibre suddenly bounce back "
                    "(Sec. 3.2, frames 6-9 of Fig. 3.6)."),
@@ -241,7 +296,7 @@ def judge(m: Measured) -> list[Finding]:
                        f"{REBOUND:.0%} of it (the estimate: that growth)"),
             measured=(f"shortest end-to-end length {q['min_length'].value:.0%} of the fibre "
                       f"length at t = {q['t_min_length'].value:.2f}"),
-            converged=ok))
+            converged=ok(q["min_length"], q["rebound"])))
         out.append(Finding(
             claim=("The fibre cuts across and passes through itself (Sec. 3.2, frames 3-5 of "
                    "Fig. 3.6)."),
@@ -254,6 +309,6 @@ def judge(m: Measured) -> list[Finding]:
                       f"(diameter {m['diameter'].value:g}); {q['overlap_frames'].value:.0f} "
                       f"frames overlap; {q['pass_throughs_run'].value:.0f} event(s) over the "
                       "whole run"),
-            converged=ok))
+            converged=ok(q["pass_throughs"])))
     return out
 

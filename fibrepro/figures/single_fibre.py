@@ -27,7 +27,7 @@ Integrators (:func:`integrator`, recorded in every artifact by :func:`numerical_
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -159,6 +159,17 @@ def refined_config(config: Mapping[str, Any], variant: str) -> tuple[dict[str, A
     how = dict(chain["corrected_integrator"])
     how["rtol"], how["atol"] = (float(how[k]) / TOL_REFINE for k in ("rtol", "atol"))
     return {**config, "rod_chain": {**chain, "corrected_integrator": how}}, TOL_REFINE
+
+
+def refinement_sentence(ds: xr.Dataset, numbers: Callable[..., dict[str, float]],
+                        describe: Callable[[dict[str, float], dict[str, float]], str]
+                        ) -> str:
+    """A page's sentence on a figure's refined runs: per variant ``describe(a, b)`` of
+    its numbers at the figure's step (``a = numbers(ds, v)``) and at the refined one
+    (``b = numbers(ds, v, "_refined")``)."""
+    parts = [f"{v} variant: " + describe(numbers(ds, v), numbers(ds, v, "_refined"))
+             for v in (str(x) for x in ds["variant"].values)]
+    return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
 
 
 def integrator_settings(config: Mapping[str, Any]) -> dict[str, Any]:
