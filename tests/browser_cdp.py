@@ -8,6 +8,7 @@ bounded wait.
 
 from __future__ import annotations
 
+import base64
 import json
 import shutil
 import socket
@@ -54,10 +55,14 @@ class Browser:
              f"--user-data-dir={self.profile}", "about:blank"],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         self.requests: list[str] = []
+        #: console errors and uncaught exceptions, as ``(url, text)``
+        self.errors: list[tuple[str, str]] = []
         self._id = 0
         self.ws = websocket.create_connection(self._page_socket(), timeout=timeout)
         self.call("Network.enable")
         self.call("Page.enable")
+        self.call("Runtime.enable")
+        self.call("Log.enable")
 
     def _page_socket(self) -> str:
         deadline = time.monotonic() + self.timeout
@@ -74,8 +79,19 @@ class Browser:
         raise TimeoutError("Chromium did not open its debugging port")
 
     def _handle_event(self, message: dict[str, Any]) -> None:
-        if message.get("method") == "Network.requestWillBeSent":
-            self.requests.append(message["params"]["request"]["url"])
+        method, params = message.get("method"), message.get("params", {})
+        if method == "Network.requestWillBeSent":
+            self.requests.append(params["request"]["url"])
+        elif method == "Runtime.consoleAPICalled" and params.get("type") == "error":
+            text = " ".join(str(a.get("value", a.get("description", ""))) for a in
+                            params.get("args", []))
+            self.errors.append((self.url, text))
+        elif method == "Runtime.exceptionThrown":
+            details = params["exceptionDetails"]
+            self.errors.append((self.url, details.get("exception", {}).get(
+                "description", details.get("text", ""))))
+        elif method == "Log.entryAdded" and params["entry"].get("level") == "error":
+            self.errors.append((self.url, params["entry"].get("text", "")))
 
     def call(self, method: str, **params: Any) -> dict[str, Any]:
         self._id += 1
@@ -97,7 +113,20 @@ class Browser:
                 return message.get("params", {})
         raise TimeoutError(f"no {method} within {self.timeout} s")
 
+    url = ""
+
+    def viewport(self, width: int, height: int) -> None:
+        """Emulate a window ``width`` x ``height`` CSS px (a phone: 400 px wide)."""
+        self.call("Emulation.setDeviceMetricsOverride", width=width, height=height,
+                  deviceScaleFactor=1, mobile=width < 600)
+
+    def screenshot(self, path: Path) -> None:
+        """Save the visible page as PNG."""
+        data = self.call("Page.captureScreenshot", format="png")["data"]
+        Path(path).write_bytes(base64.b64decode(data))
+
     def navigate(self, url: str) -> None:
+        self.url = url
         self.call("Page.navigate", url=url)
         self.wait_for_event("Page.loadEventFired")
 

@@ -113,3 +113,95 @@ def test_captions_carry_one_figure_number(site):
         numbers = re.findall(r'<span class="caption-number">([^<]*)<', text)
         doubled += [(page.name, number) for number in numbers]
     assert doubled == []
+
+
+def _figure_pages(html: Path) -> list[str]:
+    return sorted(p.name for p in html.glob("fig_*.html"))
+
+
+#: console errors of Jupyter Book 1.0's own theme on every page, not of the book:
+#: sphinx-thebe's inline script declares THEBE_JS_URL twice (thebe is off, the
+#: extension still loads), and pydata-sphinx-theme logs an empty stored theme mode
+#: as an error on a first visit
+THEME_ERRORS = ("Identifier 'THEBE_JS_URL' has already been declared",
+                "Got invalid theme mode")
+
+
+def test_no_page_logs_a_console_error(site):
+    html, base, browser = site
+    browser.errors.clear()
+    for name in _pages(html):
+        browser.navigate(base + name)
+        browser.wait_until("document.readyState === 'complete'")
+    errors = [(url, text) for url, text in browser.errors
+              if not any(known in text for known in THEME_ERRORS)]
+    assert errors == [], errors[:10]
+
+
+def test_no_parameter_table_has_an_empty_cell(site):
+    """Every row of every parameter table (header: parameter, value, source) is filled."""
+    html, base, browser = site
+    empty = []
+    for name in _figure_pages(html):
+        browser.navigate(base + name)
+        empty += [(name, row) for row in browser.evaluate(
+            "Array.from(document.querySelectorAll('table')).filter(t => "
+            "Array.from(t.querySelectorAll('th')).map(h => h.textContent.trim()).join('|')"
+            " === 'parameter|value|source').flatMap(t => Array.from(t.querySelectorAll("
+            "'tbody tr')).filter(r => Array.from(r.cells).some(c => !c.textContent.trim()))"
+            ".map(r => r.cells[0].textContent))")]
+    assert empty == []
+
+
+def test_every_figure_page_has_badges_a_provenance_box_and_its_data(site):
+    """Findings as badged blocks; the provenance box with the volatile host and run time
+    marked; the module, netCDF and CSV downloads present."""
+    html, _, _ = site
+    for page in html.glob("fig_*.html"):
+        text = page.read_text(encoding="utf-8")
+        name = page.stem
+        assert 'class="fibrepro-finding' in text and "sd-badge" in text, name
+        assert text.count('class="fibrepro-volatile"') == 1, name
+        for target in (f"{name}.py", f"{name}.nc", f"{name}.csv"):
+            assert f'download="{target}"' in text or f"/{target}\"" in text, (name, target)
+
+
+def test_phone_width_figure_pages_do_not_overflow(site, tmp_path_factory):
+    """At 400 CSS px every figure page's text fits the window (a figure may scroll
+    inside its own frame, book/_static/fibrepro.css); a screenshot of each is kept."""
+    html, base, browser = site
+    shots = tmp_path_factory.mktemp("phone")
+    browser.viewport(400, 860)
+    wide = []
+    try:
+        for name in _figure_pages(html):
+            browser.navigate(base + name)
+            browser.wait_until("document.readyState === 'complete'")
+            browser.screenshot(shots / f"{Path(name).stem}.png")
+            over = browser.evaluate(
+                "Array.from(document.querySelectorAll('.bd-article p, .bd-article li, "
+                ".bd-article h1, .bd-article h2, .bd-article figcaption, .bd-article "
+                ".fibrepro-finding')).filter(e => e.closest('table, figure, pre') === null)"
+                ".filter(e => e.getBoundingClientRect().right > window.innerWidth + 1)"
+                ".map(e => e.textContent.slice(0, 60))")
+            page_wide = browser.evaluate(
+                "document.documentElement.scrollWidth > window.innerWidth + 1")
+            if over or page_wide:
+                wide.append((name, page_wide, over[:3]))
+    finally:
+        browser.viewport(1280, 900)
+    assert wide == []
+    assert len(list(shots.glob("*.png"))) == len(_figure_pages(html))
+
+
+def test_the_book_column_is_the_width_the_figure_style_assumes(site):
+    """fibrepro.figures.style.PAGE_PX is the figures' width on the page at 1280 px."""
+    from fibrepro.figures import style
+
+    _, base, browser = site
+    browser.viewport(1280, 900)
+    browser.navigate(base + "fig_4_7.html")
+    browser.wait_until("document.readyState === 'complete'")
+    width = browser.evaluate("document.querySelector('figure img').getBoundingClientRect()"
+                             ".width")
+    assert abs(width - style.PAGE_PX) <= 0.15 * style.PAGE_PX, width
