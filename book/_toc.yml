@@ -41,6 +41,7 @@ parts:
       - file: validation
       - file: fig_validation_continuum
       - file: fig_validation_growth
+      - file: fig_validation_shear
   - caption: How to
     chapters:
       - file: howto

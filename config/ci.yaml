@@ -34,6 +34,10 @@ fig_validation_growth:
   fit_Nr: [8]
   Re_sweep: [1.0e-1, 1.0e-5]
   sweep_Nr: 8
+fig_validation_shear:
+  aspect_ratios: [10, 20]
+  bisections: 1
+  frames: 61
 # Ensembles: 40 fibres over 60 flow units, two shards per ensemble; two stiffnesses of
 # Fig. 4.5 only. Checks the wiring and the statistics, not the physics.
 ensembles:

@@ -251,6 +251,32 @@ fig_validation_growth:
     Re_sweep: "chosen: from the thesis's 0.1 (Sec. 2.3.4) down to the convergence study's"
     sweep_Nr: "chosen: a resolved chain"
     sweep_mu: "chosen: twice the first threshold"
+fig_validation_shear:
+  aspect_ratios: [10, 20, 30, 50]
+  Nr: 10                    # rods per fibre; N = ar / Nr beads per rod
+  start_angle_deg: -5.0     # start angle from x1 towards x3 (negative: the compressional quarter)
+  end_angle_deg: -120.0     # run until the rigid chain would reach this angle
+  amplitude: 1.0e-4         # seeded joint displacement, in units of L
+  growth_factor: 10.0       # onset: the seeded bend grows by more than this over the run
+  noise_floor: 1.0e-3       # the running minimum of the bend is held at this fraction of the seed
+  bracket: [0.05, 2.0]      # starting bracket of the bisection, in units of 96 ar^4 / mu1
+  bisections: 6
+  frames: 201               # saved frames per run
+  rtol: 1.0e-8              # Radau tolerances of the corrected runs
+  atol: 1.0e-13
+  source:
+    aspect_ratios: "chosen: the issue's 10, 20, 30, 50"
+    Nr: "chosen: the thesis uses N = 1 (Nr = ar); at ar = 50 that costs about 160 s per corrected run and the explicit scheme is unstable at dt = 1e-3, so every chain has 10 rods and the aspect ratio comes from the beads per rod"
+    start_angle_deg: "chosen: the compression rate there is 0.09, below every onset's threshold, so the growth window lies inside the run"
+    end_angle_deg: "chosen: 30 degrees into the extensional quarter, where every seeded bend has peaked and decays"
+    amplitude: "chosen: small against the length, large against the straight chain's own bend subtracted from it (the difference is linear in the seed)"
+    growth_factor: "chosen: one decade of growth of a small seed, far from round-off and still linear"
+    noise_floor: "chosen: a seed decayed below 1e-7 of the length is round-off, not a perturbation to grow from; near every onset the seed decays far less"
+    bracket: "chosen: from a twentieth of the steady threshold to twice it; each end is checked to straddle the onset"
+    bisections: "chosen: brackets the onset to 6 % in stiffness"
+    frames: "chosen: resolves the rise and fall of the bend (about a flow unit each)"
+    rtol: "chosen: resolves a 1e-4 bend on unit directions"
+    atol: "chosen: as rtol"
 
 # ---------------------------------------------------------------------------------------
 # Ensembles (thesis Secs. 3.3, 4.3 and 4.4.2; Figs. 3.5, 4.5, 4.10-4.12): initially

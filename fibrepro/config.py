@@ -220,6 +220,22 @@ def _validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
                f"fig_validation_growth.Nr {rods} (the fits are compared with those linear rates)")
 
 
+def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """fig_validation_shear: each aspect ratio a multiple of ``Nr``; ``bracket`` ascending."""
+    sec = config.get("fig_validation_shear")
+    if not isinstance(sec, Mapping):
+        return
+    Nr = int(sec["Nr"])
+    odd = [int(a) for a in sec["aspect_ratios"] if int(a) % Nr]
+    if odd:
+        yield (f"fig_validation_shear.aspect_ratios: {sec['aspect_ratios']!r} is invalid: "
+               f"{odd} not a multiple of Nr = {Nr} (N = ar / Nr beads per rod)")
+    low, high = (float(x) for x in sec["bracket"])
+    if not low < high:
+        yield (f"fig_validation_shear.bracket: {sec['bracket']!r} is invalid: it must be "
+               "[low, high] with low < high")
+
+
 #: the sections that pick an integrator (the schema's ``$defs/integrator``)
 INTEGRATOR_FIELDS = ("rod_chain.corrected_integrator", "ensembles.corrected")
 
@@ -360,6 +376,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
         problems += list(_grid_errors(config))
         problems += list(_integrator_errors(config))
         problems += list(_validation_errors(config))
+        problems += list(_shear_errors(config))
         problems += list(_ensemble_errors(config))
         problems += list(_numerics_errors(config))
         problems += list(_beads_errors(config))

@@ -9,7 +9,7 @@ required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fi
            fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
            processed_part, numerics, fig_drift_orientation, fig_drift_reynolds,
            fig_modulus_ratio, fig_beads_per_rod, tensor_models, fig_validation_continuum,
-           fig_validation_growth]
+           fig_validation_growth, fig_validation_shear]
 
 $defs:
   tolerance:
@@ -356,6 +356,37 @@ properties:
         uniqueItems: true
       sweep_Nr: {type: integer, minimum: 4, maximum: 160}
       sweep_mu: {type: number, minimum: 1.0, maximum: 1.0e+5}
+      source: {$ref: "#/$defs/source"}
+  fig_validation_shear:
+    description: onset of buckling in simple shear against the elastica and Eq. 3.1 (not in the thesis)
+    type: object
+    additionalProperties: false
+    required: [aspect_ratios, Nr, start_angle_deg, end_angle_deg, amplitude, growth_factor,
+               noise_floor, bracket, bisections, frames, rtol, atol]
+    properties:
+      aspect_ratios:
+        description: aspect ratios N Nr, each a multiple of Nr (checked in fibrepro.config)
+        type: array
+        items: {type: integer, minimum: 4, maximum: 200}
+        minItems: 1
+        maxItems: 8
+        uniqueItems: true
+      Nr: {type: integer, minimum: 4, maximum: 50}
+      start_angle_deg: {type: number, exclusiveMinimum: -45, exclusiveMaximum: 0}
+      end_angle_deg: {type: number, minimum: -180, maximum: -90}
+      amplitude: {type: number, minimum: 1.0e-9, maximum: 1.0e-2}
+      growth_factor: {type: number, exclusiveMinimum: 1, maximum: 1.0e+4}
+      noise_floor: {type: number, exclusiveMinimum: 0, maximum: 1}
+      bracket:
+        description: starting bracket [low, high] in units of 96 ar^4 / mu1, low < high
+        type: array
+        items: {type: number, minimum: 1.0e-3, maximum: 10.0}
+        minItems: 2
+        maxItems: 2
+      bisections: {type: integer, minimum: 0, maximum: 20}
+      frames: {type: integer, minimum: 8, maximum: 2000}
+      rtol: {$ref: "#/$defs/tolerance"}
+      atol: {$ref: "#/$defs/tolerance"}
       source: {$ref: "#/$defs/source"}
   fig_period_vs_stiffness:
     description: first-orbit period against stiffness (not in the thesis)

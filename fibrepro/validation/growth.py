@@ -127,7 +127,8 @@ def run_corrected(params: RodChainParameters, directions: NDArray[np.float64],
 
 
 def run_thesis(params: RodChainParameters, directions: NDArray[np.float64],
-               fixes: frozenset[str] = frozenset()
+               fixes: frozenset[str] = frozenset(),
+               body_vector: NDArray[np.float64] = BODY_VECTOR
                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Times and rod directions ``(time, Nr, 3)`` of the thesis variant's explicit scheme.
 
@@ -136,12 +137,13 @@ def run_thesis(params: RodChainParameters, directions: NDArray[np.float64],
     that bent state recomputed (the listing's ``get_r``, loads and ``get_X``). ``fixes``:
     ``frozenset()`` (the listing) or ``{"angles"}`` (its ``atan2`` angles without guards,
     an ablation); the others change the centre or twist and are refused.
+    ``body_vector``: every rod's body vector, normal to the plane of bending.
     """
     if not fixes <= {"angles"}:
         raise ValueError(f"fixes must be empty or {{'angles'}}, got {sorted(fixes)}")
-    arrays, c = initialise(params, directions[0], BODY_VECTOR, fixes=fixes)
+    arrays, c = initialise(params, directions[0], body_vector, fixes=fixes)
     arrays.p[:] = directions
-    arrays.u[:] = BODY_VECTOR
+    arrays.u[:] = body_vector
     N = c[kernels.N_BEADS]
     kernels.rod_centres(arrays.rm, arrays.p, N, arrays.r)
     kernels.rod_loads_variant(arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v,

@@ -45,3 +45,26 @@ def test_continuum_figure_on_a_small_grid(ci_config, tmp_path) -> None:
         assert np.all(np.abs(rates - rate).min(axis=-1) < 1e-6), parity
     continuum.render(ds, [str(tmp_path / "c.png")])
     assert (tmp_path / "c.png").stat().st_size > 0
+
+
+def test_shear_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
+    import fibrepro.figures.fig_validation_shear as shear
+
+    ds = shear.compute(ci_config)
+    G = float(ds.attrs["growth_factor"])
+    E, F = ds["evaluated_stiffness"].values, ds["evaluated_factor"].values
+    low, high = ds["onset_low"].values[..., None], ds["onset_high"].values[..., None]
+    done = np.isfinite(E)
+    # the bracket is what the runs say: softer ends buckle, stiffer ones do not
+    assert np.all(F[done & (E <= low)] > G) and np.all(F[done & (E >= high)] <= G)
+    # the steady line is the continuum's first threshold held at eps_dot = 1/2
+    ar = ds["aspect_ratio"].values
+    np.testing.assert_allclose(ds["steady"], 96.0 * ar**4 / 123.50, rtol=1e-4)
+    # under the mapping (mu = 192 eps_dot ar^4 / E at any N = ar / Nr) the corrected
+    # chain's growth factor at the same E / ar^4 is the same for every aspect ratio
+    c = F[list(ds["variant"].values).index("corrected")]
+    np.testing.assert_allclose(c[1:], np.broadcast_to(c[0], c[1:].shape), rtol=1e-4)
+    assert len(fc.findings(shear, ds)) == 5
+    assert "| 10 |" in shear.onsets(ds)
+    shear.render(ds, [str(tmp_path / "s.png")])
+    assert (tmp_path / "s.png").stat().st_size > 0

@@ -1,0 +1,283 @@
+"""Onset of buckling in simple shear: a seeded straight chain through the compressional quarter.
+
+Simple shear ``v1 = gamma_dot x3`` (thesis Sec. 3.2,
+:data:`~fibrepro.rodchain.parameters.SIMPLE_SHEAR`) turns a fibre in the x1-x3 plane at
+angle ``theta`` from x1 towards x3 at ``theta' = -(1 - lambda cos 2 theta) / 2`` (Jeffery,
+Eq. 2.10 in the plane) and stretches it along its axis at ``p . D p = sin(2 theta) / 2``:
+for ``-90 deg < theta < 0`` (the compressional quarter) it is compressed at
+``eps_dot(theta) = -sin(2 theta) / 2``, at most ``1/2`` at ``-45 deg``. Under the mapping of :mod:`fibrepro.validation.mapping` its
+instantaneous ``mu`` is ``192 eps_dot(theta) ar^4 / E``, peaking at ``m0 = 96 ar^4 / E``.
+
+The run (:func:`growth_factor`): a straight chain at ``theta0`` in the compressional
+quarter, its joints displaced in the shear plane normal to the axis by ``amplitude *
+phi(s)`` (``phi``: the continuum's first C-shaped mode at its threshold), integrated until
+rigid Jeffery rotation (the chain's ``lambda = 1 - 1/Nr^2``) would reach ``theta1``; and the
+same chain started straight. The straight chain does not stay straight: the rods' missing
+strain torque (:mod:`~fibrepro.validation.mapping`) bends it a little whenever it is oblique
+to the flow. The seeded run less the straight one is the perturbation
+(:func:`perturbation_amplitude`): the joints' difference normal to the straight chain's
+principal axis, less its least-squares line in arc length (the rigid rotation and
+translation of the perturbation), root mean square over the joints, in units of ``L``.
+Its *growth factor* (:func:`largest_rise`) is its largest rise over the run,
+``max_t A(t) / min_{t' <= t} A(t')``, the minimum held at a floor (a fraction of the seed)
+below which round-off would be counted: a decay of the seed before the compression grows it
+does not count, as a real fibre is perturbed at all times. The rule of onset: the growth
+factor exceeds a chosen factor ``G``.
+
+The continuum's prediction (:func:`quasi_static_log_growth`): the fastest bending mode of
+the compressed elastica grows at ``eps_dot sigma_hat(mu)`` (:func:`continuum_rate`,
+``sigma_hat`` in units of ``eps_dot``) if the compression changes slowly against it; along
+the rigid orbit of the continuum (``lambda = 1``, ``theta' = -sin^2 theta``, ``u = -theta``)
+the logarithm of the growth factor is then ``int cot(u) sigma_hat(m0 sin 2u) du`` over the
+window where ``m0 sin 2u > mu1`` (the rate is positive there only) and ``u > -theta0``.
+It depends on ``m0`` alone; its onset ``m0*`` (:func:`quasi_static_onset`) gives
+``E = 96 ar^4 / m0*``. Because the compression is transient, ``m0*`` exceeds the steady
+threshold ``mu1``: a fibre must be softer to buckle in shear than at the same compression
+held steady.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.integrate import quad
+from scipy.optimize import brentq
+
+from fibrepro.elastica import chebyshev, thresholds
+from fibrepro.elastica.problem import PARITIES, RIGID_RATES, ElasticaProblem
+from fibrepro.rodchain.parameters import SIMPLE_SHEAR, RodChainParameters
+from fibrepro.rodchain.simulate import RodChainUnstable
+from fibrepro.validation import growth, mapping
+
+#: the compression rate of simple shear's compressional axis, in units of gamma_dot
+PEAK_STRAIN_RATE: float = 0.5
+
+
+def shear_frame(theta: float) -> NDArray[np.float64]:
+    """Columns: the axis ``(cos theta, 0, sin theta)``, its normal in the shear plane, and
+    their cross product ``-e2`` (a rotation matrix taking the frame of
+    :mod:`fibrepro.validation.growth`, bending in x1-x2, to the shear plane x1-x3)."""
+    p = np.array([math.cos(theta), 0.0, math.sin(theta)])
+    n = np.array([-math.sin(theta), 0.0, math.cos(theta)])
+    return np.stack([p, n, np.cross(p, n)], axis=1)
+
+
+def shear_start(Nr: int, phi: Callable, amplitude: float, theta: float
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Rod directions ``(Nr, 3)`` of a chain at ``theta`` bent by ``amplitude * phi(s)`` in the
+    shear plane (:func:`~fibrepro.validation.growth.seeded_directions`), and the body vector
+    normal to that plane."""
+    R = shear_frame(theta)
+    return growth.seeded_directions(Nr, phi, amplitude) @ R.T, R[:, 2].copy()
+
+
+def joint_positions(p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Joints ``(..., Nr + 1, 3)`` of the rod directions ``p`` ``(..., Nr, 3)``, in units of
+    ``L``, about their mean."""
+    p = np.asarray(p, dtype=float)
+    Nr = p.shape[-2]
+    zero = np.zeros((*p.shape[:-2], 1, 3))
+    X = np.concatenate([zero, np.cumsum(p, axis=-2)], axis=-2) / Nr
+    return X - X.mean(axis=-2, keepdims=True)
+
+
+def perturbation_amplitude(p_seeded: NDArray[np.float64], p_base: NDArray[np.float64]
+                           ) -> NDArray[np.float64]:
+    """RMS bending of the seeded run relative to the straight-started one, per frame
+    (module docstring); ``p_*`` of shape ``(time, Nr, 3)``."""
+    Xs, Xb = joint_positions(p_seeded), joint_positions(p_base)
+    out = np.empty(Xb.shape[0])
+    for k in range(Xb.shape[0]):
+        axis = np.linalg.svd(Xb[k])[2][0]
+        s = Xb[k] @ axis
+        d = Xs[k] - Xb[k]
+        d = d - np.outer(d @ axis, axis)
+        M = np.stack([np.ones_like(s), s], axis=1)
+        coef, *_ = np.linalg.lstsq(M, d, rcond=None)
+        r = d - M @ coef
+        out[k] = math.sqrt(float(np.mean(np.sum(r * r, axis=1))))
+    return out
+
+
+def largest_rise(amplitude: NDArray[np.float64], floor: float) -> float:
+    """``max_t A(t) / max(floor A(0), min_{t' <= t} A(t'))``: the largest growth of the
+    amplitude from its running minimum, the minimum held at ``floor`` times the seed so that
+    round-off left by a decayed seed does not count; at least 1. NaN if any amplitude is not
+    finite or the first is not positive."""
+    a = np.asarray(amplitude, dtype=float)
+    if a.size == 0 or not np.all(np.isfinite(a)) or not a[0] > 0.0:
+        return float("nan")
+    return float(np.max(a / np.maximum(floor * a[0], np.minimum.accumulate(a))))
+
+
+def jeffery_time(theta0: float, theta1: float, lam: float) -> float:
+    """Time for rigid rotation ``theta' = -(1 - lam cos 2 theta) / 2`` from ``theta0`` down to
+    ``theta1 < theta0`` (radians, flow units)."""
+    if not theta1 < theta0:
+        raise ValueError(f"theta1 must be below theta0, got {theta1!r} >= {theta0!r}")
+    return float(quad(lambda t: 2.0 / (1.0 - lam * math.cos(2.0 * t)), theta1, theta0)[0])
+
+
+class ShearRun(NamedTuple):
+    """How a seeded shear run is made (module docstring): angles in radians."""
+
+    Nr: int
+    theta0: float
+    theta1: float
+    amplitude: float
+    Re: float
+    thesis_dt: float
+    frames: int
+    rtol: float
+    atol: float
+    floor: float = 1e-3
+    max_halvings: int = 4
+
+
+def _params(run: ShearRun, ar: int, stiffness: float, variant: str, dt: float
+            ) -> RodChainParameters:
+    t_end = jeffery_time(run.theta0, run.theta1, 1.0 - 1.0 / run.Nr**2)
+    save_every = max(1, round(t_end / (run.frames - 1) / dt))
+    return RodChainParameters(Nr=run.Nr, N=ar // run.Nr, Re=run.Re, stiffness=stiffness,
+                              kappa=SIMPLE_SHEAR, dt=dt, t_end=save_every * (run.frames - 1) * dt,
+                              save_every=save_every, variant=variant)
+
+
+def seed_mode() -> Callable:
+    """The continuum's first C-shaped mode at its threshold (drag ratio 1), ``phi(s)``."""
+    mu1 = thresholds.threshold(mapping.DRAG_RATIO, "even", 1)
+    return growth.seed_shape(ElasticaProblem(mu1, mapping.DRAG_RATIO))[1]
+
+
+def _directions(run: ShearRun, params: RodChainParameters, phi: Callable, amplitude: float,
+                variant: str) -> NDArray[np.float64]:
+    d, body = shear_start(run.Nr, phi, amplitude, run.theta0)
+    if variant == "corrected":
+        t = np.linspace(0.0, params.t_end, run.frames)
+        return growth.run_corrected(params, d, t, run.rtol, run.atol)
+    return growth.run_thesis(params, d, body_vector=body)[1]
+
+
+def growth_factor(run: ShearRun, ar: int, stiffness: float, variant: str, phi: Callable
+                  ) -> tuple[float, float]:
+    """Growth factor of the seeded perturbation (:func:`largest_rise`) of a chain of aspect
+    ratio ``ar`` (``N = ar / Nr`` beads per rod) and stiffness ``E / (eta gamma_dot)``, and
+    the step used (NaN for Radau). The thesis variant runs the explicit scheme at
+    ``thesis_dt``, halved up to ``max_halvings`` times on instability (NaN, NaN if all fail)."""
+    if ar % run.Nr:
+        raise ValueError(f"aspect ratio {ar} must be a multiple of Nr = {run.Nr}")
+    if variant == "corrected":
+        params = _params(run, ar, stiffness, variant, 1.0)
+        p = [_directions(run, params, phi, a, variant) for a in (run.amplitude, 0.0)]
+        return largest_rise(perturbation_amplitude(*p), run.floor), float("nan")
+    dt = run.thesis_dt
+    for _ in range(run.max_halvings + 1):
+        params = _params(run, ar, stiffness, variant, dt)
+        try:
+            p = [_directions(run, params, phi, a, variant) for a in (run.amplitude, 0.0)]
+        except RodChainUnstable:
+            dt /= 2.0
+            continue
+        return largest_rise(perturbation_amplitude(*p), run.floor), dt
+    return float("nan"), float("nan")
+
+
+class Bracket(NamedTuple):
+    """The onset bracket in stiffness: ``low`` buckles (factor above ``G``), ``high`` does not;
+    NaN where the starting bracket did not straddle the onset. ``evaluated``: every
+    ``(stiffness, factor)`` computed, in order."""
+
+    low: float
+    high: float
+    evaluated: list[tuple[float, float]]
+
+
+def bisect_onset(factor: Callable[[float], float], low: float, high: float, G: float,
+                 bisections: int) -> Bracket:
+    """Bisection in ``log E`` of the onset ``factor(E) = G`` on ``[low, high]``.
+
+    The growth factor falls with the stiffness; ``low`` must exceed ``G`` and ``high`` not,
+    else the bracket is NaN (both ends still reported in ``evaluated``).
+    """
+    f_lo, f_hi = factor(low), factor(high)
+    evaluated = [(low, f_lo), (high, f_hi)]
+    if not (f_lo > G and f_hi <= G):
+        return Bracket(float("nan"), float("nan"), evaluated)
+    for _ in range(bisections):
+        mid = math.sqrt(low * high)
+        f = factor(mid)
+        evaluated.append((mid, f))
+        if f > G:
+            low = mid
+        elif f <= G:
+            high = mid
+        else:  # NaN: the run failed, the bracket cannot be narrowed
+            return Bracket(float("nan"), float("nan"), evaluated)
+    return Bracket(low, high, evaluated)
+
+
+def continuum_rate(mu: float) -> float:
+    """Rate of the compressed elastica's fastest bending mode (either parity, drag ratio 1),
+    in units of the compression rate: the largest real part of each parity class's rates
+    (:func:`fibrepro.elastica.chebyshev.eigenvalues`) once the class's rigid rate (1 even,
+    2 odd) is taken out."""
+    problem = ElasticaProblem(mu, mapping.DRAG_RATIO)
+    best = -math.inf
+    for parity, rigid in zip(PARITIES, RIGID_RATES, strict=True):
+        rates = chebyshev.eigenvalues(problem, parity=parity)
+        k = int(np.argmin(np.abs(rates - rigid)))
+        if abs(rates[k] - rigid) > 1e-6 * rigid:
+            raise ValueError(f"no rigid rate {rigid} among the {parity} rates at mu = {mu:g}")
+        best = max(best, float(np.max(np.delete(rates, k).real)))
+    return best
+
+
+def rate_table(low: float, high: float, num: int = 161
+               ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`continuum_rate` on ``num`` log-spaced ``mu`` from ``low`` to ``high``."""
+    mu = np.geomspace(low, high, num)
+    return mu, np.array([continuum_rate(float(m)) for m in mu])
+
+
+def quasi_static_log_growth(m0: float, theta0: float, mu1: float,
+                            table: tuple[NDArray[np.float64], NDArray[np.float64]]) -> float:
+    """Logarithm of the quasi-static elastica's growth factor at peak ``mu = m0``.
+
+    ``int cot(u) sigma_hat(m0 sin 2u) du`` over the growth window ``m0 sin 2u > mu1``,
+    ``u >= -theta0`` (module docstring); 0 when ``m0 <= mu1``. ``sigma_hat`` is interpolated
+    in ``log mu`` from ``table``, which must cover ``mu1`` to ``m0`` (ValueError otherwise).
+    """
+    if m0 <= mu1:
+        return 0.0
+    mu, rate = table
+    if mu[0] > mu1 or m0 > mu[-1]:
+        raise ValueError(f"the rate table's mu [{mu[0]:g}, {mu[-1]:g}] must cover "
+                         f"[{mu1:g}, {m0:g}]")
+    half = 0.5 * math.asin(mu1 / m0)
+    start, end = max(-theta0, half), 0.5 * math.pi - half
+    if end <= start:
+        return 0.0
+
+    def integrand(u: float) -> float:
+        m = max(m0 * math.sin(2.0 * u), mu[0])
+        return float(np.interp(math.log(m), np.log(mu), rate)) / math.tan(u)
+
+    return float(quad(integrand, start, end, limit=200)[0])
+
+
+def quasi_static_onset(G: float, theta0: float, mu1: float,
+                       table: tuple[NDArray[np.float64], NDArray[np.float64]]) -> float:
+    """The peak ``m0*`` at which :func:`quasi_static_log_growth` reaches ``log G``, searched
+    from ``mu1`` to the table's largest ``mu``."""
+    return float(brentq(lambda m: quasi_static_log_growth(m, theta0, mu1, table) - math.log(G),
+                        mu1 * (1.0 + 1e-9), table[0][-1], xtol=1e-6, rtol=1e-10))
+
+
+def stiffness_at_peak_mu(m0: float, ar: float) -> float:
+    """``E / (eta gamma_dot) = 96 ar^4 / m0``: the stiffness whose peak ``mu`` in shear is
+    ``m0`` (:func:`fibrepro.validation.mapping.stiffness_for_mu` at ``eps_dot = 1/2``)."""
+    return 4.0 * mapping.DRAG_PER_LENGTH * PEAK_STRAIN_RATE * (2.0 * ar) ** 4 / m0
