@@ -5,8 +5,9 @@ Simple shear ``v1 = gamma_dot x3`` (thesis Sec. 3.2,
 angle ``theta`` from x1 towards x3 at ``theta' = -(1 - lambda cos 2 theta) / 2`` (Jeffery,
 Eq. 2.10 in the plane) and stretches it along its axis at ``p . D p = sin(2 theta) / 2``:
 for ``-90 deg < theta < 0`` (the compressional quarter) it is compressed at
-``eps_dot(theta) = -sin(2 theta) / 2``, at most ``1/2`` at ``-45 deg``. Under the mapping of :mod:`fibrepro.validation.mapping` its
-instantaneous ``mu`` is ``192 eps_dot(theta) ar^4 / E``, peaking at ``m0 = 96 ar^4 / E``.
+``eps_dot(theta) = -sin(2 theta) / 2``, at most ``1/2`` at ``-45 deg``. Under the mapping
+of :mod:`fibrepro.validation.mapping` its instantaneous ``mu`` is
+``192 eps_dot(theta) ar^4 / E``, peaking at ``m0 = 96 ar^4 / E``.
 
 The run (:func:`growth_factor`): a straight chain at ``theta0`` in the compressional
 quarter, its joints displaced in the shear plane normal to the axis by ``amplitude *
