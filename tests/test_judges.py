@@ -47,7 +47,8 @@ BASE = {
                    "thesis/small_seed_deviation": 1e-3,
                    "thesis/small_seed_atan2_deviation": 1e-3, "corrected/inertia_excess": 0.02,
                    "Nr_max": 80.0, "Re_max": 0.1})},
-    "fig_validation_shear": {**plain(growth_factor=10.0, **{"corrected/from_quasi_static": 0.05}),
+    "fig_validation_shear": {**plain(growth_factor=10.0, thesis_dt_change=1e-4,
+                                     **{"corrected/from_quasi_static": 0.05}),
                              **both(over_eq_3_1=0.5, over_steady=0.5)},
     "fig_3_1": {**plain(span=50.0, bent=0.0),
                 **both(closure=0.01, C_variation=0.01, distance_eq_2_8=0.01,
@@ -249,6 +250,14 @@ def test_crossing_a_threshold_flips_the_verdict(figure, claim, key, boundary, ab
         measured = {**BASE[figure], key: Q(value)}
         got = finding(judge(figure, measured), claim, key).verdict
         assert got == expected, (key, value, got)
+
+
+def test_the_shear_onset_of_the_thesis_variant_is_converged_only_if_dt_says_so():
+    for change, expected in ((1e-3, "yes"), (0.1, "no"), (float("nan"), "no")):
+        measured = {**BASE["fig_validation_shear"], "thesis_dt_change": Q(change)}
+        found = judge("fig_validation_shear", measured)
+        assert {f.converged for f in found if f.variant == "thesis"} == {expected}
+        assert {f.converged for f in found if f.variant == "corrected"} <= {"yes", "n/a"}
 
 
 def test_every_verdict_value_occurs():

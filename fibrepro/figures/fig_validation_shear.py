@@ -52,6 +52,27 @@ def _run(section: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> onset.Shea
                           floor=float(section["noise_floor"]))
 
 
+#: the thesis variant's onset counts as converged in the step when halving it moves the
+#: growth factor at the onset by less than this (relative)
+DT_TOLERANCE = 1e-2
+
+
+def _dt_check(run: onset.ShearRun, variants: list[str], ars: np.ndarray, low: np.ndarray,
+              high: np.ndarray, phi: Any) -> float:
+    """Relative change of the thesis variant's growth factor at its onset (largest aspect
+    ratio, bracket's geometric mean) when its step is halved; NaN if not computed."""
+    if "thesis" not in variants:
+        return float("nan")
+    v = variants.index("thesis")
+    E = math.sqrt(low[v, -1] * high[v, -1])
+    if not math.isfinite(E):
+        return float("nan")
+    f1, dt = onset.growth_factor(run, int(ars[-1]), E, "thesis", phi)
+    f2, _ = onset.growth_factor(run._replace(thesis_dt=0.5 * dt), int(ars[-1]), E, "thesis",
+                                phi)
+    return abs(f2 / f1 - 1.0)
+
+
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
     """Onset brackets per (variant, aspect ratio); the three references per aspect ratio."""
     section = config[NAME]
@@ -79,6 +100,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             low[v, i], high[v, i] = b.low, b.high
             for k, (E, f) in enumerate(b.evaluated):
                 e_stiff[v, i, k], e_factor[v, i, k] = E, f
+    dt_check = _dt_check(run, variants, ars, low, high, phi)
     stiff = {"units": "E / (eta gamma_dot)"}
     per_ar = ("aspect_ratio",)
     return xr.Dataset(
@@ -116,6 +138,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "growth_factor": G,
             "mu1": mu1,
             "m0_star": m0_star,
+            "thesis_dt_change": dt_check,
             "Nr": run.Nr,
             **provenance_attrs({s: config[s] for s in SECTIONS},
                                corrected="Radau IIA (fibrepro.rodchain.integrators)",
@@ -222,6 +245,7 @@ def measure(ds: xr.Dataset) -> Measured:
         else:
             out[f"{variant}/from_quasi_static"] = Quantity(float("nan"))
     out["growth_factor"] = Quantity(float(ds.attrs["growth_factor"]))
+    out["thesis_dt_change"] = Quantity(float(ds.attrs["thesis_dt_change"]))
     return out
 
 
@@ -229,8 +253,11 @@ def judge(m: Measured) -> list[Finding]:
     """Per variant: below Eq. 3.1 (the thesis's rigid-fibre statement); softer than the
     steady threshold; the corrected chain at the quasi-static continuum."""
     G = f"{m['growth_factor'].value:g}"
+    change = m["thesis_dt_change"].value
     out: list[Finding] = []
     for variant, q in fc.by_variant(m).items():
+        converged: fc.Converged = ("yes" if variant == "corrected" or change < DT_TOLERANCE
+                                   else "no")
         out += [
             Finding(claim="Sec. 3.2: a fibre below the critical buckle aspect ratio (Eq. 3.1) "
                           "is effectively rigid and moves as Jeffery's fibre",
@@ -239,12 +266,13 @@ def judge(m: Measured) -> list[Finding]:
                     criterion="largest onset stiffness over Eq. 3.1's, over ar, below 1 (no "
                               "chain stiffer than Eq. 3.1's buckles)",
                     measured=f"onset: a 1e-4 seeded bend grows by more than {G} through the "
-                             "compressional quarter"),
+                             "compressional quarter", converged=converged),
             Finding(claim="Validation (not in the thesis): transient compression in shear "
                           "needs a softer fibre than the steady threshold",
                     variant=variant, verdict=fc.below(q["over_steady"], 1.0),
                     estimate=q["over_steady"],
-                    criterion="largest onset over 96 ar^4 / mu1, over ar, below 1"),
+                    criterion="largest onset over 96 ar^4 / mu1, over ar, below 1",
+                    converged=converged),
         ]
         if variant == "corrected":
             out.append(Finding(
