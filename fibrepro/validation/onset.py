@@ -154,37 +154,51 @@ def seed_mode() -> Callable:
     return growth.seed_shape(ElasticaProblem(mu1, mapping.DRAG_RATIO))[1]
 
 
-def _directions(run: ShearRun, params: RodChainParameters, phi: Callable, amplitude: float,
-                variant: str) -> NDArray[np.float64]:
-    d, body = shear_start(run.Nr, phi, amplitude, run.theta0)
+def simulate(run: ShearRun, ar: int, stiffness: float, variant: str,
+             directions: NDArray[np.float64], body: NDArray[np.float64]
+             ) -> tuple[NDArray[np.float64], float]:
+    """Rod directions ``(frame, Nr, 3)`` of a chain of aspect ratio ``ar`` (``N = ar / Nr``
+    beads per rod) and stiffness ``E / (eta gamma_dot)`` started at rest from
+    ``directions`` (body vector ``body``) until the rigid chain would reach ``theta1``, and
+    the step used (NaN for Radau). The corrected variant runs Radau IIA at ``rtol``,
+    ``atol``; the thesis variant its explicit scheme at ``thesis_dt``, halved up to
+    ``max_halvings`` times on instability (then :class:`RodChainUnstable` is raised)."""
+    if ar % run.Nr:
+        raise ValueError(f"aspect ratio {ar} must be a multiple of Nr = {run.Nr}")
     if variant == "corrected":
+        params = _params(run, ar, stiffness, variant, 1.0)
         t = np.linspace(0.0, params.t_end, run.frames)
-        return growth.run_corrected(params, d, t, run.rtol, run.atol)
-    return growth.run_thesis(params, d, body_vector=body)[1]
+        return growth.run_corrected(params, directions, t, run.rtol, run.atol), float("nan")
+    dt = run.thesis_dt
+    for k in range(run.max_halvings + 1):
+        params = _params(run, ar, stiffness, variant, dt)
+        try:
+            return growth.run_thesis(params, directions, body_vector=body)[1], dt
+        except RodChainUnstable:
+            if k == run.max_halvings:
+                raise
+            dt /= 2.0
+    raise AssertionError("unreachable")
 
 
 def growth_factor(run: ShearRun, ar: int, stiffness: float, variant: str, phi: Callable
                   ) -> tuple[float, float]:
     """Growth factor of the seeded perturbation (:func:`largest_rise`) of a chain of aspect
-    ratio ``ar`` (``N = ar / Nr`` beads per rod) and stiffness ``E / (eta gamma_dot)``, and
-    the step used (NaN for Radau). The thesis variant runs the explicit scheme at
-    ``thesis_dt``, halved up to ``max_halvings`` times on instability (NaN, NaN if all fail)."""
-    if ar % run.Nr:
-        raise ValueError(f"aspect ratio {ar} must be a multiple of Nr = {run.Nr}")
-    if variant == "corrected":
-        params = _params(run, ar, stiffness, variant, 1.0)
-        p = [_directions(run, params, phi, a, variant) for a in (run.amplitude, 0.0)]
-        return largest_rise(perturbation_amplitude(*p), run.floor), float("nan")
-    dt = run.thesis_dt
-    for _ in range(run.max_halvings + 1):
-        params = _params(run, ar, stiffness, variant, dt)
-        try:
-            p = [_directions(run, params, phi, a, variant) for a in (run.amplitude, 0.0)]
-        except RodChainUnstable:
-            dt /= 2.0
-            continue
-        return largest_rise(perturbation_amplitude(*p), run.floor), dt
-    return float("nan"), float("nan")
+    ratio ``ar`` and stiffness ``E / (eta gamma_dot)`` (:func:`simulate`), and the step
+    used (NaN for Radau; NaN, NaN if every halving of the thesis variant's step was
+    unstable). The straight-started run takes the seeded run's step."""
+    d, body = shear_start(run.Nr, phi, run.amplitude, run.theta0)
+    try:
+        seeded, dt = simulate(run, ar, stiffness, variant, d, body)
+    except RodChainUnstable:
+        return float("nan"), float("nan")
+    straight = run if variant == "corrected" else run._replace(thesis_dt=dt, max_halvings=0)
+    d0, _ = shear_start(run.Nr, phi, 0.0, run.theta0)
+    try:
+        base, _ = simulate(straight, ar, stiffness, variant, d0, body)
+    except RodChainUnstable:
+        return float("nan"), float("nan")
+    return largest_rise(perturbation_amplitude(seeded, base), run.floor), dt
 
 
 class Bracket(NamedTuple):
