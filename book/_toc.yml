@@ -42,6 +42,7 @@ parts:
       - file: fig_validation_continuum
       - file: fig_validation_growth
       - file: fig_validation_shear
+      - file: fig_validation_orbits
   - caption: How to
     chapters:
       - file: howto

@@ -38,6 +38,10 @@ fig_validation_shear:
   aspect_ratios: [10, 20]
   bisections: 1
   frames: 61
+fig_validation_orbits:
+  aspect_ratios: [10]
+  stiffness: {start: 0.05, stop: 2.0, num: 3}
+  frames: 81
 # Ensembles: 40 fibres over 60 flow units, two shards per ensemble; two stiffnesses of
 # Fig. 4.5 only. Checks the wiring and the statistics, not the physics.
 ensembles:

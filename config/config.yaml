@@ -277,6 +277,33 @@ fig_validation_shear:
     frames: "chosen: resolves the rise and fall of the bend (about a flow unit each)"
     rtol: "chosen: resolves a 1e-4 bend on unit directions"
     atol: "chosen: as rtol"
+fig_validation_orbits:
+  aspect_ratios: [10, 20, 30, 50]
+  Nr: 10                    # rods per fibre; N = ar / Nr beads per rod
+  stiffness:                # E in units of 96 ar^4 / mu1 (the steady elastica threshold)
+    start: 0.02
+    stop: 3.0
+    num: 8
+  start_angle_deg: -5.0     # start angle from x1 towards x3
+  end_angle_deg: -175.0     # run until the rigid chain would reach this angle
+  amplitude: 1.0e-3         # seeded in-plane joint displacement, in units of L
+  tilt_deg: 1.0             # start tilted out of the shear plane by this angle
+  onset_factor: 10.0        # growth factor of the quasi-static elastica line drawn
+  frames: 301               # saved frames per run
+  rtol: 1.0e-6              # Radau tolerances of the corrected runs
+  atol: 1.0e-9
+  source:
+    aspect_ratios: "chosen: those of fig_validation_shear"
+    Nr: "chosen: as fig_validation_shear (cost; the thesis uses N = 1)"
+    stiffness: "chosen: from far below every onset to beyond the steady threshold, eight runs per aspect ratio"
+    start_angle_deg: "chosen: as fig_validation_shear, before the compression grows"
+    end_angle_deg: "chosen: one flip, nearly back along the flow"
+    amplitude: "chosen: small against the length, large enough to show whether a bend grows within the flip"
+    tilt_deg: "chosen: a small out-of-plane start, so that a chain can leave the plane (coil)"
+    onset_factor: "chosen: the growth factor of fig_validation_shear's onset rule"
+    frames: "chosen: resolves the most bent frame"
+    rtol: "chosen: the single-fibre figures' tolerance (R/L error under 1e-4)"
+    atol: "chosen: small against the 1e-3 seed"
 
 # ---------------------------------------------------------------------------------------
 # Ensembles (thesis Secs. 3.3, 4.3 and 4.4.2; Figs. 3.5, 4.5, 4.10-4.12): initially

@@ -221,15 +221,20 @@ def _validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
 
 
 def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:
-    """fig_validation_shear: each aspect ratio a multiple of ``Nr``; ``bracket`` ascending."""
+    """fig_validation_shear and _orbits: each aspect ratio a multiple of ``Nr``;
+    fig_validation_shear's ``bracket`` ascending."""
+    for name in ("fig_validation_shear", "fig_validation_orbits"):
+        sec = config.get(name)
+        if not isinstance(sec, Mapping):
+            continue
+        Nr = int(sec["Nr"])
+        odd = [int(a) for a in sec["aspect_ratios"] if int(a) % Nr]
+        if odd:
+            yield (f"{name}.aspect_ratios: {sec['aspect_ratios']!r} is invalid: "
+                   f"{odd} not a multiple of Nr = {Nr} (N = ar / Nr beads per rod)")
     sec = config.get("fig_validation_shear")
     if not isinstance(sec, Mapping):
         return
-    Nr = int(sec["Nr"])
-    odd = [int(a) for a in sec["aspect_ratios"] if int(a) % Nr]
-    if odd:
-        yield (f"fig_validation_shear.aspect_ratios: {sec['aspect_ratios']!r} is invalid: "
-               f"{odd} not a multiple of Nr = {Nr} (N = ar / Nr beads per rod)")
     low, high = (float(x) for x in sec["bracket"])
     if not low < high:
         yield (f"fig_validation_shear.bracket: {sec['bracket']!r} is invalid: it must be "

@@ -42,16 +42,6 @@ TITLE = "onset of buckling in simple shear against the elastica and Eq. 3.1"
 QUASI_STATIC_TOLERANCE = 0.25
 
 
-def _run(section: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> onset.ShearRun:
-    return onset.ShearRun(Nr=int(section["Nr"]),
-                          theta0=math.radians(float(section["start_angle_deg"])),
-                          theta1=math.radians(float(section["end_angle_deg"])),
-                          amplitude=float(section["amplitude"]), Re=float(rod_chain["Re"]),
-                          thesis_dt=float(rod_chain["dt"]), frames=int(section["frames"]),
-                          rtol=float(section["rtol"]), atol=float(section["atol"]),
-                          floor=float(section["noise_floor"]))
-
-
 #: the thesis variant's onset counts as converged in the step when halving it moves the
 #: growth factor at the onset by less than this (relative)
 DT_TOLERANCE = 1e-2
@@ -76,7 +66,7 @@ def _dt_check(run: onset.ShearRun, variants: list[str], ars: np.ndarray, low: np
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
     """Onset brackets per (variant, aspect ratio); the three references per aspect ratio."""
     section = config[NAME]
-    run = _run(section, config["rod_chain"])
+    run = onset.shear_run(section, config["rod_chain"])
     variants = fc.variants(config)
     ars = np.array(section["aspect_ratios"], dtype=int)
     G = float(section["growth_factor"])

@@ -9,7 +9,8 @@ required: [results, materials, fig_4_7, fig_4_8, rod_chain, fig_3_1, fig_3_2, fi
            fig_3_6, fig_4_3, fig_period_vs_stiffness, ensembles, fig_3_5, fig_4_5,
            processed_part, numerics, fig_drift_orientation, fig_drift_reynolds,
            fig_modulus_ratio, fig_beads_per_rod, tensor_models, fig_validation_continuum,
-           fig_validation_growth, fig_validation_shear]
+           fig_validation_growth, fig_validation_shear,
+           fig_validation_orbits]
 
 $defs:
   tolerance:
@@ -384,6 +385,39 @@ properties:
         minItems: 2
         maxItems: 2
       bisections: {type: integer, minimum: 0, maximum: 20}
+      frames: {type: integer, minimum: 8, maximum: 2000}
+      rtol: {$ref: "#/$defs/tolerance"}
+      atol: {$ref: "#/$defs/tolerance"}
+      source: {$ref: "#/$defs/source"}
+  fig_validation_orbits:
+    description: orbit classes of the rod chain in simple shear (not in the thesis)
+    type: object
+    additionalProperties: false
+    required: [aspect_ratios, Nr, stiffness, start_angle_deg, end_angle_deg, amplitude,
+               tilt_deg, onset_factor, frames, rtol, atol]
+    properties:
+      aspect_ratios:
+        description: aspect ratios N Nr, each a multiple of Nr (checked in fibrepro.config)
+        type: array
+        items: {type: integer, minimum: 4, maximum: 200}
+        minItems: 1
+        maxItems: 8
+        uniqueItems: true
+      Nr: {type: integer, minimum: 4, maximum: 50}
+      stiffness:
+        description: log grid of E in units of 96 ar^4 / mu1
+        type: object
+        additionalProperties: false
+        required: [start, stop, num]
+        properties:
+          start: {type: number, minimum: 1.0e-3, maximum: 10.0}
+          stop: {type: number, minimum: 1.0e-3, maximum: 10.0}
+          num: {type: integer, minimum: 2, maximum: 40}
+      start_angle_deg: {type: number, exclusiveMinimum: -45, exclusiveMaximum: 0}
+      end_angle_deg: {type: number, minimum: -180, maximum: -90}
+      amplitude: {type: number, minimum: 1.0e-9, maximum: 1.0e-1}
+      tilt_deg: {type: number, minimum: 0, maximum: 10}
+      onset_factor: {type: number, exclusiveMinimum: 1, maximum: 1.0e+4}
       frames: {type: integer, minimum: 8, maximum: 2000}
       rtol: {$ref: "#/$defs/tolerance"}
       atol: {$ref: "#/$defs/tolerance"}

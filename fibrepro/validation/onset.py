@@ -40,8 +40,8 @@ held steady.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from typing import NamedTuple
+from collections.abc import Callable, Mapping
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -137,6 +137,17 @@ class ShearRun(NamedTuple):
     atol: float
     floor: float = 1e-3
     max_halvings: int = 4
+
+
+def shear_run(section: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> ShearRun:
+    """The :class:`ShearRun` of a figure's section (angles in degrees there) at the
+    ``rod_chain`` section's ``Re`` and ``dt``."""
+    return ShearRun(Nr=int(section["Nr"]), theta0=math.radians(float(section["start_angle_deg"])),
+                    theta1=math.radians(float(section["end_angle_deg"])),
+                    amplitude=float(section["amplitude"]), Re=float(rod_chain["Re"]),
+                    thesis_dt=float(rod_chain["dt"]), frames=int(section["frames"]),
+                    rtol=float(section["rtol"]), atol=float(section["atol"]),
+                    floor=float(section.get("noise_floor", 1e-3)))
 
 
 def _params(run: ShearRun, ar: int, stiffness: float, variant: str, dt: float

@@ -68,3 +68,25 @@ def test_shear_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
     assert "| 10 |" in shear.onsets(ds)
     shear.render(ds, [str(tmp_path / "s.png")])
     assert (tmp_path / "s.png").stat().st_size > 0
+
+
+def test_orbit_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
+    import fibrepro.figures.fig_validation_orbits as orbits
+    from fibrepro.validation import orbit_class
+
+    ds = orbits.compute(ci_config)
+    code = ds["orbit_class"].values
+    assert np.all(code >= 0)  # every run stable on this grid
+    # the stored numbers give the stored class
+    for idx in np.ndindex(code.shape):
+        assert code[idx] == orbit_class.classify(float(ds["min_end_to_end"].values[idx]),
+                                                 int(ds["sign_changes"].values[idx]),
+                                                 float(ds["excursion"].values[idx]))
+    # stiffer chains shorten less over the flip (each variant, each aspect ratio)
+    assert np.all(np.diff(ds["min_end_to_end"].values, axis=-1) > 0)
+    # the stiffest run of the grid (twice the steady threshold) stays rigid, the softest
+    # (a twentieth of it) does not
+    assert np.all(code[..., -1] == 0) and np.all(code[..., 0] != 0)
+    assert len(fc.findings(orbits, ds)) == len(ds["variant"])
+    orbits.render(ds, [str(tmp_path / "o.png")])
+    assert (tmp_path / "o.png").stat().st_size > 0
