@@ -21,9 +21,11 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.fig_validation_shear as shear
+import fibrepro.figures.style as st
 from fibrepro.buckling import critical_stiffness
 from fibrepro.elastica import thresholds
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.simulate import RodChainUnstable
 from fibrepro.validation import mapping, onset, orbit_class
@@ -113,32 +115,25 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """One panel per variant: the class of every run over (aspect ratio, stiffness), with
     the three lines."""
-    import matplotlib.pyplot as plt
-
     names = fc.variant_names(ds)
-    fig, axes = plt.subplots(1, len(names), figsize=(5.5 * len(names), 4.4),
-                             layout="constrained", squeeze=False)
     ars = ds["aspect_ratio"].values
     marks = ("o", "s", "^", "*")
-    for v, variant in enumerate(names):
-        ax = axes[0, v]
-        for i, ar in enumerate(ars):
-            E = ds["stiffness"].values * ds["steady"].values[i]
-            for k, label in enumerate(orbit_class.CLASSES):
-                hit = ds["orbit_class"].values[v, i] == k
-                ax.scatter(np.full(hit.sum(), ar), E[hit], marker=marks[k], color=f"C{k}",
-                           label=label if i == 0 else None, s=40)
-        grid = np.linspace(ars.min(), ars.max(), 100)
-        for key, style, label in (("steady", "k-", r"elastica, steady ($\mu_1$)"),
-                                  ("quasi_static", "k--", "elastica, quasi-static")):
-            ax.loglog(grid, ds[key].values[0] / ars[0] ** 4 * grid**4, style, lw=1.0,
-                      label=label)
-        ax.loglog(grid, critical_stiffness(grid), "r-.", lw=1.0, label="thesis Eq. 3.1")
-        ax.set(xlabel="aspect ratio ar", ylabel=r"$E / \eta\dot\gamma$")
-        ax.set_title(f"{variant}: orbit class over one flip", fontsize=9)
-        ax.legend(fontsize=6)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(len(names), 1, height=3.6 * len(names))
+        for v, variant in enumerate(names):
+            ax = axes[v, 0]
+            for i, ar in enumerate(ars):
+                E = ds["stiffness"].values * ds["steady"].values[i]
+                for k, label in enumerate(orbit_class.CLASSES):
+                    hit = ds["orbit_class"].values[v, i] == k
+                    ax.scatter(np.full(hit.sum(), ar), E[hit], marker=marks[k],
+                               color=st.series(k), label=label if i == 0 else None, s=40)
+            shear.reference_lines(ax, ds)
+            ax.set(xlabel="aspect ratio $a_r$",
+                   ylabel=r"$E / \eta\dot\gamma$")
+            ax.set_title(f"{variant}: orbit class over one flip", loc="left")
+            ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:

@@ -26,9 +26,10 @@ import numpy as np
 import xarray as xr
 
 import fibrepro.figures.common as fc
+import fibrepro.figures.style as st
 from fibrepro.buckling import critical_stiffness
 from fibrepro.elastica import thresholds
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
 from fibrepro.validation import mapping, onset
 
@@ -144,43 +145,50 @@ def _onset(ds: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
     return np.sqrt(lo * hi), 0.5 * (hi - lo)
 
 
+def reference_lines(ax: Any, ds: xr.Dataset) -> None:
+    """The steady and quasi-static elastica lines (both ``~ ar^4``) and Eq. 3.1 on log axes,
+    over the artifact's aspect ratios."""
+    ars = ds["aspect_ratio"].values
+    grid = np.linspace(ars.min(), ars.max(), 100)
+    for key, style, label in (("steady", "k-", r"elastica, steady ($\mu_1$)"),
+                              ("quasi_static", "k--", "elastica, quasi-static in shear")):
+        ax.plot(grid, ds[key].values[0] / ars[0] ** 4 * grid**4, style, lw=1.0, label=label)
+    ax.plot(grid, critical_stiffness(grid), "r-.", lw=1.0, label="thesis Eq. 3.1")
+    ax.set(xscale="log", yscale="log")
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """(a) growth factor against stiffness per run; (b) onset stiffness against ar."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), layout="constrained")
     ars = ds["aspect_ratio"].values
     marks = {"corrected": "o", "thesis": "x"}
-    ax = axes[0]
-    for v, variant in enumerate(fc.variant_names(ds)):
-        for i, ar in enumerate(ars):
-            E = ds["evaluated_stiffness"].values[v, i] / ds["steady"].values[i]
-            f = ds["evaluated_factor"].values[v, i]
-            order = np.argsort(E)
-            ax.loglog(E[order], f[order], marks.get(variant, "s") + "-", color=f"C{i}",
-                      mfc="none", lw=0.6, label=f"{variant}, ar = {ar}")
-    ax.axhline(float(ds.attrs["growth_factor"]), color="k", ls=":", lw=1.0,
-               label="onset factor G")
-    ax.set_xlabel(r"$E / E_{steady}$,  $E_{steady} = 96\,ar^4/\mu_1$")
-    ax.set_ylabel("growth factor of the seeded bend over the quarter")
-    ax.set_title("(a) seeded runs through the compressional quarter", fontsize=9)
-    ax.legend(fontsize=6, ncol=2)
-    ax = axes[1]
-    est, half = _onset(ds)
-    for v, variant in enumerate(fc.variant_names(ds)):
-        ax.errorbar(ars * (1.0 + 0.02 * v), est[v], yerr=half[v], fmt=marks.get(variant, "s"),
-                    capsize=3, label=f"rod chain, {variant}")
-    grid = np.linspace(ars.min(), ars.max(), 100)
-    steady_c = ds["steady"].values[0] / ars[0] ** 4
-    qs_c = ds["quasi_static"].values[0] / ars[0] ** 4
-    ax.loglog(grid, steady_c * grid**4, "k-", lw=1.0, label=r"elastica, steady ($\mu_1$)")
-    ax.loglog(grid, qs_c * grid**4, "k--", lw=1.0, label="elastica, quasi-static in shear")
-    ax.loglog(grid, critical_stiffness(grid), "r-.", lw=1.0, label="thesis Eq. 3.1")
-    ax.set(xlabel="aspect ratio ar", ylabel=r"onset stiffness $E / \eta\dot\gamma$")
-    ax.set_title("(b) onset of buckling in simple shear", fontsize=9)
-    ax.legend(fontsize=7)
-    save(fig, paths)
-    plt.close(fig)
+    with st.rc():
+        fig, axes = st.figure(2, 1, height=8.5)
+        ax = axes[0, 0]
+        for v, variant in enumerate(fc.variant_names(ds)):
+            for i, ar in enumerate(ars):
+                E = ds["evaluated_stiffness"].values[v, i] / ds["steady"].values[i]
+                f = ds["evaluated_factor"].values[v, i]
+                order = np.argsort(E)
+                ax.loglog(E[order], f[order], marker=marks.get(variant, "s"), mfc="none",
+                          color=st.series(i), ls=st.variant(variant)["ls"], lw=0.8,
+                          label=f"{variant}, $a_r = {ar}$")
+        ax.axhline(float(ds.attrs["growth_factor"]), color="k", ls=":", lw=1.0,
+                   label="onset factor $G$")
+        ax.set(xlabel=r"$E / E_{steady}$,  $E_{steady} = 96\,a_r^4/\mu_1$",
+               ylabel="growth factor of the seeded bend")
+        ax.set_title("(a) seeded runs through the compressional quarter", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), ncol=2)
+        ax = axes[1, 0]
+        est, half = _onset(ds)
+        for v, variant in enumerate(fc.variant_names(ds)):
+            ax.errorbar(ars * (1.0 + 0.02 * v), est[v], yerr=half[v],
+                        fmt=marks.get(variant, "s"), capsize=3,
+                        color=st.variant(variant)["color"], label=f"rod chain, {variant}")
+        reference_lines(ax, ds)
+        ax.set(xlabel="aspect ratio $a_r$", ylabel=r"onset stiffness $E / \eta\dot\gamma$")
+        ax.set_title("(b) onset of buckling in simple shear", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
+        st.save(fig, paths)
 
 
 def onsets(ds: xr.Dataset) -> str:
