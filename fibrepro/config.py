@@ -163,7 +163,8 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
     of time steps ``rod_chain.dt`` and no longer than the run; the initial direction is
     not the zero vector; snapshot times and frame windows fit in the run.
     """
-    for section in ("fig_4_7", "fig_4_8", "fig_period_vs_stiffness", "fig_validation_continuum"):
+    for section in ("fig_4_7", "fig_4_8", "fig_period_vs_stiffness", "fig_validation_continuum",
+                    "fig_validation_orbits"):
         for name, grid in (config.get(section) or {}).items():
             if isinstance(grid, Mapping) and {"start", "stop"} <= grid.keys():
                 start, stop = grid["start"], grid["stop"]
