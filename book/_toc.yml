@@ -53,3 +53,4 @@ parts:
       - file: errata
       - file: numerics
       - file: performance
+      - file: references
