@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 
-from fibrepro.savefig import save_figure
+import fibrepro.figures.style as st
 
 #: labels of the integrators (stability map and work-precision CSV)
 LABELS = {
@@ -33,8 +33,18 @@ LABELS = {
 def _save(fig: plt.Figure, paths: Sequence[str | Path]) -> None:
     for path in paths:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-    save_figure(fig, paths, dpi=110)
-    plt.close(fig)
+    st.save(fig, [str(p) for p in paths])
+
+
+def _panels(n: int, height: float) -> tuple[plt.Figure, list]:
+    """``n`` panels in rows of at most three at the book's width (shared y axis)."""
+    cols = min(n, 3)
+    rows = -(-n // cols)
+    fig, axes = st.figure(rows, cols, height=height * rows + 0.9, sharey=True)
+    flat = list(axes.ravel())
+    for ax in flat[n:]:
+        ax.set_axis_off()
+    return fig, flat[:n]
 
 
 def render_stability_map(ds: xr.Dataset, paths: Sequence[str | Path]) -> None:
@@ -42,26 +52,31 @@ def render_stability_map(ds: xr.Dataset, paths: Sequence[str | Path]) -> None:
     against stiffness, one line per ``Nr``; open triangles mark upper bounds (a step that
     was not run for its cost after every larger one failed)."""
     methods = [str(m) for m in ds["integrator"].values]
-    fig, axes = plt.subplots(1, len(methods), figsize=(3.2 * len(methods), 3.2),
-                             sharey=True, squeeze=False)
+    with st.rc():
+        fig, axes = _panels(len(methods), 2.4)
+        _stability_panels(ds, methods, axes)
+        axes[0].set_ylabel("largest stable step")
+        st.legend_below(fig, ncol=4)
+        fig.suptitle("largest stable step (adaptive methods: mean step); open triangles: "
+                     "upper bounds")
+        _save(fig, paths)
+
+
+def _stability_panels(ds: xr.Dataset, methods: list[str], axes: list) -> None:
     E = ds["stiffness"].values
-    colours = plt.cm.viridis(np.linspace(0, 0.85, ds.sizes["Nr"]))
-    for ax, method in zip(axes[0], methods, strict=True):
+    colours = [st.series(k) for k in range(ds.sizes["Nr"])]
+    for ax, method in zip(axes, methods, strict=True):
         for colour, Nr in zip(colours, ds["Nr"].values, strict=True):
             cell = ds.sel(integrator=method, Nr=Nr)
             stable = (cell["status"] == "stable").all("orientation").values
             step = cell["step"].min("orientation").values
-            ax.loglog(E[stable], step[stable], "o-", color=colour, ms=4, label=f"Nr = {Nr}")
+            ax.loglog(E[stable], step[stable], "o-", color=colour, ms=4, label=f"$N_r = {Nr}$")
             bound = cell["budget_step"].min("orientation").values
             upper = ~stable & np.isfinite(bound)
             ax.loglog(E[upper], bound[upper], "v", color=colour, mfc="none", ms=6)
-        ax.set_title(LABELS.get(method, method), fontsize=9)
-        ax.set_xlabel(r"$E/(\eta\dot\gamma)$")
+        ax.set_title(LABELS.get(method, method))
+        ax.set_xlabel(st.STIFFNESS)
         ax.grid(True, which="major", alpha=0.3)
-    axes[0][0].set_ylabel("largest stable step (adaptive: mean step)")
-    handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
-    _save(fig, paths)
 
 
 def read_work_precision(path: str | Path) -> list[dict[str, str]]:
@@ -75,11 +90,19 @@ def render_work_precision(rows: Sequence[dict[str, str]], paths: Sequence[str | 
     its step sizes or tolerances (successful runs); a star marks the thesis scheme at
     ``reference_dt``."""
     stiffnesses = sorted({float(r["stiffness"]) for r in rows})
-    fig, axes = plt.subplots(1, len(stiffnesses), figsize=(4.0 * len(stiffnesses), 3.6),
-                             sharey=True, squeeze=False)
+    with st.rc():
+        fig, axes = _panels(len(stiffnesses), 2.8)
+        _work_precision_panels(rows, stiffnesses, axes, reference_dt)
+        axes[0].set_ylabel(r"max error in $R/L$")
+        st.legend_below(fig, ncol=3)
+        _save(fig, paths)
+
+
+def _work_precision_panels(rows: Sequence[dict[str, str]], stiffnesses: list[float],
+                           axes: list, reference_dt: float) -> None:
     methods = list(dict.fromkeys(r["method"] for r in rows))
-    colours = dict(zip(methods, plt.cm.tab10(np.arange(len(methods))), strict=True))
-    for ax, E in zip(axes[0], stiffnesses, strict=True):
+    colours = {m: st.series(k) for k, m in enumerate(methods)}
+    for ax, E in zip(axes, stiffnesses, strict=True):
         for method in methods:
             runs = [r for r in rows if float(r["stiffness"]) == E and r["method"] == method
                     and r["status"] == "ok" and float(r["error"]) > 0]
@@ -92,14 +115,6 @@ def render_work_precision(rows: Sequence[dict[str, str]], paths: Sequence[str | 
                 if method == "thesis-scheme" and float(r["value"]) == reference_dt:
                     ax.loglog(float(r["seconds"]), float(r["error"]), "*", ms=12,
                               color=colours[method])
-        ax.set_title(rf"$E/(\eta\dot\gamma) = {E:.0e}$".replace("e+0", r"\times10^"), fontsize=9)
-        ax.set_xlabel("run time (s)")
+        ax.set_title(st.stiffness_label(E))
+        ax.set_xlabel("run time [s]")
         ax.grid(True, which="major", alpha=0.3)
-    axes[0][0].set_ylabel(r"max error in $R/L$")
-    handles: dict[str, object] = {}
-    for ax in axes[0]:
-        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
-            handles.setdefault(label, handle)
-    fig.legend(list(handles.values()), list(handles), fontsize=8, loc="center left",
-               bbox_to_anchor=(1.0, 0.5))
-    _save(fig, paths)
