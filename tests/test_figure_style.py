@@ -60,3 +60,27 @@ def test_every_figure_is_legible_at_page_and_phone_width(build, name, monkeypatc
         px = st.rendered_px(pt, width, shown)
         assert px >= st.MIN_FONT_PX, (name, f"{pt} pt on {width:.2f} in at {shown} px: "
                                       f"{px:.1f} px")
+
+
+@pytest.mark.parametrize("which", ["stability_map", "work_precision"])
+def test_numerics_figures_are_legible(root, which, monkeypatch, tmp_path):
+    """The Numerics page's two figures, drawn from the committed results."""
+    from fibrepro.numerics import plots
+
+    seen: dict[str, float] = {}
+
+    def capture(fig, paths, dpi):
+        seen["pt"] = st.smallest_font_pt(fig)
+        box = fig.get_tightbbox(fig.canvas.get_renderer())
+        seen["width"] = box.width + 2 * matplotlib.rcParams["savefig.pad_inches"]
+
+    monkeypatch.setattr(st, "save_figure", capture)
+    published = root / "benchmarks" / "results"
+    if which == "stability_map":
+        plots.render_stability_map(read_dataset(published / "stability_map.nc"),
+                                   [tmp_path / "a.png"])
+    else:
+        plots.render_work_precision(plots.read_work_precision(
+            published / "work_precision.csv"), [tmp_path / "a.png"])
+    for shown in (st.PAGE_PX, st.PHONE_PX):
+        assert st.rendered_px(seen["pt"], seen["width"], shown) >= st.MIN_FONT_PX
