@@ -43,6 +43,7 @@ parts:
       - file: fig_validation_growth
       - file: fig_validation_shear
       - file: fig_validation_orbits
+      - file: fig_validation_drag
   - caption: How to
     chapters:
       - file: howto

@@ -42,6 +42,14 @@ fig_validation_orbits:
   aspect_ratios: [10]
   stiffness: {start: 0.05, stop: 2.0, num: 3}
   frames: 81
+fig_validation_drag:
+  rigid_Nr: [2, 5]
+  growth_Nr: [8, 16]
+  growth_mu: [250.0]
+  period_Nr: 10
+  period_stiffness: [2.0e+3]
+  period_p0: [[1.0, 0.0, 0.0]]
+  period_figure: ["Fig. 3.2b"]
 # Ensembles: 40 fibres over 60 flow units, two shards per ensemble; two stiffnesses of
 # Fig. 4.5 only. Checks the wiring and the statistics, not the physics.
 ensembles:

@@ -305,6 +305,33 @@ fig_validation_orbits:
     rtol: "chosen: the single-fibre figures' tolerance (R/L error under 1e-4)"
     atol: "chosen: small against the 1e-3 seed"
 
+# Not in the thesis: the corrected chain with slender-body drag against the bead drag
+# (target fig_validation_drag; rod_chain.drag_law switches the other figures).
+fig_validation_drag:
+  rigid_Nr: [2, 5, 10, 20]  # stiff chains simulated in simple shear (aspect ratio Nr)
+  rigid_stiffness: 2.0e+5   # E / (eta gamma_dot) of the stiff chains
+  growth_Nr: [10, 20, 40, 80]   # linear rates (Jacobian), slender-body drag
+  growth_mu: [80.0, 250.0, 1000.0]
+  growth_Re: 1.0e-5
+  period_Nr: 30             # flexible periods at the thesis's stiffnesses
+  period_stiffness: [2.0e+3, 2.0e+5, 1.0e+4, 5.0e+3]
+  period_p0: [[1.0, 0.0, 0.0], [0.5, 0.5, 0.7071067811865476], [0.5, 0.5, 0.7071067811865476], [0.5, 0.5, 0.7071067811865476]]
+  period_figure: ["Fig. 3.2b", "Fig. 4.3", "Fig. 4.3", "Fig. 4.3"]
+  periods: 2.3              # simulated span, in rigid periods of the chain's drag law
+  save_interval: 0.05       # time between saved frames [1/gamma_dot]
+  source:
+    rigid_Nr: "chosen: from a two-rod chain to the aspect ratio of Fig. 3.1 and twice it"
+    rigid_stiffness: "stated: the thesis's rigid fibre (Sec. 3.2)"
+    growth_Nr: "chosen: the Nr of fig_validation_growth"
+    growth_mu: "chosen: below, near and well above the first thresholds (123.5 to 153.2)"
+    growth_Re: "chosen: as fig_validation_growth's Re, so that inertia is negligible"
+    period_Nr: "stated: captions of Figs. 3.2b and 4.3 (Nr = 30)"
+    period_stiffness: "stated: Fig. 3.2b (2e3) and Sec. 4.3 (2e5, 1e4, 5e3)"
+    period_p0: "stated: caption of Fig. 3.2 (e1) and Sec. 4.3 (theta = phi = pi/4)"
+    period_figure: "stated: the figure each case comes from"
+    periods: "chosen: enough for two downward zero crossings of p1 at the rigid period"
+    save_interval: "chosen: resolves the zero crossings; not a model parameter"
+
 # ---------------------------------------------------------------------------------------
 # Ensembles (thesis Secs. 3.3, 4.3 and 4.4.2; Figs. 3.5, 4.5, 4.10-4.12): initially
 # isotropic fibres, each run as a single rod chain, split into shards (one Snakemake job

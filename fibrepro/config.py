@@ -240,6 +240,30 @@ def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:
     if not low < high:
         yield (f"fig_validation_shear.bracket: {sec['bracket']!r} is invalid: it must be "
                "[low, high] with low < high")
+def _drag_validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """fig_validation_drag: ``rigid_Nr`` and ``growth_Nr`` ascending; one ``period_p0``
+    (non-zero) and one ``period_figure`` per ``period_stiffness``; the save interval a
+    whole number of steps ``rod_chain.dt``."""
+    sec = config.get("fig_validation_drag")
+    if not isinstance(sec, Mapping):
+        return
+    for key in ("rigid_Nr", "growth_Nr"):
+        if [int(n) for n in sec[key]] != sorted(int(n) for n in sec[key]):
+            yield f"fig_validation_drag.{key}: {sec[key]!r} is invalid: it must be ascending"
+    n = len(sec["period_stiffness"])
+    for key in ("period_p0", "period_figure"):
+        if len(sec[key]) != n:
+            yield (f"fig_validation_drag.{key}: {sec[key]!r} is invalid: it must have one "
+                   f"entry per period_stiffness ({n})")
+    for i, p0 in enumerate(sec["period_p0"]):
+        if math.hypot(*(float(x) for x in p0)) == 0.0:
+            yield (f"fig_validation_drag.period_p0.{i}: {p0!r} is invalid: an initial "
+                   "direction must be non-zero")
+    dt = float((config.get("rod_chain") or {}).get("dt", 0.0))
+    steps = float(sec["save_interval"]) / dt if dt > 0 else 0.0
+    if abs(steps - round(steps)) > 1e-9 * max(1.0, steps) or round(steps) < 1:
+        yield (f"fig_validation_drag.save_interval: {sec['save_interval']!r} is invalid: it "
+               f"must be a whole number (>= 1) of time steps rod_chain.dt = {dt!r}")
 
 
 #: the sections that pick an integrator (the schema's ``$defs/integrator``)
@@ -383,6 +407,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
         problems += list(_integrator_errors(config))
         problems += list(_validation_errors(config))
         problems += list(_shear_errors(config))
+        problems += list(_drag_validation_errors(config))
         problems += list(_ensemble_errors(config))
         problems += list(_numerics_errors(config))
         problems += list(_beads_errors(config))

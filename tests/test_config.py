@@ -47,6 +47,12 @@ _DELETE = object()
 BAD = [
     ("fig_validation_growth.fit_Nr", [30], "not in fig_validation_growth.Nr"),
     ("fig_validation_growth.Nr", [20, 10], "ascending"),
+    ("fig_validation_drag.rigid_Nr", [5, 2], "ascending"),
+    ("fig_validation_drag.growth_Nr", [40, 20], "ascending"),
+    ("fig_validation_drag.period_figure", ["a"], "one entry per period_stiffness"),
+    ("fig_validation_drag.period_p0.0", [0.0, 0.0, 0.0], "must be non-zero"),
+    ("fig_validation_drag.save_interval", 0.0015, "whole number"),
+    ("fig_validation_drag.periods", 0.5, "minimum"),
     ("fig_validation_growth.Re", 0.0, "minimum"),
     ("fig_validation_shear.aspect_ratios", [10, 25], "not a multiple of Nr"),
     ("fig_validation_shear.bracket", [2.0, 0.5], "low < high"),

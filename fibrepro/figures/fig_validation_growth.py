@@ -46,6 +46,8 @@ TITLE = "growth rate of the rod chain's bending mode against the elastica"
 VARIANTS = ("corrected", "thesis")
 #: a Jacobian eigenvector counts as the seeded mode when its shape correlates this well
 SHAPE_CORRELATION = 0.9
+#: an eigenvector's direction block below this fraction of its norm is round-off
+SHAPE_ROUNDOFF = 1e-8
 #: the corrected chain at its largest Nr must be within this relative error of the
 #: continuum (of max(1, |sigma|))
 TOLERANCE = 2e-3
@@ -70,8 +72,10 @@ def linear_bending_rate(params: RodChainParameters, seeded: np.ndarray) -> float
 
     Among the real eigenvalues whose eigenvector lies in the plane of bending (its x2
     direction components carry more than :data:`SHAPE_CORRELATION` of the norm of the
-    direction, twist and centre blocks: not the rigid translation or an out-of-plane
-    rotation), bends (less than 1e3 of it is the rigid rotation, a straight line) and
+    direction and twist blocks: not an out-of-plane rotation; the centre of mass is left
+    out, since under slender-body drag a bending mode drags it along) and is more than
+    round-off (:data:`SHAPE_ROUNDOFF` of the whole vector: not a translation), bends
+    (less than 1e3 of it is the rigid rotation, a straight line) and
     correlates with the seeded shape better than :data:`SHAPE_CORRELATION`. NaN if none.
     """
     sigma, vectors = growth.linear_eigenpairs(params)
@@ -84,9 +88,10 @@ def linear_bending_rate(params: RodChainParameters, seeded: np.ndarray) -> float
         v = vectors[:, k].real
         dp = np.zeros((params.Nr, 3))
         dp[:, 1] = v[layout.p][1::3]
-        rest = np.concatenate([v[layout.p], v[layout.theta], v[layout.x_cm], v[layout.v_cm]])
+        rest = np.concatenate([v[layout.p], v[layout.theta]])
         bent = growth.bending_shape(dp)
-        if (np.linalg.norm(dp) < SHAPE_CORRELATION * np.linalg.norm(rest)
+        if (not np.linalg.norm(dp) > SHAPE_CORRELATION * np.linalg.norm(rest)
+                or np.linalg.norm(dp) < SHAPE_ROUNDOFF * np.linalg.norm(v)
                 or np.linalg.norm(bent) < 1e-3 * np.linalg.norm(growth.joint_displacements(dp))):
             continue
         correlation = abs(bent @ shape) / (np.linalg.norm(bent) * np.linalg.norm(shape))

@@ -421,6 +421,57 @@ properties:
       frames: {type: integer, minimum: 8, maximum: 2000}
       rtol: {$ref: "#/$defs/tolerance"}
       atol: {$ref: "#/$defs/tolerance"}
+  fig_validation_drag:
+    description: the corrected chain with slender-body drag against the beads (not in the thesis)
+    type: object
+    additionalProperties: false
+    required: [rigid_Nr, rigid_stiffness, growth_Nr, growth_mu, growth_Re, period_Nr,
+               period_stiffness, period_p0, period_figure, periods, save_interval]
+    properties:
+      rigid_Nr:
+        description: rods of the stiff chains, ascending (aspect ratio Nr)
+        type: array
+        items: {type: integer, minimum: 2, maximum: 200}
+        minItems: 2
+        maxItems: 8
+        uniqueItems: true
+      rigid_stiffness: {$ref: "#/$defs/stiffness"}
+      growth_Nr:
+        description: rods per fibre of the linear rates, ascending
+        type: array
+        items: {type: integer, minimum: 4, maximum: 160}
+        minItems: 1
+        maxItems: 8
+        uniqueItems: true
+      growth_mu:
+        description: values of mu = zeta_perp eps_dot L^4 / B
+        type: array
+        items: {type: number, minimum: 1.0, maximum: 1.0e+5}
+        minItems: 1
+        maxItems: 20
+        uniqueItems: true
+      growth_Re: {type: number, minimum: 1.0e-8, maximum: 1.0}
+      period_Nr: {$ref: "#/$defs/rods"}
+      period_stiffness:
+        description: stiffnesses of the period cases
+        type: array
+        items: {$ref: "#/$defs/stiffness"}
+        minItems: 1
+        maxItems: 10
+      period_p0:
+        description: initial direction of each period case (as many as period_stiffness)
+        type: array
+        items: {$ref: "#/$defs/direction"}
+        minItems: 1
+        maxItems: 10
+      period_figure:
+        description: the thesis figure of each period case (as many as period_stiffness)
+        type: array
+        items: {type: string, minLength: 1, maxLength: 40}
+        minItems: 1
+        maxItems: 10
+      periods: {type: number, minimum: 1.0, maximum: 20.0}
+      save_interval: {$ref: "#/$defs/save_interval"}
       source: {$ref: "#/$defs/source"}
   fig_period_vs_stiffness:
     description: first-orbit period against stiffness (not in the thesis)

@@ -90,3 +90,31 @@ def test_orbit_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
     assert len(fc.findings(orbits, ds)) == len(ds["variant"])
     orbits.render(ds, [str(tmp_path / "o.png")])
     assert (tmp_path / "o.png").stat().st_size > 0
+def test_drag_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
+    """fig_validation_drag on the CI grid against independent references: the simulated
+    stiff chains' periods against the closed-form rigid limits of both drag laws
+    (rodchain.rigid_limit), the Nr = 10 fibre at 2e3 (still straight) against the same,
+    the continuum at the slender-body drag ratio (Keller-Rubinow coefficients, written out
+    here) and the chain's error against it falling with Nr."""
+    import fibrepro.figures.fig_validation_drag as drag_fig
+    from fibrepro.rodchain.rigid_limit import chain_period, slender_chain_period
+
+    ds = drag_fig.compute(ci_config)
+    rods = ds["rigid_Nr"].values
+    beads, slender = (list(ds["drag_law"].values).index(k) for k in ("beads", "slender_body"))
+    np.testing.assert_allclose(ds["rigid_period"].values[beads], chain_period(rods), rtol=5e-4)
+    np.testing.assert_allclose(ds["rigid_period"].values[slender], slender_chain_period(rods),
+                               rtol=5e-4)
+    Nr = int(ds.attrs["period_Nr"])
+    np.testing.assert_allclose(ds["flexible_period"].values[:, 0],
+                               [chain_period(Nr), slender_chain_period(Nr)], rtol=2e-3)
+    log = np.log(2.0 * ds["growth_Nr"].values)
+    np.testing.assert_allclose(ds["drag_ratio"].values, (log + 0.5) / (2 * (log - 0.5)),
+                               rtol=1e-12)
+    error = np.abs(ds["linear"].values - ds["continuum"].values)
+    assert np.all(error[-1] < 0.5 * error[0])
+    found = fc.findings(drag_fig, ds)
+    assert found[0].verdict == "holds"  # the derived rigid limit
+    assert found[-1].verdict == "holds"  # the drag law halves the stiff period at Nr = 10
+    drag_fig.render(ds, [str(tmp_path / "d.png")])
+    assert (tmp_path / "d.png").stat().st_size > 0
