@@ -27,10 +27,11 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_validation_growth as vg
+import fibrepro.figures.style as st
 from fibrepro.elastica import chebyshev
 from fibrepro.elastica.problem import ElasticaProblem
 from fibrepro.elastica.thresholds import threshold
-from fibrepro.figures.common import Finding, Measured, Quantity, save
+from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.figures.single_fibre import downward_crossings, simulate_variant, steps_per_save
 from fibrepro.flow import planar_extension_gradient
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
@@ -190,48 +191,46 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """(a) rigid period against Nr; (b) growth rates; (c) flexible periods by drag law."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), layout="constrained")
-    ax = axes[0]
     n = ds["rigid_Nr"].values
-    grid = np.geomspace(max(2, n.min()), n.max(), 50)
-    ax.loglog(grid, [jeffery_period(effective_aspect_ratio(float(x))) for x in grid], "k-",
-              label="Eq. 2.10 at Eq. 2.8's ae")
-    ax.loglog(grid, chain_period(np.round(grid)), "C0--", label="beads, derived")
-    ax.loglog(grid, slender_chain_period(grid), "C1--", label="slender body, derived")
-    for k, law in enumerate(ds["drag_law"].values):
-        ax.loglog(n, ds["rigid_period"].values[k], "o", mfc="none", color=f"C{k}",
-                  label=f"{law}, simulated")
-    ax.set_xlabel("Nr (= aspect ratio)")
-    ax.set_ylabel(r"period $\dot\gamma T$")
-    ax.set_title("(a) stiff chain in simple shear", fontsize=9)
-    ax.legend(fontsize=7)
-    ax = axes[1]
-    mu = ds["mu"].values
-    for i, Nr in enumerate(ds["growth_Nr"].values):
-        r = float(ds["drag_ratio"].values[i])
-        ax.plot(mu, ds["continuum"].values[i], "-", color=f"C{i}", lw=1,
-                label=f"elastica, r = {r:.3f}")
-        ax.plot(mu, ds["linear"].values[i], "o", mfc="none", color=f"C{i}",
-                label=f"slender-body chain, Nr = {Nr}")
-    ax.axhline(0.0, color="0.5", lw=0.6)
-    ax.set(xscale="log", xlabel=r"$\mu$", ylabel=r"growth rate $\sigma / \dot\epsilon$")
-    ax.set_title("(b) even bending mode, planar extension", fontsize=9)
-    ax.legend(fontsize=6)
-    ax = axes[2]
-    cases = [f"{f}\nE = {e:g}" for f, e in zip(ds["case_figure"].values,
-                                                ds["case_stiffness"].values, strict=True)]
-    x = np.arange(len(cases))
-    for k, law in enumerate(ds["drag_law"].values):
-        ax.bar(x + 0.4 * (k - 0.5), ds["flexible_period"].values[k], width=0.4,
-               color=f"C{k}", label=str(law))
-    ax.set_xticks(x, cases, fontsize=7)
-    ax.set_ylabel(r"first-orbit period $\dot\gamma T$")
-    ax.set_title(f"(c) corrected chain, Nr = {ds.attrs['period_Nr']}", fontsize=9)
-    ax.legend(fontsize=7)
-    save(fig, paths)
-    plt.close(fig)
+    grid = np.arange(max(2, int(n.min())), int(n.max()) + 1)
+    with st.rc():
+        fig, axes = st.figure(3, 1, height=9.0)
+        ax = axes[0, 0]
+        ax.loglog(grid, [jeffery_period(effective_aspect_ratio(float(x))) for x in grid],
+                  "k-", label="Eq. 2.10 at Eq. 2.8's $a_e$")
+        for k, law in enumerate(ds["drag_law"].values):
+            derived = chain_period(grid) if law == "beads" else slender_chain_period(grid)
+            ax.loglog(grid, derived, "--", color=st.series(k), label=f"{law}, derived")
+            ax.loglog(n, ds["rigid_period"].values[k], "o", mfc="none", color=st.series(k),
+                      label=f"{law}, simulated")
+        ax.set_xlabel("$N_r$ (= aspect ratio)")
+        ax.set_ylabel(r"period $\dot\gamma T$")
+        ax.set_title("(a) stiff chain in simple shear", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
+        ax = axes[1, 0]
+        mu = ds["mu"].values
+        for i, Nr in enumerate(ds["growth_Nr"].values):
+            r = float(ds["drag_ratio"].values[i])
+            ax.plot(mu, ds["continuum"].values[i], "-", color=st.series(i), lw=1,
+                    label=f"elastica, $r = {r:.3f}$")
+            ax.plot(mu, ds["linear"].values[i], "o", mfc="none", color=st.series(i),
+                    label=f"chain, $N_r = {Nr}$")
+        ax.axhline(0.0, color="0.5", lw=0.6)
+        ax.set(xscale="log", xlabel=r"$\mu$", ylabel=r"growth rate $\sigma / \dot\epsilon$")
+        ax.set_title("(b) slender-body drag: even bending mode, planar extension", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), ncol=2)
+        ax = axes[2, 0]
+        cases = [f"{f}\n{st.stiffness_label(float(e))}" for f, e in
+                 zip(ds["case_figure"].values, ds["case_stiffness"].values, strict=True)]
+        x = np.arange(len(cases))
+        for k, law in enumerate(ds["drag_law"].values):
+            ax.bar(x + 0.4 * (k - 0.5), ds["flexible_period"].values[k], width=0.4,
+                   color=st.series(k), label=str(law))
+        ax.set_xticks(x, cases)
+        ax.set_ylabel(r"first-orbit period $\dot\gamma T$")
+        ax.set_title(f"(c) corrected chain, $N_r = {ds.attrs['period_Nr']}$", loc="left")
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5))
+        st.save(fig, paths)
 
 
 def measure(ds: xr.Dataset) -> Measured:
