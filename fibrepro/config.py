@@ -240,6 +240,8 @@ def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:
     if not low < high:
         yield (f"fig_validation_shear.bracket: {sec['bracket']!r} is invalid: it must be "
                "[low, high] with low < high")
+
+
 def _drag_validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
     """fig_validation_drag: ``rigid_Nr`` and ``growth_Nr`` ascending; one ``period_p0``
     (non-zero) and one ``period_figure`` per ``period_stiffness``; the save interval a

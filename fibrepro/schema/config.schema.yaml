@@ -421,6 +421,7 @@ properties:
       frames: {type: integer, minimum: 8, maximum: 2000}
       rtol: {$ref: "#/$defs/tolerance"}
       atol: {$ref: "#/$defs/tolerance"}
+      source: {$ref: "#/$defs/source"}
   fig_validation_drag:
     description: the corrected chain with slender-body drag against the beads (not in the thesis)
     type: object
