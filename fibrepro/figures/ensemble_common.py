@@ -30,7 +30,6 @@ import xarray as xr
 from numpy.typing import NDArray
 from scipy.signal import find_peaks
 
-import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
@@ -51,7 +50,7 @@ DRIFT_WINDOW = 100.0
 
 def needed(config: Mapping[str, Any], stiffnesses: list[float]) -> list[tuple[str, str]]:
     """(variant, case) pairs for these stiffnesses and every configured variant."""
-    return [(v, case_id(s)) for s in stiffnesses for v in common.variants(config)]
+    return [(v, case_id(s)) for s in stiffnesses for v in fc.variants(config)]
 
 
 def ensemble_settings(ensembles: Mapping[tuple[str, str], xr.Dataset]) -> dict[str, Any]:
@@ -203,13 +202,13 @@ def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: li
                 "stiffness": ("case", [float(ensembles[(variants[0], c)].attrs["stiffness"])
                                        for c in cases],
                               {"long_name": "fibre stiffness E/(eta gamma_dot)", **unit}),
-                "variant": ("variant", variants, common.VARIANT),
+                "variant": ("variant", variants, fc.VARIANT),
                 "jeffery": ("jeffery", list(models),
                             {"long_name": "Jeffery shape factor: eq_2_8 (cylinder ae of "
                                           "Eq. 2.8) or chain (1 - 1/Nr^2)", **unit}),
                 "lambda": ("jeffery", list(models.values()),
                            {"long_name": "Jeffery shape factor", **unit}),
-                "time": ("time", t, common.TIME),
+                "time": ("time", t, fc.TIME),
                 "estimate": ("estimate", ["mean", "se"], {"long_name": "value, standard "
                                                           "error", **unit}),
                 "component": ("component", list(COMPONENTS),

@@ -58,9 +58,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     p0 = initial_directions(alpha)
     run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
            "save_interval": sec["save_interval"]}
-    runs = [sf.run_many(config, p0, **run, variant=v) for v in sf.variants(config)]
+    runs = [sf.run_many(config, p0, **run, variant=v) for v in fc.variants(config)]
     finer = [sf.run_many(sf.refined_config(config, v)[0], p0, **run, variant=v)
-             for v in sf.variants(config)]
+             for v in fc.variants(config)]
     time = runs[0]["time"].values
     refs = sf.reference_attrs(Nr, ar)
     chain = np.swapaxes(sf.jeffery(p0, time, refs["lambda_chain"]), 0, 1)
@@ -77,7 +77,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                      {"long_name": "p_end_to_end at the refined step or "
                                                    "tolerances", "units": "1"}),
             "refinement_ratio": ("variant", [sf.refined_config(config, v)[1]
-                                             for v in sf.variants(config)], {
+                                             for v in fc.variants(config)], {
                 "long_name": "how much finer the refined run is: step / 2 or tolerances "
                              "/ 10", "units": "1"}),
             "p_jeffery_chain": (dims, chain, {
@@ -91,14 +91,14 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "long_name": "critical buckle aspect ratio rc of Eq. 3.1", "units": "1"}),
         },
         coords={
-            "variant": ("variant", sf.variants(config), sf.VARIANT),
+            "variant": ("variant", fc.variants(config), fc.VARIANT),
             "orbit": ("orbit", np.arange(len(alpha)),
                       {"long_name": "initial-angle index", "units": "1"}),
             "alpha_deg": ("orbit", np.asarray(alpha), {
                 "long_name": "initial polar angle from the vorticity axis x2",
                 "units": "degree"}),
-            "time": ("time", time, sf.TIME),
-            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+            "time": ("time", time, fc.TIME),
+            "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
             "title": f"Thesis Fig. 3.1: {TITLE}",

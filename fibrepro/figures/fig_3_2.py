@@ -54,9 +54,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     p0 = sf.unit(sec["p0"])
     data: dict[str, Any] = {}
     coords: dict[str, Any] = {
-        "variant": ("variant", sf.variants(config), sf.VARIANT),
+        "variant": ("variant", fc.variants(config), fc.VARIANT),
         "panel": ("panel", list(PANELS), {"long_name": "panel of Fig. 3.2", "units": "1"}),
-        "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+        "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
     }
     scalars: dict[str, list[float]] = {k: [] for k in (
         "Nr", "aspect_ratio", "stiffness", "critical_aspect_ratio", "lambda_chain",
@@ -66,13 +66,13 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         Nr, stiffness = int(ps["Nr"]), float(ps["stiffness"])
         run = {"Nr": Nr, "stiffness": stiffness, "t_end": ps["t_end"],
                "save_interval": sec["save_interval"]}
-        runs = [sf.run(config, p0, **run, variant=v) for v in sf.variants(config)]
+        runs = [sf.run(config, p0, **run, variant=v) for v in fc.variants(config)]
         finer = [sf.run(sf.refined_config(config, v)[0], p0, **run, variant=v)
-                 for v in sf.variants(config)]
+                 for v in fc.variants(config)]
         time = runs[0]["time"].values
         refs = sf.reference_attrs(Nr, N * Nr)
         tdim = f"time_{panel}"
-        coords[tdim] = (tdim, time, {**sf.TIME, "long_name": f"time, panel ({panel})"})
+        coords[tdim] = (tdim, time, {**fc.TIME, "long_name": f"time, panel ({panel})"})
         data[f"p_{panel}"] = (("variant", tdim, "xyz"),
                               np.stack([r["p_end_to_end"].values for r in runs]),
                               {"long_name": f"unit end-to-end vector, panel ({panel})",
@@ -110,7 +110,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         data[key] = ("panel", np.asarray(values), {"long_name": names[key][0],
                                                    "units": names[key][1]})
     data["refinement_ratio"] = ("variant", [sf.refined_config(config, v)[1]
-                                            for v in sf.variants(config)], {
+                                            for v in fc.variants(config)], {
         "long_name": "how much finer the refined run is: step / 2 or tolerances / 10",
         "units": "1"})
     return xr.Dataset(data, coords=coords, attrs={

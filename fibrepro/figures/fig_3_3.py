@@ -66,9 +66,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
     run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
            "save_interval": sec["save_interval"]}
-    runs = [sf.run(config, sec["p0"], **run, variant=v) for v in sf.variants(config)]
+    runs = [sf.run(config, sec["p0"], **run, variant=v) for v in fc.variants(config)]
     finer = [sf.run(sf.refined_config(config, v)[0], sec["p0"], **run, variant=v)
-             for v in sf.variants(config)]
+             for v in fc.variants(config)]
     time = runs[0]["time"].values
     wanted = np.asarray(sf.as_list(sec["times"]))
     frames = np.array([int(np.argmin(np.abs(time - t))) for t in wanted])
@@ -86,7 +86,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "long_name": f"{REFINED[k]} of the run at the refined step or tolerances",
                 "units": UNITS[k]}) for k, x in refined.items()},
             "refinement_ratio": ("variant", [sf.refined_config(config, v)[1]
-                                             for v in sf.variants(config)], {
+                                             for v in fc.variants(config)], {
                 "long_name": "how much finer the refined run is: step / 2 or tolerances "
                              "/ 10", "units": "1"}),
             "A_over_L": (vt, np.stack(series["A_over_L"]), {
@@ -106,15 +106,15 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "long_name": "critical buckle aspect ratio rc of Eq. 3.1", "units": "1"}),
         },
         coords={
-            "variant": ("variant", sf.variants(config), sf.VARIANT),
-            "time": ("time", time, sf.TIME),
+            "variant": ("variant", fc.variants(config), fc.VARIANT),
+            "time": ("time", time, fc.TIME),
             "snapshot": ("snapshot", np.arange(wanted.size),
                          {"long_name": "snapshot index", "units": "1"}),
-            "snapshot_time": ("snapshot", time[frames], {**sf.TIME,
+            "snapshot_time": ("snapshot", time[frames], {**fc.TIME,
                                                          "long_name": "snapshot time"}),
             "point": ("point", np.arange(Nr + 1),
                       {"long_name": "centreline point (0 = tail, end 1)", "units": "1"}),
-            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+            "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
             "title": f"Thesis Fig. 3.3: {TITLE}", "Nr": Nr, "N": N, "stiffness": stiffness,

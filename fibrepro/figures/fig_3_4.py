@@ -52,7 +52,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         np.stack([sf.run(config, p0, Nr=Nr, N=n, stiffness=stiffness, t_end=sec["t_end"],
                          save_interval=sec["save_interval"], variant=v)["p_end_to_end"].values
                   for n in beads])
-        for v in sf.variants(config)])
+        for v in fc.variants(config)])
     dt, interval = float(config["rod_chain"]["dt"]), float(sec["save_interval"])
     time = np.arange(p.shape[2]) * sf.steps_per_save(interval, dt) * dt
     long_rod = max(beads) * Nr
@@ -75,11 +75,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "units": "1/gamma_dot"}),
         },
         coords={
-            "variant": ("variant", sf.variants(config), sf.VARIANT),
+            "variant": ("variant", fc.variants(config), fc.VARIANT),
             "beads": ("beads", np.asarray(beads), {"long_name": "beads per rod N",
                                                    "units": "1"}),
-            "time": ("time", time, sf.TIME),
-            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+            "time": ("time", time, fc.TIME),
+            "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
             "title": f"Thesis Fig. 3.4: {TITLE}", "Nr": Nr, "stiffness": stiffness,

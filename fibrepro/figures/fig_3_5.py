@@ -22,7 +22,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
@@ -53,9 +52,9 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
             ) -> xr.Dataset:
     """``a_ij`` of both variants with standard errors and Jeffery's from the same sample."""
     case = case_id(float(config["fig_3_5"]["stiffness"]))
-    ds = ec.orientation_block(ensembles, [case], common.variants(config), config).isel(case=0)
+    ds = ec.orientation_block(ensembles, [case], fc.variants(config), config).isel(case=0)
     sections = {s: config[s] for s in SECTIONS}
-    first = ensembles[(common.variants(config)[0], case)]
+    first = ensembles[(fc.variants(config)[0], case)]
     ds.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles)),
                     figure=NAME, title=TITLE, Nr=int(config["ensembles"]["Nr"]),
                     n_sample=int(config["ensembles"]["n_fibres"]),

@@ -61,7 +61,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
     n_frames, interval = int(sec["frames"]), float(sec["frame_interval"])
     contour = 2.0 * N * Nr
-    names = sf.variants(config)
+    names = fc.variants(config)
     out: dict[str, list[Any]] = {k: [] for k in (
         "length", "contact", "pair", "fold", "frame_time", "shape", "events",
         "length_refined", "contact_refined", "events_refined")}
@@ -126,22 +126,22 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "long_name": "the closest pair of rods (thesis numbering)", "units": "1"}),
             "fold_time": (("variant",), np.asarray(out["fold"]), {
                 "long_name": "first minimum of the end-to-end length below half the fibre "
-                             "length", **sf.TIME}),
+                             "length", **fc.TIME}),
             "frame_time": (("variant", "frame"), np.stack(out["frame_time"]), {
-                **sf.TIME, "long_name": "time of each frame"}),
+                **fc.TIME, "long_name": "time of each frame"}),
             "centreline": (("variant", "frame", "point", "xyz"), np.stack(out["shape"]), {
                 "long_name": "centreline points: tail (end 1), joints, head",
                 "units": "fibre radius a"}),
             "pass_through_time": (("variant", "event"), ev_time, {
-                **sf.TIME, "long_name": "time at which two rods pass through each other "
+                **fc.TIME, "long_name": "time at which two rods pass through each other "
                                         "(NaN: no event)"}),
             "pass_through_pair": (("variant", "event", "pair"), ev_pair, {
                 "long_name": "rods that pass through each other (thesis numbering; 0: none)",
                 "units": "1"}),
         },
         coords={
-            "variant": ("variant", names, sf.VARIANT),
-            "time": ("time", time, sf.TIME),
+            "variant": ("variant", names, fc.VARIANT),
+            "time": ("time", time, fc.TIME),
             "frame": ("frame", np.arange(1, n_frames + 1),
                       {"long_name": "frame number", "units": "1"}),
             "event": ("event", np.arange(n_events),
@@ -152,7 +152,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "pair": ("pair", ["i", "j"], {"long_name": "rod of the pair", "units": "1"}),
             "point": ("point", np.arange(Nr + 1),
                       {"long_name": "centreline point (0 = tail, end 1)", "units": "1"}),
-            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+            "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
             "title": f"Thesis Fig. 3.6: {TITLE}", "Nr": Nr, "N": N, "stiffness": stiffness,

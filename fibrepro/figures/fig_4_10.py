@@ -12,7 +12,6 @@ from typing import Any
 
 import xarray as xr
 
-import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
@@ -35,7 +34,7 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
     case = case_id(float(config["processed_part"]["stiffness"]))
-    ds = ec.orientation_block(ensembles, [case], common.variants(config), config).isel(case=0)
+    ds = ec.orientation_block(ensembles, [case], fc.variants(config), config).isel(case=0)
     ds.attrs.update(provenance_attrs({s: config[s] for s in SECTIONS},
                                      **ec.ensemble_settings(ensembles)),
                     figure=NAME, title=TITLE)

@@ -26,7 +26,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
@@ -94,7 +93,7 @@ def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Data
           case: str, wavy_from: str) -> xr.Dataset:
     """The part cured from the ensembles of ``case`` (every variant), without provenance."""
     part = config["processed_part"]
-    variants = common.variants(config)
+    variants = fc.variants(config)
     mat = materials(config)
     t = ensembles[(variants[0], case)].time.values
     shape = (len(variants), len(MODEL), t.size)
@@ -144,7 +143,7 @@ def _part(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Data
                          "2.118 with the same sample's a2, a4", "units": "1"}),
         n_fibres=("variant", n_fib, {"long_name": "fibres averaged", "units": "1"}))
     return xr.Dataset(data, coords={
-        "variant": ("variant", variants, common.VARIANT),
+        "variant": ("variant", variants, fc.VARIANT),
         "model": ("model", list(MODEL), {"long_name": "lamina model: " + "; ".join(
             f"{k}: {v}" for k, v in MODEL.items()), "units": "1"}),
         "time": ("time", t, {"long_name": "time at which the part is cured",

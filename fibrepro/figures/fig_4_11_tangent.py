@@ -22,7 +22,6 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_11 as fig_4_11
-import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.ensemble.statistics import CONSTANTS, jackknife_se, part_stiffness
 from fibrepro.figures.common import Finding, Measured, Quantity, Z, materials
@@ -53,7 +52,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     out = fig_4_11.part_dataset(config, ensembles, "tangent")
     part = config["processed_part"]
     mat = materials(config)
-    variants = sf.variants(config)
+    variants = fc.variants(config)
     shape = (out.sizes["case"], len(variants), out.sizes["time"])
     sine = {c: np.empty(shape) for c in CONSTANTS}
     se = {c: np.empty(shape) for c in CONSTANTS}

@@ -15,7 +15,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
@@ -40,7 +39,7 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
     case = case_id(float(config["processed_part"]["stiffness"]))
-    variants = common.variants(config)
+    variants = fc.variants(config)
     t = ensembles[(variants[0], case)].time.values
     mean = np.empty((len(variants), t.size))
     se = np.empty_like(mean)
@@ -51,7 +50,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
                            {"long_name": "mean waviness A/L over the fibres", "units": "1"}),
          "mean_A_over_L_se": (("variant", "time"), se,
                               {"long_name": "standard error of the mean A/L", "units": "1"})},
-        coords={"variant": ("variant", variants, common.VARIANT), "time": ("time", t, common.TIME)})
+        coords={"variant": ("variant", variants, fc.VARIANT), "time": ("time", t, fc.TIME)})
     ds.attrs.update(provenance_attrs({s: config[s] for s in SECTIONS},
                                      **ec.ensemble_settings(ensembles)),
                     figure=NAME, title=TITLE,

@@ -68,7 +68,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     Nr = int(sec["Nr"])
     stiffness = sf.as_list(sec["stiffness"])
     p0 = sf.unit(sec["p0"])
-    names = sf.variants(config)
+    names = fc.variants(config)
     fields: dict[str, list[list[np.ndarray]]] = {k: [] for k in (
         "p", "length", "shape", "listing", "refined", "shape_refined", "listing_refined")}
     time = np.empty(0)
@@ -140,11 +140,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "long_name": "critical buckle aspect ratio rc of Eq. 3.1", "units": "1"}),
         },
         coords={
-            "variant": ("variant", names, sf.VARIANT),
+            "variant": ("variant", names, fc.VARIANT),
             "stiffness": ("stiffness", np.asarray(stiffness), {
                 "long_name": "fibre stiffness E / (eta gamma_dot)", "units": "1"}),
-            "time": ("time", time, sf.TIME),
-            "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ),
+            "time": ("time", time, fc.TIME),
+            "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
             "title": f"Thesis Fig. 4.3: {TITLE}", "Nr": Nr, "aspect_ratio": N * Nr, **refs,

@@ -20,7 +20,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-import fibrepro.figures.common as common
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
@@ -45,7 +44,7 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
     cases = [case_id(float(s)) for s in config["fig_4_5"]["stiffness"]]
-    ds = ec.orientation_block(ensembles, cases, common.variants(config), config)
+    ds = ec.orientation_block(ensembles, cases, fc.variants(config), config)
     sections = {s: config[s] for s in SECTIONS}
     ds.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles)),
                     figure=NAME, title=TITLE, Nr=int(config["ensembles"]["Nr"]),

@@ -38,7 +38,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     ar = int(sec["aspect_ratio"])
     beads = [int(n) for n in sec["beads"]]
     p0 = sf.unit(sec["p0"])
-    names = sf.variants(config)
+    names = fc.variants(config)
     period = np.full((len(names), len(beads)), np.nan)
     for i, v in enumerate(names):
         for j, N in enumerate(beads):
@@ -56,7 +56,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
          "period_rigid_chain": (("N",), chain_period(rods), {
              "long_name": "rigid chain's own period (lambda = 1 - 1/Nr^2)",
              "units": "1/gamma_dot"})},
-        coords={"variant": ("variant", names, sf.VARIANT),
+        coords={"variant": ("variant", names, fc.VARIANT),
                 "N": ("N", beads, {"long_name": "beads per rod", "units": "1"}),
                 "Nr": ("N", rods, {"long_name": "rods per fibre, ar / N", "units": "1"})},
         attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "aspect_ratio": ar,

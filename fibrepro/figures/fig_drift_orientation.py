@@ -30,7 +30,6 @@ from numpy.typing import NDArray
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
-import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.figures.common import Finding, Measured, Quantity, Verdict, Z
@@ -97,7 +96,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
             ) -> xr.Dataset:
     """Per (variant, stiffness, fibre): ``C0``, late median ``C``, drift of arctan C,
     direction; NaN where a variant ran fewer fibres (the thesis variant's subsamples)."""
-    variants = sf.variants(config)
+    variants = fc.variants(config)
     cases = [case_id(float(s)) for s in config[NAME]["stiffness"]]
     Nr = int(config["ensembles"]["Nr"])
     n = max(ensembles[(v, c)].sizes["fibre"] for v in variants for c in cases)
@@ -131,7 +130,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
          "paired": (("variant", "case"), paired, {
              "long_name": "1: fibres k and k + n/2 are a mirror pair (one unit)",
              "units": "1"})},
-        coords={"variant": ("variant", variants, sf.VARIANT),
+        coords={"variant": ("variant", variants, fc.VARIANT),
                 "case": ("case", cases, {"long_name": "stiffness label", "units": "1"}),
                 "stiffness": ("case", [float(s) for s in config[NAME]["stiffness"]],
                               {"long_name": "fibre stiffness E/(eta gamma_dot)",

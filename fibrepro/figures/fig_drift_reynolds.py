@@ -30,7 +30,6 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
-import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.ensemble.design import EnsembleCase
 from fibrepro.ensemble.run import run_shard
@@ -95,7 +94,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "estimate": ("estimate", ["mean", "se"],
                              {"long_name": "value, standard error", **unit}),
                 "fibre": ("fibre", np.arange(p0.shape[0]), {"long_name": "fibre", **unit}),
-                "xyz": ("xyz", ["x1", "x2", "x3"], sf.XYZ)},
+                "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ)},
         attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "variant": VARIANT,
                "Nr": Nr, "t_end": float(t[-1]), "drift_window": ec.DRIFT_WINDOW,
                **provenance_attrs({s: config[s] for s in SECTIONS},

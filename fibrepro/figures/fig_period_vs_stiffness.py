@@ -34,7 +34,6 @@ import fibrepro.figures.style as st
 from fibrepro.buckling import MIN_STIFFNESS_RATIO, critical_stiffness
 from fibrepro.figures.common import Finding, Measured, Quantity, log_grid
 from fibrepro.figures.single_fibre import (
-    SCHEME,
     downward_crossings,
     integrator,
     integrator_settings,
@@ -44,6 +43,7 @@ from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
 from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
 from fibrepro.rodchain.rigid_limit import chain_period
+from fibrepro.rodchain.solver import SCHEME
 
 NAME = "fig_period_vs_stiffness"
 SECTIONS = ("rod_chain", NAME)

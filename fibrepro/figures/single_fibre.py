@@ -34,11 +34,7 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
-# shared figure helpers, re-exported for the single-fibre figures (sf.variants, ...)
-from fibrepro.figures.common import TIME as TIME
-from fibrepro.figures.common import VARIANT as VARIANT
-from fibrepro.figures.common import XYZ as XYZ
-from fibrepro.figures.common import variants as variants
+from fibrepro.figures.common import variants
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import (
     effective_aspect_ratio,
