@@ -34,16 +34,16 @@ def _inputs(params: RodChainParameters, n_fibres: int):
     v = np.random.default_rng(20061).normal(size=(n_fibres, 3))
     pairs = [sim.initial_vectors(p) for p in v / np.linalg.norm(v, axis=1)[:, None]]
     return (np.array([a for a, _ in pairs]), np.array([b for _, b in pairs]),
-            np.zeros((n_fibres, 3)), params.kappa_hat, params.omega_inf,
-            sim.kernel_constants(params), params.Nr)
+            np.zeros((n_fibres, 3)),
+            kernels.Flow(params.kappa_hat, params.omega_inf, sim.kernel_constants(params)))
 
 
 def _run(many, inputs, params: RodChainParameters, n_fibres: int):
     steps = sim.save_steps(params)
-    out = [np.empty((n_fibres, steps.size, params.Nr, 3)) for _ in range(3)]
-    out += [np.empty((n_fibres, steps.size, 3)), np.full(n_fibres, -1, dtype=np.int64)]
-    many(*inputs, params.n_steps, steps, *out)
-    return out
+    p0, u0, centre0, flow = inputs
+    fibres = kernels.Fibres.allocate(p0, u0, centre0, steps.size, params.Nr)
+    many(fibres, flow, params.n_steps, steps)
+    return list(fibres[3:])
 
 
 def main() -> None:

@@ -89,12 +89,11 @@ def many_fibre_steps_per_second(Nr: int, n_fibres: int, n_steps: int, threads: i
     numba.set_num_threads(threads)
     rates = []
     for _ in range(repeats + 1):
-        outs = [np.empty((n_fibres, 2, Nr, 3)) for _ in range(3)]
-        rm_out = np.empty((n_fibres, 2, 3))
-        failed = np.empty(n_fibres, dtype=np.int64)
+        fibres = kernels.Fibres.allocate(p_init, u_init, centres, 2, Nr)
+        failed = fibres.failed_at
         start = time.perf_counter()
-        kernels.simulate_many(p_init, u_init, centres, prm.kappa_hat, prm.omega_inf, constants, Nr,
-                              n_steps, saves, *outs, rm_out, failed)
+        kernels.simulate_many(fibres, kernels.Flow(prm.kappa_hat, prm.omega_inf, constants),
+                              n_steps, saves)
         rates.append(n_fibres * n_steps / (time.perf_counter() - start))
         assert (failed < 0).all()
     return statistics.median(rates[1:])

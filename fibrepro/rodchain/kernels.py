@@ -53,6 +53,7 @@ IEEE semantics.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
@@ -405,23 +406,12 @@ def twist_torques_transport(p: np.ndarray, u: np.ndarray, k_t: float, Tt: np.nda
 
 
 @njit(cache=True)
-def rod_loads(
-    p: np.ndarray,
-    u: np.ndarray,
-    omega: np.ndarray,
-    r: np.ndarray,
-    v: np.ndarray,
-    kappa: np.ndarray,
-    omega_inf: np.ndarray,
-    N: float,
-    k_b: float,
-    k_t: float,
-    Fh: np.ndarray,
-    Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
-) -> None:
-    """Hydrodynamic force and torque, bending and twisting torques of every rod (thesis).
+def rod_loads_variant(chain: tuple, kappa: np.ndarray, omega_inf: np.ndarray, N: float,
+                      k_b: float, k_t: float, fix_twist: bool, fix_angles: bool,
+                      forces: tuple) -> None:
+    """Hydrodynamic force and torque, bending and twisting torques of every rod.
+
+    ``chain`` is ``(p, u, omega, r, v)``, ``forces`` ``(Fh, Th, Tb, Tt)``, written in place:
 
     * ``Fh[i] = 6 N (kappa . r[i] - v[i])`` (Eq. 2.73);
     * ``Th[i] = -2 N^3 (omega[i] - omega_inf)`` (Eq. 2.74);
@@ -431,40 +421,15 @@ def rod_loads(
       ``theta_t = acos(u[i-1] . w / |w|)``, ``w = u[i-1] - (u[i-1] . p[i]) p[i]``: it
       involves ``u[i-1]`` and ``p[i]`` only (Appendix A, main code).
 
-    Both angles are set to zero when ``abs(1 - cos) < 10 eps``, as in the listing.
-    :func:`rod_loads_variant` selects the corrected forms.
-    """
-    hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
-    bending_torques_listing(p, k_b, Tb)
-    twist_torques_listing(p, u, k_t, True, Tt)
-
-
-@njit(cache=True)
-def rod_loads_variant(
-    p: np.ndarray,
-    u: np.ndarray,
-    omega: np.ndarray,
-    r: np.ndarray,
-    v: np.ndarray,
-    kappa: np.ndarray,
-    omega_inf: np.ndarray,
-    N: float,
-    k_b: float,
-    k_t: float,
-    fix_twist: bool,
-    fix_angles: bool,
-    Fh: np.ndarray,
-    Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
-) -> None:
-    """:func:`rod_loads` with the corrected twist and/or angle formulas switched in.
-
+    Both angles are set to zero when ``abs(1 - cos) < 10 eps``, as in the listing. The
+    corrected forms are switched in by the flags:
     ``fix_twist``: the signed relative twist (:func:`twist_torques_transport`) in place of
     the listing's angle. ``fix_angles``: angles by ``atan2``, no guards
     (:func:`bending_torques_atan2`; the listing's twist angle, where it is kept, likewise).
     Both false: exactly the listing's arithmetic.
     """
+    p, u, omega, r, v = chain
+    Fh, Th, Tb, Tt = forces
     hydrodynamic_loads(omega, r, v, kappa, omega_inf, N, Fh, Th)
     elastic_torques(p, u, k_b, k_t, fix_twist, fix_angles, Tb, Tt)
 
@@ -491,7 +456,7 @@ def loads(p: np.ndarray, u: np.ndarray, omega: np.ndarray, r: np.ndarray, v: np.
 
     The drag law by ``DRAG_SLENDER`` (:func:`slender_body_loads` or
     :func:`hydrodynamic_loads`), then :func:`elastic_torques` by ``FIX_TWIST`` and
-    ``FIX_ANGLES``; with every flag off, :func:`rod_loads`.
+    ``FIX_ANGLES``; with every flag off, :func:`rod_loads_variant` with both flags off.
     """
     if constants[DRAG_SLENDER] != 0.0:
         slender_body_loads(p, omega, r, v, kappa, omega_inf, constants[F_PAR],
@@ -628,6 +593,10 @@ def _block_thomas(
 
     (No array slicing, which costs reference counting in the time loop.)
     """
+    # Deliberate twin: lockstep._eliminate_row repeats this elimination lane by lane,
+    # operation for operation (the lockstep kernel must stay bit-identical to this one,
+    # tests/rodchain/test_lockstep.py), and linalg.inv3 is the same adjugate inverse for
+    # the Radau LU (real or complex entries, no registers carried): edit the three together.
     # C_{j-1} and d_{j-1}, carried in registers from one block to the next
     c00 = c01 = c02 = c10 = c11 = c12 = c20 = c21 = c22 = 0.0
     e0 = e1 = e2 = 0.0
@@ -704,28 +673,16 @@ def _block_thomas(
 
 
 @njit(cache=True)
-def constraint_forces(
-    p: np.ndarray,
-    omega: np.ndarray,
-    Fh: np.ndarray,
-    Th: np.ndarray,
-    Tb: np.ndarray,
-    Tt: np.ndarray,
-    N: float,
-    Re: float,
-    X: np.ndarray,
-    lower: np.ndarray,
-    diag: np.ndarray,
-    upper: np.ndarray,
-    rhs: np.ndarray,
-    work_c: np.ndarray,
-    work_d: np.ndarray,
-) -> None:
+def constraint_forces(p: np.ndarray, omega: np.ndarray, forces: tuple, N: float, Re: float,
+                      X: np.ndarray, work: tuple) -> None:
     """Internal constraint forces ``X`` (``Nr + 1`` joints, ends zero), Appendix A, get_X.
 
-    Builds the system with :func:`constraint_system` and solves it with
-    :func:`block_thomas_solve`; the work arrays have ``max(Nr - 1, 1)`` rows.
+    ``forces`` is ``(Fh, Th, Tb, Tt)`` (:func:`loads`). Builds the system with
+    :func:`constraint_system` and solves it with :func:`block_thomas_solve`; ``work`` is
+    the tuple :data:`WORK`, its arrays with ``max(Nr - 1, 1)`` rows.
     """
+    Fh, Th, Tb, Tt = forces
+    lower, diag, upper, rhs, work_c, work_d = work
     Nr = p.shape[0]
     for c in range(3):
         X[0, c] = 0.0
@@ -750,7 +707,6 @@ def initialise(p0: np.ndarray, u0: np.ndarray, centre: np.ndarray, state: tuple,
     are the tuples of :data:`STATE` and :data:`WORK`.
     """
     p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X = state
-    lower, diag, upper, rhs, work_c, work_d = work
     N = constants[N_BEADS]
     Nr = p.shape[0]
     for i in range(Nr):
@@ -772,8 +728,7 @@ def initialise(p0: np.ndarray, u0: np.ndarray, centre: np.ndarray, state: tuple,
     else:
         rod_centres(rm, p, N, r)
     loads(p, u, omega, r, v, kappa, omega_inf, constants, Fh, Th, Tb, Tt)
-    constraint_forces(p, omega, Fh, Th, Tb, Tt, N, constants[RE], X,
-                      lower, diag, upper, rhs, work_c, work_d)
+    constraint_forces(p, omega, (Fh, Th, Tb, Tt), N, constants[RE], X, work)
 
 
 @njit(cache=True, inline="always")
@@ -836,7 +791,6 @@ def step(state: tuple, kappa: np.ndarray, omega_inf: np.ndarray, constants: np.n
     :func:`initialise`; ``r_old`` (Nr, 3) is scratch.
     """
     p, u, omega, r, v, rm, vm, Fh, Th, Tb, Tt, X = state
-    lower, diag, upper, rhs, work_c, work_d = work
     Nr = p.shape[0]
     dt = constants[DT]
     Re = constants[RE]
@@ -911,7 +865,7 @@ def step(state: tuple, kappa: np.ndarray, omega_inf: np.ndarray, constants: np.n
             v[i, c] = (r[i, c] - r_old[i, c]) / dt
     # 6.-7. loads and constraint forces at the new state
     loads(p, u, omega, r, v, kappa, omega_inf, constants, Fh, Th, Tb, Tt)
-    constraint_forces(p, omega, Fh, Th, Tb, Tt, N, Re, X, lower, diag, upper, rhs, work_c, work_d)
+    constraint_forces(p, omega, (Fh, Th, Tb, Tt), N, Re, X, work)
     return omega_max2
 
 
@@ -959,42 +913,74 @@ def _write_frame(state: tuple, k: int, out: tuple) -> None:
         rm_out[k, c] = rm[c]
 
 
-@njit(cache=True, parallel=True)
-def simulate_many(
-    p0: np.ndarray,
-    u0: np.ndarray,
-    centre0: np.ndarray,
-    kappa: np.ndarray,
-    omega_inf: np.ndarray,
-    constants: np.ndarray,
-    Nr: int,
-    n_steps: int,
-    save_steps: np.ndarray,
-    p_out: np.ndarray,
-    u_out: np.ndarray,
-    r_out: np.ndarray,
-    rm_out: np.ndarray,
-    failed_at: np.ndarray,
-) -> None:
-    """Many fibres with identical parameters and different initial states, in parallel.
+class Fibres(NamedTuple):
+    """Many fibres' initial states and the arrays their frames go to.
 
     Fibre ``f`` starts straight along ``p0[f]`` with body vector ``u0[f]`` (unit vectors),
-    centred at ``centre0[f]``, and is advanced ``n_steps`` steps by :func:`run`; its saved
-    frames go to ``p_out[f]``, ``u_out[f]``, ``r_out[f]`` (frames, Nr, 3) and ``rm_out[f]``
-    (frames, 3). ``failed_at[f]`` is the step at which it went unstable, or -1. Work arrays
-    are allocated once per fibre, outside its time loop; ``prange`` spreads the fibres over
-    numba's threads (``numba.set_num_threads``).
+    centred at ``centre0[f]``; its saved frames go to ``p_out[f]``, ``u_out[f]``,
+    ``r_out[f]`` (frames, Nr, 3) and ``rm_out[f]`` (frames, 3); ``failed_at[f]`` receives
+    the step at which it went unstable, or -1. Immutable, and a tuple, which is what
+    numba's nopython mode accepts (a dataclass it does not).
     """
-    n_fibres = p0.shape[0]
+
+    p0: np.ndarray
+    u0: np.ndarray
+    centre0: np.ndarray
+    p_out: np.ndarray
+    u_out: np.ndarray
+    r_out: np.ndarray
+    rm_out: np.ndarray
+    failed_at: np.ndarray
+
+    @classmethod
+    def allocate(cls, p0: np.ndarray, u0: np.ndarray, centre0: np.ndarray, n_frames: int,
+                 Nr: int) -> Fibres:
+        """These starts (each ``(n_fibres, 3)``) with zeroed frames and ``failed_at = -1``."""
+        n = p0.shape[0]
+        return cls(p0, u0, centre0, *(np.zeros((n, n_frames, Nr, 3)) for _ in range(3)),
+                   np.zeros((n, n_frames, 3)), np.full(n, -1, dtype=np.int64))
+
+
+class Flow(NamedTuple):
+    """What every fibre of a batch shares: the velocity gradient ``kappa`` (nondimensional,
+    ``kappa_hat``), the flow's angular velocity ``omega_inf`` and the constants vector
+    (indices :data:`DT` ...; :func:`fibrepro.rodchain.simulate.kernel_constants`)."""
+
+    kappa: np.ndarray
+    omega_inf: np.ndarray
+    constants: np.ndarray
+
+
+@njit(cache=True)
+def _one_of_many(fibres: Fibres, flow: Flow, n_steps: int, save_steps: np.ndarray,
+                 f: int) -> None:
+    """Fibre ``f`` of :func:`simulate_many`: its own state and work arrays, initialised,
+    then :func:`run`. (A function of its own: numba 0.68 loses a store made directly in
+    a ``prange`` body into an array unpacked from a tuple argument, but keeps it here.)"""
+    p0, u0, centre0, p_out, u_out, r_out, rm_out, failed_at = fibres
+    kappa, omega_inf, constants = flow
+    Nr = p_out.shape[2]
     m = max(Nr - 1, 1)
-    for f in prange(n_fibres):
-        rods = (Nr, 3)
-        joints = (Nr + 1, 3)
-        state = (np.empty(rods), np.empty(rods), np.empty(rods), np.empty(rods),
-                 np.empty(rods), np.empty(3), np.empty(3), np.empty(rods), np.empty(rods),
-                 np.empty(joints), np.empty(joints), np.empty(joints))
-        work = (np.empty((m, 3, 3)), np.empty((m, 3, 3)), np.empty((m, 3, 3)),
-                np.empty((m, 3)), np.empty((m, 3, 3)), np.empty((m, 3)))
-        initialise(p0[f], u0[f], centre0[f], state, kappa, omega_inf, constants, work)
-        failed_at[f] = run(state, kappa, omega_inf, constants, 1, n_steps, save_steps,
-                           (p_out[f], u_out[f], r_out[f], rm_out[f]), np.empty(rods), work)
+    rods = (Nr, 3)
+    joints = (Nr + 1, 3)
+    state = (np.empty(rods), np.empty(rods), np.empty(rods), np.empty(rods),
+             np.empty(rods), np.empty(3), np.empty(3), np.empty(rods), np.empty(rods),
+             np.empty(joints), np.empty(joints), np.empty(joints))
+    work = (np.empty((m, 3, 3)), np.empty((m, 3, 3)), np.empty((m, 3, 3)),
+            np.empty((m, 3)), np.empty((m, 3, 3)), np.empty((m, 3)))
+    initialise(p0[f], u0[f], centre0[f], state, kappa, omega_inf, constants, work)
+    failed_at[f] = run(state, kappa, omega_inf, constants, 1, n_steps, save_steps,
+                       (p_out[f], u_out[f], r_out[f], rm_out[f]), np.empty(rods), work)
+
+
+@njit(cache=True, parallel=True)
+def simulate_many(fibres: Fibres, flow: Flow, n_steps: int, save_steps: np.ndarray) -> None:
+    """Many fibres with identical parameters and different initial states, in parallel.
+
+    Every fibre of ``fibres`` is initialised (:func:`initialise`) and advanced ``n_steps``
+    steps by :func:`run`, saving after the steps ``save_steps``. Work arrays are allocated
+    once per fibre, outside its time loop; ``prange`` spreads the fibres over numba's
+    threads (``numba.set_num_threads``).
+    """
+    for f in prange(fibres.p0.shape[0]):
+        _one_of_many(fibres, flow, n_steps, save_steps, f)

@@ -246,8 +246,9 @@ def _velocities_and_drag(r, r_old, omega, kappa, omega_inf, N, dt, v, Fh, Th) ->
 
 @njit(**_fast)
 def _joint_torques(p, u, k_b, k_t, Tb, Tt, cosine, angle) -> None:
-    """Step 6, the bending and twisting torques of :func:`fibrepro.rodchain.kernels.rod_loads`
-    (Eqs. 2.75-2.76, the listing's angles and guards), lane by lane."""
+    """Step 6, the bending and twisting torques of
+    :func:`fibrepro.rodchain.kernels.rod_loads_variant` with both flags off (Eqs. 2.75-2.76,
+    the listing's angles and guards), lane by lane."""
     Nr, B = p.shape[0], p.shape[2]
     # the listing's cosines: bending (p[i-1] . p[i]) in row 0, twist (u[i-1] . w / |w|,
     # w = u[i-1] projected normal to p[i]) in row 1; then their acos; then the torques
@@ -328,6 +329,8 @@ def _eliminate_row(p, omega, T, Fh, N, Re, j, CD) -> None:
     row's ``C_j`` is formed with the last rod's block and never read. No branch, so that
     every lane does the same instructions.
     """
+    # Deliberate twin of kernels._block_thomas (and of linalg.inv3's adjugate), kept
+    # operation for operation so that the two kernels stay bit-identical: edit them together.
     c1 = 0.75 / N
     c2 = 2.0 * Re * N**2 / math.pi
     for b in range(CD.shape[2]):
@@ -450,9 +453,11 @@ def _constraint_forces(p, omega, T, Fh, N, Re, X, CD) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_steps, p_out,
-               u_out, r_out, rm_out, failed_at, first, size) -> None:
+def _run_batch(fibres, flow, n_steps, save_steps, first, size) -> None:
     """Fibres ``first .. first + B - 1``: initialise each, then step the batch in lockstep."""
+    p0, u0, centre0, p_out, u_out, r_out, rm_out, failed_at = fibres
+    kappa, omega_inf, constants = flow
+    Nr = p_out.shape[2]
     m = max(Nr - 1, 1)
     dt, Re, N = constants[DT], constants[RE], constants[N_BEADS]
     k_b, k_t = constants[K_BEND], constants[K_TWIST]
@@ -532,8 +537,8 @@ def _write_frames(p, u, r, rm, k, first, size, p_out, u_out, r_out, rm_out) -> N
 
 
 @njit(cache=True, parallel=True)
-def simulate_lockstep(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_steps,
-                      p_out, u_out, r_out, rm_out, failed_at) -> None:
+def simulate_lockstep(fibres: kernels.Fibres, flow: kernels.Flow, n_steps: int,
+                      save_steps: np.ndarray) -> None:
     """:func:`fibrepro.rodchain.kernels.simulate_many` for the thesis variant, in batches.
 
     The fibres are cut into batches of :data:`BATCH` (the last one shorter) stepped in
@@ -542,14 +547,15 @@ def simulate_lockstep(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps,
     (``failed_at >= 0``) has meaningless frames after that step; the constants' fix flags
     must be off.
     """
+    constants = flow.constants
     if (constants[FIX_TWIST] != 0.0 or constants[FIX_CENTRE] != 0.0
             or constants[FIX_ANGLES] != 0.0 or constants[DRAG_SLENDER] != 0.0):
         raise ValueError("simulate_lockstep runs the thesis variant only (all fixes off, "
                          "bead drag)")
-    n_fibres = p0.shape[0]
+    n_fibres = fibres.p0.shape[0]
     n_batches = (n_fibres + BATCH - 1) // BATCH
     for j in prange(n_batches):
         first = j * BATCH
         size = min(BATCH, n_fibres - first)
-        _run_batch(p0, u0, centre0, kappa, omega_inf, constants, Nr, n_steps, save_steps,
-                   p_out, u_out, r_out, rm_out, failed_at, first, size)
+        # the batch's stores happen inside _run_batch (see kernels._one_of_many for why)
+        _run_batch(fibres, flow, n_steps, save_steps, first, size)

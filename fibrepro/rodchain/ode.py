@@ -241,8 +241,8 @@ def rhs(y: np.ndarray, kappa: np.ndarray, omega_inf: np.ndarray, c: np.ndarray,
         Tt[i, 0] = f * p[i, 0]
         Tt[i, 1] = f * p[i, 1]
         Tt[i, 2] = f * p[i, 2]
-    kernels.constraint_forces(p, omega, Fh, Th, Tb, Tt, N, c[C_RE], X, lower, diag, upper,
-                              sys_rhs, work_c, work_d)
+    kernels.constraint_forces(p, omega, (Fh, Th, Tb, Tt), N, c[C_RE], X,
+                              (lower, diag, upper, sys_rhs, work_c, work_d))
     # d p / dt and d omega / dt (Eq. 2.78)
     alpha_r = c[C_ROT]
     for i in range(Nr):

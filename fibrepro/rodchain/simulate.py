@@ -182,49 +182,36 @@ def kernel_constants(params: RodChainParameters, omega_bound: float = OMEGA_BOUN
     return c
 
 
-@dataclasses.dataclass
+@dataclasses.dataclass(frozen=True)
 class FibreArrays:
-    """Preallocated state and work arrays of one fibre; :attr:`state` and :attr:`work` are
-    the kernels' tuples (:data:`.kernels.STATE`, :data:`.kernels.WORK`)."""
+    """Preallocated arrays of one fibre: the kernels' tuples :attr:`state` (in the order
+    of :data:`.kernels.STATE`) and :attr:`work` (:data:`.kernels.WORK`), and the scratch
+    :attr:`r_old`. Each array of the tuples is also the attribute of its name
+    (``arrays.p``, ``arrays.X``, ``arrays.lower``, ...)."""
 
-    p: NDArray[np.float64]
-    u: NDArray[np.float64]
-    omega: NDArray[np.float64]
-    r: NDArray[np.float64]
-    v: NDArray[np.float64]
-    rm: NDArray[np.float64]
-    vm: NDArray[np.float64]
-    Fh: NDArray[np.float64]
-    Th: NDArray[np.float64]
-    Tb: NDArray[np.float64]
-    Tt: NDArray[np.float64]
-    X: NDArray[np.float64]
+    state: tuple[NDArray[np.float64], ...]
+    work: tuple[NDArray[np.float64], ...]
     r_old: NDArray[np.float64]
-    lower: NDArray[np.float64]
-    diag: NDArray[np.float64]
-    upper: NDArray[np.float64]
-    rhs: NDArray[np.float64]
-    work_c: NDArray[np.float64]
-    work_d: NDArray[np.float64]
+
+    def __getattr__(self, name: str) -> NDArray[np.float64]:
+        if name.startswith("__") or name in ("state", "work"):  # copy/pickle, before init
+            raise AttributeError(name)
+        for names, arrays in ((kernels.STATE, self.state), (kernels.WORK, self.work)):
+            if name in names:
+                return arrays[names.index(name)]
+        raise AttributeError(f"FibreArrays has no array {name!r}")
 
     @classmethod
     def allocate(cls, Nr: int) -> FibreArrays:
+        """Zeroed arrays for ``Nr`` rods (``Nr + 1`` joints, ``max(Nr - 1, 1)`` joint rows
+        of the constraint system)."""
         m = max(Nr - 1, 1)
-        rods, joints = np.zeros((Nr, 3)), np.zeros((Nr + 1, 3))
-        return cls(rods, rods.copy(), rods.copy(), rods.copy(), rods.copy(), np.zeros(3),
-                   np.zeros(3), rods.copy(), rods.copy(), joints, joints.copy(), joints.copy(),
-                   rods.copy(),
-                   np.zeros((m, 3, 3)), np.zeros((m, 3, 3)), np.zeros((m, 3, 3)),
-                   np.zeros((m, 3)), np.zeros((m, 3, 3)), np.zeros((m, 3)))
-
-    @property
-    def state(self) -> tuple[NDArray[np.float64], ...]:
-        return (self.p, self.u, self.omega, self.r, self.v, self.rm, self.vm, self.Fh,
-                self.Th, self.Tb, self.Tt, self.X)
-
-    @property
-    def work(self) -> tuple[NDArray[np.float64], ...]:
-        return (self.lower, self.diag, self.upper, self.rhs, self.work_c, self.work_d)
+        shapes = {"rm": (3,), "vm": (3,), "Tb": (Nr + 1, 3), "Tt": (Nr + 1, 3),
+                  "X": (Nr + 1, 3)}
+        state = tuple(np.zeros(shapes.get(name, (Nr, 3))) for name in kernels.STATE)
+        work = tuple(np.zeros((m, 3) if name in ("rhs", "work_d") else (m, 3, 3))
+                     for name in kernels.WORK)
+        return cls(state, work, np.zeros((Nr, 3)))
 
 
 def _centre(centre: ArrayLike | None) -> NDArray[np.float64]:
@@ -429,13 +416,12 @@ def simulate_ensemble(params: RodChainParameters, p0: ArrayLike, u0: ArrayLike |
     u_init = np.array([pair[1] for pair in pairs])
     steps = save_steps(params, listing_save_rows)
     constants = kernel_constants(params, omega_bound, chosen)
-    n_fibres, n_frames, Nr = p0.shape[0], steps.size, params.Nr
-    p_out, u_out, r_out = (np.empty((n_fibres, n_frames, Nr, 3)) for _ in range(3))
-    rm_out = np.empty((n_fibres, n_frames, 3))
-    failed = np.full(n_fibres, -1, dtype=np.int64)
+    n_fibres = p0.shape[0]
+    fibres = kernels.Fibres.allocate(p_init, u_init, centres, steps.size, params.Nr)
     many = lockstep.simulate_lockstep if not (chosen - {"u0"}) else kernels.simulate_many
-    many(p_init, u_init, centres, params.kappa_hat, params.omega_inf, constants, Nr,
-         params.n_steps, steps, p_out, u_out, r_out, rm_out, failed)
+    many(fibres, kernels.Flow(params.kappa_hat, params.omega_inf, constants), params.n_steps,
+         steps)
+    p_out, u_out, r_out, rm_out, failed = fibres[3:]
     # a fibre with a non-finite frame counts as unstable at the last step, as in simulate
     finite = np.array([_check_finite(p_out[f], u_out[f], r_out[f], rm_out[f])
                        for f in range(n_fibres)])

@@ -146,12 +146,12 @@ def run_thesis(params: RodChainParameters, directions: NDArray[np.float64],
     arrays.u[:] = body_vector
     N = c[kernels.N_BEADS]
     kernels.rod_centres(arrays.rm, arrays.p, N, arrays.r)
-    kernels.rod_loads_variant(arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v,
+    loads = (arrays.Fh, arrays.Th, arrays.Tb, arrays.Tt)
+    kernels.rod_loads_variant((arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v),
                               params.kappa_hat, params.omega_inf, N, c[kernels.K_BEND],
-                              c[kernels.K_TWIST], False, "angles" in fixes, arrays.Fh, arrays.Th,
-                              arrays.Tb, arrays.Tt)
-    kernels.constraint_forces(arrays.p, arrays.omega, arrays.Fh, arrays.Th, arrays.Tb,
-                              arrays.Tt, N, c[kernels.RE], arrays.X, *arrays.work)
+                              c[kernels.K_TWIST], False, "angles" in fixes, loads)
+    kernels.constraint_forces(arrays.p, arrays.omega, loads, N, c[kernels.RE], arrays.X,
+                              arrays.work)
     steps = save_steps(params)
     n = steps.size
     out = (np.empty((n, params.Nr, 3)), np.empty((n, params.Nr, 3)),

@@ -61,10 +61,10 @@ def torques(p, u, fixes, k_b=2.0, k_t=3.0):
     Nr = p.shape[0]
     Tb, Tt = np.zeros((Nr + 1, 3)), np.zeros((Nr + 1, 3))
     zeros = np.zeros((Nr, 3))
-    kernels.rod_loads_variant(np.ascontiguousarray(p), np.ascontiguousarray(u), zeros,
-                              zeros, zeros, np.zeros((3, 3)), np.zeros(3), 1.0, k_b, k_t,
-                              "twist" in fixes, "angles" in fixes, zeros.copy(),
-                              zeros.copy(), Tb, Tt)
+    chain = (np.ascontiguousarray(p), np.ascontiguousarray(u), zeros, zeros, zeros)
+    kernels.rod_loads_variant(chain, np.zeros((3, 3)), np.zeros(3), 1.0, k_b, k_t,
+                              "twist" in fixes, "angles" in fixes,
+                              (zeros.copy(), zeros.copy(), Tb, Tt))
     return Tb, Tt
 
 
@@ -157,10 +157,10 @@ def twisted_straight_fibre(fixes, Nr=6):
     arrays, constants = initialise(params, e1, np.array([0.0, 1.0, 0.0]), fixes=fixes)
     for i in range(Nr):
         arrays.u[i] = rotation(e1, 0.2 * i) @ [0.0, 1.0, 0.0]
-    kernels.rod_loads_variant(arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v,
+    kernels.rod_loads_variant((arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v),
                               params.kappa_hat, params.omega_inf, 1.0, constants[kernels.K_BEND],
                               constants[kernels.K_TWIST], "twist" in fixes, "angles" in fixes,
-                              arrays.Fh, arrays.Th, arrays.Tb, arrays.Tt)
+                              (arrays.Fh, arrays.Th, arrays.Tb, arrays.Tt))
     return params, arrays, constants
 
 

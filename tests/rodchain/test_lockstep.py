@@ -34,12 +34,11 @@ def _both(params: RodChainParameters, p0: np.ndarray, u0: np.ndarray | None = No
     steps = sim.save_steps(params)
     constants = sim.kernel_constants(params)
     out = []
+    flow = kernels.Flow(params.kappa_hat, params.omega_inf, constants)
     for many in (kernels.simulate_many, lockstep.simulate_lockstep):
-        arrays = [np.zeros((len(p0), steps.size, params.Nr, 3)) for _ in range(3)]
-        arrays += [np.zeros((len(p0), steps.size, 3)), np.full(len(p0), -1, dtype=np.int64)]
-        many(p_init, u_init, centres, params.kappa_hat, params.omega_inf, constants,
-             params.Nr, params.n_steps, steps, *arrays)
-        out.append(arrays)
+        fibres = kernels.Fibres.allocate(p_init, u_init, centres, steps.size, params.Nr)
+        many(fibres, flow, params.n_steps, steps)
+        out.append(list(fibres[3:]))
     return out
 
 
@@ -101,12 +100,10 @@ def test_the_lockstep_kernel_refuses_the_corrected_equations():
                                 save_every=5, variant="corrected")
     constants = sim.kernel_constants(params)
     p0 = _directions(2, 0)
-    arrays = [np.zeros((2, 3, 4, 3)) for _ in range(3)] + [np.zeros((2, 3, 3)),
-                                                          np.full(2, -1, dtype=np.int64)]
+    fibres = kernels.Fibres.allocate(p0, p0, np.zeros((2, 3)), 3, 4)
     with pytest.raises(ValueError, match="thesis variant only"):
-        lockstep.simulate_lockstep(p0, p0, np.zeros((2, 3)), params.kappa_hat,
-                                   params.omega_inf, constants, 4, 10,
-                                   sim.save_steps(params), *arrays)
+        lockstep.simulate_lockstep(fibres, kernels.Flow(params.kappa_hat, params.omega_inf,
+                                                        constants), 10, sim.save_steps(params))
 
 
 _component = st.one_of(

@@ -136,12 +136,12 @@ def test_loads_constraint_forces_and_rates_are_the_kernels(Nr):
                                                                       symmetric_u0=True)[1])
     arrays.p[:], arrays.u[:], arrays.omega[:] = p, u, w
     arrays.r[:], arrays.v[:], arrays.rm[:], arrays.vm[:] = r, v, x_cm, v_cm
-    kernels.rod_loads_variant(arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v,
+    loads = (arrays.Fh, arrays.Th, arrays.Tb, arrays.Tt)
+    kernels.rod_loads_variant((arrays.p, arrays.u, arrays.omega, arrays.r, arrays.v),
                               prm.kappa_hat, prm.omega_inf, 1.0, prm.bending_constant,
-                              prm.torsion_constant, True, True, arrays.Fh, arrays.Th,
-                              arrays.Tb, arrays.Tt)
-    kernels.constraint_forces(arrays.p, arrays.omega, arrays.Fh, arrays.Th, arrays.Tb,
-                              arrays.Tt, 1.0, prm.Re, arrays.X, *arrays.work)
+                              prm.torsion_constant, True, True, loads)
+    kernels.constraint_forces(arrays.p, arrays.omega, loads, 1.0, prm.Re, arrays.X,
+                              arrays.work)
     np.testing.assert_array_equal(Fh, arrays.Fh)
     np.testing.assert_array_equal(Th, arrays.Th)
     np.testing.assert_array_equal(Tb, arrays.Tb)

@@ -104,6 +104,9 @@ def lu_solve(a: np.ndarray, ipiv: np.ndarray, b: np.ndarray, offset: int) -> Non
 @njit(cache=True)
 def inv3(a00, a01, a02, a10, a11, a12, a20, a21, a22, out: np.ndarray) -> None:
     """``out = A^{-1}`` of a 3x3 matrix (real or complex) by the adjugate."""
+    # Deliberate twin of the adjugate inverse written out in kernels._block_thomas and
+    # lockstep._eliminate_row: those keep every entry in registers and must stay
+    # bit-identical to each other; this one serves the Radau LU. Edit the three together.
     i00 = a11 * a22 - a12 * a21
     i01 = a02 * a21 - a01 * a22
     i02 = a01 * a12 - a02 * a11
