@@ -167,6 +167,65 @@ def store_initial(y: np.ndarray, t_eval: np.ndarray, Y: np.ndarray, project: boo
 
 
 @njit(cache=True)
+def rods_of(y: np.ndarray) -> int:
+    """Number of rods ``Nr`` of an ODE state ``y`` (``7 Nr + 5`` entries, :mod:`.ode`)."""
+    return (y.shape[0] - 5) // 7
+
+
+@njit(cache=True)
+def out_of_steps(t: float, counts: np.ndarray, max_steps: int, info: np.ndarray) -> bool:
+    """Whether the step budget is spent (then ``info[0] = t``); an adaptive loop then
+    returns ``MAX_STEPS``."""
+    if counts[NSTEPS] >= max_steps:
+        info[0] = t
+        return True
+    return False
+
+
+@njit(cache=True)
+def smallest_step(t: float) -> float:
+    """Ten ulps of ``t``: an adaptive step below it is a step-size underflow (scipy's rule)."""
+    return 10.0 * abs(np.nextafter(t, np.inf) - t)
+
+
+@njit(cache=True)
+def underflow(t: float, h_abs: float, min_step: float, info: np.ndarray) -> bool:
+    """Whether ``h_abs < min_step`` (then ``info[0:2] = t, h_abs``); the loop then returns
+    ``STEP_UNDERFLOW``."""
+    if h_abs < min_step:
+        info[0] = t
+        info[1] = h_abs
+        return True
+    return False
+
+
+@njit(cache=True)
+def close_output(Y: np.ndarray, k: int, t_eval: np.ndarray, t_new: float, y_new: np.ndarray,
+                 project: bool, Nr: int, info: np.ndarray) -> int:
+    """Output ``k`` interpolated in a step ending at ``t_new``: replaced by the step's end
+    ``y_new`` when it falls there, then :func:`finish_output`; returns ``k + 1``."""
+    if t_eval[k] == t_new:
+        for i in range(y_new.shape[0]):
+            Y[k, i] = y_new[i]
+    finish_output(Y, k, project, Nr, info[2:3])
+    return k + 1
+
+
+@njit(cache=True)
+def accepted(y: np.ndarray, t: float, h: float, Nr: int, kappa: np.ndarray, bound2: float,
+             counts: np.ndarray, info: np.ndarray) -> bool:
+    """Count an accepted step of size ``h`` that reached ``(t, y)``; returns whether ``y``
+    is unstable (:func:`is_unstable`; then ``info[0] = t`` and the loop returns
+    ``UNSTABLE``)."""
+    counts[NSTEPS] += 1
+    info[1] = h
+    if is_unstable(y, Nr, kappa, bound2):
+        info[0] = t
+        return True
+    return False
+
+
+@njit(cache=True)
 def initial_step(y0: np.ndarray, f0: np.ndarray, t_span: float, order: int, rtol: float,
                  atol: float, kappa: np.ndarray, omega_inf: np.ndarray, c: np.ndarray,
                  ws: tuple, y1: np.ndarray, f1: np.ndarray, scale: np.ndarray) -> float:

@@ -9,24 +9,8 @@ import numpy as np
 from numba import njit
 
 from .. import ode
-from .base import (
-    MAX_FACTOR,
-    MAX_STEPS,
-    MIN_FACTOR,
-    NFEV,
-    NREJECTED,
-    NSTEPS,
-    OK,
-    SAFETY,
-    STEP_UNDERFLOW,
-    UNSTABLE,
-    finish_output,
-    initial_step,
-    is_unstable,
-    project_units,
-    rms_scaled,
-    store_initial,
-)
+from . import base
+from .base import MAX_FACTOR, MIN_FACTOR, NFEV, NREJECTED, OK, SAFETY, rms_scaled
 
 _DP_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
 _DP_A = np.array([
@@ -66,29 +50,23 @@ def dopri5_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proj
     like any other (factor 0.2). ``K`` is ``(7, n)`` scratch. ``info`` as
     :func:`rk4_run`.
     """
-    n = y.shape[0]
-    Nr = (n - 5) // 7
-    t_end = t_eval[-1]
-    t = 0.0
-    k_out = store_initial(y, t_eval, Y, project, Nr, info[2:3])
+    n, Nr = y.shape[0], base.rods_of(y)
+    k_out = base.store_initial(y, t_eval, Y, project, Nr, info[2:3])
     if k_out == t_eval.shape[0]:
         return OK
+    t, t_end = 0.0, t_eval[-1]
     ode.rhs(y, kappa, omega_inf, c, ws, K[0])
-    counts[NFEV] += 1
-    h_abs = initial_step(y, K[0], t_end, 4, rtol, atol, kappa, omega_inf, c, ws, y_stage,
-                          K[1], scale)
-    counts[NFEV] += 1
+    h_abs = base.initial_step(y, K[0], t_end, 4, rtol, atol, kappa, omega_inf, c, ws,
+                              y_stage, K[1], scale)
+    counts[NFEV] += 2
     while t < t_end:
-        if counts[NSTEPS] >= max_steps:
-            info[0] = t
-            return MAX_STEPS
-        min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+        if base.out_of_steps(t, counts, max_steps, info):
+            return base.MAX_STEPS
+        min_step = base.smallest_step(t)
         rejected = False
         while True:
-            if h_abs < min_step:
-                info[0] = t
-                info[1] = h_abs
-                return STEP_UNDERFLOW
+            if base.underflow(t, h_abs, min_step, info):
+                return base.STEP_UNDERFLOW
             t_new = min(t + h_abs, t_end)
             h = t_new - t
             for s in range(1, 6):
@@ -139,21 +117,14 @@ def dopri5_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proj
                     q = q * x + _DP_P[j, 0]
                     acc += K[j, i] * q
                 Y[k_out, i] = y[i] + h * x * acc
-            if t_eval[k_out] == t_new:
-                for i in range(n):
-                    Y[k_out, i] = y_new[i]
-            finish_output(Y, k_out, project, Nr, info[2:3])
-            k_out += 1
+            k_out = base.close_output(Y, k_out, t_eval, t_new, y_new, project, Nr, info)
         t = t_new
-        counts[NSTEPS] += 1
         for i in range(n):
             y[i] = y_new[i]
-        info[1] = h
-        if is_unstable(y, Nr, kappa, bound2):
-            info[0] = t
-            return UNSTABLE
+        if base.accepted(y, t, h, Nr, kappa, bound2, counts, info):
+            return base.UNSTABLE
         if project:
-            project_units(y, Nr)
+            base.project_units(y, Nr)
             ode.rhs(y, kappa, omega_inf, c, ws, K[0])  # f at the projected state
             counts[NFEV] += 1
         else:

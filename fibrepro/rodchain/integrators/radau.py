@@ -12,26 +12,8 @@ import numpy as np
 from numba import njit
 
 from .. import ode
-from .base import (
-    EPS,
-    MAX_FACTOR,
-    MAX_STEPS,
-    MIN_FACTOR,
-    NFEV,
-    NJEV,
-    NLU,
-    NREJECTED,
-    NSTEPS,
-    OK,
-    STEP_UNDERFLOW,
-    UNSTABLE,
-    finish_output,
-    initial_step,
-    is_unstable,
-    project_units,
-    rms_scaled,
-    store_initial,
-)
+from . import base
+from .base import EPS, MAX_FACTOR, MIN_FACTOR, NFEV, NJEV, NLU, NREJECTED, OK, rms_scaled
 from .linalg import structured_factor, structured_solve
 
 _S6 = 6**0.5
@@ -155,13 +137,11 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
     as the next step's initial guess. Arrays are allocated once, before the loop.
     ``info`` as :func:`rk4_run`.
     """
-    n = y.shape[0]
-    Nr = (n - 5) // 7
-    t_end = t_eval[-1]
-    t = 0.0
-    k_out = store_initial(y, t_eval, Y, project, Nr, info[2:3])
+    n, Nr = y.shape[0], base.rods_of(y)
+    k_out = base.store_initial(y, t_eval, Y, project, Nr, info[2:3])
     if k_out == t_eval.shape[0]:
         return OK
+    t, t_end = 0.0, t_eval[-1]
     # work arrays (once per run)
     f = np.empty(n)
     J = np.empty((n, n))
@@ -182,10 +162,9 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
     newton = np.empty(2)
 
     ode.rhs(y, kappa, omega_inf, c, ws, f)
-    counts[NFEV] += 1
-    h_abs = initial_step(y, f, t_end, 3, rtol, atol, kappa, omega_inf, c, ws, y_work,
-                          f_work, scale)
-    counts[NFEV] += 1
+    h_abs = base.initial_step(y, f, t_end, 3, rtol, atol, kappa, omega_inf, c, ws, y_work,
+                              f_work, scale)
+    counts[NFEV] += 2
     ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work)
     counts[NJEV] += 1
     current_jac = True
@@ -202,10 +181,9 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
     rate = np.nan
     safety = 0.9
     while t < t_end:
-        if counts[NSTEPS] >= max_steps:
-            info[0] = t
-            return MAX_STEPS
-        min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+        if base.out_of_steps(t, counts, max_steps, info):
+            return base.MAX_STEPS
+        min_step = base.smallest_step(t)
         if h_abs < min_step:
             h_abs = min_step
             h_abs_old = -1.0
@@ -213,10 +191,8 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
         rejected = False
         accepted = False
         while not accepted:
-            if h_abs < min_step:
-                info[0] = t
-                info[1] = h_abs
-                return STEP_UNDERFLOW
+            if base.underflow(t, h_abs, min_step, info):
+                return base.STEP_UNDERFLOW
             t_new = min(t + h_abs, t_end)
             h = t_new - t
             h_abs = h
@@ -304,11 +280,7 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
             x = (t_eval[k_out] - t) / h
             for i in range(n):
                 Y[k_out, i] = y[i] + ((Q[i, 2] * x + Q[i, 1]) * x + Q[i, 0]) * x
-            if t_eval[k_out] == t_new:
-                for i in range(n):
-                    Y[k_out, i] = y_new[i]
-            finish_output(Y, k_out, project, Nr, info[2:3])
-            k_out += 1
+            k_out = base.close_output(Y, k_out, t_eval, t_new, y_new, project, Nr, info)
         for i in range(n):
             y_old[i] = y[i]
             y[i] = y_new[i]
@@ -316,13 +288,10 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
         h_sol = h
         have_sol = True
         t = t_new
-        counts[NSTEPS] += 1
-        info[1] = h
-        if is_unstable(y, Nr, kappa, bound2):
-            info[0] = t
-            return UNSTABLE
+        if base.accepted(y, t, h, Nr, kappa, bound2, counts, info):
+            return base.UNSTABLE
         if project:
-            project_units(y, Nr)
+            base.project_units(y, Nr)
         ode.rhs(y, kappa, omega_inf, c, ws, f)
         counts[NFEV] += 1
         if recompute_jac:

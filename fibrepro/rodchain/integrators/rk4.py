@@ -8,7 +8,7 @@ import numpy as np
 from numba import njit
 
 from .. import ode
-from .base import NFEV, NSTEPS, OK, UNSTABLE, is_unstable, project_units, store
+from .base import NFEV, NSTEPS, OK, UNSTABLE, is_unstable, project_units, rods_of, store
 
 
 @njit(cache=True)
@@ -25,7 +25,7 @@ def rk4_run(y: np.ndarray, t_eval: np.ndarray, dt: float, project: bool, bound2:
     the outputs' worst ``| |p| - 1 |``. Returns a status code.
     """
     n = y.shape[0]
-    Nr = (n - 5) // 7
+    Nr = rods_of(y)
     t = 0.0
     for k in range(t_eval.shape[0]):
         length = t_eval[k] - t
