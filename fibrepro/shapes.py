@@ -237,10 +237,8 @@ def local_coordinates(
 
     Parameters
     ----------
-    r, p : array_like, shape (..., Nr, 3)
-        Rod centres and unit rod directions.
-    N : float
-        Rod half-length, in the length unit of ``r``.
+    r, p, N
+        As in :func:`end_to_end`.
     points : {"joints", "centres"}
         ``"joints"`` (the listing, App. B 2.1): the heads ``r_j + N p_j`` of rods
         ``1 .. Nr-1``, ``M = Nr - 1`` points. ``"centres"``: the rod centres ``r_i``,
@@ -417,10 +415,8 @@ def fit_sine(
 
     Parameters
     ----------
-    r, p : array_like, shape (..., Nr, 3)
-        Rod centres and unit rod directions.
-    N : float
-        Rod half-length, in the length unit of ``r``.
+    r, p, N
+        As in :func:`end_to_end`.
     points : {"joints", "centres"}
         Which points are fitted (:func:`local_coordinates`); ``"joints"`` is the listing.
     straight_tol : float
@@ -477,12 +473,7 @@ def waviness_alpha(
 
 
 def plane_angle_beta(
-    r: ArrayLike,
-    p: ArrayLike,
-    N: float,
-    *,
-    points: Points = "joints",
-    straight_tol: float = STRAIGHT_TOL,
+    r: ArrayLike, p: ArrayLike, N: float, *, points: Points = "joints"
 ) -> NDArray[np.float64]:
     """Angle ``beta`` of the plane of the wave about the end-to-end axis (Fig. 4.1).
 
@@ -491,9 +482,10 @@ def plane_angle_beta(
     through ``x'`` (``beta = 0``: the fibre plane contains x3) and ``n = x' x x3 /
     sin(theta)``: the third row of ``Q(theta, phi, beta)`` (Eq. 4.7) is ``z'``. ``0`` for a
     straight fibre. The listing takes the angle of the last rod's body-fixed vector
-    instead (:func:`listing_beta`). Parameters as :func:`fit_sine`.
+    instead (:func:`listing_beta`). Parameters as :func:`fit_sine` (which also takes the
+    straightness tolerance).
     """
-    return fit_sine(r, p, N, points=points, straight_tol=straight_tol).beta
+    return fit_sine(r, p, N, points=points).beta
 
 
 def listing_waviness(r: ArrayLike, p: ArrayLike, u: ArrayLike, N: float) -> NDArray[np.float64]:

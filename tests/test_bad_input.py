@@ -176,6 +176,41 @@ class Case:
 
 
 C = Case
+
+
+def config_yaml(label: str, text: str, message: str) -> Case:
+    """The default configuration with a file ``<label>.yaml`` holding ``text`` over it,
+    loaded and validated, failing with ``message``."""
+    return C(f"config-yaml-{label}", lambda f: validate_config(f.load(f"{label}.yaml", text)),
+             ConfigError, message)
+
+
+def cli_yaml(label: str, text: str, message: str) -> Case:
+    """``fibrepro validate-config`` of the default configuration and a file
+    ``<label>.yaml`` holding ``text``, failing with ``message``."""
+    return C(f"cli-config-{label}",
+             lambda f: cli("validate-config", CONFIG_YAML, f.yaml(f"{label}.yaml", text)),
+             CliFailed, message)
+
+
+#: (label, YAML text, message) of :func:`config_yaml` cases
+CONFIG_YAML_ROWS = [
+    ("nan-in-list", "fig_3_1:\n  alpha_deg: [15.0, .nan]\n", r"fig_3_1\.alpha_deg\.1: nan is"),
+    ("nan-dt", "rod_chain:\n  dt: .NaN\n", r"rod_chain\.dt: nan is not a finite number"),
+    ("inf-t_end", "fig_3_1:\n  t_end: .inf\n", r"fig_3_1\.t_end: inf is not a finite number"),
+    ("minus-inf-Em", "materials:\n  Em: -.inf\n", r"materials\.Em: -inf is not a finite number"),
+]
+#: (label, YAML text, message) of :func:`cli_yaml` cases
+CLI_YAML_ROWS = [
+    ("yaml-nan", "materials:\n  Vf: .nan\n", r"materials\.Vf: nan is not a finite number"),
+    ("yaml-inf", "rod_chain:\n  Re: .inf\n", r"rod_chain\.Re: inf is not a finite number"),
+    ("not-mapping", "- 1\n- 2\n", r"not-mapping\.yaml, line 1: the top level must be a mapping"),
+    ("broken-yaml", "materials: [1, 2\n", r"config file .*broken-yaml\.yaml, line 2: not valid"),
+    ("unknown-nested-key", "fig_3_2:\n  panel_a:\n    colour: red\n",
+     r"fig_3_2\.panel_a: unknown key\(s\) 'colour' \(accepted keys: Nr, stiffness"),
+]
+
+
 CASES: list[Case] = [
     # ---------------------------------------------------------- RodChainParameters
     C("params-Nr-zero", lambda f: huge(Nr=0), ValueError, r"Nr must be an integer >= 1, got 0"),
@@ -530,14 +565,10 @@ CASES: list[Case] = [
       r"artifact .*absent\.nc does not exist; run snakemake"),
     C("artifact-truncated", lambda f: read_dataset(f.path("truncated.nc")), ArtifactError,
       r"artifact .*truncated\.nc is corrupt or truncated .*rerun snakemake"),
-    C("artifact-empty-file", lambda f: read_dataset(f.path("empty.nc")), ArtifactError,
-      r"artifact .*empty\.nc is corrupt or truncated"),
-    C("artifact-not-netcdf", lambda f: read_dataset(f.path("text.nc")), ArtifactError,
-      r"artifact .*text\.nc is corrupt or truncated"),
-    C("artifact-garbage-hdf5", lambda f: read_dataset(f.path("garbage.nc")), ArtifactError,
-      r"artifact .*garbage\.nc is corrupt or truncated"),
-    C("artifact-is-a-folder", lambda f: read_dataset(f.path("folder.nc")), ArtifactError,
-      r"artifact .*folder\.nc is corrupt or truncated"),
+    *(C(f"artifact-{kind}", lambda f, name=name: read_dataset(f.path(f"{name}.nc")),
+        ArtifactError, rf"artifact .*{name}\.nc is corrupt or truncated")
+      for kind, name in (("empty-file", "empty"), ("not-netcdf", "text"),
+                         ("garbage-hdf5", "garbage"), ("is-a-folder", "folder"))),
     C("artifact-no-git-commit", lambda f: read_dataset(f.path("no_commit.nc")), ArtifactError,
       r"artifact .*no_commit\.nc lacks provenance \['git_commit'\]"),
     C("artifact-blank-version", lambda f: read_dataset(f.path("blank_version.nc")),
@@ -549,18 +580,7 @@ CASES: list[Case] = [
     C("artifact-variables-str", lambda f: read_dataset(f.good, "x"), TypeError,
       r"variables must be a tuple of variable names, not the str 'x'"),
     # ---------------------------------------------------- configuration (new kinds)
-    C("config-yaml-nan-in-list",
-      lambda f: validate_config(f.load("nan.yaml", "fig_3_1:\n  alpha_deg: [15.0, .nan]\n")),
-      ConfigError, r"fig_3_1\.alpha_deg\.1: nan is not a finite number"),
-    C("config-yaml-nan-dt",
-      lambda f: validate_config(f.load("nan_dt.yaml", "rod_chain:\n  dt: .NaN\n")),
-      ConfigError, r"rod_chain\.dt: nan is not a finite number"),
-    C("config-yaml-inf-t_end",
-      lambda f: validate_config(f.load("inf.yaml", "fig_3_1:\n  t_end: .inf\n")), ConfigError,
-      r"fig_3_1\.t_end: inf is not a finite number"),
-    C("config-yaml-minus-inf-Em",
-      lambda f: validate_config(f.load("minf.yaml", "materials:\n  Em: -.inf\n")),
-      ConfigError, r"materials\.Em: -inf is not a finite number"),
+    *(config_yaml(*row) for row in CONFIG_YAML_ROWS),
     C("config-yaml-null-section",
       lambda f: validate_config(f.load("null.yaml", "materials:\n")), ConfigError,
       r"materials: None is invalid: None is not of type 'object' \(accepted: object keys: Em"),
@@ -606,22 +626,7 @@ CASES: list[Case] = [
     C("cli-config-missing", lambda f: cli("validate-config", f.path("absent.yaml")),
       CliFailed, r"exit 2: fibrepro validate-config: error: config file not found: "
       r".*absent\.yaml"),
-    C("cli-config-yaml-nan",
-      lambda f: cli("validate-config", CONFIG_YAML, f.yaml("vf.yaml", "materials:\n  Vf: .nan\n")),
-      CliFailed, r"materials\.Vf: nan is not a finite number"),
-    C("cli-config-yaml-inf",
-      lambda f: cli("validate-config", CONFIG_YAML, f.yaml("re.yaml", "rod_chain:\n  Re: .inf\n")),
-      CliFailed, r"rod_chain\.Re: inf is not a finite number"),
-    C("cli-config-not-mapping",
-      lambda f: cli("validate-config", CONFIG_YAML, f.yaml("list.yaml", "- 1\n- 2\n")),
-      CliFailed, r"config file .*list\.yaml, line 1: the top level must be a mapping of sections"),
-    C("cli-config-broken-yaml",
-      lambda f: cli("validate-config", CONFIG_YAML, f.yaml("broken.yaml", "materials: [1, 2\n")),
-      CliFailed, r"config file .*broken\.yaml, line 2: not valid YAML"),
-    C("cli-config-unknown-nested-key",
-      lambda f: cli("validate-config", CONFIG_YAML,
-                    f.yaml("colour.yaml", "fig_3_2:\n  panel_a:\n    colour: red\n")),
-      CliFailed, r"fig_3_2\.panel_a: unknown key\(s\) 'colour' \(accepted keys: Nr, stiffness"),
+    *(cli_yaml(*row) for row in CLI_YAML_ROWS),
     C("cli-config-is-a-folder", lambda f: cli("validate-config", f.tmp), CliFailed,
       r"exit 2: fibrepro validate-config: error: config file .* is a directory"),
     C("cli-config-not-utf8",

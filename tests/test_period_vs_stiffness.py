@@ -17,6 +17,15 @@ def test_downward_crossings_of_a_cosine():
                                            np.pi / 2 + 4 * np.pi], atol=1e-5)
 
 
+def _config(Nr: int, start: float, stop: float) -> dict:
+    """The thesis variant, ``Nr`` rods, the two stiffnesses ``start`` and ``stop``."""
+    return {
+        "rod_chain": {"N": 1, "Re": 0.1, "nu": 0.3, "dt": 1e-3, "variants": ["thesis"]},
+        fig.NAME: {"Nr": [Nr], "stiffness": {"start": start, "stop": stop, "num": 2},
+                   "p0": [0.5, 0.5, 0.5**0.5], "periods": 2.3, "save_interval": 0.05},
+    }
+
+
 def test_step_size_shrinks_only_above_the_reference_stiffness():
     assert fig.step_size(1e-3, 2e3) == 1e-3
     assert fig.step_size(1e-3, 2e5) == 1e-3
@@ -24,12 +33,7 @@ def test_step_size_shrinks_only_above_the_reference_stiffness():
 
 
 def test_stiff_and_flexible_chains():
-    config = {
-        "rod_chain": {"N": 1, "Re": 0.1, "nu": 0.3, "dt": 1e-3, "variants": ["thesis"]},
-        fig.NAME: {"Nr": [10], "stiffness": {"start": 1e2, "stop": 1e5, "num": 2},
-                   "p0": [0.5, 0.5, 0.5**0.5], "periods": 2.3, "save_interval": 0.05},
-    }
-    ds = fig.compute(config)
+    ds = fig.compute(_config(10, 1e2, 1e5))
     flexible, stiff = ds["period"].values[0, 0]
     assert stiff == pytest.approx(chain_period(10), rel=2e-4)  # the derived rigid limit
     assert flexible < 0.99 * stiff
@@ -37,12 +41,7 @@ def test_stiff_and_flexible_chains():
 
 
 def test_refinement_leaves_a_rigid_chain_in_place_and_marks_only_moving_points():
-    config = {
-        "rod_chain": {"N": 1, "Re": 0.1, "nu": 0.3, "dt": 1e-3, "variants": ["thesis"]},
-        fig.NAME: {"Nr": [4], "stiffness": {"start": 1e5, "stop": 2e5, "num": 2},
-                   "p0": [0.5, 0.5, 0.5**0.5], "periods": 2.3, "save_interval": 0.05},
-    }
-    ds = fig.compute(config)
+    ds = fig.compute(_config(4, 1e5, 2e5))
     # the explicit scheme is first order: halving dt moves a rigid period by ~dt
     np.testing.assert_allclose(ds["period_refined"].values, ds["period"].values, rtol=1e-3)
     assert not fig.step_moves(ds).any()

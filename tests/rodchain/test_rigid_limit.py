@@ -10,14 +10,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import fibrepro.jeffery as jf
 from fibrepro.figures.single_fibre import downward_crossings
 from fibrepro.flow import simple_shear_gradient
-from fibrepro.jeffery import (
-    effective_aspect_ratio,
-    exact_orientation,
-    jeffery_period,
-    shape_factor,
-)
 from fibrepro.rodchain import RodChainParameters, simulate
 from fibrepro.rodchain.rigid_limit import (
     chain_effective_aspect_ratio,
@@ -59,7 +54,7 @@ def test_simulated_period_is_the_chain_period(Nr):
 
 def test_chain_is_not_the_cylinder_of_eq_2_8():
     """The thesis compares with Eq. 2.10 at ae = 1.24 ar/sqrt(ln ar): 52.1, not 89.1."""
-    thesis = jeffery_period(effective_aspect_ratio(10.0))
+    thesis = jf.jeffery_period(jf.effective_aspect_ratio(10.0))
     assert thesis == pytest.approx(52.11, abs=0.01)
     assert chain_period(10) == pytest.approx(89.08, abs=0.01)
 
@@ -75,10 +70,10 @@ def test_trajectory_follows_jeffery_with_the_chain_shape_factor():
                                     save_every=10)
         ds = simulate(params, p0)
         t = ds.time.values
-        jeffery = exact_orientation(p0, t, simple_shear_gradient(), chain_shape_factor(10))
+        jeffery = jf.exact_orientation(p0, t, simple_shear_gradient(), chain_shape_factor(10))
         errors[Re] = np.abs(ds.p_end_to_end.values - jeffery).max()
     assert errors[0.1] < 1.5e-2
     assert errors[0.01] < 0.15 * errors[0.1]
-    lam_cylinder = shape_factor(effective_aspect_ratio(10.0))
-    cylinder = exact_orientation(p0, t, simple_shear_gradient(), lam_cylinder)
+    lam_cylinder = jf.shape_factor(jf.effective_aspect_ratio(10.0))
+    cylinder = jf.exact_orientation(p0, t, simple_shear_gradient(), lam_cylinder)
     assert np.abs(ds.p_end_to_end.values - cylinder).max() > 0.3
