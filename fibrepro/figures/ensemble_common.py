@@ -36,6 +36,7 @@ from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import orientation_moments
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import effective_aspect_ratio, exact_orientation, orbit_constant, shape_factor
+from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio, chain_shape_factor
 
 #: components of a_ij plotted and stored (i <= j)
@@ -51,6 +52,36 @@ DRIFT_WINDOW = 100.0
 def needed(config: Mapping[str, Any], stiffnesses: list[float]) -> list[tuple[str, str]]:
     """(variant, case) pairs for these stiffnesses and every configured variant."""
     return [(v, case_id(s)) for s in stiffnesses for v in fc.variants(config)]
+
+
+#: the sections a figure of the processed part reads (Figs. 4.10, 4.12)
+PART_SECTIONS = ("rod_chain", "ensembles", "processed_part")
+
+
+def part_case(config: Mapping[str, Any]) -> str:
+    """The case label of the processed part's stiffness (``processed_part.stiffness``)."""
+    return case_id(float(config["processed_part"]["stiffness"]))
+
+
+def part_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
+    """The processed part's ensembles, one per configured variant (Figs. 4.10-4.12)."""
+    return needed(config, [float(config["processed_part"]["stiffness"])])
+
+
+def sample_attrs(config: Mapping[str, Any]) -> dict[str, int]:
+    """The sample behind an ensemble figure: rods per fibre, fibres, seed (``ensembles``)."""
+    ensembles = config["ensembles"]
+    return {"Nr": int(ensembles["Nr"]), "n_sample": int(ensembles["n_fibres"]),
+            "seed": int(ensembles["seed"])}
+
+
+def provenance(config: Mapping[str, Any], sections: tuple[str, ...],
+               ensembles: Mapping[tuple[str, str], xr.Dataset], **settings: Any
+               ) -> dict[str, str]:
+    """:func:`fibrepro.provenance.provenance_attrs` of an ensemble figure: its declared
+    ``sections`` of ``config``, the ensembles' settings and any further ``settings``."""
+    return provenance_attrs({s: config[s] for s in sections}, **ensemble_settings(ensembles),
+                            **settings)
 
 
 def ensemble_settings(ensembles: Mapping[tuple[str, str], xr.Dataset]) -> dict[str, Any]:

@@ -27,7 +27,6 @@ import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_3_5"
 SECTIONS = ("rod_chain", "ensembles", "fig_3_5")
@@ -53,12 +52,9 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     """``a_ij`` of both variants with standard errors and Jeffery's from the same sample."""
     case = case_id(float(config["fig_3_5"]["stiffness"]))
     ds = ec.orientation_block(ensembles, [case], fc.variants(config), config).isel(case=0)
-    sections = {s: config[s] for s in SECTIONS}
     first = ensembles[(fc.variants(config)[0], case)]
-    ds.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles)),
-                    figure=NAME, title=TITLE, Nr=int(config["ensembles"]["Nr"]),
-                    n_sample=int(config["ensembles"]["n_fibres"]),
-                    seed=int(config["ensembles"]["seed"]), paired=int(first.attrs["paired"]))
+    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE,
+                    **ec.sample_attrs(config), paired=int(first.attrs["paired"]))
     return ds
 
 

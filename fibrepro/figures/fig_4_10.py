@@ -15,29 +15,23 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
-from fibrepro.ensemble.design import case_id
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_10"
-SECTIONS = ("rod_chain", "ensembles", "processed_part")
+SECTIONS = ec.PART_SECTIONS
 TITLE = "orientation tensor of the processed-part ensemble"
 #: "isotropic": a11 at t = 0 within this of 1/3, a tenth of the 0 to 1 swing of a11 in
 #: a flip, so that the curves start where an isotropic sample starts
 ISOTROPIC_TOL = 0.05
-
-
-def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
-    return ec.needed(config, [float(config["processed_part"]["stiffness"])])
+#: the processed part's ensembles, one per variant
+ensembles_needed = ec.part_needed
 
 
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
-    case = case_id(float(config["processed_part"]["stiffness"]))
-    ds = ec.orientation_block(ensembles, [case], fc.variants(config), config).isel(case=0)
-    ds.attrs.update(provenance_attrs({s: config[s] for s in SECTIONS},
-                                     **ec.ensemble_settings(ensembles)),
-                    figure=NAME, title=TITLE)
+    ds = ec.orientation_block(ensembles, [ec.part_case(config)], fc.variants(config),
+                              config).isel(case=0)
+    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE)
     return ds
 
 

@@ -18,27 +18,23 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
-from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import waviness_mean
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_12"
-SECTIONS = ("rod_chain", "ensembles", "processed_part")
+SECTIONS = ec.PART_SECTIONS
 TITLE = "mean fibre waviness of the processed-part ensemble"
 
 #: "rises and falls": the mean waviness has at least two maxima whose prominence exceeds
 #: this many standard errors
 PROMINENCE_SE = 3.0
-
-
-def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
-    return ec.needed(config, [float(config["processed_part"]["stiffness"])])
+#: the processed part's ensembles, one per variant
+ensembles_needed = ec.part_needed
 
 
 def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
             ) -> xr.Dataset:
-    case = case_id(float(config["processed_part"]["stiffness"]))
+    case = ec.part_case(config)
     variants = fc.variants(config)
     t = ensembles[(variants[0], case)].time.values
     mean = np.empty((len(variants), t.size))
@@ -51,9 +47,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
          "mean_A_over_L_se": (("variant", "time"), se,
                               {"long_name": "standard error of the mean A/L", "units": "1"})},
         coords={"variant": ("variant", variants, fc.VARIANT), "time": ("time", t, fc.TIME)})
-    ds.attrs.update(provenance_attrs({s: config[s] for s in SECTIONS},
-                                     **ec.ensemble_settings(ensembles)),
-                    figure=NAME, title=TITLE,
+    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE,
                     stiffness=float(config["processed_part"]["stiffness"]))
     return ds
 

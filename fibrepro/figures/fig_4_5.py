@@ -25,7 +25,6 @@ import fibrepro.figures.ensemble_common as ec
 import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_5"
 SECTIONS = ("rod_chain", "ensembles", "fig_4_5")
@@ -45,11 +44,8 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
             ) -> xr.Dataset:
     cases = [case_id(float(s)) for s in config["fig_4_5"]["stiffness"]]
     ds = ec.orientation_block(ensembles, cases, fc.variants(config), config)
-    sections = {s: config[s] for s in SECTIONS}
-    ds.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles)),
-                    figure=NAME, title=TITLE, Nr=int(config["ensembles"]["Nr"]),
-                    n_sample=int(config["ensembles"]["n_fibres"]),
-                    seed=int(config["ensembles"]["seed"]))
+    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE,
+                    **ec.sample_attrs(config))
     return ds
 
 
