@@ -438,7 +438,13 @@ numerics:
   dt_check:                 # the thesis variant's ensembles again, at the thesis's own step
     thesis_dt: 1.0e-3       # replaces ensembles.cases[*].thesis_dt in the check ensembles
   stability_map:            # the largest stable step of each integrator
-    methods: [scheme-thesis, scheme-corrected, rk4, dopri5, radau]
+    methods: [scheme-thesis, scheme-corrected, rk4, dopri5, radau]   # mapped, by label
+    integrators:            # what each label runs: the model variant and its integrator
+      scheme-thesis: {variant: thesis, integrator: {method: scheme}}
+      scheme-corrected: {variant: corrected, integrator: {method: scheme}}
+      rk4: {variant: corrected, integrator: {method: rk4}}
+      dopri5: {variant: corrected, integrator: {method: dopri5, rtol: 1.0e-4, atol: 1.0e-4}}
+      radau: {variant: corrected, integrator: {method: radau, rtol: 1.0e-4, atol: 1.0e-4}}
     stiffness: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5, 1.0e+6, 1.0e+7]
     Nr: [2, 10, 30, 100]
     orientations: [shear_plane, vorticity, flow, oblique]
@@ -447,8 +453,6 @@ numerics:
     long_Nr: 30
     largest_step: 0.5       # top of the 1-2-5 ladder of fixed steps
     smallest_step: 1.0e-5   # bottom of the ladder
-    rtol: 1.0e-4            # tolerances of the adaptive methods (dopri5, radau)
-    atol: 1.0e-4
     max_steps: 200000       # step budget of the adaptive methods per run
     max_rod_steps: 5.0e+8   # cost bound of a fixed-step run: steps x stages x rods
     long_max_rod_steps: 1.5e+9  # the same for the long rechecks
@@ -459,6 +463,7 @@ numerics:
     publish: "chosen: the committed results folder, so the book shows the latest measurement with its machine and date"
     dt_check.thesis_dt: "stated: Sec. 3.1, the thesis's step for every run; checks that the larger steps of ensembles.cases[*].thesis_dt change no verdict"
     stability_map.methods: "chosen: the explicit scheme of Appendix A for both variants, and three integrators of the corrected variant's ODE form (fibrepro.rodchain.integrators)"
+    stability_map.integrators: "chosen: the fixed-step methods at the ladder's steps; the adaptive ones at rtol = atol = 1e-4, the ensembles' setting (ensembles.corrected)"
     stability_map.stiffness: "chosen: Issue 4's range, 1e2 to 1e7, one point per decade"
     stability_map.Nr: "chosen: from the shortest chain to 100 rods (the thesis uses 10 and 30)"
     stability_map.orientations: "chosen: a start in the shear plane at 45 degrees, along the vorticity, along the flow (buckles when flexible), and oblique (1/2, 1/2, 1/sqrt 2), the start of the work-precision benchmark"
@@ -466,8 +471,6 @@ numerics:
     stability_map.long_t_end: "chosen: 1e4 flow units at the thesis's Nr = 30 to check that a step stable for 1000 units stays stable"
     stability_map.largest_step: "chosen: above every stable step found"
     stability_map.smallest_step: "chosen: a run below it would take over 1e8 steps"
-    stability_map.rtol: "chosen: the ensembles' setting (ensembles.corrected)"
-    stability_map.atol: "chosen: the ensembles' setting (ensembles.corrected)"
     stability_map.long_Nr: "stated: the thesis's Nr = 30 for its ensembles and Figs. 3.2-4.4"
     stability_map.max_steps: "chosen: bounds the cost of an adaptive explicit method forced to tiny steps; the run then stops with a named error"
     stability_map.max_rod_steps: "chosen: about a minute of one core (the explicit scheme does 7e6 rod-steps/s at Nr = 30); a step costing more is reported as an upper bound, not run"

@@ -272,23 +272,59 @@ def _drag_validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
 INTEGRATOR_FIELDS = ("rod_chain.corrected_integrator", "ensembles.corrected")
 
 
+#: the fixed-step methods of ``$defs/integrator``, which take no tolerance
+FIXED_STEP_METHODS = ("scheme", "rk4")
+
+
+def _map_integrators(config: Mapping[str, Any]) -> Iterator[tuple[str, Any]]:
+    """``(field, integrator)`` of every integrator of the stability map."""
+    table = ((config.get("numerics") or {}).get("stability_map") or {}).get("integrators")
+    if isinstance(table, Mapping):
+        for label, entry in table.items():
+            if isinstance(entry, Mapping):
+                yield (f"numerics.stability_map.integrators.{label}.integrator",
+                       entry.get("integrator"))
+
+
 def _integrator_errors(config: Mapping[str, Any]) -> Iterator[str]:
-    """Every integrator (:data:`INTEGRATOR_FIELDS`): an adaptive method needs both
-    tolerances, the explicit scheme (its step is rod_chain.dt) takes none."""
-    for field in INTEGRATOR_FIELDS:
-        section, key_name = field.split(".")
-        chosen = (config.get(section) or {}).get(key_name)
+    """Every integrator (:data:`INTEGRATOR_FIELDS` and the stability map's): an adaptive
+    method needs both tolerances, a fixed-step one (its step is set by its section) takes
+    none."""
+    chosen_at = [(field, (config.get(field.split(".")[0]) or {}).get(field.split(".")[1]))
+                 for field in INTEGRATOR_FIELDS] + list(_map_integrators(config))
+    for field, chosen in chosen_at:
         if not isinstance(chosen, Mapping):
             continue
         method = chosen.get("method")
         for key in ("rtol", "atol"):
-            if method == "scheme" and key in chosen:
-                yield (f"{field}.{key}: {chosen[key]!r} is invalid: {field}.method 'scheme' "
-                       "(the explicit scheme) takes no tolerance, its step is rod_chain.dt; "
-                       "give rtol and atol only with method radau or dopri5")
-            elif method != "scheme" and key not in chosen:
+            if method in FIXED_STEP_METHODS and key in chosen:
+                yield (f"{field}.{key}: {chosen[key]!r} is invalid: {field}.method "
+                       f"{method!r} (a fixed-step method) takes no tolerance, its step is "
+                       "set by its section; give rtol and atol only with method radau or "
+                       "dopri5")
+            elif method not in FIXED_STEP_METHODS and key not in chosen:
                 yield (f"{field}: '{key}' is a required property with method {method!r} "
                        "(accepted: a number >= 1e-13 and <= 0.1)")
+
+
+def _stability_map_errors(config: Mapping[str, Any]) -> Iterator[str]:
+    """The map's ``methods`` name configured integrators; the thesis variant has no ODE
+    form, so only the explicit scheme integrates it."""
+    section = (config.get("numerics") or {}).get("stability_map") or {}
+    table = section.get("integrators")
+    if not isinstance(table, Mapping):
+        return
+    for k, label in enumerate(section.get("methods") or []):
+        if label not in table:
+            yield (f"numerics.stability_map.methods.{k}: {label!r} is not one of the "
+                   f"configured integrators (numerics.stability_map.integrators: "
+                   f"{', '.join(map(str, table))})")
+    for label, entry in table.items():
+        if (isinstance(entry, Mapping) and entry.get("variant") == "thesis"
+                and (entry.get("integrator") or {}).get("method") != "scheme"):
+            yield (f"numerics.stability_map.integrators.{label}.integrator.method: "
+                   f"{entry['integrator'].get('method')!r} is invalid: the thesis variant has "
+                   "no ODE form, only the explicit scheme ('scheme') integrates it")
 
 
 #: most steps in one save interval: beyond 2**53 a float no longer counts them exactly
@@ -407,6 +443,7 @@ def validate_config(config: Mapping[str, Any]) -> None:
     if not problems:  # cross-field checks assume the types are right
         problems += list(_grid_errors(config))
         problems += list(_integrator_errors(config))
+        problems += list(_stability_map_errors(config))
         problems += list(_validation_errors(config))
         problems += list(_shear_errors(config))
         problems += list(_drag_validation_errors(config))

@@ -36,21 +36,20 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from fibrepro.rodchain import Integrator, RodChainParameters, RodChainUnstable, solve
+from fibrepro.rodchain.solver import SCHEME
 
-#: the integrators of the map: the explicit scheme of Appendix A for each model variant,
-#: and fibrepro.rodchain.integrate's methods on the corrected variant's ODE form
-METHODS: tuple[str, ...] = ("scheme-thesis", "scheme-corrected", "rk4", "dopri5", "radau")
-FIXED_STEP: tuple[str, ...] = ("scheme-thesis", "scheme-corrected", "rk4")
-ADAPTIVE: tuple[str, ...] = ("dopri5", "radau")
+#: the configuration field that says what each label of the map runs
+INTEGRATORS_FIELD = "numerics.stability_map.integrators"
 #: right-hand-side evaluations per step of each fixed-step method (cost estimates)
-STAGES: dict[str, int] = {"scheme-thesis": 1, "scheme-corrected": 1, "rk4": 4}
+STAGES: dict[str, int] = {SCHEME: 1, "rk4": 4}
 
 #: initial directions of the straight fibre (x1 flow, x2 vorticity, x3 gradient)
 ORIENTATIONS: dict[str, tuple[float, float, float]] = {
@@ -96,6 +95,51 @@ class Fibre:
 
 
 @dataclass(frozen=True)
+class MapIntegrator:
+    """One integrator of the map: its ``label`` (file names, tables, the artifacts'
+    ``integrator`` coordinate), the model ``variant`` it runs and its configured
+    :class:`~fibrepro.rodchain.Integrator`. A fixed-step one (the explicit scheme, RK4) is
+    run down the ladder, an adaptive one once at its tolerances."""
+
+    label: str
+    variant: str
+    integrator: Integrator
+
+    @property
+    def fixed_step(self) -> bool:
+        return not self.integrator.adaptive
+
+    @property
+    def stages(self) -> int:
+        """Right-hand sides per step (fixed-step methods)."""
+        return STAGES[self.integrator.method]
+
+    def at_step(self, dt: float | None) -> Integrator:
+        """The integrator of one run: RK4 at the rung ``dt`` (the scheme's step goes into
+        the parameters instead; an adaptive one is as configured)."""
+        if self.integrator.method == "rk4":
+            return Integrator("rk4", dt=dt)
+        return self.integrator
+
+
+def map_integrator(settings: Mapping[str, Any], label: str) -> MapIntegrator:
+    """The integrator ``label`` of ``settings["integrators"]`` (the section
+    ``numerics.stability_map``), checked: errors name the field."""
+    table = settings["integrators"]
+    if label not in table:
+        raise ValueError(f"numerics.stability_map.methods: {label!r} is not one of the "
+                         f"configured integrators ({INTEGRATORS_FIELD}: {', '.join(table)})")
+    field = f"{INTEGRATORS_FIELD}.{label}"
+    entry = table[label]
+    integrator = Integrator.from_config(entry["integrator"], f"{field}.integrator")
+    if entry["variant"] == "thesis" and integrator.method != SCHEME:
+        raise ValueError(f"{field}.integrator.method: {integrator.method!r} is invalid: the "
+                         "thesis variant has no ODE form, only the explicit scheme "
+                         f"({SCHEME!r})")
+    return MapIntegrator(label, str(entry["variant"]), integrator)
+
+
+@dataclass(frozen=True)
 class Run:
     """Outcome of one run (see the module docstring); NaN where a field does not apply."""
 
@@ -138,25 +182,13 @@ def _unit_error(p: NDArray[np.float64]) -> float:
     return float(np.max(np.abs(np.linalg.norm(p, axis=-1) - 1.0)))
 
 
-def integrator_of(method: str, dt: float | None = None, rtol: float | None = None,
-                  atol: float | None = None) -> tuple[str, Integrator]:
-    """The model variant and the :class:`~fibrepro.rodchain.Integrator` of a map method:
-    ``scheme-<variant>`` is the explicit scheme (its step goes into the parameters),
-    every other method runs on the corrected variant's ODE form."""
-    if method.startswith("scheme-"):
-        return method.removeprefix("scheme-"), Integrator("scheme")
-    if method in FIXED_STEP:
-        return "corrected", Integrator(method, dt=dt)
-    return "corrected", Integrator(method, rtol=rtol, atol=atol)
-
-
-def _run(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None,
-         rtol: float | None = None, atol: float | None = None,
+def _run(fibre: Fibre, chosen: MapIntegrator, t_end: float, *, dt: float | None = None,
          max_steps: int = 10_000_000) -> Run:
     """One run through :func:`fibrepro.rodchain.solve`, saving the start and the end."""
-    variant, how = integrator_of(method, dt, rtol, atol)
-    scheme = how.method == "scheme"
-    params = fibre.parameters(variant, dt if scheme else 1e-3, t_end)
+    how = chosen.at_step(dt)
+    method = chosen.label
+    scheme = how.method == SCHEME
+    params = fibre.parameters(chosen.variant, dt if scheme else 1e-3, t_end)
     step = math.nan if dt is None else dt
     start = time.perf_counter()
     try:
@@ -185,16 +217,17 @@ def _run(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None,
                stats.n_steps, stats.nfev, float(stats.max_unit_error), 0.0, drift, wall)
 
 
-def run_once(fibre: Fibre, method: str, t_end: float, *, dt: float | None = None,
-             rtol: float = 1e-4, atol: float = 1e-4, max_steps: int = 1_000_000) -> Run:
-    """One run of ``method`` on ``fibre`` over ``t_end`` flow units (``dt``: fixed steps)."""
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-    if method in FIXED_STEP:
-        if dt is None:
-            raise ValueError(f"{method} is a fixed-step method: give dt")
-        return _run(fibre, method, t_end, dt=dt)
-    return _run(fibre, method, t_end, rtol=rtol, atol=atol, max_steps=max_steps)
+def run_once(fibre: Fibre, chosen: MapIntegrator, t_end: float, *, dt: float | None = None,
+             max_steps: int = 1_000_000) -> Run:
+    """One run of ``chosen`` on ``fibre`` over ``t_end`` flow units (``dt``: the fixed
+    step of a fixed-step integrator; an adaptive one runs at its own tolerances within
+    ``max_steps`` accepted steps)."""
+    if chosen.fixed_step != (dt is not None):
+        raise ValueError(f"{chosen.label}: give dt for a fixed-step integrator and only "
+                         f"for one (method {chosen.integrator.method!r}, dt = {dt!r})")
+    if chosen.fixed_step:
+        return _run(fibre, chosen, t_end, dt=dt)
+    return _run(fibre, chosen, t_end, max_steps=max_steps)
 
 
 def largest_stable_step(run: Callable[[float], Run], ladder: Sequence[float],
@@ -218,9 +251,9 @@ def largest_stable_step(run: Callable[[float], Run], ladder: Sequence[float],
     return None, tried
 
 
-def rod_steps(method: str, Nr: int, dt: float, t_end: float) -> float:
+def rod_steps(chosen: MapIntegrator, Nr: int, dt: float, t_end: float) -> float:
     """Cost estimate of a fixed-step run: steps x stages x rods."""
-    return STAGES[method] * Nr * t_end / dt
+    return chosen.stages * Nr * t_end / dt
 
 
 def map_cells(methods: Sequence[str], stiffness: Sequence[float], Nr: Sequence[int],

@@ -16,7 +16,7 @@ import xarray as xr
 
 from fibrepro.figures.common import Finding, Measured, Quantity, all_of, below, by_variant
 
-from .stability import Fibre, run_once
+from .stability import Fibre, map_integrator, run_once
 from .stability_map import map_block, merge_blocks
 
 #: the thesis's step (Sec. 3.1 and Appendix A)
@@ -41,7 +41,8 @@ def thesis_cases(settings: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> x
                     fibre = Fibre(Nr=int(Nr), stiffness=float(E), orientation=str(o),
                                   N=int(rod_chain["N"]), Re=float(rod_chain["Re"]),
                                   nu=float(rod_chain["nu"]))
-                    status[0, 0, i, j] = run_once(fibre, method, float(settings["t_end"]),
+                    status[0, 0, i, j] = run_once(fibre, map_integrator(settings, method),
+                                                  float(settings["t_end"]),
                                                   dt=THESIS_DT).status
             block["thesis_dt_status"] = (block["status"].dims, status.astype(str), {
                 "long_name": f"outcome of a run at the thesis's dt = {THESIS_DT:g}",

@@ -20,11 +20,11 @@ from fibrepro.artifacts import NAN_MEANS
 from fibrepro.provenance import provenance_attrs
 
 from .stability import (
-    ADAPTIVE,
-    FIXED_STEP,
     Fibre,
+    MapIntegrator,
     cell_record,
     largest_stable_step,
+    map_integrator,
     rod_steps,
     run_once,
     step_ladder,
@@ -68,15 +68,14 @@ def _fibre(rod_chain: Mapping[str, Any], Nr: int, stiffness: float, orientation:
                  N=int(rod_chain["N"]), Re=float(rod_chain["Re"]), nu=float(rod_chain["nu"]))
 
 
-def _cell(settings: Mapping[str, Any], fibre: Fibre, method: str, t_end: float,
+def _cell(settings: Mapping[str, Any], fibre: Fibre, chosen: MapIntegrator, t_end: float,
           ladder: Sequence[float], max_cost: float) -> dict[str, object]:
-    if method in ADAPTIVE:
-        run = run_once(fibre, method, t_end, rtol=float(settings["rtol"]),
-                       atol=float(settings["atol"]), max_steps=int(settings["max_steps"]))
+    if not chosen.fixed_step:
+        run = run_once(fibre, chosen, t_end, max_steps=int(settings["max_steps"]))
         return cell_record(run if run.status == "stable" else None, [run])
     stable, tried = largest_stable_step(
-        lambda dt: run_once(fibre, method, t_end, dt=dt), ladder,
-        lambda dt: rod_steps(method, fibre.Nr, dt, t_end), max_cost)
+        lambda dt: run_once(fibre, chosen, t_end, dt=dt), ladder,
+        lambda dt: rod_steps(chosen, fibre.Nr, dt, t_end), max_cost)
     return cell_record(stable, tried)
 
 
@@ -111,7 +110,8 @@ def map_block(settings: Mapping[str, Any], rod_chain: Mapping[str, Any], method:
     stiffness = [float(E) for E in settings["stiffness"]]
     orientations = list(settings["orientations"])
     t_end = float(settings["t_end"])
-    rows = {(E, o): _cell(settings, _fibre(rod_chain, Nr, E, o), method, t_end, ladder,
+    chosen = map_integrator(settings, method)
+    rows = {(E, o): _cell(settings, _fibre(rod_chain, Nr, E, o), chosen, t_end, ladder,
                           float(settings["max_rod_steps"]))
             for E in stiffness for o in orientations}
     ds = _block_dataset(rows, stiffness, orientations)
@@ -124,10 +124,13 @@ def map_block(settings: Mapping[str, Any], rod_chain: Mapping[str, Any], method:
 
 def block_attrs(settings: Mapping[str, Any], rod_chain: Mapping[str, Any], method: str
                 ) -> dict[str, str]:
-    numerics = {"method": method, "ladder": "1-2-5 steps from largest_step to smallest_step"}
-    if any(m in ADAPTIVE for m in method.split(",")):
-        numerics.update(rtol=settings["rtol"], atol=settings["atol"],
-                        max_steps=settings["max_steps"])
+    numerics: dict[str, Any] = {"method": method,
+                                "ladder": "1-2-5 steps from largest_step to smallest_step"}
+    chosen = [map_integrator(settings, label) for label in method.split(",")]
+    numerics["integrators"] = {c.label: {"variant": c.variant, **c.integrator.settings()}
+                               for c in chosen}
+    if not all(c.fixed_step for c in chosen):
+        numerics["max_steps"] = settings["max_steps"]
     return provenance_attrs({"numerics": {"stability_map": dict(settings)},
                              "rod_chain": {k: rod_chain[k] for k in ("N", "Re", "nu")}},
                             **numerics)
@@ -140,8 +143,9 @@ def long_recheck(settings: Mapping[str, Any], rod_chain: Mapping[str, Any], meth
     ``block`` is the method's map at ``long_Nr``; for each stiffness the orientation with
     the smallest stable step is rerun from that step down the ladder.
     """
-    if method not in FIXED_STEP:
-        raise ValueError(f"long rechecks are for the fixed-step methods {FIXED_STEP}")
+    chosen = map_integrator(settings, method)
+    if not chosen.fixed_step:
+        raise ValueError(f"long rechecks are for the fixed-step integrators, not {method!r}")
     Nr = int(settings["long_Nr"])
     t_end = float(settings["long_t_end"])
     ladder = step_ladder(float(settings["largest_step"]), float(settings["smallest_step"]))
@@ -159,8 +163,8 @@ def long_recheck(settings: Mapping[str, Any], rod_chain: Mapping[str, Any], meth
         fibre = _fibre(rod_chain, Nr, float(E), orientation)
         rungs = [dt for dt in ladder if dt <= start * (1 + 1e-12)]
         stable, tried = largest_stable_step(
-            lambda dt, f=fibre: run_once(f, method, t_end, dt=dt), rungs,
-            lambda dt: rod_steps(method, Nr, dt, t_end), float(settings["long_max_rod_steps"]))
+            lambda dt, f=fibre: run_once(f, chosen, t_end, dt=dt), rungs,
+            lambda dt: rod_steps(chosen, Nr, dt, t_end), float(settings["long_max_rod_steps"]))
         rows[(float(E), "worst")] = cell_record(stable, tried)
     ds = _block_dataset(rows, [float(E) for E in sub["stiffness"].values], ["worst"])
     ds = ds.isel(orientation=0, drop=True)

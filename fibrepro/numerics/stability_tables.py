@@ -11,7 +11,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from .stability import ADAPTIVE
+from fibrepro.rodchain.integrators import ADAPTIVE
 
 
 def _step(x: float) -> str:
@@ -24,6 +24,9 @@ def summary_markdown(stability: xr.Dataset, long: xr.Dataset | None = None) -> s
     stiffness = stability["stiffness"].values
     settings = json.loads(stability.attrs.get("config", "{}"))
     max_steps = settings.get("numerics", {}).get("stability_map", {}).get("max_steps", "?")
+    recorded = json.loads(stability.attrs.get("numerical_settings", "{}"))
+    adaptive = {label for label, chosen in recorded.get("integrators", {}).items()
+                if chosen["method"] in ADAPTIVE}
     header = "| method | Nr | " + " | ".join(_step(E) for E in stiffness) + " |"
     lines = [header, "|" + "---|" * (2 + len(stiffness))]
     for method in stability["integrator"].values:
@@ -35,14 +38,14 @@ def summary_markdown(stability: xr.Dataset, long: xr.Dataset | None = None) -> s
                 status = [str(s) for s in c["status"].values]
                 if all(s == "stable" for s in status):
                     entries.append(_step(float(c["step"].min())))
-                elif "budget" in status and method in ADAPTIVE:
+                elif "budget" in status and method in adaptive:
                     entries.append(f"over {max_steps} steps")
                 elif "budget" in status:
                     entries.append(f"< {_step(float(np.nanmin(c['budget_step'].values)))}"
                                    " (cost)")
                 else:
                     entries.append("unstable")
-            label = f"{method} (mean step)" if method in ADAPTIVE else method
+            label = f"{method} (mean step)" if method in adaptive else method
             lines.append(f"| {label} | {Nr} | " + " | ".join(entries) + " |")
     counts = {s: int((stability["status"] == s).sum()) for s in ("stable", "unstable",
                                                                   "budget")}

@@ -21,13 +21,14 @@ $defs:
   integrator:
     description: >-
       how a rod chain is integrated (fibrepro.rodchain.Integrator): an adaptive method of
-      fibrepro.rodchain.integrate with both tolerances, or the explicit scheme of Appendix A
-      at the section's step (no tolerances; checked in fibrepro.config)
+      fibrepro.rodchain.integrate with both tolerances, or a fixed-step one (the explicit
+      scheme of Appendix A, RK4) at the step its section sets (no tolerances; checked in
+      fibrepro.config)
     type: object
     additionalProperties: false
     required: [method]
     properties:
-      method: {enum: [radau, dopri5, scheme]}
+      method: {enum: [radau, dopri5, scheme, rk4]}
       rtol: {$ref: "#/$defs/tolerance"}
       atol: {$ref: "#/$defs/tolerance"}
   source:
@@ -184,7 +185,10 @@ properties:
         description: >-
           integrator of the corrected variant in the single-fibre figures (the explicit
           scheme's step is dt)
-        $ref: "#/$defs/integrator"
+        allOf:
+          - $ref: "#/$defs/integrator"
+          - properties:
+              method: {enum: [radau, dopri5, scheme]}
       source: {$ref: "#/$defs/source"}
   fig_3_1:
     type: object
@@ -732,15 +736,30 @@ properties:
         description: largest stable step of each integrator over a grid of fibres
         type: object
         additionalProperties: false
-        required: [methods, stiffness, Nr, orientations, t_end, long_t_end, long_Nr,
-                   largest_step, smallest_step, rtol, atol, max_steps, max_rod_steps,
+        required: [methods, integrators, stiffness, Nr, orientations, t_end, long_t_end,
+                   long_Nr, largest_step, smallest_step, max_steps, max_rod_steps,
                    long_max_rod_steps, thesis_cases]
         properties:
           methods:
+            description: the labels of integrators to map (keys of integrators)
             type: array
-            items: {enum: [scheme-thesis, scheme-corrected, rk4, dopri5, radau]}
+            items: {type: string, pattern: "^[a-z0-9][a-z0-9-]*$"}
             minItems: 1
             uniqueItems: true
+          integrators:
+            description: >-
+              what each label runs: the model variant and its integrator (the thesis
+              variant only the explicit scheme; checked in fibrepro.config)
+            type: object
+            minProperties: 1
+            propertyNames: {pattern: "^[a-z0-9][a-z0-9-]*$"}
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [variant, integrator]
+              properties:
+                variant: {enum: [thesis, corrected]}
+                integrator: {$ref: "#/$defs/integrator"}
           stiffness:
             type: array
             items: {$ref: "#/$defs/stiffness"}
@@ -763,8 +782,6 @@ properties:
           long_Nr: {type: integer, minimum: 2, maximum: 1000}
           largest_step: {type: number, exclusiveMinimum: 0, maximum: 10}
           smallest_step: {type: number, exclusiveMinimum: 0, maximum: 10}
-          rtol: {$ref: "#/$defs/tolerance"}
-          atol: {$ref: "#/$defs/tolerance"}
           max_steps: {type: integer, minimum: 1, maximum: 1000000000}
           max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}
           long_max_rod_steps: {type: number, minimum: 1, maximum: 1.0e+15}

@@ -12,12 +12,12 @@ from hypothesis import strategies as st
 
 from fibrepro.config import load_config
 from fibrepro.numerics.stability import (
-    FIXED_STEP,
     ORIENTATIONS,
     Fibre,
     Run,
     cell_record,
     largest_stable_step,
+    map_integrator,
     run_once,
     step_ladder,
 )
@@ -25,6 +25,12 @@ from fibrepro.numerics.stability_map import long_recheck, map_block
 from fibrepro.numerics.stability_tables import summary_markdown
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, ode, simulate
 from fibrepro.rodchain.integrators import integrate
+
+#: the map's settings of the default configuration
+MAP = load_config("config/config.yaml")["numerics"]["stability_map"]
+#: the labels of its fixed-step integrators, each resolved
+FIXED_STEP = {label: map_integrator(MAP, label) for label in MAP["methods"]
+              if MAP["integrators"][label]["integrator"]["method"] in ("scheme", "rk4")}
 
 
 def test_ladder_is_1_2_5_and_bounded():
@@ -61,8 +67,9 @@ def test_walk_reports_an_upper_bound_when_a_rung_costs_too_much():
 
 def test_a_step_far_too_large_is_unstable_not_nan():
     fibre = Fibre(Nr=10, stiffness=1e6, orientation="oblique")
-    for method in FIXED_STEP:
-        run = run_once(fibre, method, 5.0, dt=0.2)
+    assert sorted(FIXED_STEP) == ["rk4", "scheme-corrected", "scheme-thesis"]
+    for method, chosen in FIXED_STEP.items():
+        run = run_once(fibre, chosen, 5.0, dt=0.2)
         assert run.status == "unstable", method
         assert 0.0 < run.t_reached <= 5.0
 
@@ -70,21 +77,31 @@ def test_a_step_far_too_large_is_unstable_not_nan():
 def test_bad_arguments_are_named():
     with pytest.raises(ValueError, match="orientation must be one of"):
         Fibre(Nr=4, stiffness=1e3, orientation="up")
-    with pytest.raises(ValueError, match="method must be one of"):
-        run_once(Fibre(Nr=4, stiffness=1e3, orientation="flow"), "euler", 1.0, dt=1e-3)
+    with pytest.raises(ValueError, match="'euler' is not one of the configured integrators"):
+        map_integrator(MAP, "euler")
+    bad = {**MAP, "integrators": {"x": {"variant": "corrected",
+                                        "integrator": {"method": "euler"}}}}
+    with pytest.raises(ValueError, match=r"integrators\.x\.integrator\.method must be one"):
+        map_integrator(bad, "x")
+    odd = {**MAP, "integrators": {"x": {"variant": "thesis", "integrator": {"method": "rk4"}}}}
+    with pytest.raises(ValueError, match="the thesis variant has no ODE form"):
+        map_integrator(odd, "x")
+    fibre = Fibre(Nr=4, stiffness=1e3, orientation="flow")
     with pytest.raises(ValueError, match="give dt"):
-        run_once(Fibre(Nr=4, stiffness=1e3, orientation="flow"), "rk4", 1.0)
+        run_once(fibre, FIXED_STEP["rk4"], 1.0)
+    with pytest.raises(ValueError, match="give dt"):
+        run_once(fibre, map_integrator(MAP, "radau"), 1.0, dt=1e-3)
 
 
 @settings(max_examples=20, deadline=None)
 @given(stiffness=st.floats(1e2, 1e7), Nr=st.integers(2, 12),
        orientation=st.sampled_from(sorted(ORIENTATIONS)),
-       method=st.sampled_from(FIXED_STEP), dt=st.sampled_from(step_ladder(0.5, 5e-4)))
+       method=st.sampled_from(sorted(FIXED_STEP)), dt=st.sampled_from(step_ladder(0.5, 5e-4)))
 def test_every_run_is_stable_with_its_invariants_or_stops(stiffness, Nr, orientation, method,
                                                           dt):
     """No silent NaN anywhere: run_once raises SilentNaN if a state is not finite."""
     fibre = Fibre(Nr=Nr, stiffness=stiffness, orientation=orientation)
-    run = run_once(fibre, method, 2.0, dt=dt)
+    run = run_once(fibre, FIXED_STEP[method], 2.0, dt=dt)
     assert run.status in ("stable", "unstable")
     if run.status == "stable":
         assert run.t_reached == pytest.approx(2.0)
@@ -146,9 +163,10 @@ def test_map_block_and_tables_on_the_ci_grid():
     assert float(block["smallest_unstable_step"].values.item()) > step
     # the found step is stable and the next rung up is not (both rerun here)
     fibre = Fibre(Nr=4, stiffness=1e4, orientation="flow")
-    assert run_once(fibre, "scheme-corrected", 20.0, dt=step).status == "stable"
+    scheme = map_integrator(settings_, "scheme-corrected")
+    assert run_once(fibre, scheme, 20.0, dt=step).status == "stable"
     up = float(block["smallest_unstable_step"].values.item())
-    assert run_once(fibre, "scheme-corrected", 20.0, dt=up).status == "unstable"
+    assert run_once(fibre, scheme, 20.0, dt=up).status == "unstable"
     long = long_recheck(settings_, rod_chain, "scheme-corrected", block)
     assert float(long["step"].values.item()) <= step
     text = summary_markdown(block, long)

@@ -17,8 +17,9 @@ NUMERICS_FIGURES = [f"{NUMERICS}/{name}.{ext}" for name in ("stability_map", "wo
                     for ext in IMAGE_FORMATS] + [f"{NUMERICS}/work_precision.md"]
 
 
-# the long rechecks: the thesis's explicit scheme (its claim that a stable step stays stable)
-LONG_METHODS = [m for m in STABILITY["methods"] if m.startswith("scheme-")]
+# the long rechecks: the explicit scheme (the thesis's claim that a stable step stays stable)
+LONG_METHODS = [m for m in STABILITY["methods"]
+                if STABILITY["integrators"][m]["integrator"]["method"] == "scheme"]
 
 
 def stability_sections():
