@@ -112,7 +112,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "contact_distance_refined": (vt, np.stack(out["contact_refined"]), {
                 "long_name": "contact_distance of the refined run", "units": "fibre radius a"}),
             "pass_through_time_refined": (("variant", "event_refined"), fine_time, {
-                **sf.TIME, "long_name": "pass_through_time of the refined run (NaN: no "
+                **fc.TIME, "long_name": "pass_through_time of the refined run (NaN: no "
                                         "event)"}),
             "refinement_ratio": ("variant", [sf.refined_config(config, v)[1] for v in names],
                                  {"long_name": "how much finer the refined run is: step / 2 "
