@@ -39,16 +39,6 @@ NOT_COMPARED = {
 }
 
 
-#: files that differ between two builds for a reason not yet found, and what was seen.
-#: fig_validation_growth's artifact: its thesis-variant small-seed fit came out -1.73784
-#: in one build and -1.73867 in another (standard error 0.19), its other fits 1.7e-7
-#: apart (relative); the PNG was identical. Its SVG, its page, the claims page and the
-#: search index carry those numbers. Every other file must match byte for byte.
-UNEXPLAINED = re.compile(r"(^|/)fig_validation_growth[./]|^book/_build/html/"
-                         r"(claims\.html|searchindex\.js|_downloads/\w+/"
-                         r"fig_validation_growth\.\w+)$")
-
-
 def _repro(work: Path, log: Path) -> subprocess.Popen:
     cmd = [str(ROOT / "repro"), "build", "--directory", str(work),
            "--configfile", str(ROOT / "config" / "ci.yaml")]
@@ -196,7 +186,7 @@ def test_two_builds_are_byte_identical(build, resumed):
     a = _outputs(build / "results")
     b = _outputs(resumed["work"] / "results")
     assert set(a) == set(b), f"files of one build only: {sorted(set(a) ^ set(b))}"
-    differ = sorted(rel for rel in a if a[rel] != b[rel] and not UNEXPLAINED.search(rel))
+    differ = sorted(rel for rel in a if a[rel] != b[rel])
     assert not differ, f"{len(differ)} of {len(a)} files differ: {differ}"
     kinds = {Path(rel).suffix for rel in a}
     assert {".nc", ".png", ".svg", ".html"} <= kinds

@@ -33,6 +33,19 @@ from fibrepro.rodchain.simulate import RodChainUnstable, initialise, save_steps
 BODY_VECTOR = np.array([0.0, 0.0, 1.0])
 
 
+def lobatto_weights(n: int) -> NDArray[np.float64]:
+    """Barycentric weights of ``n`` Chebyshev-Gauss-Lobatto points: ``(-1)^j``, halved at
+    both ends (Berrut & Trefethen 2004, SIAM Rev. 46, 501, Sec. 5; any common factor cancels).
+
+    Given explicitly because scipy's ``BarycentricInterpolator`` otherwise computes them
+    after a random permutation of the points, which changes the interpolant's last bits
+    from one process to the next.
+    """
+    w = (-1.0) ** np.arange(n)
+    w[[0, -1]] *= 0.5
+    return w
+
+
 def seed_shape(problem: ElasticaProblem, parity: str = "even"
                ) -> tuple[complex, BarycentricInterpolator]:
     """The continuum's fastest bending mode of ``parity``: its rate and its shape ``phi(s)``.
@@ -48,7 +61,8 @@ def seed_shape(problem: ElasticaProblem, parity: str = "even"
     for k in range(sigma.size):
         of_parity = np.max(np.abs(phi[k] - sign * mirror[k])) < 1e-6
         if of_parity and abs(sigma[k] - rigid) > 1e-6:
-            return complex(sigma[k]), BarycentricInterpolator(s, phi[k].real)
+            return complex(sigma[k]), BarycentricInterpolator(s, phi[k].real,
+                                                              wi=lobatto_weights(s.size))
     raise ValueError(f"no bending mode of parity {parity!r} found")
 
 

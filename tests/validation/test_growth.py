@@ -63,3 +63,31 @@ def test_seeded_runs_give_the_linear_rate_in_both_variants() -> None:
         rate, err = fig._fit(variant, Nr, mu, float(sigma.real), section)[:2]
         assert rate == pytest.approx(linear, rel=tol), variant
         assert err < tol
+
+
+def test_lobatto_weights_are_scipys_up_to_a_common_factor() -> None:
+    """The closed-form weights against scipy's own computation (its random ordering fixed):
+    barycentric weights are defined up to one common factor."""
+    from scipy.interpolate import BarycentricInterpolator
+
+    x = 0.5 * np.cos(np.pi * np.arange(17) / 16)[::-1]
+    computed = BarycentricInterpolator(x, np.zeros_like(x), rng=np.random.default_rng(1)).wi
+    closed = growth.lobatto_weights(x.size)
+    np.testing.assert_allclose(computed / computed[0], closed / closed[0], rtol=1e-12)
+
+
+def test_the_seeded_shape_is_the_same_in_every_process() -> None:
+    """Two fresh interpreters seed bit-identical rod directions (scipy's default weights
+    differ in their last bits between processes; the artifacts must not)."""
+    import subprocess
+    import sys
+
+    code = ("import hashlib, numpy as np\n"
+            "from fibrepro.elastica.problem import ElasticaProblem\n"
+            "from fibrepro.validation import growth, mapping\n"
+            "phi = growth.seed_shape(ElasticaProblem(60.0, mapping.DRAG_RATIO))[1]\n"
+            "d = growth.seeded_directions(12, phi, 1e-6)\n"
+            "print(hashlib.sha256(d.tobytes()).hexdigest())\n")
+    runs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           check=True).stdout for _ in range(3)}
+    assert len(runs) == 1, runs
