@@ -263,6 +263,8 @@ def _drag_validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
                    "direction must be non-zero")
     dt = float((config.get("rod_chain") or {}).get("dt", 0.0))
     steps = float(sec["save_interval"]) / dt if dt > 0 else 0.0
+    if not math.isfinite(steps):
+        return  # a step too small to divide by: the step's own check names it
     if abs(steps - round(steps)) > 1e-9 * max(1.0, steps) or round(steps) < 1:
         yield (f"fig_validation_drag.save_interval: {sec['save_interval']!r} is invalid: it "
                f"must be a whole number (>= 1) of time steps rod_chain.dt = {dt!r}")
