@@ -36,6 +36,8 @@ NOT_COMPARED = {
     "book/_build/.doctrees": "Sphinx's pickled environment (absolute source paths, times)",
     "book/src": "the staged sources, inputs of the HTML that is compared",
     "book/_build/jupyter_execute": "empty: no notebook is executed",
+    "book/_build/html/searchindex.js": ("Sphinx's search index holds the words of the "
+                                        "fibrepro-volatile elements (host, run time)"),
 }
 
 
