@@ -16,6 +16,7 @@ import sys
 import pytest
 
 from fibrepro.artifacts import read_dataset
+from fibrepro.book_text import BADGE
 from fibrepro.figures.registry import figure_module
 from tests.conftest import FIGURES, ROOT, snakemake
 
@@ -61,7 +62,8 @@ def test_book_pages_show_their_figures(build):
         for section in figure_module(name).SECTIONS:
             assert f"{section}." in page, (name, section)
         assert "chosen" in page
-        assert re.search(r"<strong>(holds|does not hold|undecided|reference-dependent)", page)
+        assert re.search(r'sd-badge[^"]*">(holds|does not hold|undecided|reference-dependent)',
+                         page)
     assert (html / "errata.html").is_file()
     assert "Eshelby" in (html / "errata.html").read_text(encoding="utf-8")
 
@@ -145,13 +147,20 @@ def test_claims_page_lists_every_finding_with_its_verdict(build):
         expected += len(found)
         assert f'href="{name}.html"' in html, name
         for f in found:
-            assert f"<strong>{f.reading}</strong>" in html
+            assert _badge(f) in html
     # the Numerics page's verdicts, from the committed stability map
     numerics = numerics_findings(ROOT / "benchmarks" / "results")
     assert numerics, "benchmarks/results/stability_thesis_cases.nc is committed"
     assert 'href="numerics.html"' in html
     for f in numerics:
-        assert f"<strong>{f.reading}</strong>" in html
+        assert _badge(f) in html
     assert rows == expected + len(numerics)
     for column in ("effect [interval]", "converged", "reference"):
         assert f">{column}<" in html
+
+
+def _badge(f) -> str:
+    """A finding's verdict badge as the book renders it (sphinx-design, smart quotes)."""
+    colour = BADGE[f.verdict]
+    reading = f.reading.replace("'", "\u2019")
+    return f'sd-badge sd-bg-{colour} sd-bg-text-{colour}">{reading}<'
