@@ -160,7 +160,7 @@ def test_claims_page_lists_every_finding_with_its_verdict(build):
 
 
 def _badge(f) -> str:
-    """A finding's verdict badge as the book renders it (sphinx-design, smart quotes)."""
+    """A finding's verdict badge as the book renders it (sphinx-design), apostrophes
+    straight: the page read is normalised from Sphinx's smart ones."""
     colour = BADGE[f.verdict]
-    reading = f.reading.replace("'", "\u2019")
-    return f'sd-badge sd-bg-{colour} sd-bg-text-{colour}">{reading}<'
+    return f'sd-badge sd-bg-{colour} sd-bg-text-{colour}">{f.reading}<'
