@@ -8,19 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from fibrepro.micromechanics.voigt import (
-    isotropic_stiffness,
-    lame,
-    mandel_rotation,
-    mandel_to_tensor,
-    mandel_to_voigt,
-    rotate_tensor4,
-    rotate_voigt,
-    tensor_to_mandel,
-    tensor_to_voigt,
-    voigt_to_mandel,
-    voigt_to_tensor,
-)
+from fibrepro.micromechanics import voigt as vg
 
 PROPERTY = settings(max_examples=40, deadline=None)
 seeds = st.integers(min_value=0, max_value=2**32 - 1)
@@ -52,7 +40,7 @@ SLOTS = [(0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1)]
 class TestIndexConvention:
     def test_independent_entries_are_distinct(self) -> None:
         T = symmetric_tensor(np.random.default_rng(1))
-        C = tensor_to_voigt(T)
+        C = vg.tensor_to_voigt(T)
         upper = C[np.triu_indices(6)]
         assert len(np.unique(np.round(upper, 12))) == 21
 
@@ -60,14 +48,14 @@ class TestIndexConvention:
     @pytest.mark.parametrize("col", range(6))
     def test_every_stiffness_slot(self, row: int, col: int) -> None:
         T = symmetric_tensor(np.random.default_rng(2))
-        C = tensor_to_voigt(T, "stiffness")
+        C = vg.tensor_to_voigt(T, "stiffness")
         (i, j), (k, m) = SLOTS[row], SLOTS[col]
         assert C[row, col] == T[i, j, k, m]
         assert C[row, col] == T[j, i, m, k]
 
     def test_named_slots(self) -> None:
         T = symmetric_tensor(np.random.default_rng(3))
-        C = tensor_to_voigt(T)
+        C = vg.tensor_to_voigt(T)
         assert C[0, 1] == T[0, 0, 1, 1]  # C12 = C1122, not C1111
         assert C[3, 3] == T[1, 2, 1, 2]  # C44 = C2323
         assert C[4, 4] == T[0, 2, 0, 2]  # C55 = C1313
@@ -78,7 +66,7 @@ class TestIndexConvention:
 
     def test_compliance_factors(self) -> None:
         T = symmetric_tensor(np.random.default_rng(4))
-        S = tensor_to_voigt(T, "compliance")
+        S = vg.tensor_to_voigt(T, "compliance")
         assert S[0, 1] == T[0, 0, 1, 1]
         assert S[0, 3] == 2.0 * T[0, 0, 1, 2]
         assert S[4, 1] == 2.0 * T[0, 2, 1, 1]
@@ -88,7 +76,7 @@ class TestIndexConvention:
     def test_tensor_from_voigt_has_minor_and_major_symmetry(self) -> None:
         C = spd_voigt(np.random.default_rng(5))
         for kind in ("stiffness", "compliance"):
-            T = voigt_to_tensor(C, kind)
+            T = vg.voigt_to_tensor(C, kind)
             np.testing.assert_array_equal(T, T.transpose(1, 0, 2, 3))
             np.testing.assert_array_equal(T, T.transpose(0, 1, 3, 2))
             np.testing.assert_array_equal(T, T.transpose(2, 3, 0, 1))
@@ -96,8 +84,8 @@ class TestIndexConvention:
     def test_isotropic_lamina_convention(self) -> None:
         """C44 = mu on engineering strain; S44 = 1/mu; S = inv(C) in Voigt form."""
         E, nu = 2.5, 0.3
-        lam, mu = lame(E, nu)
-        C = isotropic_stiffness(E, nu)
+        lam, mu = vg.lame(E, nu)
+        C = vg.isotropic_stiffness(E, nu)
         assert C[0, 0] == pytest.approx(lam + 2 * mu)
         assert C[0, 1] == pytest.approx(lam)
         np.testing.assert_allclose(np.diag(C)[3:], mu)
@@ -106,8 +94,8 @@ class TestIndexConvention:
         assert S[0, 1] == pytest.approx(-nu / E)
         np.testing.assert_allclose(np.diag(S)[3:], 1 / mu)
         # the compliance tensor built from Voigt S is the tensor inverse of that from C
-        ST = voigt_to_tensor(S, "compliance")
-        CT = voigt_to_tensor(C, "stiffness")
+        ST = vg.voigt_to_tensor(S, "compliance")
+        CT = vg.voigt_to_tensor(C, "stiffness")
         eye_sym = 0.5 * (
             np.einsum("ik,jl->ijkl", np.eye(3), np.eye(3))
             + np.einsum("il,jk->ijkl", np.eye(3), np.eye(3))
@@ -115,13 +103,13 @@ class TestIndexConvention:
         np.testing.assert_allclose(np.einsum("ijmn,mnkl->ijkl", CT, ST), eye_sym, atol=1e-14)
 
     def test_lame_values(self) -> None:
-        lam, mu = lame(1.0, 0.25)
+        lam, mu = vg.lame(1.0, 0.25)
         assert lam == pytest.approx(0.4)
         assert mu == pytest.approx(0.4)
 
     def test_bad_kind(self) -> None:
         with pytest.raises(ValueError, match="kind"):
-            tensor_to_voigt(np.zeros((3, 3, 3, 3)), kind="stress")  # type: ignore[arg-type]
+            vg.tensor_to_voigt(np.zeros((3, 3, 3, 3)), kind="stress")  # type: ignore[arg-type]
 
 
 class TestRoundTrips:
@@ -130,21 +118,21 @@ class TestRoundTrips:
     def test_voigt_tensor_voigt(self, seed: int) -> None:
         C = spd_voigt(np.random.default_rng(seed))
         for kind in ("stiffness", "compliance"):
-            np.testing.assert_allclose(tensor_to_voigt(voigt_to_tensor(C, kind), kind), C)
-            np.testing.assert_allclose(mandel_to_voigt(voigt_to_mandel(C, kind), kind), C)
+            np.testing.assert_allclose(vg.tensor_to_voigt(vg.voigt_to_tensor(C, kind), kind), C)
+            np.testing.assert_allclose(vg.mandel_to_voigt(vg.voigt_to_mandel(C, kind), kind), C)
 
     @PROPERTY
     @given(seeds)
     def test_tensor_mandel_tensor(self, seed: int) -> None:
         T = symmetric_tensor(np.random.default_rng(seed))
-        np.testing.assert_allclose(mandel_to_tensor(tensor_to_mandel(T)), T)
+        np.testing.assert_allclose(vg.mandel_to_tensor(vg.tensor_to_mandel(T)), T)
 
     def test_mandel_equals_voigt_route(self) -> None:
         rng = np.random.default_rng(6)
         C = spd_voigt(rng)
         for kind in ("stiffness", "compliance"):
             np.testing.assert_allclose(
-                voigt_to_mandel(C, kind), tensor_to_mandel(voigt_to_tensor(C, kind))
+                vg.voigt_to_mandel(C, kind), vg.tensor_to_mandel(vg.voigt_to_tensor(C, kind))
             )
 
     @PROPERTY
@@ -153,22 +141,22 @@ class TestRoundTrips:
         """inv in Mandel form == Voigt compliance of the inverse stiffness."""
         C = spd_voigt(np.random.default_rng(seed))
         S_voigt = np.linalg.inv(C)
-        S_mandel = np.linalg.inv(voigt_to_mandel(C, "stiffness"))
-        np.testing.assert_allclose(mandel_to_voigt(S_mandel, "compliance"), S_voigt)
+        S_mandel = np.linalg.inv(vg.voigt_to_mandel(C, "stiffness"))
+        np.testing.assert_allclose(vg.mandel_to_voigt(S_mandel, "compliance"), S_voigt)
 
     def test_stack(self) -> None:
         rng = np.random.default_rng(7)
         C = np.stack([spd_voigt(rng) for _ in range(4)]).reshape(2, 2, 6, 6)
-        T = voigt_to_tensor(C)
+        T = vg.voigt_to_tensor(C)
         assert T.shape == (2, 2, 3, 3, 3, 3)
-        np.testing.assert_allclose(tensor_to_voigt(T), C)
+        np.testing.assert_allclose(vg.tensor_to_voigt(T), C)
 
 
 class TestRotation:
     def test_90_degrees_about_x3(self) -> None:
         C = spd_voigt(np.random.default_rng(8))
         for method in ("mandel", "tensor"):
-            Cr = rotate_voigt(C, Q90_X3, method=method)
+            Cr = vg.rotate_voigt(C, Q90_X3, method=method)
             assert Cr[0, 0] == pytest.approx(C[1, 1])
             assert Cr[1, 1] == pytest.approx(C[0, 0])
             assert Cr[3, 3] == pytest.approx(C[4, 4])
@@ -178,7 +166,7 @@ class TestRotation:
 
     def test_90_degrees_tensor_definition(self) -> None:
         T = symmetric_tensor(np.random.default_rng(9))
-        Tr = rotate_tensor4(T, Q90_X3)
+        Tr = vg.rotate_tensor4(T, Q90_X3)
         # x1' = x2, so T'_1111 = T_2222; T'_1113 = Q11..: x1 -> x2, x3 -> x3
         assert Tr[0, 0, 0, 0] == pytest.approx(T[1, 1, 1, 1])
         assert Tr[0, 0, 0, 2] == pytest.approx(-T[1, 1, 1, 2])  # one minus sign from Q12 = -1
@@ -190,8 +178,8 @@ class TestRotation:
         C, Q = spd_voigt(rng), random_rotation(rng)
         for kind in ("stiffness", "compliance"):
             np.testing.assert_allclose(
-                rotate_voigt(C, Q, kind, method="mandel"),
-                rotate_voigt(C, Q, kind, method="tensor"),
+                vg.rotate_voigt(C, Q, kind, method="mandel"),
+                vg.rotate_voigt(C, Q, kind, method="tensor"),
                 rtol=1e-12,
                 atol=1e-12 * np.abs(C).max(),
             )
@@ -199,7 +187,7 @@ class TestRotation:
     @PROPERTY
     @given(seeds)
     def test_mandel_rotation_is_orthogonal(self, seed: int) -> None:
-        R = mandel_rotation(random_rotation(np.random.default_rng(seed)))
+        R = vg.mandel_rotation(random_rotation(np.random.default_rng(seed)))
         np.testing.assert_allclose(R @ R.T, np.eye(6), atol=1e-14)
 
     @PROPERTY
@@ -207,9 +195,9 @@ class TestRotation:
     def test_rotate_back_is_identity(self, seed: int) -> None:
         rng = np.random.default_rng(seed)
         C, Q = spd_voigt(rng), random_rotation(rng)
-        np.testing.assert_allclose(rotate_voigt(rotate_voigt(C, Q), Q.T), C, atol=1e-12)
+        np.testing.assert_allclose(vg.rotate_voigt(vg.rotate_voigt(C, Q), Q.T), C, atol=1e-12)
         T = symmetric_tensor(rng)
-        np.testing.assert_allclose(rotate_tensor4(rotate_tensor4(T, Q), Q.T), T, atol=1e-12)
+        np.testing.assert_allclose(vg.rotate_tensor4(vg.rotate_tensor4(T, Q), Q.T), T, atol=1e-12)
 
     @PROPERTY
     @given(seeds)
@@ -217,28 +205,29 @@ class TestRotation:
         rng = np.random.default_rng(seed)
         C, Q1, Q2 = spd_voigt(rng), random_rotation(rng), random_rotation(rng)
         np.testing.assert_allclose(
-            rotate_voigt(rotate_voigt(C, Q1), Q2), rotate_voigt(C, Q2 @ Q1), atol=1e-11
+            vg.rotate_voigt(vg.rotate_voigt(C, Q1), Q2), vg.rotate_voigt(C, Q2 @ Q1), atol=1e-11
         )
         T = symmetric_tensor(rng)
         np.testing.assert_allclose(
-            rotate_tensor4(rotate_tensor4(T, Q1), Q2), rotate_tensor4(T, Q2 @ Q1), atol=1e-11
+            vg.rotate_tensor4(vg.rotate_tensor4(T, Q1), Q2), vg.rotate_tensor4(T, Q2 @ Q1),
+            atol=1e-11,
         )
 
     @PROPERTY
     @given(seeds)
     def test_isotropic_invariant(self, seed: int) -> None:
         Q = random_rotation(np.random.default_rng(seed))
-        C = isotropic_stiffness(3.0, 0.27)
+        C = vg.isotropic_stiffness(3.0, 0.27)
         for method in ("mandel", "tensor"):
-            np.testing.assert_allclose(rotate_voigt(C, Q, method=method), C, atol=1e-13)
+            np.testing.assert_allclose(vg.rotate_voigt(C, Q, method=method), C, atol=1e-13)
 
     @PROPERTY
     @given(seeds)
     def test_eigenvalues_preserved(self, seed: int) -> None:
         rng = np.random.default_rng(seed)
         C, Q = spd_voigt(rng), random_rotation(rng)
-        before = np.linalg.eigvalsh(voigt_to_mandel(C))
-        after = np.linalg.eigvalsh(voigt_to_mandel(rotate_voigt(C, Q)))
+        before = np.linalg.eigvalsh(vg.voigt_to_mandel(C))
+        after = np.linalg.eigvalsh(vg.voigt_to_mandel(vg.rotate_voigt(C, Q)))
         np.testing.assert_allclose(after, before, rtol=1e-12)
 
     @PROPERTY
@@ -249,13 +238,14 @@ class TestRotation:
         C, Q = spd_voigt(rng), random_rotation(rng)
         S = np.linalg.inv(C)
         np.testing.assert_allclose(
-            rotate_voigt(S, Q, kind="compliance"), np.linalg.inv(rotate_voigt(C, Q)), atol=1e-12
+            vg.rotate_voigt(S, Q, kind="compliance"), np.linalg.inv(vg.rotate_voigt(C, Q)),
+            atol=1e-12,
         )
 
     def test_stacked_rotations(self) -> None:
         rng = np.random.default_rng(10)
         C = spd_voigt(rng)
         Qs = Rotation.random(5, random_state=rng).as_matrix()
-        stacked = rotate_voigt(C, Qs)
+        stacked = vg.rotate_voigt(C, Qs)
         for k in range(5):
-            np.testing.assert_allclose(stacked[k], rotate_voigt(C, Qs[k]))
+            np.testing.assert_allclose(stacked[k], vg.rotate_voigt(C, Qs[k]))
