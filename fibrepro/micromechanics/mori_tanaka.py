@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .eshelby import eshelby_tensor
-from .tandon_weng import LaminaConstants, validate_phase, validate_volume_fraction
+from .tandon_weng import LaminaConstants, validate_inputs
 from .voigt import isotropic_stiffness, mandel_to_voigt, tensor_to_mandel, voigt_to_mandel
 
 
@@ -82,10 +82,7 @@ def mori_tanaka_stiffness(
         Symmetric, acting on engineering strains (module conventions of
         :mod:`fibrepro.micromechanics.voigt`).
     """
-    Ef, nu_f, Em, nu_m, Vf, ar = (np.asarray(x, dtype=float) for x in (Ef, nu_f, Em, nu_m, Vf, ar))
-    validate_phase(Ef, nu_f, "fibre")
-    validate_phase(Em, nu_m, "matrix")
-    validate_volume_fraction(Vf, upper_closed=True)
+    Ef, nu_f, Em, nu_m, Vf, ar = validate_inputs((Ef, nu_f, Em, nu_m, Vf, ar), upper_closed=True)
     Cm = voigt_to_mandel(isotropic_stiffness(Em, nu_m))
     Cf = voigt_to_mandel(isotropic_stiffness(Ef, nu_f))
     E = tensor_to_mandel(eshelby_tensor(ar, nu_m))
@@ -110,14 +107,10 @@ def engineering_constants_transverse(S_voigt: ArrayLike) -> LaminaConstants:
     )
 
 
-def mori_tanaka_constants(
-    Ef: ArrayLike,
-    nu_f: ArrayLike,
-    Em: ArrayLike,
-    nu_m: ArrayLike,
-    Vf: ArrayLike,
-    ar: ArrayLike,
-) -> LaminaConstants:
-    """Lamina constants of the Mori-Tanaka compliance (independent of Eq. 2.106-2.114)."""
-    C = mori_tanaka_stiffness(Ef, nu_f, Em, nu_m, Vf, ar)
+def mori_tanaka_constants(*args: ArrayLike, **kwargs: ArrayLike) -> LaminaConstants:
+    """Lamina constants of the Mori-Tanaka compliance (independent of Eq. 2.106-2.114).
+
+    The arguments are those of :func:`mori_tanaka_stiffness`.
+    """
+    C = mori_tanaka_stiffness(*args, **kwargs)
     return engineering_constants_transverse(np.linalg.inv(C))

@@ -96,6 +96,30 @@ def validate_volume_fraction(Vf: NDArray[np.float64], upper_closed: bool = False
              f"volume fraction Vf must lie in {rng}, got {Vf}")
 
 
+def validate_inputs(
+    values: tuple[ArrayLike, ...], upper_closed: bool = False
+) -> tuple[NDArray[np.float64], ...]:
+    """``(Ef, nu_f, Em, nu_m, Vf, ar)`` as float arrays, checked: real numbers (not bools)
+    that broadcast together, the phases by :func:`validate_phase`, ``Vf`` by
+    :func:`validate_volume_fraction` (``upper_closed`` as there), ``ar`` finite and > 0.
+
+    Raises ``ValueError`` naming the first argument out of range.
+    """
+    names = ("Ef", "nu_f", "Em", "nu_m", "Vf", "ar")
+    Ef, nu_f, Em, nu_m, Vf, ar = arrays = tuple(
+        _real_array(x, name) for x, name in zip(values, names, strict=True))
+    try:
+        np.broadcast_shapes(*(np.shape(x) for x in arrays))
+    except ValueError:
+        raise ValueError(f"{', '.join(names)} must broadcast together, got shapes "
+                         f"{[np.shape(x) for x in arrays]}") from None
+    validate_phase(Ef, nu_f, "fibre")
+    validate_phase(Em, nu_m, "matrix")
+    validate_volume_fraction(Vf, upper_closed)
+    _require(np.isfinite(ar) & (ar > 0.0), f"aspect ratio ar must be finite and > 0, got {ar}")
+    return arrays
+
+
 def tandon_weng_constants(
     Ef: ArrayLike,
     nu_f: ArrayLike,
@@ -132,18 +156,7 @@ def tandon_weng_constants(
         ``E11`` (Eq. 2.106), ``E22`` (2.107), ``G12`` (2.108), ``G23`` (2.109, with
         ``S2323``), ``nu12`` (2.110) and ``nu23 = E22 / (2 G23) - 1`` (2.111).
     """
-    names = ("Ef", "nu_f", "Em", "nu_m", "Vf", "ar")
-    Ef, nu_f, Em, nu_m, Vf, ar = (_real_array(x, name) for x, name in
-                                  zip((Ef, nu_f, Em, nu_m, Vf, ar), names, strict=True))
-    try:
-        np.broadcast_shapes(*(np.shape(x) for x in (Ef, nu_f, Em, nu_m, Vf, ar)))
-    except ValueError:
-        raise ValueError(f"{', '.join(names)} must broadcast together, got shapes "
-                         f"{[np.shape(x) for x in (Ef, nu_f, Em, nu_m, Vf, ar)]}") from None
-    validate_phase(Ef, nu_f, "fibre")
-    validate_phase(Em, nu_m, "matrix")
-    validate_volume_fraction(Vf)
-    _require(np.isfinite(ar) & (ar > 0.0), f"aspect ratio ar must be finite and > 0, got {ar}")
+    Ef, nu_f, Em, nu_m, Vf, ar = validate_inputs((Ef, nu_f, Em, nu_m, Vf, ar))
     if nu12_form not in ("tucker_liang", "thesis_listing"):
         raise ValueError(f"nu12_form must be 'tucker_liang' or 'thesis_listing', got {nu12_form!r}")
 
