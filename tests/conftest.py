@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from hypothesis import settings
 
@@ -19,6 +20,11 @@ ROOT = Path(__file__).resolve().parent.parent
 WORKFLOW_TIMEOUT_S = 2700
 #: the figures the CI profile builds: every figure of the registry
 FIGURES = list(REGISTRY_FIGURES)
+
+#: the isotropic orientation tensor a2 = I / 3 and the indices of a 3x3 tensor's upper
+#: triangle (its six independent components), for the orientation and sampling tests
+THIRD = np.eye(3) / 3.0
+UPPER = np.triu_indices(3)
 
 settings.register_profile("fibrepro", deadline=None, max_examples=60)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "fibrepro"))

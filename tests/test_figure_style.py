@@ -35,9 +35,9 @@ def test_smallest_font_finds_the_smallest_text():
     plt.close(fig)
 
 
-def _draw(name: str, artifact, monkeypatch, tmp_path) -> tuple[float, float]:
-    """(smallest font in pt, saved width in inches) of figure ``name`` drawn from
-    ``artifact`` through :func:`fibrepro.figures.style.save`, which must be its exit."""
+def _drawn(draw, monkeypatch) -> tuple[float, float]:
+    """(smallest font in pt, saved width in inches) of the figure that ``draw()`` saves
+    through :func:`fibrepro.figures.style.save`, which must be its exit."""
     seen: dict[str, float] = {}
 
     def capture(fig, paths, dpi):
@@ -46,9 +46,15 @@ def _draw(name: str, artifact, monkeypatch, tmp_path) -> tuple[float, float]:
         seen["width"] = box.width + 2 * matplotlib.rcParams["savefig.pad_inches"]
 
     monkeypatch.setattr(st, "save_figure", capture)
-    figure_module(name).render(read_dataset(artifact), [str(tmp_path / f"{name}.png")])
-    assert seen, f"{name}: render does not save through fibrepro.figures.style.save"
+    draw()
+    assert seen, "the render does not save through fibrepro.figures.style.save"
     return seen["pt"], seen["width"]
+
+
+def _draw(name: str, artifact, monkeypatch, tmp_path) -> tuple[float, float]:
+    """:func:`_drawn` of figure ``name``'s render of ``artifact``."""
+    return _drawn(lambda: figure_module(name).render(
+        read_dataset(artifact), [str(tmp_path / f"{name}.png")]), monkeypatch)
 
 
 @pytest.mark.workflow
@@ -67,20 +73,12 @@ def test_numerics_figures_are_legible(root, which, monkeypatch, tmp_path):
     """The Numerics page's two figures, drawn from the committed results."""
     from fibrepro.numerics import plots
 
-    seen: dict[str, float] = {}
-
-    def capture(fig, paths, dpi):
-        seen["pt"] = st.smallest_font_pt(fig)
-        box = fig.get_tightbbox(fig.canvas.get_renderer())
-        seen["width"] = box.width + 2 * matplotlib.rcParams["savefig.pad_inches"]
-
-    monkeypatch.setattr(st, "save_figure", capture)
     published = root / "benchmarks" / "results"
     if which == "stability_map":
-        plots.render_stability_map(read_dataset(published / "stability_map.nc"),
-                                   [tmp_path / "a.png"])
+        pt, width = _drawn(lambda: plots.render_stability_map(
+            read_dataset(published / "stability_map.nc"), [tmp_path / "a.png"]), monkeypatch)
     else:
-        plots.render_work_precision(plots.read_work_precision(
-            published / "work_precision.csv"), [tmp_path / "a.png"])
+        pt, width = _drawn(lambda: plots.render_work_precision(plots.read_work_precision(
+            published / "work_precision.csv"), [tmp_path / "a.png"]), monkeypatch)
     for shown in (st.PAGE_PX, st.PHONE_PX):
-        assert st.rendered_px(seen["pt"], seen["width"], shown) >= st.MIN_FONT_PX
+        assert st.rendered_px(pt, width, shown) >= st.MIN_FONT_PX

@@ -21,12 +21,11 @@ from fibrepro.orientation import (
     standard_error2,
 )
 from fibrepro.sampling import isotropic_orientations, mirror_pairs
+from tests.conftest import THIRD, UPPER
 
-THIRD = np.eye(3) / 3.0
 D = np.eye(3)
 ISO4 = (np.einsum("ij,kl->ijkl", D, D) + np.einsum("ik,jl->ijkl", D, D)
         + np.einsum("il,jk->ijkl", D, D)) / 15.0
-UPPER = np.triu_indices(3)
 
 
 def sample(n: int, seed: int) -> np.ndarray:

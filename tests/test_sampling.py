@@ -35,9 +35,7 @@ from fibrepro.sampling import (
     mirror_pairs,
 )
 from fibrepro.shapes import rotation_matrix
-
-THIRD = np.eye(3) / 3.0
-UPPER = np.triu_indices(3)
+from tests.conftest import THIRD, UPPER
 
 
 def grid_a2(n_theta: int, n_phi: int, seed: int, **kw) -> np.ndarray:
