@@ -9,10 +9,11 @@ learns which field and which range without reading a traceback.
 from __future__ import annotations
 
 import copy
+import functools
 import hashlib
 import json
 import math
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from importlib.resources import files
 from pathlib import Path
 from typing import Any
@@ -207,11 +208,27 @@ def _grid_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        f"be at least save_interval ({interval})")
 
 
-def _validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
+#: a cross-field check of the configuration: ``check(config)`` yields error lines
+ConfigCheck = Callable[[Mapping[str, Any]], Iterator[str]]
+#: a cross-field check of one section: ``check(section, config)`` yields error lines
+SectionCheck = Callable[[Mapping[str, Any], Mapping[str, Any]], Iterator[str]]
+
+
+def _section_check(name: str) -> Callable[[SectionCheck], ConfigCheck]:
+    """Run the decorated check on section ``name`` only where that section is a mapping
+    (absent or of another type, the schema has reported it)."""
+    def wrap(check: SectionCheck) -> ConfigCheck:
+        @functools.wraps(check)
+        def run(config: Mapping[str, Any]) -> Iterator[str]:
+            sec = config.get(name)
+            return check(sec, config) if isinstance(sec, Mapping) else iter(())
+        return run
+    return wrap
+
+
+@_section_check("fig_validation_growth")
+def _validation_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Iterator[str]:
     """fig_validation_growth: ``Nr`` ascending, every ``fit_Nr`` among the ``Nr``."""
-    sec = config.get("fig_validation_growth")
-    if not isinstance(sec, Mapping):
-        return
     rods = [int(n) for n in sec["Nr"]]
     if rods != sorted(rods):
         yield f"fig_validation_growth.Nr: {sec['Nr']!r} is invalid: it must be ascending"
@@ -242,13 +259,11 @@ def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:
                "[low, high] with low < high")
 
 
-def _drag_validation_errors(config: Mapping[str, Any]) -> Iterator[str]:
+@_section_check("fig_validation_drag")
+def _drag_validation_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Iterator[str]:
     """fig_validation_drag: ``rigid_Nr`` and ``growth_Nr`` ascending; one ``period_p0``
     (non-zero) and one ``period_figure`` per ``period_stiffness``; the save interval a
     whole number of steps ``rod_chain.dt``."""
-    sec = config.get("fig_validation_drag")
-    if not isinstance(sec, Mapping):
-        return
     for key in ("rigid_Nr", "growth_Nr"):
         if [int(n) for n in sec[key]] != sorted(int(n) for n in sec[key]):
             yield f"fig_validation_drag.{key}: {sec[key]!r} is invalid: it must be ascending"
@@ -403,11 +418,9 @@ def _ensemble_errors(config: Mapping[str, Any]) -> Iterator[str]:
                        f"ensembles.cases {stiffnesses}")
 
 
-def _beads_errors(config: Mapping[str, Any]) -> Iterator[str]:
+@_section_check("fig_beads_per_rod")
+def _beads_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Iterator[str]:
     """Every ``fig_beads_per_rod.beads`` divides its aspect ratio (Nr = ar / N)."""
-    sec = config.get("fig_beads_per_rod")
-    if not isinstance(sec, Mapping):
-        return
     ar = int(sec["aspect_ratio"])
     for k, N in enumerate(sec["beads"]):
         if ar % int(N):
