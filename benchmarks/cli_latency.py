@@ -4,8 +4,9 @@ Runs ``fibrepro --help`` and ``fibrepro validate-config config/config.yaml`` (an
 ``--against DIR``, the same commands of another source tree, e.g. an older commit
 unpacked with ``git archive``) as fresh processes, one warm-up run then the median of
 ``--repeats`` runs, and the modules each imports (``python -X importtime``): validating a
-YAML file must not load the figures or numba. Writes ``benchmarks/results/cli_latency.md``
-with ``--out``.
+YAML file must not load the figures or numba. Times are also given in the units of the
+reference workload (:mod:`benchmarks.reference`, run in this process). Writes
+``benchmarks/results/cli_latency.md`` with ``--out``.
 
 Usage: ``python -m benchmarks.cli_latency [--against DIR [--label TEXT]] [--repeats N] [--out]``
 """
@@ -21,6 +22,7 @@ import sys
 import time
 from pathlib import Path
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -59,17 +61,18 @@ def main() -> None:
     args = parser.parse_args()
     other = args.label or str(args.against)
     trees = {"this tree": ROOT} | ({other: args.against} if args.against else {})
-    rows = ["| tree | command | median wall time, s | heavy modules imported |",
+    ref = reference.measure()
+    rows = ["| tree | command | median wall time | heavy modules imported |",
             "|---|---|---|---|"]
     for label, tree in trees.items():
         for name, (median, heavy) in measure(tree.resolve(), args.repeats).items():
-            rows.append(f"| {label} | `fibrepro {name}` | {median:.2f} | "
+            rows.append(f"| {label} | `fibrepro {name}` | {ref.both(median)} | "
                         f"{', '.join(heavy) or 'none'} |")
     load = os.getloadavg()[0]
     head = (f"Measured {datetime.date.today()} with `python -m benchmarks.cli_latency` on "
             f"{cpu_model()} ({os.cpu_count()} cores, load average {load:.1f} at the end: "
             "the machine was shared), median of "
-            f"{args.repeats} warm runs, each a fresh Python process.")
+            f"{args.repeats} warm runs, each a fresh Python process. {ref.sentence()}")
     report([head, "", *rows], RESULT if args.out else None)
 
 

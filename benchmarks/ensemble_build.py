@@ -10,7 +10,10 @@ Snakefile, ``config/config.yaml`` plus any ``--configfile``), and reports
 * the parallel efficiency: the summed shard times over ``N x`` the wall time (job start-up,
   merging and the figures count as lost time);
 * the peak resident memory of any one job (``getrusage`` of the children) and the size of
-  the artifacts.
+  the artifacts;
+* the reference workload (:mod:`benchmarks.reference`), measured in this process after
+  the build (before it, it would fill the numba cache the build's first jobs compile), and
+  every time also in its reference units (ru), which transfer to a host of another speed.
 
 Writes a markdown summary to ``--markdown``. Usage:
 ``python -m benchmarks.ensemble_build [--cores 2] [--configfile config/ci.yaml]
@@ -34,6 +37,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -65,6 +69,7 @@ def main() -> None:
     wall = time.perf_counter() - start
     if run.returncode:
         sys.exit(run.stderr[-4000:])
+    ref = reference.measure()
     peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     shards: dict[tuple[str, str], list[tuple[int, float]]] = defaultdict(list)
     for variant, case, _, n, seconds in SHARD_LINE.findall(run.stdout + run.stderr):
@@ -93,14 +98,16 @@ def main() -> None:
         f"{' '.join(args.targets)}` from an empty results folder"
         + (f" with `--configfile {' '.join(map(str, args.configfile))}`"
            if args.configfile else " (config/config.yaml)") + ".", "",
-        f"Wall time **{wall / 60:.1f} min** ({wall:.0f} s); shards busy {busy:.0f} core-s: "
+        ref.sentence(), "",
+        f"Wall time **{wall / 60:.1f} min** ({ref.both(wall)}); shards busy "
+        f"{ref.both(busy)} (core-s): "
         f"parallel efficiency {efficiency:.0%} of {args.cores} cores; peak memory of one job "
         f"{peak_mb:.0f} MB; ensemble artifacts {_size(ens) / 1e6:.1f} MB.", "",
-        "| variant | stiffness | shards | simulated fibres | shard time, s | s per fibre "
-        "| explicit fibre-steps/s |", "|---|---|---|---|---|---|---|"]
+        "| variant | stiffness | shards | simulated fibres | shard time | s per fibre "
+        "| ru per fibre | explicit fibre-steps/s |", "|---|---|---|---|---|---|---|---|"]
     for variant, case, n, fibres, seconds, per, rate in rows:
-        lines.append(f"| {variant} | {case} | {n} | {fibres} | {seconds:.0f} | {per:.3f} | "
-                     f"{rate} |")
+        lines.append(f"| {variant} | {case} | {n} | {fibres} | {ref.both(seconds)} | "
+                     f"{per:.3f} | {ref.units(per):.3g} | {rate} |")
     report(lines, args.markdown)
 
 

@@ -30,6 +30,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.ode import Layout
@@ -70,6 +71,7 @@ def main() -> None:
     numba.set_num_threads(1)
     t = np.arange(0.0, args.t_end + 0.5, 1.0)
     early = t <= 100.0
+    ref = reference.measure()
     P = isotropic_orientations(args.fibres, np.random.default_rng(args.seed))
     rows = []
     for E in args.stiffness:
@@ -109,13 +111,13 @@ def main() -> None:
                  f"isotropic fibres (seed {args.seed}), Nr = {NR}, {args.t_end:g} flow units; "
                  "error = median over the fibres of the largest |R/L - R/L_ref| (reference: "
                  "Radau at 1e-8); "
-                 "time = seconds per fibre.", "",
+                 f"time = seconds per fibre. {ref.sentence()}", "",
                  "| E/(eta gamma_dot) | method | setting | error, t <= 100 | error, whole span "
-                 "| s per fibre |", "|---|---|---|---|---|---|"]
+                 "| s per fibre | ru per fibre |", "|---|---|---|---|---|---|---|"]
         for E, method, setting, e100, e, s in rows:
             lines.append(f"| {E:g} | {method} | {setting} | "
-                         + (f"{e100:.2g} | {e:.2g} | {s:.3f} |" if np.isfinite(s)
-                            else "unstable | unstable | - |"))
+                         + (f"{e100:.2g} | {e:.2g} | {s:.3f} | {ref.units(s):.3g} |"
+                            if np.isfinite(s) else "unstable | unstable | - | - |"))
         args.markdown.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 

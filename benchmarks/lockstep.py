@@ -6,7 +6,8 @@ and :func:`fibrepro.rodchain.lockstep.simulate_lockstep` (batches of
 :data:`~fibrepro.rodchain.lockstep.BATCH` fibres, one SIMD lane each), both on one numba
 thread, side by side in one run, medians of three repeats after a warm-up that compiles
 both. Checks that the saved frames are bit-identical and reports fibre-steps per second
-and the ratio. Writes ``benchmarks/results/lockstep.md`` with ``--out``.
+and the ratio, also as multiples of the reference speed (:mod:`benchmarks.reference`,
+measured in the same run). Writes ``benchmarks/results/lockstep.md`` with ``--out``.
 
 Usage: ``python -m benchmarks.lockstep [--out]``
 """
@@ -22,6 +23,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report, timed
 from fibrepro.rodchain import RodChainParameters, kernels, lockstep
 
@@ -54,6 +56,7 @@ def main() -> None:
     args = parser.parse_args()
     numba.set_num_threads(1)
     n = args.fibres
+    ref = reference.measure()
     rows = []
     for stiffness in STIFFNESS:
         params = RodChainParameters(Nr=30, N=1, Re=0.1, stiffness=stiffness, nu=0.3,
@@ -70,14 +73,17 @@ def main() -> None:
                                                           inputs, params, n), 60)
         identical = all(np.array_equal(a, b) for a, b in zip(one, batch, strict=True))
         fibre_steps = n * params.n_steps
-        rows.append(f"| {stiffness:.0e} | {fibre_steps / t_one:.3g} | {fibre_steps / t_batch:.3g}"
-                    f" | {t_one / t_batch:.2f} | {'yes' if identical else 'NO'} |"
+        rows.append(f"| {stiffness:.0e} | {fibre_steps / t_one:.3g} "
+                    f"({ref.relative(fibre_steps / t_one):.2f}) | {fibre_steps / t_batch:.3g} "
+                    f"({ref.relative(fibre_steps / t_batch):.2f}) | {t_one / t_batch:.2f} | "
+                    f"{'yes' if identical else 'NO'} |"
                     f" {min(k_one, k_batch)} |")
     lines = [
         f"Measured {datetime.date.today()} with `python -m benchmarks.lockstep` on "
         f"{cpu_model()}, one numba thread, nothing else running: {n} fibres, Nr = 30, "
         f"{args.t_end:g} flow units at dt = 1e-3 (thesis variant), batches of "
-        f"{lockstep.BATCH}; median of the repeats.",
+        f"{lockstep.BATCH}; median of the repeats. {ref.sentence()} In brackets: the "
+        "speed as a multiple of the reference speed.",
         "",
         "| stiffness | one-fibre kernel, fibre-steps/s | lockstep, fibre-steps/s | speed-up "
         "| frames bit-identical | repeats |",

@@ -30,35 +30,15 @@ from pathlib import Path
 import numba
 import numpy as np
 from machine import cpu_model  # benchmarks/machine.py (run from benchmarks/ or the root)
+from reference import Reference, params_for
+from reference import one_fibre_steps_per_second as numba_steps_per_second
 
-from fibrepro.rodchain import RodChainParameters, kernels
+from fibrepro.rodchain import kernels
 from fibrepro.rodchain import reference_numpy as ref
-from fibrepro.rodchain.simulate import initial_vectors, initialise, kernel_constants
+from fibrepro.rodchain.simulate import initial_vectors, kernel_constants
 
 ROOT = Path(__file__).resolve().parent.parent
 P0 = [0.5, 0.5, 2**-0.5]
-
-
-def params_for(Nr: int, variant: str = "thesis") -> RodChainParameters:
-    return RodChainParameters(Nr=Nr, N=1, Re=0.1, stiffness=2e3, dt=1e-3, t_end=1.0,
-                              variant=variant)
-
-
-def numba_steps_per_second(Nr: int, n_steps: int, repeats: int, variant: str = "thesis"
-                           ) -> float:
-    prm = params_for(Nr, variant)
-    p0, u0 = initial_vectors(P0, symmetric_u0="u0" in prm.fixes)
-    saves = np.array([0], dtype=np.int64)
-    rates = []
-    for _ in range(repeats + 1):  # the first is the warm-up
-        arrays, constants = initialise(prm, p0, u0)
-        out = [np.empty((1, Nr, 3)) for _ in range(3)] + [np.empty((1, 3))]
-        start = time.perf_counter()
-        failed = kernels.run(arrays.state, prm.kappa_hat, prm.omega_inf, constants, 1,
-                             n_steps, saves, tuple(out), arrays.r_old, arrays.work)
-        rates.append(n_steps / (time.perf_counter() - start))
-        assert failed < 0
-    return statistics.median(rates[1:])
 
 
 def numpy_steps_per_second(Nr: int, n_steps: int, repeats: int) -> float:
@@ -125,6 +105,8 @@ def main() -> None:
         slow = numpy_steps_per_second(Nr, max(int(2000 * scale * 10 / Nr), 20), repeats)
         print(f"{Nr:>5} {fast:>12.4g} {corrected:>12.4g} {slow:>12.4g} {fast / slow:>9.0f}")
         table.append(f"| {Nr} | {fast:.3g} | {corrected:.3g} | {slow:.3g} | {fast / slow:.0f} |")
+        if Nr == 30:
+            reference = Reference(fast)  # the same workload as benchmarks/reference.py
 
     print("\nsimulate_many (Nr = 30), fibre-steps/s")
     n_fibres, n_steps = 32, max(int(4000 * scale), 200)
@@ -156,6 +138,9 @@ def main() -> None:
             "steps/s | numba / numpy |",
             "|---|---|---|---|---|",
             *table,
+            "",
+            "The thesis variant at Nr = 30 is the reference workload of every timing "
+            f"benchmark. {reference.sentence()}",
             "",
         ]
         if 1 in rates and 2 in rates:

@@ -81,6 +81,7 @@ import xarray as xr
 import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.fig_4_4 as fig_4_4
 import fibrepro.figures.single_fibre as sf
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report
 from fibrepro.artifacts import read_dataset, write_dataset
 from fibrepro.config import deep_merge, load_config
@@ -390,12 +391,12 @@ SIZES = {
 
 
 def markdown(rows: list[Row], sizes: dict[str, Any], repeats: int, quick: bool,
-             readers: str) -> list[str]:
+             readers: str, ref: reference.Reference) -> list[str]:
     head = [f"Measured {datetime.date.today()} with `python -m benchmarks.skip_work"
             f"{' --quick' if quick else ''}` on {cpu_model()} ({os.cpu_count()} cores), one "
             f"thread; medians of {repeats} runs after a first, untimed one (numba "
             "compilation). *with*: what the project does; *without*: the naive "
-            "alternative; ratio = without / with.", ""]
+            "alternative; ratio = without / with. " + ref.sentence(), ""]
     if quick:
         head += ["**Quick mode (smoke test): shrunken cases, not the benchmark's numbers.**",
                  ""]
@@ -428,6 +429,7 @@ def main(argv: list[str] | None = None) -> list[Row]:
     sizes.update({k: getattr(args, k) for k in sizes if getattr(args, k) is not None})
     repeats = args.repeats or (2 if args.quick else 3)
     out = args.out if args.out or args.quick else ROOT / "benchmarks" / "results"
+    ref = reference.measure(reference.N_STEPS // 10 if args.quick else reference.N_STEPS)
     rows: list[Row] = []
     with tempfile.TemporaryDirectory(prefix="fibrepro_skip_work_") as tmp:
         folder = Path(tmp)
@@ -442,11 +444,13 @@ def main(argv: list[str] | None = None) -> list[Row]:
         ensemble_rows, readers = shared_ensembles(sizes, repeats)
         rows += ensemble_rows
         rows.append(shared_jeffery(sizes, repeats))
-    lines = markdown(rows, sizes, repeats, args.quick, readers)
+    lines = markdown(rows, sizes, repeats, args.quick, readers, ref)
     if out:
         out.mkdir(parents=True, exist_ok=True)
         record = {"date": str(datetime.date.today()), "machine": cpu_model(),
-                  "cores": os.cpu_count(), "quick": args.quick, "repeats": repeats,
+                  "cores": os.cpu_count(),
+                  "reference_fibre_steps_per_s": ref.steps_per_second, "quick": args.quick,
+                  "repeats": repeats,
                   "sizes": sizes, "ensemble_readers": readers, "rows": rows}
         (out / "skip_work.json").write_text(json.dumps(record, indent=1) + "\n",
                                             encoding="utf-8")

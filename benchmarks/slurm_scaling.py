@@ -20,6 +20,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report
 from tests.slurm_cluster import local_slurm
 
@@ -63,13 +64,15 @@ def main() -> None:
             rows.append((jobs, wall, submitted))
             print(jobs, wall, submitted, flush=True)
             shutil.rmtree(tree, ignore_errors=True)
+    ref = reference.measure()  # after the builds: before, it would fill their numba cache
     lines = [f"Measured {datetime.date.today()} with `python -m benchmarks.slurm_scaling` on a "
              f"one-node localhost SLURM ({cpu_model()}, {os.cpu_count()} CPUs): the "
-             "`ensembles` target of `config/ci.yaml` through `workflow/profiles/slurm`.", "",
-             "| concurrent jobs | wall time, s | SLURM jobs | speed-up |",
+             "`ensembles` target of `config/ci.yaml` through `workflow/profiles/slurm`. "
+             f"{ref.sentence()}", "",
+             "| concurrent jobs | wall time | SLURM jobs | speed-up |",
              "|---|---|---|---|"]
     for jobs, wall, submitted in rows:
-        lines.append(f"| {jobs} | {wall:.0f} | {submitted} | {rows[0][1] / wall:.2f} |")
+        lines.append(f"| {jobs} | {ref.both(wall)} | {submitted} | {rows[0][1] / wall:.2f} |")
     report(lines, args.markdown)
 
 

@@ -31,6 +31,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.ode import Layout
@@ -51,6 +52,7 @@ def main() -> None:
     ap.add_argument("--markdown", type=Path)
     args = ap.parse_args()
     numba.set_num_threads(1)
+    ref = reference.measure()
     layout = Layout(NR)
     t = np.arange(0.0, args.t_end + 0.5, 10.0)
     rows = []
@@ -78,8 +80,9 @@ def main() -> None:
             print(*rows[-1], flush=True)
     lines = [f"Measured {datetime.date.today()} with `python -m benchmarks.soak` on "
              f"{cpu_model()} ({os.cpu_count()} cores), one thread: Nr = {NR}, Radau IIA at "
-             f"rtol = atol = {args.rtol:g}, {args.t_end:g} flow units per run.", "",
-             "| E/(eta gamma_dot) | start | run time, s | steps | max \\| \\|p_i\\| - 1 \\| "
+             f"rtol = atol = {args.rtol:g}, {args.t_end:g} flow units per run. "
+             f"{ref.sentence()}", "",
+             "| E/(eta gamma_dot) | start | run time | steps | max \\| \\|p_i\\| - 1 \\| "
              "| max \\|p_2\\| | max centre slip | \\|x_cm\\| at the end | R/L at the end "
              "| min R/L |", "|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
@@ -87,7 +90,7 @@ def main() -> None:
             lines.append(f"| {row[0]:g} | {row[1]} | {row[2]} |" + " |" * 7)
             continue
         E, name, wall, steps, unit, p2, slip, xcm, end, low = row
-        lines.append(f"| {E:g} | {name} | {wall:.1f} | {steps} | {unit:.1e} | {p2:.1e} | "
+        lines.append(f"| {E:g} | {name} | {ref.both(wall)} | {steps} | {unit:.1e} | {p2:.1e} | "
                      f"{slip:.1e} | {xcm:.2g} | {end:.4f} | {low:.4f} |")
     report(lines, args.markdown)
 

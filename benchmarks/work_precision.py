@@ -34,7 +34,9 @@ units, so its advantage grows with the window (``--t-end``). And in the default 
 fibre rotates to alignment almost straight (``|R/L| > 0.9998``); a fibre that buckles
 (``--p0 1 0 0`` at ``2e3``: ``|R/L|`` down to 0.2 by t = 40) needs many more Jacobians.
 
-Writes ``benchmarks/results/work_precision.csv`` (one row per run) and
+The reference workload (:mod:`benchmarks.reference`) runs in the same process after the
+warm-up: the CSV's ``ru`` is ``seconds`` in its units, the JSON's machine block has its
+speed. Writes ``benchmarks/results/work_precision.csv`` (one row per run) and
 ``work_precision.json`` (machine, references, speed-ups). Usage:
 ``python -m benchmarks.work_precision [--quick] [--t-end 50] [--stiffness 2e3 ...]
 [--p0 x y z] [--out DIR]``.
@@ -60,6 +62,7 @@ import numpy as np
 import scipy
 from scipy.integrate import solve_ivp
 
+from benchmarks import reference
 from benchmarks.machine import cpu_model, timed
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, kernels, ode
 from fibrepro.rodchain.integrators import integrate
@@ -168,18 +171,22 @@ def main() -> None:
     print(f"Nr = {NR}, N = 1, Re = 0.1, p0 = {p0}, window 0..{t_end:g} flow "
           f"units, outputs every {OUTPUT_EVERY}; error = max_t |R/L - R/L_ref|")
     warm_up()
+    ref = reference.measure()
+    info["reference_fibre_steps_per_s"] = ref.steps_per_second
+    print(ref.sentence())
     t_eval = np.arange(0.0, t_end + 1e-9, OUTPUT_EVERY)
     rows: list[dict[str, object]] = []
     summary: dict[str, object] = {"machine": info, "t_end": t_end, "Nr": NR, "p0": p0,
                                   "stiffness": {}}
     for E in args.stiffness:
         mine, entry = measure(E, t_eval, p0, grids, scheme_dt, rk4_dt, args.single_above)
-        rows.extend(mine)
+        rows.extend({**r, "ru": ref.units(r["seconds"])} if "seconds" in r else r
+                    for r in mine)
         summary["stiffness"][str(E)] = entry  # type: ignore[index]
 
     args.out.mkdir(parents=True, exist_ok=True)
     keys = ["stiffness", "method", "parameter", "value", "status", "error", "seconds",
-            "repeats", "nfev", "njev", "nlu", "steps", "rejected", "total_rhs"]
+            "ru", "repeats", "nfev", "njev", "nlu", "steps", "rejected", "total_rhs"]
     with open(args.out / "work_precision.csv", "w", newline="", encoding="utf-8") as f:
         writer = csv.DictWriter(f, fieldnames=keys)
         writer.writeheader()

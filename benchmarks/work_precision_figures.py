@@ -99,6 +99,7 @@ from numpy.typing import NDArray
 
 import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.single_fibre as sf
+from benchmarks import reference
 from benchmarks.machine import cpu_model, report, timed
 from fibrepro.config import load_config
 from fibrepro.ensemble.design import EnsembleCase, case_for, initial_directions, simulated_fibres
@@ -545,7 +546,8 @@ def speed_ups(rows: list[dict[str, Any]], case: str, measures: tuple[str, ...]) 
 
 
 def markdown(rows: list[dict[str, Any]], notes: list[str], config: Mapping[str, Any],
-             sizes: Mapping[str, Any], quick: bool, single_above: float) -> list[str]:
+             sizes: Mapping[str, Any], quick: bool, single_above: float,
+             ref: reference.Reference) -> list[str]:
     sec, ens = config["fig_4_3"], config["ensembles"]
     t_single = float(sizes["single_t_end"] or sec["t_end"])
     t_ensemble = min(float(sizes["ensemble_t_end"]), float(ens["t_end"]))
@@ -554,7 +556,7 @@ def markdown(rows: list[dict[str, Any]], notes: list[str], config: Mapping[str, 
         f"Measured {datetime.date.today()} with `python -m benchmarks.work_precision_figures"
         f"{' --quick' if quick else ''}` on {cpu_model()} ({os.cpu_count()} cores), one "
         f"thread, numba {numba.__version__}; times are medians of 3 runs after compilation "
-        f"(one run where the first takes over {single_above:g} s).",
+        f"(one run where the first takes over {single_above:g} s). {ref.sentence()}",
     ]
     if quick:
         lines += ["", "**Quick mode** (a smoke run: short window, two settings per method, "
@@ -641,12 +643,13 @@ def main() -> None:
     sizes = SIZES["quick" if args.quick else "full"]
     start = time.perf_counter()
     warm_up(config)
+    ref = reference.measure(reference.N_STEPS // 10 if args.quick else reference.N_STEPS)
     rows, notes = single_fibres(config, sizes, args.single_above)
     if not args.skip_ensembles:
         more, more_notes = small_ensembles(config, sizes, args.single_above)
         rows, notes = rows + more, notes + more_notes
-    lines = markdown(rows, notes, config, sizes, args.quick, args.single_above)
-    lines += ["", f"Whole benchmark: {time.perf_counter() - start:.0f} s."]
+    lines = markdown(rows, notes, config, sizes, args.quick, args.single_above, ref)
+    lines += ["", f"Whole benchmark: {ref.both(time.perf_counter() - start)}."]
     if out:
         out.mkdir(parents=True, exist_ok=True)
         with open(out / "work_precision_figures.csv", "w", newline="",

@@ -20,6 +20,8 @@ def test_skip_work_quick_mode_agrees_and_writes_its_files(tmp_path):
     record = json.loads((tmp_path / "skip_work.json").read_text(encoding="utf-8"))
     markdown = (tmp_path / "skip_work.md").read_text(encoding="utf-8")
     assert record["quick"] is True
+    assert record["reference_fibre_steps_per_s"] > 0  # benchmarks/reference.py, same run
+    assert "Reference speed " in markdown and " ru = the time of " in markdown
     rows = record["rows"]
     savings = {r["saving"].split(".")[0] for r in rows}
     assert savings == {"1", "2", "3", "4", "5"}
