@@ -130,3 +130,7 @@ performance.md:
   "0.27": *perf
 rodchain.md:
   "0.99996": *rod
+fig_tensor_models.md:
+  "1.5": "code: fibrepro.figures.fig_tensor_models.HALF_RATIO, the exact-closure criterion's threshold"
+  "1.25": "asserted in tests/orientation_models/test_closure_test.py (fixed seeds, no build input): the exact closure's half-sample ratio stays below it"
+  "1.75": "asserted in tests/orientation_models/test_closure_test.py (fixed seeds, no build input): the hybrid closure's half-sample ratio exceeds it"

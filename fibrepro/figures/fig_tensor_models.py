@@ -9,6 +9,8 @@ For every ensemble (each stiffness of ``ensembles.cases``, each variant):
   the ``a2`` of Jeffery's exact fibres from the same initial directions (the closure
   error alone) and the ensemble's (closure plus flexibility), with the chain's own shape
   factor ``1 - 1/Nr^2`` (:mod:`fibrepro.rodchain.rigid_limit`);
+* each closure on the sampled ``a4`` of those Jeffery fibres, against the sample's own
+  noise by a split into two halves (:mod:`fibrepro.orientation_models.closure_test`);
 * Folgar-Tucker (``C_I``), RSC (``C_I``, ``kappa``) and Strautins-Latz (``k``) fitted to
   the ensemble's ``a2`` (:mod:`fibrepro.orientation_models.fitting`), with linearised
   jackknife errors and the residual;
@@ -47,6 +49,7 @@ from fibrepro.micromechanics.averaging import (
 )
 from fibrepro.micromechanics.voigt import mandel_to_voigt, voigt_to_mandel
 from fibrepro.orientation import pair_means
+from fibrepro.orientation_models.closure_test import half_sample_errors, half_sample_moments
 from fibrepro.orientation_models.closures import closure as closure_by_name
 from fibrepro.orientation_models.fitting import fit_model
 from fibrepro.orientation_models.tensor_models import integrate
@@ -61,11 +64,13 @@ FITTED = {"folgar_tucker": ("C_I",), "rsc": ("C_I", "kappa_rsc"),
           "strautins_latz": ("k_bend",)}
 PARAMETERS = ("C_I", "kappa_rsc", "k_bend")
 BOUND = ("voigt", "reuss")
-#: "within the Monte Carlo noise": the largest |a_ij difference| over frames and components
-#: below this many SE of the same frame and component (the maximum of a few hundred
-#: correlated normal deviates reaches 3 by chance; a systematic error of a closure is
-#: tens of SE at the thesis's 1000 fibres)
-NOISE_SE = 4.0
+#: a closure "cannot be told from exact" on a sample when its error on one half-sample's
+#: a4 is below this many times the twin error, the other half's own a4's
+#: (:mod:`fibrepro.orientation_models.closure_test`): on Jeffery's fibres over 300 flow
+#: units the exact closure scores 1.1-1.2 from 40 to 4000 fibres (its a4 carries a2's
+#: noise, and the ratio falls towards 1 as the sample grows), ORF 1.3-2.1 and hybrid
+#: 1.8-4.4, rising with the sample (``tests/orientation_models/test_closure_test.py``)
+HALF_RATIO = 1.5
 #: a fitted model "reproduces" the ensemble when its rms residual is below this many rms SE
 REPRODUCES_SE = 2.0
 #: "within 1 %": the largest relative error of E11, E22 from a2 alone
@@ -132,6 +137,8 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     a_tensor = np.full((*shape, len(closures), t.size, 6), np.nan)
     a4_err = np.full((*shape, len(closures), t.size), np.nan)
     a4_se = np.full((*shape, t.size), np.nan)
+    half_err = np.full((*shape, len(closures), t.size), np.nan)
+    twin_err = np.full((*shape, t.size), np.nan)
     a_fit = np.full((*shape, len(FITTED), t.size, 6), np.nan)
     params = np.full((*shape, len(FITTED), len(PARAMETERS), 2), np.nan)
     rms = np.full((*shape, len(FITTED)), np.nan)
@@ -149,8 +156,10 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
             a[i, j], se[i, j] = ec.component(a2), ec.component(m["a2_se"])
             pj = exact_orientation(ds.p0.values, t, kappa, lam)
             a_jf[i, j] = ec.component(np.einsum("tni,tnj->tij", pj, pj) / pj.shape[1])
+            half_a2, half_a4 = half_sample_moments(pj, bool(ds.attrs["paired"]))
             for k, name in enumerate(closures):
                 a4_err[i, j, k] = np.abs(closure_by_name(name)(a2) - a4).max(axis=(1, 2, 3, 4))
+                half_err[i, j, k], twin_err[i, j] = half_sample_errors(half_a2, half_a4, name)
                 a_tensor[i, j, k] = ec.component(integrate("jeffery", a2[0], t, kappa, lam,
                                                            name, rtol=rtol, atol=rtol * 1e-2))
             p = ds.p_end_to_end.transpose("time", "fibre", "xyz").values
@@ -183,6 +192,13 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
          "a4_se": (("case", "variant", "time"), a4_se,
                    {"long_name": "largest Monte Carlo standard error of the sampled a4's "
                                  "components", **unit}),
+         "a4_half_error": (("case", "variant", "closure", "time"), half_err,
+                           {"long_name": "Jeffery's fibres: max_ijkl |closure(a2 of one "
+                                         "half) - a4 of the other half|, both ways averaged",
+                            **unit}),
+         "a4_twin_error": (("case", "variant", "time"), twin_err,
+                           {"long_name": "Jeffery's fibres: max_ijkl |a4 of one half - a4 "
+                                         "of the other half| (the sampling noise)", **unit}),
          "a_fit": (("case", "variant", "model", "time", "component"), a_fit,
                    {"long_name": "a_ij of the fitted model", **unit}),
          "fit_parameter": (("case", "variant", "model", "parameter", "estimate"), params,
@@ -227,21 +243,28 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
 
 
 def measure(ds: xr.Dataset) -> Measured:
-    """Per variant, over every ensemble: the exact and the IBOF closure's largest gap to
-    Jeffery's fibres in standard errors, each closure's mean error on the sampled ``a4`` and IBOF's
-    margin over the best other approximate closure, each fitted model's largest rms
-    residual in rms standard errors and its parameters per case, the fitted Folgar-Tucker
-    C_I of the softest ensemble minus the stiffest's, and the largest relative
-    error of E11, E22 from ``a2`` with each closure against the sample mean."""
+    """Per variant, over every ensemble: each closure's largest half-sample ratio on
+    Jeffery's fibres (closure error over twin error, time-averaged), the largest gap
+    between Jeffery's tensor equation closed by IBOF and by the exact closure (rms over
+    frames and components, in rms standard errors of the ensemble's a_ij), each
+    closure's mean error on the sampled ``a4`` and IBOF's margin over the best other
+    approximate closure, each fitted model's largest rms residual in rms standard errors
+    and its parameters per case, the fitted Folgar-Tucker C_I of the softest ensemble
+    minus the stiffest's, and the largest relative error of E11, E22 from ``a2`` with
+    each closure against the sample mean."""
     closures = [str(c) for c in ds.closure.values]
     out: Measured = {}
     for v in fc.variant_names(ds):
         d = ds.sel(variant=v)
-        for c in ("exact", "ibof"):
-            if c in closures:
-                diff = np.abs(d.a_tensor.sel(closure=c) - d.a_jeffery_fibres)
-                out[f"{v}/{c}_gap_se"] = Quantity(float((diff / (d.a_se + 1e-9)).max()))
-                out[f"{v}/{c}_gap"] = Quantity(float(diff.max()))
+        ratio = d.a4_half_error.mean("time") / d.a4_twin_error.mean("time")
+        for c in closures:
+            out[f"{v}/half_ratio_{c}"] = Quantity(float(ratio.sel(closure=c).max()))
+        if "exact" in closures and "ibof" in closures:
+            diff = d.a_tensor.sel(closure="ibof") - d.a_tensor.sel(closure="exact")
+            over = ("time", "component")
+            out[f"{v}/ibof_gap_se"] = Quantity(float(
+                (np.sqrt((diff**2).mean(over)) / np.sqrt((d.a_se**2).mean(over))).max()))
+            out[f"{v}/ibof_gap"] = Quantity(float(np.abs(diff).max()))
         err = {c: float(d.a4_closure_error.sel(closure=c).mean()) for c in closures}
         for c in closures:
             out[f"{v}/a4_error_{c}"] = Quantity(err[c])
@@ -290,29 +313,33 @@ def _fit_text(q: Mapping[str, Quantity]) -> str:
 
 
 def judge(m: Measured) -> list[Finding]:
-    """Exact and IBOF closures against Jeffery's fibres; IBOF the best approximate closure; the
+    """The exact closure on Jeffery's fibres; IBOF's tensor equation against the exact
+    closure's; IBOF the best approximate closure; the
     fitted models within the noise; flexibility read as interaction (C_I); the stiffness
     from a2 with IBOF within 1 %."""
     out = []
     for v, q in fc.by_variant(m).items():
         closures = [k.removeprefix("a4_error_") for k in q if k.startswith("a4_error_")]
-        if "exact_gap_se" in q:
-            out.append(Finding(
-                claim="Jeffery's tensor equation with the exact closure of Montgomery-Smith "
-                      "et al. (2011) reproduces Jeffery's fibres from the same start.",
-                variant=v, verdict=fc.below(q["exact_gap_se"], NOISE_SE),
-                estimate=q["exact_gap_se"],
-                criterion=f"largest |a_ij difference| over frames, components and ensembles "
-                          f"below {NOISE_SE:g} Monte Carlo SE of the same frame and component "
-                          "(the start is a finite sample, not exactly isotropic)",
-                measured=f"largest difference {q['exact_gap'].value:.3g}"))
+        if "half_ratio_exact" in q:
+            out.append(_below(
+                "The exact closure of Montgomery-Smith et al. (2011) gives the a4 of Jeffery's "
+                "fibres from their a2, to within the samples' own noise.", v,
+                q["half_ratio_exact"], HALF_RATIO,
+                f"Jeffery's exact fibres from each ensemble's start split into two halves: "
+                f"the closure of one half's a2 misses the other half's a4 by less than "
+                f"{HALF_RATIO:g} x the first half's own a4 does (time-averaged max |error|, "
+                "largest over ensembles)",
+                "the same ratio for every closure: " + ", ".join(
+                    f"{c} {q[f'half_ratio_{c}'].value:.3g}" for c in closures)))
         if "ibof_gap_se" in q:
             out.append(_below(
                 "Jeffery's tensor equation closed by IBOF, the closest fitted closure, "
-                "follows Jeffery's fibres from the same start.", v, q["ibof_gap_se"],
-                NOISE_SE, f"largest |a_ij difference| over frames, components and ensembles "
-                          f"below {NOISE_SE:g} Monte Carlo SE of the same frame and component",
-                f"largest difference {q['ibof_gap'].value:.3g}"))
+                "follows the same equation with the exact closure within the ensembles' "
+                "resolution.", v, q["ibof_gap_se"], REPRODUCES_SE,
+                f"rms a_ij difference over frames and components, both from the ensemble's "
+                f"first a_ij, below {REPRODUCES_SE:g} x the ensemble's rms Monte Carlo SE "
+                "(the fits' criterion), largest over ensembles",
+                f"largest |a_ij difference| {q['ibof_gap'].value:.3g}"))
         out.append(Finding(
             claim="Of the approximate closures, IBOF (Chung & Kwon 2002) is the closest to "
                   "the ensembles' own a4.",
@@ -365,7 +392,8 @@ def _per_ensemble(ds: xr.Dataset) -> list[tuple[str, str, xr.Dataset]]:
 def closing(ds: xr.Dataset) -> str:
     """The closing note: per ensemble, each closure's error on the sampled ``a4`` and the
     error of the ``a2``-based stiffness against the sample mean; each fitted model's
-    parameters with their jackknife errors and its residual."""
+    parameters with their jackknife errors and its residual; each closure's half-sample
+    ratio on Jeffery's fibres."""
     closures = [str(c) for c in ds.closure.values]
     head = ("| variant | E/(eta gamma_dot) | " + " | ".join(f"a4 error {c}" for c in closures)
             + " | a4 SE | " + " | ".join(f"stiffness error {c}" for c in closures)
@@ -394,46 +422,88 @@ def closing(ds: xr.Dataset) -> str:
             cells.append(", ".join(vals) + f"; rms {float(d.fit_rms.sel(model=m)) / rms_se:.2g}"
                          " SE")
         frows.append(f"| {v} | {e} | " + " | ".join(cells) + " |")
+    half = ("| variant | E/(eta gamma_dot) | " + " | ".join(closures) + " | twin error |\n|"
+            + "---|" * (3 + len(closures)) + "\n")
+    hrows = []
+    for v, e, d in _per_ensemble(ds):
+        twin = d.a4_twin_error.mean("time")
+        hrows.append(f"| {v} | {e} | " + " | ".join(
+            f"{float(d.a4_half_error.sel(closure=c).mean('time') / twin):.3g}"
+            for c in closures) + f" | {float(twin):.2g} |")
     return ("Closure error: the mean over frames of max |closure(a2) - a4| on the ensemble's "
             "own moments, beside the sampled a4's standard error; stiffness error: the "
             "largest relative error of E11 and E22 over frames, Advani-Tucker with the "
             "closure against the sample mean of Eq. 4.12.\n\n" + head + "\n".join(rows)
             + "\n\nFitted parameters (linearised jackknife standard errors) and the rms "
             "residual in rms Monte Carlo standard errors of a_ij:\n\n" + fits
-            + "\n".join(frows) + "\n")
+            + "\n".join(frows) + "\n\nEach closure on Jeffery's exact fibres from the "
+            "ensemble's start, split into two halves: the mean over frames of max |closure("
+            "a2 of one half) - a4 of the other|, over the mean twin error max |a4 of one half "
+            "- a4 of the other| (given beside):\n\n" + half + "\n".join(hrows) + "\n")
 
 
 #: book snippets made from the artifact: ``_generated/fig_tensor_models_<key>.md``
 SNIPPETS = {"closing": closing}
 
 
+def _stiffness_panel(ax: Any, t: NDArray[np.float64], d: xr.Dataset) -> None:
+    """E11 (solid) and E22 (dotted) of the straight-fibre part: the Voigt and Reuss
+    averages of the ensemble's aggregates (black and grey, the band between them shaded)
+    and Advani-Tucker with each closure's a4 of the ensemble's a2 (a colour per closure)."""
+    s = d.stiffness
+    for modulus, ls in (("E11", "-"), ("E22", ":")):
+        first = modulus == "E11"
+        voigt = s.sel(average="voigt", modulus=modulus).values
+        reuss = s.sel(average="reuss", modulus=modulus).values
+        ax.fill_between(t, reuss, voigt, color="0.88", lw=0)
+        ax.plot(t, voigt, color="k", ls=ls, lw=1.2,
+                label="Voigt (Eq. 4.12)" if first else "E22 dotted, E11 solid")
+        ax.plot(t, reuss, color="0.5", ls=ls, lw=1.2, label="Reuss" if first else "_")
+        for k, c in enumerate(d.closure.values):
+            ax.plot(t, s.sel(average=c, modulus=modulus), color=st.series(k), ls=ls,
+                    lw=0.9, label=f"closure {c}" if first else "_")
+
+
+#: the three panels of an ensemble: Jeffery's tensor equation with each closure, the fitted
+#: models, the part's moduli from a2
+KINDS = ("$a_{11}$: tensor eq.", "$a_{11}$: fitted", "modulus / $E_m$")
+#: line styles of the fitted models (their colours repeat the closures', in another panel)
+FIT_LINESTYLES = ("--", "-.", ":")
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """a11 of each ensemble (a row per case and variant) against Jeffery's tensor
-    equation with each closure (left) and the fitted models (right)."""
+    """Per ensemble (rows) and variant (columns, side by side): a11 against Jeffery's
+    tensor equation with each closure, a11 against the fitted models, and the part's
+    E11, E22 from a2 with each closure between the Voigt and Reuss averages."""
     t = ds.time.values
     cases, variants = list(ds.case.values), list(ds.variant.values)
-    rows = [(c, v) for c in cases for v in variants]
     with st.rc():
-        fig, axes = st.figure(len(rows), 2, height=1.9 * len(rows) + 1.4, sharex=True,
+        fig, axes = st.figure(len(cases) * len(KINDS), len(variants),
+                              height=1.8 * len(cases) * len(KINDS) + 1.6, sharex=True,
                               sharey="row")
-        for i, (case, v) in enumerate(rows):
-            d = ds.sel(case=case, variant=v)
-            y, e = d.a.sel(component="11").values, d.a_se.sel(component="11").values
-            left, right = axes[i]
-            for ax in (left, right):
-                st.variant_band(ax, t, y, e, str(v), color="k", label="ensemble $a_{11}$")
-            left.plot(t, d.a_jeffery_fibres.sel(component="11"),
-                      **st.jeffery("eq_2_8", with_label=False), label="Jeffery's fibres")
-            for k, c in enumerate(ds.closure.values):
-                left.plot(t, d.a_tensor.sel(closure=c, component="11"), color=st.series(k),
-                          lw=0.9, label=f"Jeffery + {c}")
-            for k, m in enumerate(ds.model.values):
-                right.plot(t, d.a_fit.sel(model=m, component="11"),
-                           color=st.series(k + len(ds.closure)), lw=1, label=f"fitted {m}")
-            left.set_title(f"{v}, {st.stiffness_label(float(d.fibre_stiffness))}: "
-                           "tensor equation", loc="left")
-            right.set_title("fitted models", loc="left")
-            left.set_ylabel("$a_{11}$")
+        for i, case in enumerate(cases):
+            for j, v in enumerate(variants):
+                d = ds.sel(case=case, variant=v)
+                top, mid, low = (axes[len(KINDS) * i + r, j] for r in range(len(KINDS)))
+                y, e = d.a.sel(component="11").values, d.a_se.sel(component="11").values
+                for ax in (top, mid):
+                    st.variant_band(ax, t, y, e, str(v), color="k",
+                                    label="ensemble $a_{11}$")
+                top.plot(t, d.a_jeffery_fibres.sel(component="11"),
+                         **st.jeffery("eq_2_8", with_label=False), label="Jeffery's fibres")
+                for k, c in enumerate(ds.closure.values):
+                    top.plot(t, d.a_tensor.sel(closure=c, component="11"),
+                             color=st.series(k), lw=0.9, label=f"closure {c}")
+                for k, m in enumerate(ds.model.values):
+                    mid.plot(t, d.a_fit.sel(model=m, component="11"), color=st.series(k),
+                             ls=FIT_LINESTYLES[k % len(FIT_LINESTYLES)], lw=1.4,
+                             label=f"fitted {m}")
+                _stiffness_panel(low, t, d)
+                top.set_title(f"{v}, {st.stiffness_label(float(d.fibre_stiffness))}",
+                              loc="left")
+                if j == 0:
+                    for ax, kind in zip((top, mid, low), KINDS, strict=True):
+                        ax.set_ylabel(kind)
         for ax in axes[-1]:
             ax.set_xlabel(st.TIME)
         st.legend_below(fig, ncol=3)

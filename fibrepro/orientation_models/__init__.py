@@ -5,5 +5,6 @@
   Jeffery);
 * :mod:`.tensor_models`: Jeffery, Folgar-Tucker, RSC and Strautins-Latz rates, one
   integrate adapter;
-* :mod:`.fitting`: model parameters fitted to an ensemble's a2.
+* :mod:`.fitting`: model parameters fitted to an ensemble's a2;
+* :mod:`.closure_test`: a closure against a finite sample's a4 and that sample's noise.
 """

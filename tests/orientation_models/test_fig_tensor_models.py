@@ -65,12 +65,24 @@ def test_exact_closure_follows_the_fibres(artifact):
     assert exact_finding.verdict == "holds"
 
 
+def test_half_sample_ratios_and_the_ibof_gap_read_the_artifact(artifact):
+    """The exact closure's half-sample ratio is the artifact's mean closure error over its
+    mean twin error; the IBOF finding measures IBOF's tensor equation against the exact
+    closure's (not against the sample), in the ensemble's standard errors."""
+    d = artifact.sel(case="2e5", variant="corrected")
+    m = fig.measure(artifact)
+    ratio = float(d.a4_half_error.sel(closure="exact").mean() / d.a4_twin_error.mean())
+    assert m["corrected/half_ratio_exact"].value == pytest.approx(ratio, rel=1e-12)
+    assert 0.0 < float(d.a4_twin_error.min()) and ratio < fig.HALF_RATIO
+    gap = np.abs(d.a_tensor.sel(closure="ibof") - d.a_tensor.sel(closure="exact"))
+    assert m["corrected/ibof_gap"].value == pytest.approx(float(gap.max()), rel=1e-12)
+
+
 def test_voigt_bounds_reuss_and_ibof_closure_error_is_small(artifact):
     s = artifact.stiffness.sel(case="2e5", variant="corrected")
     assert np.all(s.sel(average="voigt") >= s.sel(average="reuss"))
     rel = np.abs(s.sel(average="ibof") - s.sel(average="voigt")) / s.sel(average="voigt")
     assert 0.0 < float(rel.max()) < 0.1
-
 
 
 def test_closing_note_reads_the_artifact(artifact):
@@ -82,7 +94,10 @@ def test_closing_note_reads_the_artifact(artifact):
     assert f"C_I = {ci:.3g}" in text
     ibof = float(d.a4_closure_error.sel(closure="ibof").mean())
     assert f"| {ibof:.2g} |" in text
-    assert text.count("| corrected | 200000 |") == 2
+    assert text.count("| corrected | 200000 |") == 3
+    twin = float(d.a4_twin_error.mean())
+    exact = float(d.a4_half_error.sel(closure="exact").mean()) / twin
+    assert f"| {exact:.3g} | {twin:.2g} |" in text
 
 
 def test_two_ensembles_are_measured_and_compared(artifact):
@@ -96,4 +111,4 @@ def test_two_ensembles_are_measured_and_compared(artifact):
     finding = next(f for f in fig.judge(m) if "looks like fibre interaction" in f.claim)
     assert finding.verdict == "undecided"
     text = fig.closing(two)
-    assert text.count("| corrected | 2000 |") == 2 and text.count("| corrected | 200000 |") == 2
+    assert text.count("| corrected | 2000 |") == 3 and text.count("| corrected | 200000 |") == 3
