@@ -234,6 +234,7 @@ fig_validation_growth:
   Re_sweep: [1.0e-1, 1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5]
   sweep_Nr: 40
   sweep_mu: 250.0
+  threshold_bracket: [60.0, 250.0]  # mu bracket of the chain's own threshold (root-finding)
   source:
     mu: "chosen: seven values from a third of the first threshold (123.5) to eight times it"
     Nr: "chosen: the issue's 10, 20, 40, 80"
@@ -251,6 +252,7 @@ fig_validation_growth:
     Re_sweep: "chosen: from the thesis's 0.1 (Sec. 2.3.4) down to the convergence study's"
     sweep_Nr: "chosen: a resolved chain"
     sweep_mu: "chosen: twice the first threshold"
+    threshold_bracket: "chosen: about half and twice the continuum's mu1 (123.5); the chain's rate must change sign inside (checked)"
 fig_validation_shear:
   aspect_ratios: [10, 20, 30, 50]
   Nr: 10                    # rods per fibre; N = ar / Nr beads per rod

@@ -228,7 +228,8 @@ def _section_check(name: str) -> Callable[[SectionCheck], ConfigCheck]:
 
 @_section_check("fig_validation_growth")
 def _validation_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Iterator[str]:
-    """fig_validation_growth: ``Nr`` ascending, every ``fit_Nr`` among the ``Nr``."""
+    """fig_validation_growth: ``Nr`` ascending, every ``fit_Nr`` among the ``Nr``, the
+    threshold bracket ascending."""
     rods = [int(n) for n in sec["Nr"]]
     if rods != sorted(rods):
         yield f"fig_validation_growth.Nr: {sec['Nr']!r} is invalid: it must be ascending"
@@ -236,6 +237,10 @@ def _validation_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Ite
     if missing:
         yield (f"fig_validation_growth.fit_Nr: {sec['fit_Nr']!r} is invalid: {missing} not in "
                f"fig_validation_growth.Nr {rods} (the fits are compared with those linear rates)")
+    low, high = (float(x) for x in sec["threshold_bracket"])
+    if not low < high:
+        yield (f"fig_validation_growth.threshold_bracket: {sec['threshold_bracket']!r} is "
+               f"invalid: it must be [low, high] with low < high")
 
 
 def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:

@@ -47,6 +47,8 @@ _DELETE = object()
 BAD = [
     ("fig_validation_growth.fit_Nr", [30], "not in fig_validation_growth.Nr"),
     ("fig_validation_growth.Nr", [20, 10], "ascending"),
+    ("fig_validation_growth.threshold_bracket", [250.0, 60.0], "low < high"),
+    ("fig_validation_growth.threshold_bracket", [60.0], "too short"),
     ("fig_validation_drag.rigid_Nr", [5, 2], "ascending"),
     ("fig_validation_drag.growth_Nr", [40, 20], "ascending"),
     ("fig_validation_drag.period_figure", ["a"], "one entry per period_stiffness"),

@@ -13,6 +13,11 @@ measurements of the growth rate of the even (C-shaped) bending mode:
   after the rigid motion is removed, with the fit's standard error;
 * the continuum's rate for the chain's isotropic drag (:mod:`fibrepro.elastica`).
 
+The chain's own buckling threshold (:mod:`fibrepro.validation.threshold`): the ``mu`` where
+the linear rate crosses zero, for every ``Nr``, and where the fitted rate of each variant
+does, for the ``fit_Nr``; against the continuum's first threshold ``mu1``
+(:func:`fibrepro.elastica.thresholds.threshold`).
+
 The continuum is inertialess and the chain is not (``Re``, Sec. 2.3.4): a rod's rotation
 relaxes in ``4 Re / (3 pi)`` flow units, which shifts a rate ``sigma`` by about
 ``sigma * 4 Re / (3 pi)``. The convergence study runs at a small ``Re``; the thesis's
@@ -30,6 +35,7 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.style as st
 from fibrepro.elastica import chebyshev
+from fibrepro.elastica import thresholds as continuum_thresholds
 from fibrepro.elastica.problem import ElasticaProblem
 from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.flow import planar_extension_gradient
@@ -37,7 +43,7 @@ from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import ode
 from fibrepro.rodchain.parameters import RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable
-from fibrepro.validation import growth, mapping
+from fibrepro.validation import growth, mapping, threshold
 
 NAME = "fig_validation_growth"
 SECTIONS = (NAME,)
@@ -53,6 +59,17 @@ SHAPE_ROUNDOFF = 1e-8
 TOLERANCE = 2e-3
 #: how many times the explicit scheme's step is halved on instability
 MAX_HALVINGS = 4
+#: root-finding tolerance on log mu: Jacobian rates (smooth) and fitted rates (whose
+#: standard errors, about 1e-7, move the zero by about 1e-6 of mu)
+LINEAR_XTOL, FIT_XTOL = 1e-9, 1e-6
+#: the corrected chain's threshold at its largest Nr must be within this relative distance
+#: of the continuum's mu1 (chosen: the rate tolerance TOLERANCE over d sigma / d ln mu,
+#: about 4 at mu1, is 5e-4; twice that)
+THRESHOLD_TOLERANCE = 1e-3
+#: a threshold root-found on seeded fits must be within this relative distance of the
+#: corrected chain's Jacobian threshold at the same Nr (chosen: a fitted rate within 1e-3
+#: of the linear one, TOLERANCE of the fits' finding, moves the zero by about 2.5e-4)
+FIT_THRESHOLD_TOLERANCE = 1e-3
 
 
 def _kappa() -> tuple[tuple[float, ...], ...]:
@@ -100,6 +117,42 @@ def linear_bending_rate(params: RodChainParameters, seeded: np.ndarray) -> float
     return best
 
 
+def _linear_rate(Nr: int, mu: float, Re: float) -> float:
+    """:func:`linear_bending_rate` of the corrected chain of ``Nr`` rods at ``mu`` and ``Re``,
+    seeded with the continuum's fastest even mode at that ``mu``."""
+    _, phi = growth.seed_shape(ElasticaProblem(mu, mapping.DRAG_RATIO))
+    return linear_bending_rate(_params(Nr, mu, Re, "corrected", 1e-3, 1.0, 2),
+                               growth.seeded_directions(Nr, phi, 1e-6))
+
+
+def _continuum_rate(mu: float) -> float:
+    """The continuum's fastest even bending rate at ``mu`` (the chain's drag ratio)."""
+    return growth.seed_shape(ElasticaProblem(mu, mapping.DRAG_RATIO))[0].real
+
+
+def chain_thresholds(section: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """The chain's buckling thresholds (:mod:`fibrepro.validation.threshold`): from the
+    corrected chain's linear rate at ``Re`` per ``Nr``, and from the fitted rate of each
+    variant per ``fit_Nr`` (``(variant, fit_Nr)``; the runs as :func:`_fit`, as long as
+    the continuum's rate at that ``mu`` asks; NaN where a run failed)."""
+    bracket = threshold.check_bracket(section["threshold_bracket"])
+    Re = float(section["Re"])
+    linear = np.array([threshold.zero_crossing(
+        lambda mu, n=int(n): _linear_rate(n, mu, Re), bracket, LINEAR_XTOL)
+        for n in section["Nr"]])
+    fitted = np.full((len(VARIANTS), len(section["fit_Nr"])), np.nan)
+    for v, variant in enumerate(VARIANTS):
+        for i, n in enumerate(section["fit_Nr"]):
+            try:
+                fitted[v, i] = threshold.zero_crossing(
+                    lambda mu, n=int(n), variant=variant: _fit(
+                        variant, n, mu, _continuum_rate(mu), section)[0],
+                    bracket, FIT_XTOL)
+            except ValueError:
+                continue
+    return linear, fitted
+
+
 def _fit(variant: str, Nr: int, mu: float, sigma: float, section: Mapping[str, Any],
          thesis_amplitude: float | None = None, fixes: frozenset[str] = frozenset()
          ) -> tuple[float, float, float]:
@@ -141,20 +194,14 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     rods = np.array(section["Nr"], dtype=int)
     fit_rods = np.array(section["fit_Nr"], dtype=int)
     re_sweep = np.array(section["Re_sweep"], dtype=float)
-    continuum = np.array([growth.seed_shape(ElasticaProblem(m, mapping.DRAG_RATIO))[0].real
-                          for m in mus])
+    continuum = np.array([_continuum_rate(float(m)) for m in mus])
     linear = np.full((rods.size, mus.size), np.nan)
     linear_thesis_re = np.full((fit_rods.size, mus.size), np.nan)
     for j, mu in enumerate(mus):
-        _, phi = growth.seed_shape(ElasticaProblem(mu, mapping.DRAG_RATIO))
         for i, Nr in enumerate(rods):
-            linear[i, j] = linear_bending_rate(
-                _params(int(Nr), mu, float(section["Re"]), "corrected", 1e-3, 1.0, 2),
-                growth.seeded_directions(int(Nr), phi, 1e-6))
+            linear[i, j] = _linear_rate(int(Nr), float(mu), float(section["Re"]))
         for i, Nr in enumerate(fit_rods):
-            linear_thesis_re[i, j] = linear_bending_rate(
-                _params(int(Nr), mu, float(section["thesis_Re"]), "corrected", 1e-3, 1.0, 2),
-                growth.seeded_directions(int(Nr), phi, 1e-6))
+            linear_thesis_re[i, j] = _linear_rate(int(Nr), float(mu), float(section["thesis_Re"]))
     fit = np.full((len(VARIANTS), fit_rods.size, mus.size), np.nan)
     fit_err, fit_dt = np.full_like(fit, np.nan), np.full_like(fit, np.nan)
     for v, variant in enumerate(VARIANTS):
@@ -176,7 +223,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                                        float(section["Re"]), "corrected",
                                                        1e-3, 1.0, 2))[0][0].real
                       for Nr in rods])
+    thr_linear, thr_fit = chain_thresholds(section)
+    mu1 = continuum_thresholds.threshold(mapping.DRAG_RATIO, "even", 1)
     rate = {"long_name": "growth rate of the even bending mode", "units": "eps_dot"}
+    mu_units = {"units": "1"}
     return xr.Dataset(
         {
             "continuum": ("mu", continuum, {**rate, "long_name": "continuum growth rate of "
@@ -197,6 +247,14 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "rigid_rotation_expected": ("Nr", [mapping.rigid_rotation_rate(int(n))
                                                for n in rods], {
                 "long_name": "2 (1 - 1/Nr^2), the chain's Jeffery factor", "units": "eps_dot"}),
+            "threshold_continuum": ((), mu1, {**mu_units, "long_name": "continuum's first "
+                                              "threshold mu1 (even mode, drag ratio 1)"}),
+            "threshold_linear": ("Nr", thr_linear, {**mu_units, "long_name": "corrected "
+                                                    "chain's threshold: zero of its linear "
+                                                    "rate at Re"}),
+            "threshold_fit": (("variant", "fit_Nr"), thr_fit, {
+                **mu_units, "long_name": "threshold: zero of the rate fitted to seeded runs "
+                                         "(corrected at Re, thesis at thesis_Re)"}),
             "re_sweep_rate": ("Re", sweep, {**rate, "long_name": f"linear rate at Nr = "
                                             f"{sweep_Nr}, mu = {sweep_mu:g} against Re"}),
         },
@@ -241,6 +299,31 @@ def observed_orders(ds: xr.Dataset) -> np.ndarray:
     e = errors(ds)
     n = ds["Nr"].values.astype(float)
     return np.log(e[:-1] / e[1:]) / np.log(n[1:] / n[:-1])[:, None]
+
+
+def threshold_errors(ds: xr.Dataset) -> np.ndarray:
+    """Relative distance of the corrected chain's linear threshold from ``mu1``, per ``Nr``."""
+    return np.abs(ds["threshold_linear"].values / float(ds["threshold_continuum"]) - 1.0)
+
+
+def threshold_table(ds: xr.Dataset) -> str:
+    """The thresholds side by side (markdown): continuum, and the chain by Nr and variant."""
+    fits = {int(n): i for i, n in enumerate(ds["fit_Nr"].values)}
+    mu1 = float(ds["threshold_continuum"])
+    rows = ["| $N_r$ | corrected, linear | corrected, seeded fits | thesis, seeded fits | "
+            "linear against $\\mu_1$ |", "|---:|---:|---:|---:|---:|"]
+    for k, n in enumerate(ds["Nr"].values):
+        lin = float(ds["threshold_linear"].values[k])
+        cells = [f"{float(ds['threshold_fit'].sel(variant=v).values[fits[int(n)]]):.3f}"
+                 if int(n) in fits else "-" for v in ("corrected", "thesis")]
+        rows.append(f"| {int(n)} | {lin:.3f} | {cells[0]} | {cells[1]} | "
+                    f"{lin / mu1 - 1.0:+.2e} |")
+    rows.append(f"| elastica | $\\mu_1 = {mu1:.3f}$ | | | |")
+    return "\n".join(rows) + "\n"
+
+
+#: markdown the book includes as ``_generated/fig_validation_growth_<key>.md``
+SNIPPETS = {"thresholds": threshold_table}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
@@ -290,7 +373,9 @@ def measure(ds: xr.Dataset) -> Measured:
     """The corrected chain's largest error against the elastica at its largest Nr and the
     observed orders of the last Nr pair; the seeded fits against the linear rates (both
     variants, and the thesis variant at the small seed); the inertia shift at the largest
-    Re against the discretisation error at the smallest."""
+    Re against the discretisation error at the smallest; the corrected chain's threshold
+    against mu1 at the largest Nr with its observed order, and the thresholds of the seeded
+    fits against the linear one at the same Nr."""
     e = errors(ds)
     order = observed_orders(ds)[-1]
     fit, err = ds["fit"], ds["fit_stderr"]
@@ -301,6 +386,7 @@ def measure(ds: xr.Dataset) -> Measured:
     scale = max(1.0, abs(cont))
     small_ref = float(ds["linear_thesis_Re"].values[0, 0])
     small = float(ds.attrs["thesis_small_seed_rate"])
+    thr_lin = ds["threshold_linear"].sel(Nr=ds["fit_Nr"].values).values
     return {
         "corrected/error": fc.largest(e[-1]),
         "corrected/order_min": fc.smallest(order),
@@ -319,13 +405,24 @@ def measure(ds: xr.Dataset) -> Measured:
             float(ds.attrs["thesis_small_seed_atan2_stderr"]) / max(1.0, abs(small_ref))),
         "corrected/inertia_excess": Quantity(
             float((abs(sweep[highest] - sweep[lowest]) - abs(sweep[lowest] - cont)) / scale)),
+        "corrected/threshold_error": Quantity(float(threshold_errors(ds)[-1])),
+        "corrected/threshold_order": Quantity(float(
+            np.log(threshold_errors(ds)[-2] / threshold_errors(ds)[-1])
+            / np.log(ds["Nr"].values[-1] / ds["Nr"].values[-2]))),
+        "corrected/threshold_fit_deviation": fc.largest(np.abs(
+            ds["threshold_fit"].sel(variant="corrected").values / thr_lin - 1.0)),
+        "thesis/threshold_deviation": fc.largest(np.abs(
+            ds["threshold_fit"].sel(variant="thesis").values / thr_lin - 1.0)),
+        "mu1": Quantity(float(ds["threshold_continuum"])),
+        "threshold_Nr_max": Quantity(float(ds["threshold_linear"].values[-1])),
         "Nr_max": Quantity(float(ds["Nr"].values[-1])),
         "Re_max": Quantity(float(ds["Re"].values[highest])),
     }
 
 
 def judge(m: Measured) -> list[Finding]:
-    """Convergence at second order; fits equal to the linear rates; inertia; small seeds."""
+    """Convergence at second order; fits equal to the linear rates; inertia; small seeds;
+    the chain's threshold against the continuum's and the variants' against each other."""
     n = f"{m['Nr_max'].value:.0f}"
     return [
         Finding(claim="Validation (not in the thesis): the corrected chain's bending growth "
@@ -371,4 +468,31 @@ def judge(m: Measured) -> list[Finding]:
                 estimate=m["corrected/inertia_excess"],
                 criterion=f"shift of the rate from the smallest Re to Re = "
                           f"{m['Re_max'].value:g}, less the discretisation error, above 0"),
+        Finding(claim="Validation: the corrected chain's buckling threshold in planar "
+                      "extension (zero of its linear bending rate) converges to the "
+                      "elastica's mu1",
+                variant="corrected",
+                verdict=fc.below(m["corrected/threshold_error"], THRESHOLD_TOLERANCE),
+                estimate=m["corrected/threshold_error"],
+                criterion=f"relative distance from mu1 at Nr = {n} below "
+                          f"{THRESHOLD_TOLERANCE:g}",
+                measured=f"mu = {m['threshold_Nr_max'].value:.3f} against mu1 = "
+                         f"{m['mu1'].value:.3f}; observed order "
+                         f"{m['corrected/threshold_order'].value:.2f} at the largest Nr pair"),
+        _same_threshold(m, "corrected", "the threshold root-found on the corrected chain's "
+                                        "seeded fits is its Jacobian's", ""),
+        _same_threshold(m, "thesis", "the thesis variant buckles in planar extension at "
+                                     "the corrected chain's threshold (same Nr)",
+                        "; the zero does not depend on Re"),
     ]
+
+
+def _same_threshold(m: Measured, variant: str, claim: str, note: str) -> Finding:
+    """The threshold of a variant's seeded fits against the corrected chain's Jacobian."""
+    key = "corrected/threshold_fit_deviation" if variant == "corrected" else \
+        "thesis/threshold_deviation"
+    return Finding(claim=f"Validation: {claim}", variant=variant,
+                   verdict=fc.below(m[key], FIT_THRESHOLD_TOLERANCE), estimate=m[key],
+                   criterion=f"zero of the fitted rate within {FIT_THRESHOLD_TOLERANCE:g} "
+                             f"(relative) of the corrected chain's linear threshold at the "
+                             f"same Nr{note}")

@@ -319,7 +319,7 @@ properties:
     type: object
     additionalProperties: false
     required: [mu, Nr, fit_Nr, Re, thesis_Re, thesis_dt, amplitude, thesis_amplitude, e_folds,
-               max_time, frames, rtol, atol, Re_sweep, sweep_Nr, sweep_mu]
+               max_time, frames, rtol, atol, Re_sweep, sweep_Nr, sweep_mu, threshold_bracket]
     properties:
       mu:
         description: values of mu = zeta_perp eps_dot L^4 / B
@@ -361,6 +361,14 @@ properties:
         uniqueItems: true
       sweep_Nr: {type: integer, minimum: 4, maximum: 160}
       sweep_mu: {type: number, minimum: 1.0, maximum: 1.0e+5}
+      threshold_bracket:
+        description: >-
+          [low, high] bracket of mu in which the chain's bending rate changes sign (its own
+          buckling threshold, found by root-finding)
+        type: array
+        items: {type: number, minimum: 1.0, maximum: 1.0e+5}
+        minItems: 2
+        maxItems: 2
       source: {$ref: "#/$defs/source"}
   fig_validation_shear:
     description: onset of buckling in simple shear against the elastica and Eq. 3.1 (not in the thesis)

@@ -26,6 +26,13 @@ def test_growth_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
     assert verdict("the rate fitted to a seeded run") == "holds"
     assert verdict("the chain's error against the elastica falls at second") == "holds"
     assert verdict("the thesis variant's seeded bending mode") == "holds"
+    # the chain's own thresholds: each variant's seeded fits buckle where the corrected
+    # chain's Jacobian does, the Jacobian's threshold falls towards mu1 as Nr grows
+    assert verdict("the thesis variant buckles in planar extension") == "holds"
+    assert verdict("the threshold root-found") == "holds"
+    error = growth_fig.threshold_errors(ds)
+    assert np.all(np.diff(error) < 0) and error[-1] < 5e-3
+    assert "| elastica | $\\mu_1 = 123.50" in growth_fig.threshold_table(ds)
     paths = [str(tmp_path / "g.png")]
     growth_fig.render(ds, paths)
     assert (tmp_path / "g.png").stat().st_size > 0
