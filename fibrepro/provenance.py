@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import json
 import subprocess
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -51,3 +51,10 @@ def provenance_attrs(config: Mapping[str, Any], **settings: Any) -> dict[str, st
         "config_sha256": section_hash(config),
         "numerical_settings": json.dumps(settings, sort_keys=True),
     }
+
+
+def figure_attrs(title: str, config: Mapping[str, Any], sections: Sequence[str],
+                 **settings: Any) -> dict[str, str]:
+    """A figure artifact's global attributes: its ``title`` and the
+    :func:`provenance_attrs` of its configuration ``sections`` and numerical ``settings``."""
+    return {"title": title, **provenance_attrs({s: config[s] for s in sections}, **settings)}

@@ -239,6 +239,48 @@ def converged(variant: str, bent: float | bool) -> Converged:
     return "no"
 
 
+def converged_numbers(variant: str, bent: float | bool, *numbers: Quantity,
+                      resolution: float = 0.0) -> Converged:
+    """A finding is converged when its ``numbers`` are under refinement
+    (:func:`converged_from`, ``resolution`` the criterion's) and the fibre is not one whose
+    folds the thesis variant does not converge on (:func:`converged`): a folded fibre's
+    number can agree at two steps by chance."""
+    return least_converged(converged(variant, bent), *(
+        converged_from(q, resolution) for q in numbers))
+
+
+def jeffery_finding(q: Mapping[str, Quantity], prefix: str, tol: float, *, claim: str,
+                    variant: str, bent: float | bool, criterion: str, measured: str
+                    ) -> Finding:
+    """The finding that a rigid rod chain follows Jeffery's equation: the distances (or
+    gaps) ``q[prefix + reference]`` to both references below ``tol``
+    (:func:`close_to_jeffery`), estimated by Eq. 2.8's, converged as
+    :func:`converged_numbers` at the inertia error :data:`INERTIA_ERROR`."""
+    verdict, reference = close_to_jeffery(q, prefix, tol)
+    return Finding(claim=claim, variant=variant, verdict=verdict,
+                   estimate=q[f"{prefix}eq_2_8"], criterion=criterion, measured=measured,
+                   converged=converged_numbers(variant, bent, *(
+                       q[f"{prefix}{r}"] for r in REFERENCES), resolution=INERTIA_ERROR),
+                   reference=reference)
+
+
+def relative_range(values: Any) -> float:
+    """``(max - min) / min |x|`` of ``values``: their variation relative to their size."""
+    x = np.asarray(values, dtype=float)
+    return float((x.max() - x.min()) / abs(x).min())
+
+
+def hardly_changes(m: Measured, key: str, tol: float, *, claim: str, measured: str = ""
+                   ) -> Finding:
+    """A micromechanics figure's finding that a constant "hardly changes": ``m[key]``, its
+    :func:`relative_range` over the plotted range divided by that of E11
+    (``m["E11_range"]``), below ``tol``."""
+    return Finding(claim=claim, variant="-", verdict=below(m[key], tol), estimate=m[key],
+                   criterion=(f"relative variation over the plotted range, over that of E11 "
+                              f"({m['E11_range'].value:.0%}), below {tol:g}: the contrast "
+                              "the thesis draws"), measured=measured)
+
+
 def variant_names(ds: Any) -> list[str]:
     """The rod-chain variants of an artifact, as strings."""
     return [str(v) for v in ds["variant"].values]

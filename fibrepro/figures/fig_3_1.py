@@ -58,9 +58,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     p0 = initial_directions(alpha)
     run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
            "save_interval": sec["save_interval"]}
-    runs = [sf.run_many(config, p0, **run, variant=v) for v in fc.variants(config)]
-    finer = [sf.run_many(sf.refined_config(config, v)[0], p0, **run, variant=v)
-             for v in fc.variants(config)]
+    runs, finer = sf.run_variants(config, p0, **run, many=True)
     time = runs[0]["time"].values
     refs = sf.reference_attrs(Nr, ar)
     chain = np.swapaxes(sf.jeffery(p0, time, refs["lambda_chain"]), 0, 1)
@@ -239,20 +237,15 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"over {m['span'].value:g} flow units the end comes back to within "
                       f"{q['closure'].value:.2g} of its start; C (Eq. 2.9) varies by at most "
                       f"{q['C_variation'].value:.2%}"),
-            converged=fc.least_converged(fc.converged(v, bent), *(
-                fc.converged_from(q[k], fc.INERTIA_ERROR)
-                for k in ("closure", "C_variation")))))
-        verdict, reference = fc.close_to_jeffery(q, "distance_", ORBIT_TOL)
-        out.append(Finding(
+            converged=fc.converged_numbers(v, bent, q["closure"], q["C_variation"],
+                                           resolution=fc.INERTIA_ERROR)))
+        out.append(fc.jeffery_finding(
+            q, "distance_", ORBIT_TOL,
             claim="The orbits are Jeffery's orbits of a rigid fibre of the chain's aspect "
                   "ratio (Sec. 3.2).",
-            variant=v, verdict=verdict, estimate=q["distance_eq_2_8"],
+            variant=v, bent=bent,
             criterion=(f"largest distance on the unit sphere from the path to the Jeffery "
                        f"orbit through the same start below {ORBIT_TOL}"),
             measured=(f"distance {q['distance_eq_2_8'].value:.3f} from Eq. 2.8's orbit, "
-                      f"{q['distance_chain'].value:.3f} from the chain's own"),
-            converged=fc.least_converged(fc.converged(v, bent), *(
-                fc.converged_from(q[f"distance_{r}"], fc.INERTIA_ERROR)
-                for r in fc.REFERENCES)),
-            reference=reference))
+                      f"{q['distance_chain'].value:.3f} from the chain's own")))
     return out

@@ -66,9 +66,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         Nr, stiffness = int(ps["Nr"]), float(ps["stiffness"])
         run = {"Nr": Nr, "stiffness": stiffness, "t_end": ps["t_end"],
                "save_interval": sec["save_interval"]}
-        runs = [sf.run(config, p0, **run, variant=v) for v in fc.variants(config)]
-        finer = [sf.run(sf.refined_config(config, v)[0], p0, **run, variant=v)
-                 for v in fc.variants(config)]
+        runs, finer = sf.run_variants(config, p0, **run)
         time = runs[0]["time"].values
         refs = sf.reference_attrs(Nr, N * Nr)
         tdim = f"time_{panel}"
@@ -208,22 +206,17 @@ def judge(m: Measured) -> list[Finding]:
     """Same orientation as Jeffery in (a); periodic and shorter period in (b); rc."""
     out = []
     for v, q in fc.by_variant(m).items():
-        verdict, reference = fc.close_to_jeffery(q, "a_distance_", SAME_TOL)
-        out.append(Finding(
+        out.append(fc.jeffery_finding(
+            q, "a_distance_", SAME_TOL,
             claim="(a) For the rigid fibre (Nr = 10, 2e5) the rod chain and Jeffery's "
                   "equation predict the same orientation (Sec. 3.2).",
-            variant=v, verdict=verdict, estimate=q["a_distance_eq_2_8"],
+            variant=v, bent=m["a_bent"].value,
             criterion=(f"largest |p - p_Jeffery| over the plotted span below {SAME_TOL} "
                        "(particle inertia at Re = 0.1 delays the chain by about 0.06 flow "
                        "units, up to 0.065 in p during a flip)"),
             measured=(f"|p - p_Jeffery| reaches {q['a_distance_eq_2_8'].value:.3f} (Eq. "
                       f"2.8), {q['a_distance_chain'].value:.3f} (chain's lambda); period "
-                      f"{q['a_period'].value:.2f}"),
-            converged=fc.least_converged(
-                fc.converged(v, m["a_bent"].value), *(fc.converged_from(
-                    q[f"a_distance_{r}"], fc.INERTIA_ERROR)
-                    for r in fc.REFERENCES)),
-            reference=reference))
+                      f"{q['a_period'].value:.2f}")))
         periodic = fc.all_of(fc.above(q["b_estimates"], 1.5),
                              fc.below(q["b_spread"], PERIODIC_TOL))
         verdict, reference = fc.by_reference({

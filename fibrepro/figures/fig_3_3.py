@@ -66,9 +66,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     Nr, stiffness = int(sec["Nr"]), float(sec["stiffness"])
     run = {"Nr": Nr, "stiffness": stiffness, "t_end": sec["t_end"],
            "save_interval": sec["save_interval"]}
-    runs = [sf.run(config, sec["p0"], **run, variant=v) for v in fc.variants(config)]
-    finer = [sf.run(sf.refined_config(config, v)[0], sec["p0"], **run, variant=v)
-             for v in fc.variants(config)]
+    runs, finer = sf.run_variants(config, sec["p0"], **run)
     time = runs[0]["time"].values
     wanted = np.asarray(sf.as_list(sec["times"]))
     frames = np.array([int(np.argmin(np.abs(time - t))) for t in wanted])

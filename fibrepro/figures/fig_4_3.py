@@ -248,19 +248,19 @@ def refinement(ds: xr.Dataset) -> str:
     """The page's sentence on the refined runs: per variant and stiffness the first
     period and the C ratio at the figure's step and at the refined one, every number from
     the artifact."""
-    parts = []
-    for iv, v in enumerate(fc.variant_names(ds)):
-        ratio = float(ds["refinement_ratio"].values[iv])
-        how = ("half the step" if v == "thesis" or ratio == sf.STEP_REFINE
-               else f"the tolerances / {ratio:g}")
-        cells = []
-        for E in sorted((float(x) for x in ds["stiffness"].values), reverse=True):
-            d, f = drift(ds, v, E), drift(ds, v, E, "p_end_to_end_refined")
-            cells.append(f"{E:.0e}: first period {f['first_period']:.1f} instead of "
-                         f"{d['first_period']:.1f}, C ratio {_c_ratio(f):.3g} instead of "
-                         f"{_c_ratio(d):.3g}")
-        parts.append(f"{v} variant at {how}: " + "; ".join(cells))
-    return "The refined runs: " + ". ".join(parts) + ".\n"
+    def how(v: str) -> str:
+        ratio = float(ds["refinement_ratio"].sel(variant=v))
+        return f"{v} variant at " + ("half the step" if v == "thesis" or ratio == sf.STEP_REFINE
+                                     else f"the tolerances / {ratio:g}")
+
+    def cell(v: str, E: float) -> str:
+        d, f = drift(ds, v, E), drift(ds, v, E, "p_end_to_end_refined")
+        return (f"{E:.0e}: first period {f['first_period']:.1f} instead of "
+                f"{d['first_period']:.1f}, C ratio {_c_ratio(f):.3g} instead of "
+                f"{_c_ratio(d):.3g}")
+
+    stiff = sorted((float(x) for x in ds["stiffness"].values), reverse=True)
+    return sf.refinement_by_stiffness(ds, stiff, cell, "The refined runs: ", how)
 
 
 #: book snippets made from the artifact: ``_generated/fig_4_3_<key>.md``
@@ -356,17 +356,6 @@ def _shortening(a: Quantity, b: Quantity) -> Quantity:
                     abs(b.num / a.value) + abs(b.value * a.num / a.value**2))
 
 
-def converged_finding(v: str, bent: float, *numbers: Quantity, resolution: float = 0.0
-               ) -> fc.Converged:
-    """A finding of this figure is converged when its numbers are under refinement
-    (:func:`fibrepro.figures.common.converged_from`, ``resolution`` the criterion's) and
-    the fibre is not one whose folds the thesis variant does not converge on
-    (:func:`fibrepro.figures.common.converged`): a folded fibre's number can agree at two
-    steps by chance."""
-    return fc.least_converged(fc.converged(v, bent), *(
-        fc.converged_from(q, resolution) for q in numbers))
-
-
 def judge(m: Measured) -> list[Finding]:
     """Rigid = Jeffery?; period falls with stiffness; drift directions."""
     stiff = stiffnesses(m)
@@ -375,20 +364,16 @@ def judge(m: Measured) -> list[Finding]:
     bent = any(m[f"bent_{E:g}"].value for E in flexible)
     out = []
     for v, q in fc.by_variant(m).items():
-        verdict, reference = fc.close_to_jeffery(q, "distance_", SAME_TOL)
-        out.append(Finding(
+        out.append(fc.jeffery_finding(
+            q, "distance_", SAME_TOL,
             claim=(f"The rigid rod chain (E/(eta gamma_dot) = {rigid:.0e}) moves visually "
                    "identically to Jeffery's rigid fibre of the same aspect ratio "
                    "(Sec. 4.3)."),
-            variant=v, verdict=verdict, estimate=q["distance_eq_2_8"],
+            variant=v, bent=m[f"bent_{rigid:g}"].value,
             criterion=(f"largest |p - p_Jeffery| over {span:g} flow units below {SAME_TOL} "
                        "(the inertial lag at Re = 0.1 accounts for up to 0.065)"),
             measured=(f"{q['distance_eq_2_8'].value:.3f} from Eq. 2.8's cylinder, "
-                      f"{q['distance_chain'].value:.3f} from the chain's lambda"),
-            converged=converged_finding(v, m[f"bent_{rigid:g}"].value,
-                                        q["distance_eq_2_8"], q["distance_chain"],
-                                        resolution=fc.INERTIA_ERROR),
-            reference=reference))
+                      f"{q['distance_chain'].value:.3f} from the chain's lambda")))
         T = [q[f"first_period_{E:g}"].value for E in stiff]
         steps = [_shortening(a, b) for a, b in pairwise(
             q[f"first_period_{E:g}"] for E in stiff)]
@@ -403,7 +388,7 @@ def judge(m: Measured) -> list[Finding]:
                        f"one stiffness to the next softer one above {PERIOD_STEP:.0%}"),
             measured="first full periods " + ", ".join(
                 f"{x:.1f} at {E:.0e}" for x, E in zip(T, stiff, strict=True)),
-            converged=converged_finding(v, bent, shortest)))
+            converged=fc.converged_numbers(v, bent, shortest)))
         for E, expected in THESIS_DRIFT.items():
             if E not in stiff:
                 continue
@@ -420,7 +405,7 @@ def judge(m: Measured) -> list[Finding]:
                            + (f"below 1/{DRIFT_FACTOR:g}" if expected == "C = 0"
                               else f"above {DRIFT_FACTOR:g}")),
                 measured=f"C0 = {q[f'C0_{E:g}'].value:.3f}",
-                converged=converged_finding(v, m[f"bent_{E:g}"].value, ratio)))
+                converged=fc.converged_numbers(v, m[f"bent_{E:g}"].value, ratio)))
         if len(flexible) >= 2:
             drifts = [_factor(q[f"C_ratio_{E:g}"]) for E in flexible]
             factors = [x.value for x in drifts]
@@ -442,6 +427,6 @@ def judge(m: Measured) -> list[Finding]:
                            "the same"),
                 measured="C ratios " + ", ".join(
                     f"{q[f'C_ratio_{E:g}'].value:.3g} at {E:.0e}" for E in flexible),
-                converged=converged_finding(v, bent, smallest)))
+                converged=fc.converged_numbers(v, bent, smallest)))
     return out
 

@@ -27,6 +27,7 @@ import xarray as xr
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
+import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.figures.common import Finding, Measured, Quantity
 
@@ -137,8 +138,8 @@ def judge(m: Measured) -> list[Finding]:
                    "(Sec. 4.3)."),
             variant=v, verdict=fc.below(straight, STRAIGHT), estimate=straight,
             criterion=f"largest A/L over {span:g} flow units (both measures) below {STRAIGHT}",
-            converged=fig_4_3.converged_finding(v, m[f"bent_{rigid:g}"].value, straight,
-                                                resolution=fc.CONVERGED_FRACTION * STRAIGHT)))
+            converged=fc.converged_numbers(v, m[f"bent_{rigid:g}"].value, straight,
+                                           resolution=fc.CONVERGED_FRACTION * STRAIGHT)))
         rises = [_rise(q[f"{kind}_{a:g}"], q[f"{kind}_{b:g}"])
                  for kind in ("peak", "peak_listing") for a, b in pairwise(stiff)]
         rise = (min(rises, key=lambda x: x.value) if all(np.isfinite(x.value) for x in rises)
@@ -152,7 +153,7 @@ def judge(m: Measured) -> list[Finding]:
             measured="largest A/L " + ", ".join(
                 f"{q[f'peak_{E:g}'].value:.3g} (listing {q[f'peak_listing_{E:g}'].value:.3g})"
                 f" at {E:.0e}" for E in stiff),
-            converged=fig_4_3.converged_finding(v, bent, rise)))
+            converged=fc.converged_numbers(v, bent, rise)))
         if SEMI_RIGID in stiff and SOFT in stiff:
             more = _difference(q[f"flexed_{SEMI_RIGID:g}"], q[f"flexed_{SOFT:g}"])
             out.append(Finding(
@@ -164,7 +165,7 @@ def judge(m: Measured) -> list[Finding]:
                            "difference)"),
                 measured=(f"{q[f'flexed_{SEMI_RIGID:g}'].value:.1%} at 1e4, "
                           f"{q[f'flexed_{SOFT:g}'].value:.1%} at 5e3"),
-                converged=fig_4_3.converged_finding(v, m[f"bent_{SOFT:g}"].value, more)))
+                converged=fc.converged_numbers(v, m[f"bent_{SOFT:g}"].value, more)))
     return out
 
 
@@ -173,16 +174,14 @@ def refinement(ds: xr.Dataset) -> str:
     largest waviness (listing's in brackets) and the time in flexure at the refined step
     against the figure's, every number from the artifact."""
     stiff = sorted((float(E) for E in ds["stiffness"].values), reverse=True)
-    parts = []
-    for v in fc.variant_names(ds):
-        cells = []
-        for E in stiff[1:]:
-            a, b = _numbers(ds, v, E), _numbers(ds, v, E, "_refined")
-            cells.append(f"{E:.0e}: largest A/L {b[0]:.3g} (listing {b[1]:.3g}) instead of "
-                         f"{a[0]:.3g} ({a[1]:.3g}), time in flexure {b[2]:.1%} instead of "
-                         f"{a[2]:.1%}")
-        parts.append(f"{v} variant: " + "; ".join(cells))
-    return "At the refined step or tolerance of Fig. 4.3's runs: " + ". ".join(parts) + ".\n"
+
+    def cell(v: str, E: float) -> str:
+        a, b = _numbers(ds, v, E), _numbers(ds, v, E, "_refined")
+        return (f"{E:.0e}: largest A/L {b[0]:.3g} (listing {b[1]:.3g}) instead of "
+                f"{a[0]:.3g} ({a[1]:.3g}), time in flexure {b[2]:.1%} instead of {a[2]:.1%}")
+
+    return sf.refinement_by_stiffness(
+        ds, stiff[1:], cell, "At the refined step or tolerance of Fig. 4.3's runs: ")
 
 
 #: book snippets made from the artifact: ``_generated/fig_4_4_<key>.md``

@@ -28,7 +28,7 @@ from fibrepro.micromechanics import (
     mori_tanaka_constants,
     tandon_weng_constants,
 )
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_4_7"
 SECTIONS = ("materials", "fig_4_7")
@@ -80,11 +80,8 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         },
         coords={"aspect_ratio": ("aspect_ratio", ar,
                                  {"long_name": "fibre aspect ratio l/d", "units": "1"})},
-        attrs={
-            "title": f"Thesis Fig. 4.7: {TITLE}",
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               method="closed form (no numerical approximation)"),
-        },
+        attrs=figure_attrs(f"Thesis Fig. 4.7: {TITLE}", config, SECTIONS,
+                           method="closed form (no numerical approximation)"),
     )
     return ds
 
@@ -92,17 +89,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Three panels: E11/Em, E22/Em and nu12 against aspect ratio (log axis)."""
     ar = ds["aspect_ratio"].values
-    panels = [
-        ("E11_over_Em", "mt_E11_over_Em", r"E_{11}/E_m"),
-        ("E22_over_Em", "mt_E22_over_Em", r"E_{22}/E_m"),
-        ("nu12", "mt_nu12", r"\nu_{12}"),
-    ]
     with st.rc():
-        fig, axes = st.figure(1, 3, height=3.0)
-        for ax, (name, check, symbol) in zip(axes[0], panels, strict=True):
-            st.line_and_check(ax, ar, ds[name], ds[check], line_label="Tandon-Weng",
-                              check_label="Mori-Tanaka (tensors)", ylabel=st.label(symbol),
-                              xlabel=st.ASPECT_RATIO)
+        fig, axes = st.lamina_panels(ds, "aspect_ratio", "mt_", line_label="Tandon-Weng",
+                                     check_label="Mori-Tanaka (tensors)",
+                                     xlabel=st.ASPECT_RATIO)
+        for ax in axes[0]:
             ax.set_xscale("log")
         axes[0, 0].axhline(float(ds["E11_over_Em_long_fibre"]), color="0.5", lw=0.8, ls=":",
                            label="long-fibre limit")
@@ -116,10 +107,6 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
         st.save(fig, paths)
 
 
-def _relative_range(values: np.ndarray) -> float:
-    return float((values.max() - values.min()) / abs(values).min())
-
-
 def measure(ds: xr.Dataset) -> Measured:
     """E11's smallest rise between grid points and the share of the long-fibre
     stiffening reached at the largest aspect ratio; the relative ranges of E22 and nu12
@@ -129,7 +116,7 @@ def measure(ds: xr.Dataset) -> Measured:
     e11 = ds["E11_over_Em"].values
     limit = float(ds["E11_over_Em_long_fibre"])
     reach = (e11 - 1.0) >= PLATEAU_FRACTION * (limit - 1.0)
-    e11_range = _relative_range(e11)
+    e11_range = fc.relative_range(e11)
     listing = ds["nu12_thesis_listing"].values
     nu12 = ds["nu12"].values
     i_pole = int(np.argmax(np.abs(listing)))
@@ -140,8 +127,8 @@ def measure(ds: xr.Dataset) -> Measured:
         "E11_reached": Quantity(float((e11[-1] - 1.0) / (limit - 1.0))),
         "ar_plateau": Quantity(float(ar[np.argmax(reach)]) if reach.any() else np.nan),
         "E11_range": Quantity(e11_range),
-        "E22_range_ratio": Quantity(_relative_range(ds["E22_over_Em"].values) / e11_range),
-        "nu12_range_ratio": Quantity(_relative_range(nu12) / e11_range),
+        "E22_range_ratio": Quantity(fc.relative_range(ds["E22_over_Em"]) / e11_range),
+        "nu12_range_ratio": Quantity(fc.relative_range(nu12) / e11_range),
         "listing_pole_ar": Quantity(float(ar[i_pole]) if has_pole else np.nan),
         "listing_error": Quantity(float(np.max(np.abs(listing[beyond] / nu12[beyond] - 1)))),
     }
@@ -149,9 +136,6 @@ def measure(ds: xr.Dataset) -> Measured:
 
 def judge(m: Measured) -> list[Finding]:
     """The thesis's three statements about Fig. 4.7."""
-    hardly = (f"relative variation over the plotted range, over that of E11 "
-              f"({m['E11_range'].value:.0%}), below {HARDLY_CHANGES:g}: the contrast the "
-              "thesis draws")
     return [
         Finding(
             claim="E11 increases with the aspect ratio and then levels off (Sec. 4.4.1).",
@@ -165,13 +149,11 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"smallest rise {m['E11_smallest_rise'].value:.3g}; "
                       f"{PLATEAU_FRACTION:.0%} reached at a_r = "
                       f"{m['ar_plateau'].value:.3g}")),
-        Finding(claim="E22 hardly changes with the aspect ratio (Sec. 4.4.1).", variant="-",
-                verdict=fc.below(m["E22_range_ratio"], HARDLY_CHANGES),
-                estimate=m["E22_range_ratio"], criterion=hardly),
-        Finding(
-            claim="nu12 hardly changes with the aspect ratio (Sec. 4.4.1).", variant="-",
-            verdict=fc.below(m["nu12_range_ratio"], HARDLY_CHANGES),
-            estimate=m["nu12_range_ratio"], criterion=hardly,
+        fc.hardly_changes(m, "E22_range_ratio", HARDLY_CHANGES,
+                          claim="E22 hardly changes with the aspect ratio (Sec. 4.4.1)."),
+        fc.hardly_changes(
+            m, "nu12_range_ratio", HARDLY_CHANGES,
+            claim="nu12 hardly changes with the aspect ratio (Sec. 4.4.1).",
             measured=("Tucker-Liang form, which equals Mori-Tanaka; as the Appendix B "
                       "listing computes it, nu12 "
                       + (f"has a pole near a_r = {m['listing_pole_ar'].value:.3g} and "

@@ -35,7 +35,7 @@ from fibrepro.micromechanics import (
     transversely_isotropic_compliance,
     wavy_compliance_numerical,
 )
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_4_8"
 SECTIONS = ("materials", "fig_4_8")
@@ -86,27 +86,19 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "alpha": ("A_over_L", 2 * np.pi * a_over_l,
                       {"long_name": "waviness alpha = 2 pi A/L (Eq. 4.2)", "units": "1"}),
         },
-        attrs={
-            "title": f"Thesis Fig. 4.8: {TITLE}",
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               method="closed form; check by adaptive quadrature"),
-        },
+        attrs=figure_attrs(f"Thesis Fig. 4.8: {TITLE}", config, SECTIONS,
+                           method="closed form; check by adaptive quadrature"),
     )
     return ds
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Three panels: E11/Em, E22/Em and nu12 against A/L."""
-    x = ds["A_over_L"].values
-    panels = [("E11_over_Em", r"E_{11}/E_m"), ("E22_over_Em", r"E_{22}/E_m"),
-              ("nu12", r"\nu_{12}")]
     with st.rc():
-        fig, axes = st.figure(1, 3, height=3.0)
-        for ax, (name, symbol) in zip(axes[0], panels, strict=True):
-            st.line_and_check(ax, x, ds[name], ds["num_" + name], line_label="Hsiao-Daniel",
-                              check_label="numerical slice average",
-                              ylabel=st.label(symbol), xlabel="waviness $A/L$")
-        axes[0, 1].plot(x, ds["E33_over_Em"], color=st.SERIES[2], ls="--",
+        fig, axes = st.lamina_panels(ds, "A_over_L", "num_", line_label="Hsiao-Daniel",
+                                     check_label="numerical slice average",
+                                     xlabel="waviness $A/L$")
+        axes[0, 1].plot(ds["A_over_L"], ds["E33_over_Em"], color=st.SERIES[2], ls="--",
                         label=r"$E_{33}/E_m$ (in-plane)")
         st.legend_below(fig, ncol=3)
         fig.suptitle(TITLE)
@@ -121,15 +113,14 @@ def measure(ds: xr.Dataset) -> Measured:
     e11 = ds["E11_over_Em"].values
     nu12 = ds["nu12"].values
     i_min = int(np.argmin(nu12))
-    e11_range = float((e11.max() - e11.min()) / e11.min())
+    e11_range = fc.relative_range(e11)
     return {
         "E11_largest_step": Quantity(float(np.max(np.diff(e11)))),
         "E11_loss": Quantity(1.0 - (float(np.interp(RAPID_AT, x, e11)) - 1.0)
                              / (e11[0] - 1.0)),
         "E11_loss_0.05": Quantity(1.0 - float(np.interp(0.05, x, e11)) / e11[0]),
         "E11_range": Quantity(e11_range),
-        "E22_range_ratio": Quantity(float((ds["E22_over_Em"].max() - ds["E22_over_Em"].min())
-                                          / ds["E22_over_Em"].min()) / e11_range),
+        "E22_range_ratio": Quantity(fc.relative_range(ds["E22_over_Em"]) / e11_range),
         "nu12_min_inside": Quantity(float(min(i_min, x.size - 1 - i_min))),
         "nu12_min": Quantity(float(nu12[i_min])), "A_over_L_nu12_min": Quantity(x[i_min]),
     }
@@ -147,13 +138,8 @@ def judge(m: Measured) -> list[Finding]:
             criterion=(f"a fall between every two grid points, and the share of the "
                        f"stiffening E11 - Em lost by A/L = {RAPID_AT} above {RAPID_LOSS:.0%}"),
             measured=f"E11 {m['E11_loss_0.05'].value:.1%} lower at A/L = 0.05"),
-        Finding(
-            claim="E22 is hardly influenced by the waviness (Sec. 4.4.1).", variant="-",
-            verdict=fc.below(m["E22_range_ratio"], HARDLY_CHANGES),
-            estimate=m["E22_range_ratio"],
-            criterion=(f"relative variation over the plotted range, over that of E11 "
-                       f"({m['E11_range'].value:.0%}), below {HARDLY_CHANGES:g}: the "
-                       "contrast the thesis draws")),
+        fc.hardly_changes(m, "E22_range_ratio", HARDLY_CHANGES,
+                          claim="E22 is hardly influenced by the waviness (Sec. 4.4.1)."),
         Finding(
             claim="nu12 first decreases and then increases with the waviness (Sec. 4.4.1).",
             variant="-", verdict=fc.above(m["nu12_min_inside"], 0.5),

@@ -309,34 +309,25 @@ def judge(m: Measured) -> list[Finding]:
         points = (f"periods measured at {q['points'].value:.0f} of "
                   f"{m['grid_points'].value:.0f} grid points; {q['moved'].value:.0f} move by "
                   f"more than {STEP_MOVE:.0%} under refinement")
-        out += [
-            Finding(claim="The period falls as the fibre becomes more flexible (Sec. 4.3, "
-                          "Fig. 4.3).",
-                    variant=v, verdict=fc.above(q["smallest_change"], -PERIOD_RESOLUTION),
-                    estimate=q["smallest_change"],
-                    criterion=(f"the smallest relative change of the period from one "
-                               f"stiffness to the next stiffer one, over every aspect ratio, "
-                               f"above -{PERIOD_RESOLUTION:g} (the measurement resolution)"),
-                    measured=points, converged=fc.converged_from(q["smallest_change"],
-                                                             PERIOD_RESOLUTION)),
-            Finding(claim="The period is inversely proportional to the fibre stiffness "
-                          "(Chapter One).",
-                    variant=v, verdict=fc.below(q["largest_change"], 0.0),
-                    estimate=q["largest_change"],
-                    criterion=("the period decreases as the stiffness increases: the largest "
-                               "relative change from one stiffness to the next stiffer one "
-                               "below 0"),
-                    measured=points, converged=fc.converged_from(q["largest_change"],
-                                                             PERIOD_RESOLUTION)),
-            Finding(claim="Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a "
-                          "given aspect ratio stops behaving as rigid.",
-                    variant=v, verdict=fc.below(q["onset_gap"], 0.0),
-                    estimate=q["onset_gap"],
-                    criterion=(f"the stiffest grid point whose period differs from the rigid "
-                               f"chain's by more than {DEPARTURE:.0%} lies within one grid "
-                               "step below the Eq. 3.1 onset: its distance outside that step, "
-                               "in decades, over the aspect ratios, below 0"),
-                    measured=points, converged=fc.converged_from(q["onset_gap"]))]
+        claims = [  # (claim, estimate, verdict, criterion, resolution of the estimate)
+            ("The period falls as the fibre becomes more flexible (Sec. 4.3, Fig. 4.3).",
+             "smallest_change", fc.above(q["smallest_change"], -PERIOD_RESOLUTION),
+             f"the smallest relative change of the period from one stiffness to the next "
+             f"stiffer one, over every aspect ratio, above -{PERIOD_RESOLUTION:g} (the "
+             "measurement resolution)", PERIOD_RESOLUTION),
+            ("The period is inversely proportional to the fibre stiffness (Chapter One).",
+             "largest_change", fc.below(q["largest_change"], 0.0),
+             "the period decreases as the stiffness increases: the largest relative change "
+             "from one stiffness to the next stiffer one below 0", PERIOD_RESOLUTION),
+            ("Eq. 3.1 (Sec. 3.2) marks the stiffness below which a fibre of a given aspect "
+             "ratio stops behaving as rigid.", "onset_gap", fc.below(q["onset_gap"], 0.0),
+             f"the stiffest grid point whose period differs from the rigid chain's by more "
+             f"than {DEPARTURE:.0%} lies within one grid step below the Eq. 3.1 onset: its "
+             "distance outside that step, in decades, over the aspect ratios, below 0", 0.0)]
+        out += [Finding(claim=claim, variant=v, verdict=verdict, estimate=q[key],
+                        criterion=criterion, measured=points,
+                        converged=fc.converged_from(q[key], resolution))
+                for claim, key, verdict, criterion, resolution in claims]
     return out
 
 

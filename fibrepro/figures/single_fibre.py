@@ -157,6 +157,19 @@ def refined_config(config: Mapping[str, Any], variant: str) -> tuple[dict[str, A
     return {**config, "rod_chain": {**chain, "corrected_integrator": how}}, TOL_REFINE
 
 
+def run_variants(config: Mapping[str, Any], p0: ArrayLike, *, many: bool = False,
+                 **kwargs: Any) -> tuple[list[xr.Dataset], list[xr.Dataset]]:
+    """Per variant of ``config`` (:func:`fibrepro.figures.common.variants`, in its order):
+    the run at the configured integration and the same run refined
+    (:func:`refined_config`). Keywords as :func:`parameters`; ``many``: ``p0`` holds one
+    start per row (:func:`run_many`), else one start (:func:`run`)."""
+    how = run_many if many else run
+    runs = [how(config, p0, **kwargs, variant=v) for v in variants(config)]
+    finer = [how(refined_config(config, v)[0], p0, **kwargs, variant=v)
+             for v in variants(config)]
+    return runs, finer
+
+
 def refinement_sentence(ds: xr.Dataset, numbers: Callable[..., dict[str, float]],
                         describe: Callable[[dict[str, float], dict[str, float]], str]
                         ) -> str:
@@ -166,6 +179,16 @@ def refinement_sentence(ds: xr.Dataset, numbers: Callable[..., dict[str, float]]
     parts = [f"{v} variant: " + describe(numbers(ds, v), numbers(ds, v, "_refined"))
              for v in (str(x) for x in ds["variant"].values)]
     return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
+
+
+def refinement_by_stiffness(ds: xr.Dataset, stiffnesses: Sequence[float],
+                            cell: Callable[[str, float], str], intro: str,
+                            lead: Callable[[str], str] = lambda v: f"{v} variant") -> str:
+    """A page's sentence on a figure's refined runs at several stiffnesses: ``intro``,
+    then per variant ``lead(v)`` and ``cell(v, E)`` for each of ``stiffnesses``."""
+    parts = [f"{lead(v)}: " + "; ".join(cell(v, E) for E in stiffnesses)
+             for v in (str(x) for x in ds["variant"].values)]
+    return intro + ". ".join(parts) + ".\n"
 
 
 def integrator_settings(config: Mapping[str, Any]) -> dict[str, Any]:

@@ -214,6 +214,23 @@ def line_and_check(ax: Any, x: ArrayLike, line: ArrayLike, check: ArrayLike, *,
     ax.set_ylabel(ylabel)
 
 
+#: the lamina constants of the micromechanics figures' three panels: variable -> y label
+LAMINA_PANELS = {"E11_over_Em": r"E_{11}/E_m", "E22_over_Em": r"E_{22}/E_m",
+                 "nu12": r"\nu_{12}"}
+
+
+def lamina_panels(ds: Any, x: str, check_prefix: str, *, line_label: str, check_label: str,
+                  xlabel: str, height: float = 3.0) -> tuple[Any, Any]:
+    """``(fig, axes)``: one row of :func:`line_and_check` axes, one per variable of
+    :data:`LAMINA_PANELS`, each against ``ds[x]`` with ``ds[check_prefix + name]`` as its
+    check. Call it inside :func:`rc`."""
+    fig, axes = figure(1, len(LAMINA_PANELS), height=height)
+    for ax, (name, symbol) in zip(axes[0], LAMINA_PANELS.items(), strict=True):
+        line_and_check(ax, ds[x], ds[name], ds[check_prefix + name], line_label=line_label,
+                       check_label=check_label, ylabel=label(symbol), xlabel=xlabel)
+    return fig, axes
+
+
 def variant_band(ax: Any, x: ArrayLike, mean: ArrayLike, se: ArrayLike, name: str, *,
                  label: str = "", color: str | None = None) -> None:
     """:func:`band` in variant ``name``'s line style, hatching and (unless ``color`` is
