@@ -208,12 +208,10 @@ def _numbers(ds: xr.Dataset, v: str, later: np.ndarray, suffix: str = ""
 def refinement(ds: xr.Dataset) -> str:
     """The page's sentence on the refined runs, every number from the artifact."""
     later = ds["time"].values >= 0.5 * ds.attrs["period_chain"]
-    return sf.refinement_sentence(ds, lambda d, v, suffix="": _numbers(d, v, later, suffix),
-                                  lambda a, b: (
-        f"closest return {b['closure']:.2g} instead of {a['closure']:.2g}, C varies by "
-        f"{b['C_variation']:.2%} instead of {a['C_variation']:.2%}, distance from the "
-        f"chain's Jeffery orbit {b['distance_chain']:.3f} instead of "
-        f"{a['distance_chain']:.3f}"))
+    return sf.refinement_sentence(
+        ds, lambda d, v, suffix="": _numbers(d, v, later, suffix),
+        [("closest return {}", "closure", ".2g"), ("C varies by {}", "C_variation", ".2%"),
+         ("distance from the chain's Jeffery orbit {}", "distance_chain", ".3f")])
 
 #: book snippets made from the artifact: ``_generated/fig_3_1_<key>.md``
 SNIPPETS = {"refinement": refinement}

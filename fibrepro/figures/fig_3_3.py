@@ -199,15 +199,10 @@ def _extremes(ds: xr.Dataset, v: str, suffix: str = "") -> dict[str, float]:
 
 def refinement(ds: xr.Dataset) -> str:
     """The page's sentence on the refined runs, every number from the artifact."""
-    def describe(a: dict[str, float], b: dict[str, float]) -> str:
-        def pair(key: str, form: str) -> str:
-            return f"{b[key]:{form}} instead of {a[key]:{form}}"
-
-        return (f"largest waviness {pair('max_A_over_L', '.3f')}, end-to-end length down "
-                f"to {pair('min_length', '.0%')} of the fibre length, centreline up to "
-                f"{pair('max_out_of_plane', '.2f')} radii out of its plane")
-
-    return sf.refinement_sentence(ds, _extremes, describe)
+    return sf.refinement_sentence(ds, _extremes, [
+        ("largest waviness {}", "max_A_over_L", ".3f"),
+        ("end-to-end length down to {} of the fibre length", "min_length", ".0%"),
+        ("centreline up to {} radii out of its plane", "max_out_of_plane", ".2f")])
 
 #: book snippets made from the artifact: ``_generated/fig_3_3_<key>.md``
 SNIPPETS = {"refinement": refinement}
@@ -218,9 +213,6 @@ def judge(m: Measured) -> list[Finding]:
     out = []
     rc = m["rc"].value
     for v, q in fc.by_variant(m).items():
-        def ok(x: Quantity, v: str = v) -> fc.Converged:
-            return fc.least_converged(fc.converged(v, m["bent"].value), fc.converged_from(x))
-
         out.append(Finding(
             claim=(f"A fibre well above its critical aspect ratio (ar = 30, rc = {rc:.2f}) "
                    "is bent significantly in the flow (Sec. 3.2, Fig. 3.3)."),
@@ -229,7 +221,7 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"largest A/L at t = {q['t_max_A_over_L'].value:g}; largest angle "
                       f"between neighbouring rods {q['max_bending_angle'].value:.0f} degrees; "
                       f"end-to-end length down to {q['min_length'].value:.0%} of the fibre's"),
-            converged=ok(q["max_A_over_L"])))
+            converged=fc.converged_numbers(v, m["bent"].value, q["max_A_over_L"])))
         out.append(Finding(
             claim="The fibre is also twisted significantly (Sec. 3.2, Fig. 3.3).",
             variant=v, verdict=fc.above(q["max_out_of_plane"], TWISTED),
@@ -239,6 +231,6 @@ def judge(m: Measured) -> list[Finding]:
             measured=(f"at t = {q['t_max_out_of_plane'].value:g}, "
                       f"{q['max_out_of_plane'].value / m['contour_length'].value:.1%} of the "
                       "fibre length"),
-            converged=ok(q["max_out_of_plane"])))
+            converged=fc.converged_numbers(v, m["bent"].value, q["max_out_of_plane"])))
     return out
 

@@ -265,12 +265,10 @@ def _numbers(ds: xr.Dataset, v: Any, suffix: str = "") -> dict[str, float]:
 
 def refinement(ds: xr.Dataset) -> str:
     """The page's sentence on the refined runs, every number from the artifact."""
-    return sf.refinement_sentence(ds, _numbers, lambda a, b: (
-        f"shortest end-to-end length {b['min_length']:.0%} instead of "
-        f"{a['min_length']:.0%} of the fibre length, rebound {b['rebound']:.0%} instead of "
-        f"{a['rebound']:.0%}, closest approach {b['closest']:.2f} instead of "
-        f"{a['closest']:.2f} radii, {b['pass_throughs']:.0f} instead of "
-        f"{a['pass_throughs']:.0f} pass-through event(s) within the frames"))
+    return sf.refinement_sentence(ds, _numbers, [
+        ("shortest end-to-end length {} of the fibre length", "min_length", ".0%"),
+        ("rebound {}", "rebound", ".0%"), ("closest approach {} radii", "closest", ".2f"),
+        ("{} pass-through event(s) within the frames", "pass_throughs", ".0f")])
 
 #: book snippets made from the artifact: ``_generated/fig_3_6_<key>.md``
 SNIPPETS = {"refinement": refinement}
@@ -280,10 +278,6 @@ def judge(m: Measured) -> list[Finding]:
     """The ends bounce back; the fibre passes through itself, within the nine frames."""
     out = []
     for v, q in fc.by_variant(m).items():
-        def ok(*numbers: Quantity, v: str = v) -> fc.Converged:
-            return fc.least_converged(fc.converged(v, m["bent"].value),
-                                      *map(fc.converged_from, numbers))
-
         out.append(Finding(
             claim=("After the heavy deformation the ends of the fibre suddenly bounce back "
                    "(Sec. 3.2, frames 6-9 of Fig. 3.6)."),
@@ -296,7 +290,8 @@ def judge(m: Measured) -> list[Finding]:
                        f"{REBOUND:.0%} of it (the estimate: that growth)"),
             measured=(f"shortest end-to-end length {q['min_length'].value:.0%} of the fibre "
                       f"length at t = {q['t_min_length'].value:.2f}"),
-            converged=ok(q["min_length"], q["rebound"])))
+            converged=fc.converged_numbers(v, m["bent"].value, q["min_length"],
+                                           q["rebound"])))
         out.append(Finding(
             claim=("The fibre cuts across and passes through itself (Sec. 3.2, frames 3-5 of "
                    "Fig. 3.6)."),
@@ -309,6 +304,6 @@ def judge(m: Measured) -> list[Finding]:
                       f"(diameter {m['diameter'].value:g}); {q['overlap_frames'].value:.0f} "
                       f"frames overlap; {q['pass_throughs_run'].value:.0f} event(s) over the "
                       "whole run"),
-            converged=ok(q["pass_throughs"])))
+            converged=fc.converged_numbers(v, m["bent"].value, q["pass_throughs"])))
     return out
 

@@ -171,11 +171,16 @@ def run_variants(config: Mapping[str, Any], p0: ArrayLike, *, many: bool = False
 
 
 def refinement_sentence(ds: xr.Dataset, numbers: Callable[..., dict[str, float]],
-                        describe: Callable[[dict[str, float], dict[str, float]], str]
-                        ) -> str:
-    """A page's sentence on a figure's refined runs: per variant ``describe(a, b)`` of
-    its numbers at the figure's step (``a = numbers(ds, v)``) and at the refined one
-    (``b = numbers(ds, v, "_refined")``)."""
+                        items: Sequence[tuple[str, str, str]]) -> str:
+    """A page's sentence on a figure's refined runs: per variant, for each
+    ``(words, key, form)`` of ``items``, ``words`` with its ``{}`` replaced by "``b``
+    instead of ``a``", the number ``key`` at the refined step (``b = numbers(ds, v,
+    "_refined")``) and at the figure's (``a = numbers(ds, v)``), both formatted by
+    ``form``."""
+    def describe(a: Mapping[str, float], b: Mapping[str, float]) -> str:
+        return ", ".join(words.format(f"{b[key]:{form}} instead of {a[key]:{form}}")
+                         for words, key, form in items)
+
     parts = [f"{v} variant: " + describe(numbers(ds, v), numbers(ds, v, "_refined"))
              for v in (str(x) for x in ds["variant"].values)]
     return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
