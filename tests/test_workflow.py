@@ -16,7 +16,7 @@ import sys
 import pytest
 
 from fibrepro.artifacts import read_dataset
-from fibrepro.book_text import BADGE
+from fibrepro.book_text import BADGE, VERDICTS
 from fibrepro.figures.registry import figure_module
 from tests.conftest import FIGURES, ROOT, snakemake
 
@@ -138,8 +138,13 @@ def test_claims_page_lists_every_finding_with_its_verdict(build):
 
     html = (build / "results" / "book" / "_build" / "html" / "claims.html").read_text(
         encoding="utf-8").replace("\u2019", "'")  # Sphinx's smart apostrophes
-    bodies = html.split("<tbody")[1:]
-    rows = sum(b[:b.index("</tbody>")].count("<tr") for b in bodies)
+    bodies = [b[:b.index("</tbody>")] for b in html.split("<tbody")[1:]]
+    # the first table is the totals (fibrepro.book_text.totals): a row per verdict and
+    # "all"; one table per figure follows
+    totals, bodies = bodies[0], bodies[1:]
+    assert totals.count("<tr") == len(VERDICTS) + 1
+    last_cell = re.findall(r"<td[^>]*>(.*?)</td>", totals.split("<tr")[-1], re.S)[-1]
+    rows = sum(b.count("<tr") for b in bodies)
     expected = 0
     for name in FIGURES:
         found = findings(figure_module(name),
@@ -155,6 +160,7 @@ def test_claims_page_lists_every_finding_with_its_verdict(build):
     for f in numerics:
         assert _badge(f) in html
     assert rows == expected + len(numerics)
+    assert re.sub(r"<[^>]+>", "", last_cell).strip() == str(rows)
     for column in ("effect [interval]", "converged", "reference"):
         assert f">{column}<" in html
 
