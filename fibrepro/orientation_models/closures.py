@@ -43,7 +43,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .states import A2_TOLERANCE, check_a2, finite_array, symmetrize4
+from .states import A2_TOLERANCE, _symmetrize4, check_a2, finite_array
 
 __all__ = ["CLOSURES", "IBOF_COEFFICIENTS", "ORF_COEFFICIENTS", "Closure", "closure",
            "exact_closure", "hybrid_closure", "ibof_closure", "linear_closure",
@@ -134,10 +134,15 @@ IBOF_COEFFICIENTS = np.array([
 
 def _ibof_monomials(II: NDArray[np.float64], III: NDArray[np.float64]) -> NDArray[np.float64]:
     """The 21 monomials of degree <= 5 in the order of :data:`IBOF_COEFFICIENTS`."""
-    powers = [(0, 0), (1, 0), (2, 0), (0, 1), (0, 2), (1, 1), (2, 1), (1, 2), (3, 0),
-              (0, 3), (3, 1), (2, 2), (1, 3), (4, 0), (0, 4), (4, 1), (3, 2), (2, 3),
-              (1, 4), (5, 0), (0, 5)]
-    return np.stack([II**i * III**j for i, j in powers], axis=-1)
+    ii = np.asarray(II)[..., None] ** _POWERS_OF_II
+    iii = np.asarray(III)[..., None] ** _POWERS_OF_III
+    return ii * iii
+
+
+#: the exponents of II and III in the monomials of :data:`IBOF_COEFFICIENTS`
+_POWERS_OF_II, _POWERS_OF_III = np.array(
+    [(0, 0), (1, 0), (2, 0), (0, 1), (0, 2), (1, 1), (2, 1), (1, 2), (3, 0), (0, 3), (3, 1),
+     (2, 2), (1, 3), (4, 0), (0, 4), (4, 1), (3, 2), (2, 3), (1, 4), (5, 0), (0, 5)]).T
 
 
 def ibof_coefficients(II: ArrayLike, III: ArrayLike) -> tuple[NDArray[np.float64], ...]:
@@ -187,7 +192,7 @@ def _ibof(a: NDArray[np.float64]) -> NDArray[np.float64]:
     d = np.broadcast_to(_D, a.shape)
     terms = (_outer(d, d), _outer(d, a), _outer(a, a), _outer(d, aa), _outer(a, aa),
              _outer(aa, aa))
-    return symmetrize4(sum(bk * t for bk, t in zip(b, terms, strict=True)))
+    return _symmetrize4(sum(bk * t for bk, t in zip(b, terms, strict=True)))
 
 
 #: Cintra & Tucker (1995, J. Rheol. 39:1095), the orthotropic fitted closure ORF: rows

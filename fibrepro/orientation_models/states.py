@@ -66,6 +66,19 @@ def _unit(n: ArrayLike, name: str) -> NDArray[np.float64]:
     return v / np.linalg.norm(v)
 
 
+def _symmetrizer() -> NDArray[np.float64]:
+    """The (81, 81) matrix of the full symmetric part on flattened ``ijkl``: the mean of
+    the 24 index permutations, applied as one product (:func:`symmetrize4`)."""
+    idx = np.arange(81).reshape(3, 3, 3, 3)
+    matrix = np.zeros((81, 81))
+    for perm in permutations(range(4)):
+        matrix[idx.ravel(), np.transpose(idx, perm).ravel()] += 1.0 / 24.0
+    return matrix
+
+
+_SYMMETRIZER_T = _symmetrizer().T
+
+
 def symmetrize4(t: ArrayLike) -> NDArray[np.float64]:
     """Full symmetric part of a fourth-order tensor: the mean over the 24 index orders.
 
@@ -75,9 +88,12 @@ def symmetrize4(t: ArrayLike) -> NDArray[np.float64]:
     if t.ndim < 4 or t.shape[-4:] != (3, 3, 3, 3):
         raise ValueError(f"fourth-order tensor must have shape (..., 3, 3, 3, 3), got "
                          f"{t.shape}")
-    lead = tuple(range(t.ndim - 4))
-    return sum(np.transpose(t, (*lead, *(len(lead) + k for k in perm)))
-               for perm in permutations(range(4))) / 24.0
+    return _symmetrize4(t)
+
+
+def _symmetrize4(t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`symmetrize4` without the input check."""
+    return (t.reshape(*t.shape[:-4], 81) @ _SYMMETRIZER_T).reshape(t.shape)
 
 
 def _three_pairings(P: NDArray[np.float64]) -> NDArray[np.float64]:

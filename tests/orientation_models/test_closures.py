@@ -1,5 +1,7 @@
 """Closures of a4: defining limits, the published IBOF table, sampled distributions."""
 
+from itertools import permutations
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -85,6 +87,14 @@ def _jeffery_states(n=25):
 def _worst_against_exact(name):
     return max(np.abs(cl.closure(name)(a2) - cl.exact_closure(a2)).max()
                for a2 in _jeffery_states())
+
+
+def test_symmetrize4_is_the_mean_over_the_24_index_orders():
+    """The one-product symmetrizer against the definition, written out with transposes."""
+    t = np.random.default_rng(3).normal(size=(2, 3, 3, 3, 3))
+    mean = sum(np.transpose(t, (0, *(1 + k for k in perm)))
+               for perm in permutations(range(4))) / 24.0
+    np.testing.assert_allclose(s.symmetrize4(t), mean, rtol=0, atol=1e-15)
 
 
 def test_fitted_closures_against_the_exact_closure_on_jefferys_fibres():
