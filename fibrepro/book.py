@@ -243,7 +243,8 @@ def claims_table(datasets: Mapping[str, xr.Dataset],
                   "|" + "---|" * len(CLAIM_COLUMNS)]
         for f in found:
             cells = (bt.typeset(f.claim), f.variant, bt.badge(f), f.effect,
-                     bt.typeset(f.criterion), f.converged, bt.typeset(f.reference) or "-")
+                     bt.typeset(f.criterion), bt.converged_text(f),
+                     bt.typeset(f.reference) or "-")
             lines.append("| " + " | ".join(map(_cell, cells)) + " |")
         lines.append("")
     return "\n".join(lines)

@@ -82,6 +82,23 @@ def _variant(f: Finding) -> str:
     return "" if f.variant == "-" else f"{f.variant} variant"
 
 
+def numerical_error(f: Finding) -> str:
+    """Where the numerical error of ``f``'s estimate comes from, with its size when it
+    was measured ("" where the figure makes no statement)."""
+    q = f.estimate
+    if not q.num_from:
+        return ""
+    if q.num_from.startswith("not estimated"):
+        return f"e_num {q.num_from}"
+    return f"e_num = {q.num:.3g} ({q.num_from})"
+
+
+def converged_text(f: Finding) -> str:
+    """The *converged* state of ``f`` and, where stated, its numerical error."""
+    extra = numerical_error(f)
+    return f"{f.converged}; {extra}" if extra else f.converged
+
+
 def finding_block(f: Finding) -> str:
     """One finding as a block: badge and variant, then claim, measured (effect with its
     interval, the numbers behind it collapsed when long), criterion, convergence and
@@ -96,7 +113,7 @@ def finding_block(f: Finding) -> str:
     elif f.measured:
         lines += [f"**Measured.** {typeset(f.measured)}", ""]
     lines += [f"**Criterion.** {typeset(f.criterion)}", ""]
-    tail = f"**Converged.** {f.converged}"
+    tail = f"**Converged.** {converged_text(f)}"
     if f.reference:
         tail += f" · **Reference.** {typeset(f.reference)}"
     lines += [tail, ":::::", ""]

@@ -114,3 +114,28 @@ def test_provenance_box_marks_only_host_and_run_time_volatile(root):
     assert "12.3 s" in volatile
     rest = box.replace(volatile, "")
     assert "12.3" not in rest and "fig_3_1.csv" in rest and "code/fig_3_1.py" in rest
+
+
+def test_the_claims_table_states_each_numerical_error_or_that_it_is_not_estimated():
+    import dataclasses
+
+    from fibrepro.book import claims_table
+    from fibrepro.book_text import finding_block
+    from fibrepro.figures.common import Quantity
+
+    measured = dataclasses.replace(
+        _finding("undecided"), converged="no",
+        estimate=Quantity(0.114, 0.019, 0.038,
+                          "dt check: the difference between dt = 0.01 and dt = 0.001"))
+    missing = dataclasses.replace(
+        _finding("holds", "corrected"), converged="yes",
+        estimate=Quantity(1.0, 0.1, 0.0, "not estimated: no tolerance refinement"))
+    silent = _finding("holds", claim="Another claim (Sec. 3.3).")  # no statement: as before
+    table = claims_table({}, groups=[("Fig. 3.5", "t", "fig_3_5", [measured, missing, silent])])
+    rows = [r for r in table.splitlines() if r.startswith("| The") or r.startswith("| Another")]
+    assert len(rows) == 3 and all(r.count("|") == 8 for r in rows)  # 7 cells: no stray |
+    assert "| no; e_num = 0.038 (dt check: the difference between dt = 0.01 and dt = " \
+           "0.001) |" in rows[0]
+    assert "| yes; e_num not estimated: no tolerance refinement |" in rows[1]
+    assert "| n/a | - |" in rows[2]
+    assert "**Converged.** no; e_num = 0.038 (dt check" in finding_block(measured)

@@ -107,9 +107,23 @@ def test_measured_differences_pair_the_thesis_variant_by_name():
             "stiffness_2e3": Quantity(2e3)}
     check = {"thesis/drift": Quantity(0.2, 0.03), "corrected/drift": Quantity(0.3, 0.01),
              "stiffness_2e3": Quantity(2e3)}
-    assert dc.measured_differences(base, check) == [
+    assert dc.measured_differences(base, check, ["2e3"], {"2e3": 1e-2}, 1e-3, ["2e3"]) == [
         {"quantity": "drift", "ensembles": 0.1, "check": 0.2, "se_ensembles": 0.02,
-         "se_check": 0.03}]
+         "se_check": 0.03, "cases": "2e3", "refined": True, "steps": (1e-2, 1e-3)}]
+    # a number of a case the check did not rerun: no refinement
+    assert dc.measured_differences(base, check, ["2e5"], {"2e5": 1e-3}, 1e-3)[0][
+        "refined"] is False
+
+
+def test_a_number_rests_on_the_case_its_name_starts_with():
+    assert dc.quantity_cases("5e3_drift", ["1e4", "2e5", "5e3"]) == ["5e3"]
+    assert dc.quantity_cases("drift", ["2e3"]) == ["2e3"]
+    assert dc.quantity_cases("largest", ["2e3", "5e3"]) == ["2e3", "5e3"]
+    # several cases at different steps: the number has no one step
+    rows = dc.measured_differences({"thesis/x": Quantity(1.0)}, {"thesis/x": Quantity(2.0)},
+                                   ["2e3", "5e3"], {"2e3": 1e-2, "5e3": 5e-3}, 1e-3,
+                                   ["2e3"])
+    assert np.isnan(rows[0]["steps"][0]) and rows[0]["refined"] is False
 
 
 def _curves(shift: float) -> xr.Dataset:
@@ -193,3 +207,41 @@ def test_dt_check_target_on_the_ci_profile(tmp_path):
     dry = run_snakemake("--dry-run", "dt_check")
     assert dry.returncode == 0, dry.stderr[-3000:]
     assert "dt_check_compare" not in dry.stdout and "rule dt_check:" in dry.stdout
+    _the_check_gives_the_figures_numerical_errors(small, results, ds, merged)
+
+
+def _the_check_gives_the_figures_numerical_errors(small, results, check, merged):
+    """Fig. 3.5 built with this check attached (as its rule does with the published one):
+    each thesis-variant number's num is its change when the figure is measured again on
+    the check's ensemble at dt = 1e-3 in place of the ensembles' dt = 1e-2, and
+    *converged* follows from it; the corrected variant's say "not estimated"."""
+    from fibrepro.config import load_config
+    from fibrepro.figures import registry
+    from fibrepro.figures import step_error as se
+    from fibrepro.figures.common import converged_from, findings
+    from tests.conftest import ROOT
+
+    config = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml", small)
+    module = registry.figure_module("fig_3_5")
+    ens = {k: read_dataset(results / "ensembles" / k[0] / f"{k[1]}.nc")
+           for k in registry.ensembles_needed("fig_3_5", config)}
+    plain = module.measure(registry.artifact("fig_3_5", config, ensembles=ens))
+    finer = module.measure(registry.artifact(
+        "fig_3_5", config, ensembles={**ens, ("thesis", "2e3"): merged}))
+    art = registry.artifact("fig_3_5", config, ensembles=ens, dt_check=check)
+    got = se.apply(module.measure(art), art)
+    thesis = [k for k in plain if k.startswith("thesis/")]
+    assert thesis
+    for key in thesis:
+        want = abs(finer[key].value - plain[key].value)
+        assert got[key].num == pytest.approx(want, nan_ok=True), key
+        assert got[key].num_from == "dt check: the difference between dt = 0.01 and dt = 0.001"
+    assert any(got[k].num > 0 for k in thesis)  # the step moves some number here
+    assert all(got[k].num_from == se.CORRECTED for k in plain if k.startswith("corrected/"))
+    for f in findings(module, art):
+        if f.variant == "thesis" and f.converged != "n/a":
+            assert f.converged == converged_from(f.estimate), f.claim
+    # a check made from another sample does not apply: stated, num stays 0
+    other = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
+    bare = se.attach(xr.Dataset(), check, other, "fig_3_5", ["2e3"])
+    assert bare.attrs[se.STATUS].startswith("not estimated: the published dt check was made")

@@ -396,3 +396,107 @@ def test_a_numerical_error_widens_the_derived_criteria():
     flex = {**BASE["fig_4_4"], "corrected/flexed_5000": Q(0.2, 0.0, 0.2)}
     assert finding(judge("fig_4_4", flex), "more time", "corrected/x").verdict == UND
     assert finding(judge("fig_4_4", flex), "more time", "corrected/x").converged == "no"
+
+
+# ----------------------------------------------------------- ensembles: the dt check's error
+def _with_check(status: str = "", column: str = "check", values=(0.076, 0.114),
+                refined: int = 1, name: str = "drift"):
+    """An ensemble figure's artifact carrying one dt-check row (step_error.attach's
+    layout): ``name`` at dt = 0.01 (the ensembles' run) and 0.001 (the check)."""
+    import numpy as np
+    import xarray as xr
+
+    from fibrepro.figures import step_error as se
+
+    ds = xr.Dataset(attrs={se.STATUS: status, se.COLUMN: "" if status else column})
+    if status:
+        return ds
+    return ds.assign(
+        step_error_quantity=("step_error_row", [name]),
+        step_error_value=(("step_error_row", "step_error_run"), [list(values)]),
+        step_error_step=(("step_error_row", "step_error_run"), [[0.01, 0.001]]),
+        step_error_refined=("step_error_row", np.array([refined], dtype=np.int8)),
+    ).assign_coords(step_error_run=["ensembles", "check"])
+
+
+NAN = float("nan")
+#: (case, artifact arguments, build value, expected num, start of num_from)
+STEP_ERRORS = [
+    ("build at the check's step", {}, 0.114, 0.038, "dt check"),
+    ("build at the ensembles' step", {"column": "ensembles"}, 0.076, 0.038, "dt check"),
+    ("the check's value at the build's step differs: stale", {}, 0.2, 0.0,
+     "not estimated: the published dt check is stale"),
+    ("case not rerun", {"refined": 0}, 0.114, 0.0, "not estimated: the dt check did not"),
+    ("number not in the check", {"name": "spacing"}, 0.114, 0.0,
+     "not estimated: the dt check has no such"),
+    ("not measured at the other step", {"values": (NAN, 0.114)}, 0.114, NAN, "dt check"),
+    ("no published check", {"status": "not estimated: no published dt check (x)"}, 0.114,
+     0.0, "not estimated: no published"),
+]
+
+
+@pytest.mark.parametrize(("case", "kwargs", "value", "num", "source"), STEP_ERRORS,
+                         ids=[r[0] for r in STEP_ERRORS])
+def test_the_dt_check_gives_the_ensembles_numerical_error(case, kwargs, value, num, source):
+    from fibrepro.figures import step_error as se
+
+    m = {"bent": Q(1.0), "thesis/drift": Q(value, 0.019), "corrected/drift": Q(0.3, 0.02)}
+    got = se.apply(m, _with_check(**kwargs))
+    q = got["thesis/drift"]
+    assert q.value == value and q.se == 0.019
+    assert (math.isnan(q.num) and math.isnan(num)) or q.num == pytest.approx(num), case
+    assert q.num_from.startswith(source), q.num_from
+    assert got["corrected/drift"].num == 0.0
+    assert got["corrected/drift"].num_from == se.CORRECTED
+    assert got["bent"] == m["bent"]  # no variant: left alone
+    # an artifact of no ensemble figure: nothing changes
+    assert se.apply(m, _with_check().drop_attrs()) == m
+
+
+#: Fig. 3.5's drift toward C = infinity (threshold 0.1 rad) measured at 0.3 +- 0.019 with
+#: the dt check's value at the other step: (that value, verdict, converged, reading). The
+#: error is |other - 0.3|; the interval 0.3 -+ 2 hypot(0.019, error); converged when the
+#: error is at most the SE (0.019) or 1 % of 0.3.
+DRIFT_WITH_ERROR = [
+    (0.3, HOLDS, "yes", HOLDS),              # no difference
+    (0.309, HOLDS, "yes", HOLDS),            # 0.009 < SE
+    (0.25, HOLDS, "no", "holds at the thesis's dt, not converged"),  # 0.3 - 0.107 > 0.1
+    (0.2, UND, "no", UND),                   # 0.3 - 0.204 < 0.1
+    (NAN, UND, "no", UND),                   # unknown error: undecided, not converged
+]
+
+
+@pytest.mark.parametrize(("other", "verdict", "converged", "reading"), DRIFT_WITH_ERROR)
+def test_the_dt_check_error_decides_converged_and_widens_the_interval(other, verdict,
+                                                                       converged, reading):
+    from fibrepro.figures import step_error as se
+
+    ds = _with_check(values=(other, 0.3))
+    m = {**BASE["fig_3_5"], "thesis/drift": Q(0.3, 0.019)}
+    found = se.settle(judge("fig_3_5", se.apply(m, ds)), ds)
+    f = finding(found, "shear plane", "thesis/x")
+    assert (f.verdict, f.converged, f.reading) == (verdict, converged, reading), other
+    assert f.estimate.num_from.startswith("dt check")
+    # the corrected variant: not estimated, its converged from the judge
+    g = finding(found, "shear plane", "corrected/x")
+    assert g.estimate.num_from == se.CORRECTED and g.converged == "yes"
+    # without a check the thesis variant keeps the judge's rule (it folds: not converged)
+    bare = _with_check(status="not estimated: no published dt check (x)")
+    h = finding(se.settle(judge("fig_3_5", se.apply(m, bare)), bare), "shear plane",
+                "thesis/x")
+    assert h.converged == "no" and h.estimate.num == 0.0
+    assert h.estimate.num_from.startswith("not estimated")
+
+
+def test_a_start_value_stays_not_applicable_and_a_combined_estimate_says_so():
+    from fibrepro.figures import step_error as se
+
+    ds = _with_check(values=(0.34, 0.34), name="departure")
+    m = {**BASE["fig_4_10"], "thesis/departure": Q(0.34, 0.01)}
+    f = finding(se.settle(judge("fig_4_10", se.apply(m, ds)), ds), "isotropic", "thesis/x")
+    assert f.converged == "n/a" and f.estimate.num_from.startswith("dt check")
+    combined = fc.Finding(claim="c", variant="thesis", verdict=HOLDS, estimate=Q(1.0),
+                          criterion="c", converged="no")
+    assert se.settle([combined], ds)[0].estimate.num_from.startswith(
+        "not estimated: the estimate combines")
+    assert se.settle([combined], ds.drop_attrs())[0] == combined  # not an ensemble figure

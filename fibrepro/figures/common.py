@@ -39,12 +39,15 @@ class Quantity(NamedTuple):
     explicit scheme halved, ``10/9 |q(tol) - q(tol/10)|`` for Radau, whose error is
     proportional to its tolerance). Where no refined run exists ``num`` is 0 and the
     *converged* column carries what is known; ``se`` is 0 for a quantity without
-    sampling error.
+    sampling error. ``num_from`` says where ``num`` comes from, or why it is not
+    estimated ("" : no statement; the ensemble figures always make one,
+    :mod:`fibrepro.figures.step_error`).
     """
 
     value: float
     se: float = 0.0
     num: float = 0.0
+    num_from: str = ""
 
     @property
     def interval(self) -> tuple[float, float]:
@@ -298,8 +301,12 @@ def by_variant(measured: Measured) -> dict[str, dict[str, Quantity]]:
 
 
 def findings(module: Any, ds: Any) -> list[Finding]:
-    """A figure module's findings on its artifact: ``judge(measure(ds))``."""
-    return module.judge(module.measure(ds))
+    """A figure module's findings on its artifact: ``judge(measure(ds))``, with an
+    ensemble figure's numerical errors from the dt check attached to ``ds``
+    (:func:`fibrepro.figures.step_error.apply` and ``settle``)."""
+    from fibrepro.figures import step_error
+
+    return step_error.settle(module.judge(step_error.apply(module.measure(ds), ds)), ds)
 
 
 def variants(config: Mapping[str, Any]) -> list[str]:

@@ -14,6 +14,7 @@ fibres from the same directions. The thesis (Sec. 4.3) says
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Mapping
 from typing import Any
 
@@ -112,7 +113,7 @@ def judge(m: Measured) -> list[Finding]:
 def drifts(ds: xr.Dataset) -> str:
     """The measured drift of every case the thesis gives a direction for, per variant,
     with its verdict: a markdown list for the pages (errata) that discuss it."""
-    found = [f for f in judge(measure(ds)) if "drift toward" in f.claim]
+    found = [f for f in fc.findings(sys.modules[__name__], ds) if "drift toward" in f.claim]
     return "\n".join(f"- {f.claim.split(' (Sec.')[0]}, {f.variant} variant: mean change of "
                      f"arctan C {f.estimate.value:+.3f} +- {f.estimate.se:.3f} rad "
                      f"(interval {f.effect.split(' ', 1)[1]}): **{f.reading}**"

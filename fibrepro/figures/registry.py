@@ -137,13 +137,16 @@ def ensemble_key(path: str | Path) -> tuple[str, str]:
 
 def artifact(name: str, config: Mapping[str, Any], *,
              ensembles: Mapping[tuple[str, str], xr.Dataset] | None = None,
-             runs: xr.Dataset | None = None) -> xr.Dataset:
+             runs: xr.Dataset | None = None,
+             dt_check: xr.Dataset | None = None) -> xr.Dataset:
     """Figure ``name``'s artifact from its declared sections of ``config`` and its inputs.
 
     ``runs``: the artifact of ``DERIVED_FROM`` (then ``derive(runs)``; computed from
     ``config`` when not given); ``ensembles``: the merged ensembles
     ``{(variant, case): Dataset}`` an ensemble figure reads; neither for a figure that
-    computes from the configuration alone.
+    computes from the configuration alone. An ensemble figure's artifact also carries
+    its rows of ``dt_check`` (the published dt check, or None:
+    :func:`fibrepro.figures.step_error.attach`).
     """
     module = figure_module(name)
     if (source := derived_from(name)) is not None:
@@ -152,5 +155,9 @@ def artifact(name: str, config: Mapping[str, Any], *,
     if reads_ensembles(name):
         if ensembles is None:
             raise ValueError(f"figure {name} reads merged ensembles: give ensembles")
-        return module.compute(sections, ensembles)
+        from fibrepro.figures import step_error
+
+        cases = sorted({c for v, c in ensembles_needed(name, config) if v == "thesis"})
+        return step_error.attach(module.compute(sections, ensembles), dt_check, sections,
+                                 name, cases)
     return module.compute(sections)

@@ -52,6 +52,7 @@ __all__ = [
     "markdown",
     "measured_differences",
     "publish",
+    "quantity_cases",
     "rerun_cases",
     "thesis_cases",
     "thesis_steps",
@@ -138,13 +139,37 @@ def compare_findings(base: Sequence[Finding], check: Sequence[Finding]) -> list[
             for b, c in zip(base, check, strict=True)]
 
 
-def measured_differences(base: Measured, check: Measured) -> list[dict[str, Any]]:
+def quantity_cases(name: str, cases: Sequence[str]) -> list[str]:
+    """The thesis cases a figure's number ``name`` (without ``thesis/``) rests on: the case
+    its name starts with (``"5e3_drift"``), else every case of ``cases`` (those the figure
+    reads for the thesis variant)."""
+    own = [c for c in cases if name.startswith(f"{c}_")]
+    return own[:1] or list(cases)
+
+
+def measured_differences(base: Measured, check: Measured, cases: Sequence[str] = (),
+                         steps: Mapping[str, float] | None = None, dt: float = float("nan"),
+                         rerun: Iterable[str] = ()) -> list[dict[str, Any]]:
     """The thesis variant's measured numbers of one figure in both runs, by name: value
-    and standard error per run (``measure``'s ``thesis/...`` entries)."""
+    and standard error per run (``measure``'s ``thesis/...`` entries); the cases each
+    rests on (:func:`quantity_cases` of the figure's thesis ``cases``), its step in each
+    run (``steps[case]`` and ``dt``; NaN for several cases at different steps) and
+    whether all of its cases are in ``rerun`` (else the two runs share its ensembles
+    and their difference is no refinement)."""
     prefix = f"{VARIANT}/"
-    return [{"quantity": name.removeprefix(prefix), "ensembles": q.value,
-             "check": check[name].value, "se_ensembles": q.se, "se_check": check[name].se}
-            for name, q in base.items() if name.startswith(prefix)]
+    steps, rerun = steps or {}, set(rerun)
+    rows = []
+    for name, q in base.items():
+        if not name.startswith(prefix):
+            continue
+        short = name.removeprefix(prefix)
+        own = quantity_cases(short, cases)
+        first = {steps[c] for c in own if c in steps}
+        rows.append({"quantity": short, "ensembles": q.value, "check": check[name].value,
+                     "se_ensembles": q.se, "se_check": check[name].se,
+                     "cases": ",".join(own), "refined": bool(own) and set(own) <= rerun,
+                     "steps": (first.pop() if len(first) == 1 else float("nan"), dt)})
+    return rows
 
 
 def _variant(da: xr.DataArray) -> xr.DataArray:
@@ -278,15 +303,17 @@ def compare(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
         for k, row in enumerate(compare_findings(findings(module, base),
                                                  findings(module, alt))):
             verdicts.append({"figure": name, "finding": k, **row})
-        numbers += [{"figure": name, **row} for row in
-                    measured_differences(module.measure(base), module.measure(alt))]
         own = sorted({c for v, c in need if v == VARIANT})
+        numbers += [{"figure": name, **row} for row in
+                    measured_differences(module.measure(base), module.measure(alt), own,
+                                         steps, dt, check)]
         curves += [{"figure": name, **row}
                    for row in curve_differences(base, alt, own[0] if len(own) == 1 else "")]
     nan = float("nan")
     for case in sorted(check, key=list(steps).index):
         numbers += [{"figure": FIBRES, "quantity": f"{case} {q}", "ensembles": a,
-                     "check": b, "se_ensembles": nan, "se_check": nan} for q, (a, b) in
+                     "check": b, "se_ensembles": nan, "se_check": nan, "cases": case,
+                     "refined": True, "steps": (steps[case], dt)} for q, (a, b) in
                     fibre_differences(ensembles[(VARIANT, case)], check[case]).items()]
     return _dataset(config, figures, verdicts, numbers, curves, steps, dt, check)
 
@@ -350,6 +377,17 @@ def _dataset(config: Mapping[str, Any], figures: list[str], verdicts: list[dict[
                          [[r["se_ensembles"], r["se_check"]] for r in numbers],
                          {"long_name": "Monte Carlo standard error of value (0: none, NaN: "
                                        "not measured)", "units": "units of value"}),
+            "cases_of_quantity": _column(numbers, "cases", "quantity",
+                                         {"long_name": "ensemble cases the number rests on "
+                                                       "(comma-separated)", **text}),
+            "refined": ("quantity", np.array([r["refined"] for r in numbers], dtype=np.int8),
+                        {"long_name": "1: every case of the number was rerun at the check's "
+                                      "step (the two values are a refinement); 0: the runs "
+                                      "share its ensembles", **one}),
+            "step_of_quantity": (("quantity", "step"), [list(r["steps"]) for r in numbers],
+                                 {"long_name": "the thesis variant's step of the number's "
+                                               "cases in each run (NaN: several steps)",
+                                  "units": "1/gamma_dot"}),
             "figure_of_curve": _column(curves, "figure", "curve",
                                        {"long_name": "figure of the curve", **text}),
             "curve_variable": _column(curves, "variable", "curve",

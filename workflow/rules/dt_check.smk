@@ -7,16 +7,20 @@
 #   results/numerics/dt_check/ensembles/thesis/<case>/shard_NNNN.nc   (dt_check_shard)
 #   results/numerics/dt_check/ensembles/thesis/<case>.nc              (dt_check_merge)
 #   results/numerics/dt_check/dt_check.{nc,md}                        (dt_check_compare)
-#   benchmarks/results/dt_check.md                                    (dt_check: published)
+#   benchmarks/results/dt_check.{md,nc}                               (dt_check: published)
 #
 # The shard and merge jobs are those of ensembles.smk with the check's sections: the
 # ensemble's own sections with thesis_dt replaced (fibrepro.numerics.dt_check.check_config).
-# Cases already at the check's step are not rerun. The published table is no rule's
-# output, so the book (which reads benchmarks/results/*.md) never pulls the check in.
+# Cases already at the check's step are not rerun. The published table and artifact are
+# no rule's output, so the book (which reads benchmarks/results/*.md) and the ensemble
+# figures (which read the published dt_check.nc for their numerical errors,
+# fibrepro.figures.step_error) never pull the check in.
+from fibrepro.figures import step_error as STEP_ERROR
 from fibrepro.numerics import dt_check as DT
 
 DT_CHECK = f"{RESULTS}/numerics/dt_check"
 DT_CHECK_CASES = DT.rerun_cases(config, ENSEMBLE_FIGURES)
+DT_CHECK_PUBLISHED = STEP_ERROR.PUBLISHED
 
 
 def dt_check_sections(case):
@@ -76,9 +80,11 @@ if DT_CHECK_CASES:
 
     rule dt_check:
         input:
-            rules.dt_check_compare.output.md,
+            md=rules.dt_check_compare.output.md,
+            nc=rules.dt_check_compare.output.nc,
         params:
-            dest=ROOT / "benchmarks" / "results" / "dt_check.md",
+            md=ROOT / "benchmarks" / "results" / "dt_check.md",
+            nc=ROOT / DT_CHECK_PUBLISHED,
         localrule: True
         script:
             "../scripts/dt_check_publish.py"

@@ -3,9 +3,14 @@
 #
 #   <fig>_artifact   results/<fig>/<fig>.nc from the module's SECTIONS of the configuration
 #                    and, where it declares them, the artifact it is DERIVED_FROM or the
-#                    merged ensembles of its ensembles_needed; its code inputs are every
+#                    merged ensembles of its ensembles_needed (and then the published dt
+#                    check, benchmarks/results/dt_check.nc, where it exists: the thesis
+#                    variant's numerical errors, fibrepro.figures.step_error); its code
+#                    inputs are every
 #                    fibrepro module it imports, so editing one reruns only its figures
 #   <fig>            the artifact drawn (render.smk)
+
+from fibrepro.figures.step_error import PUBLISHED as STEP_ERROR_PUBLISHED
 
 
 def figure_inputs(name):
@@ -15,6 +20,8 @@ def figure_inputs(name):
         inputs["runs"] = f"{RESULTS}/{source}/{source}.nc"
     if REGISTRY.reads_ensembles(name):
         inputs["ensembles"] = ensemble_paths(name)
+        if (ROOT / STEP_ERROR_PUBLISHED).exists():  # committed: its numerical errors
+            inputs["dt_check"] = ROOT / STEP_ERROR_PUBLISHED
     return inputs
 
 

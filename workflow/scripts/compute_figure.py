@@ -7,5 +7,6 @@ inputs = snakemake.input
 runs = read_dataset(inputs.runs) if hasattr(inputs, "runs") else None
 ensembles = ({ensemble_key(p): read_dataset(p) for p in inputs.ensembles}
              if hasattr(inputs, "ensembles") else None)
+dt_check = read_dataset(inputs.dt_check) if hasattr(inputs, "dt_check") else None
 write_dataset(artifact(snakemake.params.figure, snakemake.params.sections, runs=runs,
-                       ensembles=ensembles), snakemake.output[0])
+                       ensembles=ensembles, dt_check=dt_check), snakemake.output[0])

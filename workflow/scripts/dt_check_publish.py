@@ -1,5 +1,7 @@
-"""Snakemake script: publish the dt check's table to benchmarks/results/ (if it changed)."""
+"""Snakemake script: publish the dt check's table and artifact to benchmarks/results/
+(each only if it changed)."""
 
 from fibrepro.numerics.dt_check import publish
 
-publish(snakemake.input[0], snakemake.params.dest)
+publish(snakemake.input.md, snakemake.params.md)
+publish(snakemake.input.nc, snakemake.params.nc)
