@@ -1,16 +1,19 @@
 """Does the thesis variant's larger step change a verdict? Its ensembles again at dt = 1e-3.
 
 The ensembles run the thesis variant with the explicit scheme of Appendix A at each case's
-``ensembles.cases[*].thesis_dt`` (up to 10x the thesis's own dt = 1e-3 of Sec. 3.1), to save
-time. The check reruns the thesis variant's ensembles of every case whose ``thesis_dt``
-differs from ``numerics.dt_check.thesis_dt`` at that step, from the same sample and with
-everything else unchanged (:func:`check_config`), then recomputes each ensemble figure
-(3.5, 4.5, 4.10-4.12) with the thesis variant's ensembles replaced by the check ones (the
-corrected variant's are the normal ones) and compares:
+``ensembles.cases[*].thesis_dt`` (the thesis's own dt = 1e-3 of Sec. 3.1 by default; larger
+steps, which save time, in the CI profile or an overlay). The check reruns the thesis
+variant's ensembles of every case whose ``thesis_dt`` differs from
+``numerics.dt_check.thesis_dt`` at that step, from the same sample and with everything else
+unchanged (:func:`check_config`), then recomputes each ensemble figure of the registry with
+the thesis variant's ensembles replaced by the check ones (the corrected variant's are the
+normal ones) and compares:
 
 * the verdicts, finding by finding (:func:`compare_findings`);
 * the numbers each figure's verdicts rest on, its ``measure(ds)`` for the thesis variant
-  (:func:`measured_differences`), with their standard errors;
+  (:func:`measured_differences`), with their standard errors, the cases and steps each
+  rests on and whether it was refined (the published artifact gives the ensemble
+  figures their numerical errors, :mod:`fibrepro.figures.step_error`);
 * the curves of the thesis variant, variable by variable (:func:`curve_differences`): the
   largest paired difference over time between the two steps (same fibres, so sampling
   noise cancels) against the curve's Monte Carlo (or jackknife) standard error there. A
