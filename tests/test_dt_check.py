@@ -245,3 +245,7 @@ def _the_check_gives_the_figures_numerical_errors(small, results, check, merged)
     other = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
     bare = se.attach(xr.Dataset(), check, other, "fig_3_5", ["2e3"])
     assert bare.attrs[se.STATUS].startswith("not estimated: the published dt check was made")
+    old = se.attach(xr.Dataset(), check.drop_vars("refined"), config, "fig_3_5", ["2e3"])
+    assert old.attrs[se.STATUS].startswith("not estimated: the published dt check predates")
+    assert se.attach(xr.Dataset(), None, config, "fig_3_5", ["2e3"]).attrs[se.STATUS] == \
+        f"not estimated: no published dt check ({se.PUBLISHED})"

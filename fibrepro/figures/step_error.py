@@ -62,6 +62,9 @@ def _status(check: xr.Dataset | None, config: Mapping[str, Any]) -> str:
     """Why the published check does not apply to a build of ``config`` ("" if it does)."""
     if check is None:
         return f"not estimated: no published dt check ({PUBLISHED})"
+    if "refined" not in check or "step_of_quantity" not in check:
+        return ("not estimated: the published dt check predates its per-number rows "
+                "(rerun the check)")
     made = json.loads(check.attrs["config"])
     if made["rod_chain"] != json.loads(json.dumps(config["rod_chain"])) or \
             _ensembles_without_steps(made["ensembles"]) != \
