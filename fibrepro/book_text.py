@@ -89,8 +89,8 @@ def numerical_error(f: Finding) -> str:
     if not q.num_from:
         return ""
     if q.num_from.startswith("not estimated"):
-        return f"e_num {q.num_from}"
-    return f"e_num = {q.num:.3g} ({q.num_from})"
+        return f"$e_{{num}}$ {typeset(q.num_from)}"
+    return f"$e_{{num}}$ = {q.num:.3g} ({typeset(q.num_from)})"
 
 
 def converged_text(f: Finding) -> str:

@@ -134,8 +134,8 @@ def test_the_claims_table_states_each_numerical_error_or_that_it_is_not_estimate
     table = claims_table({}, groups=[("Fig. 3.5", "t", "fig_3_5", [measured, missing, silent])])
     rows = [r for r in table.splitlines() if r.startswith("| The") or r.startswith("| Another")]
     assert len(rows) == 3 and all(r.count("|") == 8 for r in rows)  # 7 cells: no stray |
-    assert "| no; e_num = 0.038 (dt check: the difference between dt = 0.01 and dt = " \
+    assert "| no; $e_{num}$ = 0.038 (dt check: the difference between dt = 0.01 and dt = " \
            "0.001) |" in rows[0]
-    assert "| yes; e_num not estimated: no tolerance refinement |" in rows[1]
+    assert "| yes; $e_{num}$ not estimated: no tolerance refinement |" in rows[1]
     assert "| n/a | - |" in rows[2]
-    assert "**Converged.** no; e_num = 0.038 (dt check" in finding_block(measured)
+    assert "**Converged.** no; $e_{num}$ = 0.038 (dt check" in finding_block(measured)
