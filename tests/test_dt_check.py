@@ -249,3 +249,31 @@ def _the_check_gives_the_figures_numerical_errors(small, results, check, merged)
     assert old.attrs[se.STATUS].startswith("not estimated: the published dt check predates")
     assert se.attach(xr.Dataset(), None, config, "fig_3_5", ["2e3"]).attrs[se.STATUS] == \
         f"not estimated: no published dt check ({se.PUBLISHED})"
+
+
+def test_the_thesis_resolution_overlay_changes_only_the_steps(thesis_config):
+    """config/dt_check_steps.yaml: the default configuration at the largest stable steps;
+    the check then reruns the three flexible cases at the default build's dt = 1e-3, and
+    the published check applies to the default build (fibrepro.figures.step_error)."""
+    from fibrepro.config import load_config, validate_config
+    from fibrepro.figures import step_error as se
+    from tests.conftest import ROOT
+
+    overlay = load_config(ROOT / "config" / "config.yaml",
+                          ROOT / "config" / "dt_check_steps.yaml")
+    validate_config(overlay)
+    assert dc.rerun_cases(overlay) == ["2e3", "5e3", "1e4"]
+    assert _without_thesis_dt(overlay) == _without_thesis_dt(thesis_config)
+    assert dc.check_config(overlay) == dc.check_config(thesis_config)
+    check = xr.Dataset(
+        {"figure_of_quantity": ("quantity", ["fig_3_5"]), "quantity_name": ("quantity", ["drift"]),
+         "value": (("quantity", "step"), [[0.076, 0.114]]), "refined": ("quantity", [1]),
+         "step_of_quantity": (("quantity", "step"), [[1e-2, 1e-3]]),
+         "thesis_dt": ("case", [1e-2, 5e-3, 2e-3, 1e-3])},
+        coords={"case": ["2e3", "5e3", "1e4", "2e5"], "step": list(dc.STEPS)},
+        attrs={"config": json.dumps(dc.config_sections(overlay)), "check_dt": 1e-3})
+    attached = se.attach(xr.Dataset(), check, thesis_config, "fig_3_5", ["2e3"])
+    assert attached.attrs[se.STATUS] == "" and attached.attrs[se.COLUMN] == "check"
+    got = se.apply({"thesis/drift": Quantity(0.114, 0.019)}, attached)["thesis/drift"]
+    assert got.num == pytest.approx(0.038)
+    assert got.num_from == "dt check: the difference between dt = 0.01 and dt = 0.001"
