@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from fibrepro.artifacts import read_dataset
+from fibrepro.artifacts import read_dataset, write_dataset
 from fibrepro.figures.common import Finding, Quantity
 from fibrepro.numerics import dt_check as dc
 from tests.conftest import snakemake
@@ -241,6 +241,11 @@ def _the_check_gives_the_figures_numerical_errors(small, results, check, merged)
     for f in findings(module, art):
         if f.variant == "thesis" and f.converged != "n/a":
             assert f.converged == converged_from(f.estimate), f.claim
+    # the artifact with the check's rows is written as the rule writes it, and read back
+    write_dataset(art, results / "fig_3_5_with_check.nc")
+    back = read_dataset(results / "fig_3_5_with_check.nc")
+    assert [(f.verdict, f.converged, f.estimate.num_from) for f in findings(module, back)] \
+        == [(f.verdict, f.converged, f.estimate.num_from) for f in findings(module, art)]
     # a check made from another sample does not apply: stated, num stays 0
     other = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
     bare = se.attach(xr.Dataset(), check, other, "fig_3_5", ["2e3"])

@@ -126,10 +126,11 @@ def attach(ds: xr.Dataset, check: xr.Dataset | None, config: Mapping[str, Any],
     ds["step_error_refined"] = (row[0], sel.refined.values.astype(np.int8),
                                 {"long_name": "dt check: the number's ensembles were rerun",
                                  "units": "1"})
-    ds = ds.assign_coords(step_error_row=row, step_error_run=(
-        "step_error_run", list(check.step.values.astype(str)),
-        {"long_name": "dt check run", "units": "1 (text)"}))
-    return ds
+    runs = list(check.step.values.astype(str))
+    return ds.assign_coords(
+        step_error_row=(*row, {"long_name": "dt check row", "units": "1"}),
+        step_error_run=("step_error_run", runs, {"long_name": "dt check run",
+                                                 "units": "1 (text)"}))
 
 
 def _same(a: float, b: float) -> bool:
