@@ -500,3 +500,16 @@ def test_a_start_value_stays_not_applicable_and_a_combined_estimate_says_so():
     assert se.settle([combined], ds)[0].estimate.num_from.startswith(
         "not estimated: the estimate combines")
     assert se.settle([combined], ds.drop_attrs())[0] == combined  # not an ensemble figure
+
+
+def test_the_smaller_of_two_numbers_keeps_its_numerical_error():
+    """Fig. 4.11's "follows": the smaller correlation, 0.95 with an error of 0.03 from the
+    dt check, is the estimate whole: 0.95 - 2 x 0.03 = 0.89 reaches below 0.9: undecided."""
+    err = Q(0.95, 0.0, 0.03, "dt check: the difference between dt = 0.01 and dt = 0.001")
+    m = {**BASE["fig_4_11"], "thesis/5e3_corr_E22_a22": err}
+    f = finding(judge("fig_4_11", m), "follows a11", "thesis/x")
+    assert f.estimate == err and f.verdict == UND
+    assert fc.smallest([Q(2.0, 0.1), Q(1.0, 0.2, 0.3, "s")]) == Q(1.0, 0.2, 0.3, "s")
+    assert fc.largest([1.0, 3.0]) == Q(3.0)
+    assert math.isnan(fc.smallest([Q(1.0), Q(float("nan"))]).value)
+    assert math.isnan(fc.largest([]).value)

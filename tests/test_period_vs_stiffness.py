@@ -72,8 +72,8 @@ def test_the_numerical_error_is_the_refined_change_times_richardsons_factor():
     # changes from one stiffness to the next: (80 - 50) / 80 = 0.375 and 0.2; refined
     # (80 - 60) / 80 = 0.25 and 0.2. Halved step, first order: num = 2 |difference|.
     m = fig.measure(_grid([50.0, 80.0, 100.0], [60.0, 80.0, 100.0], 1e-3))
-    assert m["thesis/smallest_change"] == pytest.approx((0.2, 0.0, 0.0))
-    assert m["thesis/largest_change"] == pytest.approx((0.375, 0.0, 2 * 0.125))
+    assert m["thesis/smallest_change"][:3] == pytest.approx((0.2, 0.0, 0.0))
+    assert m["thesis/largest_change"][:3] == pytest.approx((0.375, 0.0, 2 * 0.125))
     found = {f.claim[:20]: f for f in fig.judge(m)}
     assert found["The period falls as "].converged == "yes"
     assert found["The period is invers"].converged == "no"

@@ -151,15 +151,22 @@ class Finding:
 
 def smallest(values: Any) -> Quantity:
     """The smallest of ``values`` (deterministic); NaN if there are none or any is NaN,
-    so that a criterion on it stays undecided."""
-    x = np.asarray(list(values), dtype=float)
-    return Quantity(float(np.min(x)) if x.size else float("nan"))
+    so that a criterion on it stays undecided. Given :class:`Quantity` values, the one
+    chosen is returned whole (its errors and their source with it)."""
+    return _extreme(list(values), np.argmin)
 
 
 def largest(values: Any) -> Quantity:
     """The largest of ``values``, as :func:`smallest`."""
-    x = np.asarray(list(values), dtype=float)
-    return Quantity(float(np.max(x)) if x.size else float("nan"))
+    return _extreme(list(values), np.argmax)
+
+
+def _extreme(items: list[Any], pick: Any) -> Quantity:
+    x = np.asarray([q.value if isinstance(q, Quantity) else q for q in items], dtype=float)
+    if not x.size or np.isnan(x).any():
+        return Quantity(float("nan"))
+    k = int(pick(x))
+    return items[k] if isinstance(items[k], Quantity) else Quantity(float(x[k]))
 
 
 def above(q: Quantity, threshold: float) -> Verdict:

@@ -216,7 +216,7 @@ def judge(m: Measured) -> list[Finding]:
             g = {k.removeprefix(f"{case}_"): x for k, x in q.items()
                  if k.startswith(f"{case}_")}
             ok = fc.converged(v, m[f"bent_{case}"].value)
-            follows = fc.smallest((g["corr_E11_a11"].value, g["corr_E22_a22"].value))
+            follows = fc.smallest((g["corr_E11_a11"], g["corr_E22_a22"]))
 
             def over(k: str, g: dict[str, Quantity] = g) -> tuple[fc.Verdict, str]:
                 up, down = g[f"E{k}_up"].value, g[f"E{k}_down"].value
