@@ -34,6 +34,9 @@ fig_validation_growth:
   fit_Nr: [8]
   Re_sweep: [1.0e-1, 1.0e-5]
   sweep_Nr: 8
+  held_mu: [250.0]
+  held_Nr: 8
+  held_ar: 16
 fig_validation_shear:
   aspect_ratios: [10, 20]
   bisections: 1

@@ -235,6 +235,11 @@ fig_validation_growth:
   sweep_Nr: 40
   sweep_mu: 250.0
   threshold_bracket: [60.0, 250.0]  # mu bracket of the chain's own threshold (root-finding)
+  held_mu: [80.0, 250.0, 1000.0]  # mu = 96 ar^4 / E of the chain held at 45 deg in shear
+  held_Nr: 20               # its rods
+  held_ar: 40               # its aspect ratio (N = held_ar / held_Nr beads per rod)
+  held_amplitude: 1.0e-4    # its seeded joint displacement, in units of L
+  held_atol: 1.0e-10        # its Radau absolute tolerance
   source:
     mu: "chosen: seven values from a third of the first threshold (123.5) to eight times it"
     Nr: "chosen: the issue's 10, 20, 40, 80"
@@ -253,6 +258,11 @@ fig_validation_growth:
     sweep_Nr: "chosen: a resolved chain"
     sweep_mu: "chosen: twice the first threshold"
     threshold_bracket: "chosen: about half and twice the continuum's mu1 (123.5); the chain's rate must change sign inside (checked)"
+    held_mu: "chosen: below, above and well above the first threshold"
+    held_Nr: "chosen: a resolved chain at which the shear figures' N > 1 is tested"
+    held_ar: "chosen: two beads per rod, the mapping at N > 1"
+    held_amplitude: "chosen: as thesis_amplitude, resolved at held_atol and still linear after e^5"
+    held_atol: "chosen: 1e-13 costs Radau about 1/Re on this oblique axis (DEVELOPMENT); 1e-10 is 1e-6 of the seed"
 fig_validation_shear:
   aspect_ratios: [10, 20, 30, 50]
   Nr: 10                    # rods per fibre; N = ar / Nr beads per rod

@@ -229,7 +229,7 @@ def _section_check(name: str) -> Callable[[SectionCheck], ConfigCheck]:
 @_section_check("fig_validation_growth")
 def _validation_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Iterator[str]:
     """fig_validation_growth: ``Nr`` ascending, every ``fit_Nr`` among the ``Nr``, the
-    threshold bracket ascending."""
+    threshold bracket ascending, ``held_ar`` a multiple of ``held_Nr``."""
     rods = [int(n) for n in sec["Nr"]]
     if rods != sorted(rods):
         yield f"fig_validation_growth.Nr: {sec['Nr']!r} is invalid: it must be ascending"
@@ -241,6 +241,9 @@ def _validation_errors(sec: Mapping[str, Any], config: Mapping[str, Any]) -> Ite
     if not low < high:
         yield (f"fig_validation_growth.threshold_bracket: {sec['threshold_bracket']!r} is "
                f"invalid: it must be [low, high] with low < high")
+    if int(sec["held_ar"]) % int(sec["held_Nr"]):
+        yield (f"fig_validation_growth.held_ar: {sec['held_ar']!r} is invalid: not a multiple "
+               f"of held_Nr ({sec['held_Nr']!r})")
 
 
 def _shear_errors(config: Mapping[str, Any]) -> Iterator[str]:

@@ -49,6 +49,8 @@ BAD = [
     ("fig_validation_growth.Nr", [20, 10], "ascending"),
     ("fig_validation_growth.threshold_bracket", [250.0, 60.0], "low < high"),
     ("fig_validation_growth.threshold_bracket", [60.0], "too short"),
+    ("fig_validation_growth.held_ar", 30, "not a multiple of held_Nr"),
+    ("fig_validation_growth.held_atol", 0.0, "minimum"),
     ("fig_validation_drag.rigid_Nr", [5, 2], "ascending"),
     ("fig_validation_drag.growth_Nr", [40, 20], "ascending"),
     ("fig_validation_drag.period_figure", ["a"], "one entry per period_stiffness"),

@@ -18,6 +18,12 @@ the linear rate crosses zero, for every ``Nr``, and where the fitted rate of eac
 does, for the ``fit_Nr``; against the continuum's first threshold ``mu1``
 (:func:`fibrepro.elastica.thresholds.threshold`).
 
+Shear's compressional quarter (:mod:`fibrepro.validation.held_shear`): the corrected chain
+held at 45 degrees (in the strain part of simple shear, where it is at rest), ``held_Nr``
+rods of ``held_ar / held_Nr`` beads, seeded and fitted at each ``held_mu``, against the
+continuum's rate at ``eps_dot = gamma_dot / 2`` and against half the chain's own
+planar-extension linear rate at the same ``Nr``.
+
 The continuum is inertialess and the chain is not (``Re``, Sec. 2.3.4): a rod's rotation
 relaxes in ``4 Re / (3 pi)`` flow units, which shifts a rate ``sigma`` by about
 ``sigma * 4 Re / (3 pi)``. The convergence study runs at a small ``Re``; the thesis's
@@ -43,7 +49,7 @@ from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain import ode
 from fibrepro.rodchain.parameters import RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable
-from fibrepro.validation import growth, mapping, threshold
+from fibrepro.validation import growth, held_shear, mapping, threshold
 
 NAME = "fig_validation_growth"
 SECTIONS = (NAME,)
@@ -70,6 +76,12 @@ THRESHOLD_TOLERANCE = 1e-3
 #: corrected chain's Jacobian threshold at the same Nr (chosen: a fitted rate within 1e-3
 #: of the linear one, TOLERANCE of the fits' finding, moves the zero by about 2.5e-4)
 FIT_THRESHOLD_TOLERANCE = 1e-3
+#: the held chain's fitted rate against half its planar-extension linear rate (chosen: a
+#: 1e-4 seed grown by e^5 and the next even mode's decay move the fit by about 1e-3)
+HELD_TOLERANCE = 5e-3
+#: the held chain's fitted rate against the continuum's (chosen: the chain's own
+#: discretisation error at Nr = 20 in planar extension is about 4e-3, panel b)
+HELD_CONTINUUM_TOLERANCE = 1e-2
 
 
 def _kappa() -> tuple[tuple[float, ...], ...]:
@@ -153,6 +165,24 @@ def chain_thresholds(section: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray
     return linear, fitted
 
 
+def held_rates(section: Mapping[str, Any]) -> dict[str, np.ndarray]:
+    """The held chain's fitted rates and standard errors, the continuum's and half the
+    chain's planar-extension linear rate, per ``held_mu``, in units of ``gamma_dot``."""
+    Nr, ar, Re = int(section["held_Nr"]), int(section["held_ar"]), float(section["Re"])
+    out: dict[str, list[float]] = {"fit": [], "stderr": [], "continuum": [], "linear": []}
+    for mu in section["held_mu"]:
+        c = held_shear.continuum_rate(float(mu))
+        t_end = min(float(section["max_time"]), float(section["e_folds"]) / max(abs(c), 1e-3))
+        rate, err = held_shear.held_rate(Nr, ar, float(mu), Re, float(section["held_amplitude"]),
+                                         t_end, int(section["frames"]), float(section["rtol"]),
+                                         float(section["held_atol"]))
+        out["fit"].append(rate)
+        out["stderr"].append(err)
+        out["continuum"].append(c)
+        out["linear"].append(0.5 * _linear_rate(Nr, float(mu), Re))
+    return {k: np.array(v) for k, v in out.items()}
+
+
 def _fit(variant: str, Nr: int, mu: float, sigma: float, section: Mapping[str, Any],
          thesis_amplitude: float | None = None, fixes: frozenset[str] = frozenset()
          ) -> tuple[float, float, float]:
@@ -224,6 +254,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                                        1e-3, 1.0, 2))[0][0].real
                       for Nr in rods])
     thr_linear, thr_fit = chain_thresholds(section)
+    held = held_rates(section)
+    shear_rate = {"long_name": "growth rate of the even bending mode, held at 45 degrees in "
+                               "simple shear", "units": "gamma_dot"}
     mu1 = continuum_thresholds.threshold(mapping.DRAG_RATIO, "even", 1)
     rate = {"long_name": "growth rate of the even bending mode", "units": "eps_dot"}
     mu_units = {"units": "1"}
@@ -255,6 +288,15 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "threshold_fit": (("variant", "fit_Nr"), thr_fit, {
                 **mu_units, "long_name": "threshold: zero of the rate fitted to seeded runs "
                                          "(corrected at Re, thesis at thesis_Re)"}),
+            "held_fit": ("held_mu", held["fit"], {**shear_rate, "long_name": "held chain's "
+                                                  "rate fitted to a seeded run"}),
+            "held_fit_stderr": ("held_mu", held["stderr"], {
+                **shear_rate, "long_name": "standard error of the held chain's fitted rate"}),
+            "held_continuum": ("held_mu", held["continuum"], {
+                **shear_rate, "long_name": "continuum rate at eps_dot = gamma_dot / 2"}),
+            "held_linear": ("held_mu", held["linear"], {
+                **shear_rate, "long_name": "half the chain's planar-extension linear rate "
+                                           "(same Nr, Re)"}),
             "re_sweep_rate": ("Re", sweep, {**rate, "long_name": f"linear rate at Nr = "
                                             f"{sweep_Nr}, mu = {sweep_mu:g} against Re"}),
         },
@@ -266,6 +308,8 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "variant": ("variant", list(VARIANTS), {"long_name": "rod-chain variant",
                                                     "units": "1"}),
             "Re": ("Re", re_sweep, {"long_name": "particle Reynolds number", "units": "1"}),
+            "held_mu": ("held_mu", np.array(section["held_mu"], dtype=float), {
+                "long_name": "mu = 96 ar^4 / E of the chain held in shear", "units": "1"}),
         },
         attrs={
             "title": f"{TITLE} (not in the thesis)",
@@ -273,6 +317,8 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "thesis_small_seed_stderr": small_seed[1],
             "thesis_small_seed_atan2_rate": small_atan2[0],
             "thesis_small_seed_atan2_stderr": small_atan2[1],
+            "held_Nr": int(section["held_Nr"]),
+            "held_ar": int(section["held_ar"]),
             "sweep_continuum": float(growth.seed_shape(
                 ElasticaProblem(sweep_mu, mapping.DRAG_RATIO))[0].real),
             **provenance_attrs({s: config[s] for s in SECTIONS},
@@ -322,8 +368,21 @@ def threshold_table(ds: xr.Dataset) -> str:
     return "\n".join(rows) + "\n"
 
 
+def held_table(ds: xr.Dataset) -> str:
+    """The held chain's rates against the continuum's (markdown), units of gamma_dot."""
+    rows = ["| $\\mu$ | elastica | chain, fitted | fit's standard error | chain, linear / 2 | "
+            "fitted against elastica |", "|---:|---:|---:|---:|---:|---:|"]
+    for k, mu in enumerate(ds["held_mu"].values):
+        fit, cont = float(ds["held_fit"].values[k]), float(ds["held_continuum"].values[k])
+        rows.append(f"| {mu:g} | {cont:.5f} | {fit:.5f} | "
+                    f"{float(ds['held_fit_stderr'].values[k]):.1e} | "
+                    f"{float(ds['held_linear'].values[k]):.5f} | "
+                    f"{float(relative(np.array(fit), np.array(cont))):.2e} |")
+    return "\n".join(rows) + "\n"
+
+
 #: markdown the book includes as ``_generated/fig_validation_growth_<key>.md``
-SNIPPETS = {"thresholds": threshold_table}
+SNIPPETS = {"thresholds": threshold_table, "held": held_table}
 
 
 def render(ds: xr.Dataset, paths: list[str]) -> None:
@@ -342,6 +401,11 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
                             fmt="x" if variant == "thesis" else "+", ms=6,
                             color=st.variant(str(variant))["color"],
                             label=f"{variant}, seeded fit, $N_r = {Nr}$" if i == 0 else None)
+        ax.errorbar(ds["held_mu"].values, 2.0 * ds["held_fit"].values,
+                    yerr=2.0 * ds["held_fit_stderr"].values, fmt="s", mfc="none", ms=6,
+                    color=st.VARIANT_COLOUR["corrected"],
+                    label=f"corrected, held at 45° in shear ($\\times 2$), "
+                          f"$N_r = {int(ds.attrs['held_Nr'])}$")
         ax.axhline(0.0, color="0.5", lw=0.6)
         ax.set_xscale("log")
         ax.set_xlabel(r"$\mu$")
@@ -413,6 +477,12 @@ def measure(ds: xr.Dataset) -> Measured:
             ds["threshold_fit"].sel(variant="corrected").values / thr_lin - 1.0)),
         "thesis/threshold_deviation": fc.largest(np.abs(
             ds["threshold_fit"].sel(variant="thesis").values / thr_lin - 1.0)),
+        "corrected/held_deviation": fc.largest(
+            relative(ds["held_fit"].values, ds["held_linear"].values)),
+        "corrected/held_error": fc.largest(
+            relative(ds["held_fit"].values, ds["held_continuum"].values)),
+        "corrected/held_stderr": fc.largest(ds["held_fit_stderr"].values),
+        "held_Nr": Quantity(float(ds.attrs["held_Nr"])),
         "mu1": Quantity(float(ds["threshold_continuum"])),
         "threshold_Nr_max": Quantity(float(ds["threshold_linear"].values[-1])),
         "Nr_max": Quantity(float(ds["Nr"].values[-1])),
@@ -484,7 +554,23 @@ def judge(m: Measured) -> list[Finding]:
         _same_threshold(m, "thesis", "the thesis variant buckles in planar extension at "
                                      "the corrected chain's threshold (same Nr)",
                         "; the zero does not depend on Re"),
+        _held(m, "corrected/held_deviation", HELD_TOLERANCE,
+              "its orientation frozen, the seeded chain's bending mode grows at half its "
+              "planar-extension linear rate",
+              "(rates in gamma_dot, mu = 96 ar^4 / E, N = ar / Nr beads per rod)"),
+        _held(m, "corrected/held_error", HELD_CONTINUUM_TOLERANCE,
+              "the chain's fitted bending rate is the elastica's at eps_dot = gamma_dot / 2",
+              f"at Nr = {m['held_Nr'].value:.0f}"),
     ]
+
+
+def _held(m: Measured, key: str, tolerance: float, claim: str, where: str) -> Finding:
+    """A finding on the chain held at 45 degrees in shear: ``m[key]`` below ``tolerance``."""
+    return Finding(claim=f"Validation: held at 45 degrees in simple shear, {claim}",
+                   variant="corrected", verdict=fc.below(m[key], tolerance), estimate=m[key],
+                   criterion=f"largest relative difference {where} below {tolerance:g}",
+                   measured=f"fit standard errors up to "
+                            f"{m['corrected/held_stderr'].value:.1e}")
 
 
 def _same_threshold(m: Measured, variant: str, claim: str, note: str) -> Finding:

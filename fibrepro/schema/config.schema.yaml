@@ -319,7 +319,8 @@ properties:
     type: object
     additionalProperties: false
     required: [mu, Nr, fit_Nr, Re, thesis_Re, thesis_dt, amplitude, thesis_amplitude, e_folds,
-               max_time, frames, rtol, atol, Re_sweep, sweep_Nr, sweep_mu, threshold_bracket]
+               max_time, frames, rtol, atol, Re_sweep, sweep_Nr, sweep_mu, threshold_bracket,
+               held_mu, held_Nr, held_ar, held_amplitude, held_atol]
     properties:
       mu:
         description: values of mu = zeta_perp eps_dot L^4 / B
@@ -369,6 +370,21 @@ properties:
         items: {type: number, minimum: 1.0, maximum: 1.0e+5}
         minItems: 2
         maxItems: 2
+      held_mu:
+        description: values of mu = 96 ar^4 / E of the chain held at 45 degrees in shear
+        type: array
+        items: {type: number, minimum: 1.0, maximum: 1.0e+5}
+        minItems: 1
+        maxItems: 10
+        uniqueItems: true
+      held_Nr: {type: integer, minimum: 4, maximum: 80}
+      held_ar:
+        description: aspect ratio of the held chain, a multiple of held_Nr
+        type: integer
+        minimum: 4
+        maximum: 400
+      held_amplitude: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
+      held_atol: {$ref: "#/$defs/tolerance"}
       source: {$ref: "#/$defs/source"}
   fig_validation_shear:
     description: onset of buckling in simple shear against the elastica and Eq. 3.1 (not in the thesis)

@@ -33,6 +33,10 @@ def test_growth_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
     error = growth_fig.threshold_errors(ds)
     assert np.all(np.diff(error) < 0) and error[-1] < 5e-3
     assert "| elastica | $\\mu_1 = 123.50" in growth_fig.threshold_table(ds)
+    # held at 45 degrees in shear (N = 2 beads per rod on the CI grid): half the chain's own
+    # planar-extension rate, to the fit's accuracy
+    assert verdict("held at 45 degrees in simple shear, its orientation frozen") == "holds"
+    assert int(ds.attrs["held_ar"]) // int(ds.attrs["held_Nr"]) == 2
     paths = [str(tmp_path / "g.png")]
     growth_fig.render(ds, paths)
     assert (tmp_path / "g.png").stat().st_size > 0
