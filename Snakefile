@@ -59,6 +59,7 @@ def figure_code(name):
     return source_files(f"fibrepro.figures.{name}")
 
 
+include: "workflow/rules/kernels.smk"
 include: "workflow/rules/ensembles.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/validation.smk"

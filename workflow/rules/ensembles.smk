@@ -23,9 +23,13 @@ def ensemble_paths(name):
     return [f"{ENSEMBLES}/{v}/{c}.nc" for v, c in REGISTRY.ensembles_needed(name, config)]
 
 
+SHARD_CODE = source_files("fibrepro.ensemble.run")
+
+
 rule ensemble_shard:
     input:
-        code=source_files("fibrepro.ensemble.run"),
+        code=SHARD_CODE,
+        compiled=compiled_kernels(SHARD_CODE, ["{variant}"]),
     output:
         f"{ENSEMBLES}/{{variant}}/{{case}}/shard_{{shard}}.nc",
     wildcard_constraints:

@@ -16,6 +16,7 @@ from fibrepro.figures.step_error import PUBLISHED as STEP_ERROR_PUBLISHED
 def figure_inputs(name):
     """The inputs of a figure's artifact rule, from its module's declarations."""
     inputs = {"code": figure_code(name)}
+    inputs["compiled"] = compiled_kernels(inputs["code"])
     if (source := REGISTRY.derived_from(name)) is not None:
         inputs["runs"] = f"{RESULTS}/{source}/{source}.nc"
     if REGISTRY.reads_ensembles(name):
