@@ -11,6 +11,10 @@ Snakefile, ``config/config.yaml`` plus any ``--configfile``), and reports
   merging and the figures count as lost time);
 * the peak resident memory of any one job (``getrusage`` of the children) and the size of
   the artifacts;
+* the per-kind breakdown of the build's core time from Snakemake's job records
+  (:mod:`benchmarks.breakdown`: kernel compilation, thesis and corrected shards, merges,
+  figure artifacts, renders, the book, and what no job used: before the first job, idle
+  between jobs, after the last);
 * the reference workload (:mod:`benchmarks.reference`), measured in this process after
   the build (before it, it would fill the numba cache the build's first jobs compile), and
   every time also in its reference units (ru), which transfer to a host of another speed.
@@ -37,7 +41,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from benchmarks import reference
+from benchmarks import breakdown, reference
 from benchmarks.machine import cpu_model, report
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -64,9 +68,11 @@ def main() -> None:
     if args.configfile:
         cmd += ["--configfile", *map(str, (p.resolve() for p in args.configfile))]
     env = {**os.environ, "MPLBACKEND": "Agg"}
+    started = time.time()  # the clock of Snakemake's job records
     start = time.perf_counter()
     run = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=workdir)
     wall = time.perf_counter() - start
+    ended = started + wall
     if run.returncode:
         sys.exit(run.stderr[-4000:])
     ref = reference.measure()
@@ -108,6 +114,8 @@ def main() -> None:
     for variant, case, n, fibres, seconds, per, rate in rows:
         lines.append(f"| {variant} | {case} | {n} | {fibres} | {ref.both(seconds)} | "
                      f"{per:.3f} | {ref.units(per):.3g} | {rate} |")
+    parts = breakdown.breakdown(breakdown.read_jobs(workdir), started, ended, args.cores)
+    lines += ["", *breakdown.table(parts, args.cores, wall, ref)]
     report(lines, args.markdown)
 
 

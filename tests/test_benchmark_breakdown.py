@@ -1,0 +1,72 @@
+"""The per-kind breakdown of a build (benchmarks/breakdown.py) from Snakemake's job
+records: sums checked against a timeline worked out by hand; no timing."""
+
+from __future__ import annotations
+
+import base64
+import json
+
+import pytest
+
+from benchmarks.breakdown import breakdown, read_jobs, table
+from benchmarks.reference import Reference
+
+# (rule, outputs, start, end); two cores, the build from t = 95 to t = 162
+JOBS = [("compile_kernels", ["results/kernels/thesis.txt"], 100.0, 110.0),
+        ("ensemble_shard", ["results/ensembles/thesis/2e3/shard_0000.nc"], 110.0, 150.0),
+        ("ensemble_shard", ["results/ensembles/corrected/2e3/shard_0000.nc"], 110.0, 130.0),
+        ("render_figure", ["results/fig_3_1/fig_3_1.png", "results/fig_3_1/fig_3_1.svg"],
+         150.0, 155.0),
+        ("book", ["results/book/_build/html/index.html"], 155.0, 160.0)]
+
+
+def _record(folder, output, rule, start, end, split=False):
+    name = base64.urlsafe_b64encode(output.encode()).decode()
+    path = folder / (f"@{name[:8]}/@{name[8:]}" if split else name)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"rule": rule, "starttime": start, "endtime": end}))
+
+
+@pytest.fixture
+def workdir(tmp_path):
+    meta = tmp_path / ".snakemake" / "metadata"
+    for n, (rule, outputs, start, end) in enumerate(JOBS):
+        for output in outputs:
+            _record(meta, output, rule, start, end, split=n == 1)
+    (meta / "not-a-record").write_text("{}")
+    return tmp_path
+
+
+def test_jobs_are_read_once_each_whatever_their_outputs(workdir):
+    jobs = read_jobs(workdir)
+    assert [j.rule for j in jobs] == ["compile_kernels", "ensemble_shard", "ensemble_shard",
+                                      "render_figure", "book"]
+    assert {j.output for j in jobs if j.rule == "ensemble_shard"} == {
+        "results/ensembles/thesis/2e3/shard_0000.nc",
+        "results/ensembles/corrected/2e3/shard_0000.nc"}  # one of them in split folders
+
+
+def test_the_breakdown_adds_up_to_cores_times_wall(workdir):
+    parts = breakdown(read_jobs(workdir), 95.0, 162.0, cores=2)
+    # by hand, the timeline: 100-110 one core idle (10), 110-130 both busy, 130-150 one
+    # idle (20), 150-160 one idle (10): 40 core-s idle; 5 s before on 2 cores, 2 s after
+    assert parts == {"compile kernels": 10.0, "thesis shards": 40.0, "corrected shards": 20.0,
+                     "renders": 5.0, "book": 5.0, "before the first job": 10.0,
+                     "idle between jobs": 40.0, "after the last job": 4.0}
+    assert sum(parts.values()) == pytest.approx(2 * 67.0)
+
+
+def test_no_records_or_bad_bounds_are_refused(tmp_path, workdir):
+    with pytest.raises(ValueError, match="no job records"):
+        breakdown(read_jobs(tmp_path / "empty"), 0.0, 1.0, cores=2)
+    with pytest.raises(ValueError, match="cores must be >= 1 and ended >= started"):
+        breakdown(read_jobs(workdir), 10.0, 5.0, cores=2)
+
+
+def test_the_table_gives_core_time_in_seconds_and_ru_and_the_share(workdir):
+    parts = breakdown(read_jobs(workdir), 95.0, 162.0, cores=2)
+    lines = table(parts, 2, 67.0, Reference(1.0e6))  # 1 ru = 1 s
+    assert lines[0].startswith("Per kind of job, core-seconds of the 2 x 67 s = 134 core-s")
+    assert "| thesis shards | 40 s = 40 ru | 30% |" in lines
+    assert "| idle between jobs | 40 s = 40 ru | 30% |" in lines
+    assert len(lines) == 4 + len(parts)
