@@ -266,12 +266,13 @@ fig_validation_growth:
 fig_validation_shear:
   aspect_ratios: [10, 20, 30, 50]
   Nr: 10                    # rods per fibre; N = ar / Nr beads per rod
+  drag_laws: [beads, slender_body]  # the corrected variant's drag laws, each a model of its own
   start_angle_deg: -5.0     # start angle from x1 towards x3 (negative: the compressional quarter)
   end_angle_deg: -120.0     # run until the rigid chain would reach this angle
   amplitude: 1.0e-4         # seeded joint displacement, in units of L
   growth_factor: 10.0       # onset: the seeded bend grows by more than this over the run
   noise_floor: 1.0e-3       # the running minimum of the bend is held at this fraction of the seed
-  bracket: [0.05, 2.0]      # starting bracket of the bisection, in units of 96 ar^4 / mu1
+  bracket: [0.05, 2.0]      # starting bracket of the bisection, in units of each model's steady threshold (96 ar^4 / mu1 with the beads)
   bisections: 6
   frames: 201               # saved frames per run
   rtol: 1.0e-8              # Radau tolerances of the corrected runs
@@ -279,6 +280,7 @@ fig_validation_shear:
   source:
     aspect_ratios: "chosen: the issue's 10, 20, 30, 50"
     Nr: "chosen: the thesis uses N = 1 (Nr = ar); at ar = 50 that costs about 160 s per corrected run and the explicit scheme is unstable at dt = 1e-3, so every chain has 10 rods and the aspect ratio comes from the beads per rod"
+    drag_laws: "chosen: the thesis's beads and the slender-body drag of fibrepro.rodchain.drag (issue 14, item 6), to show what the drag law changes in the onset"
     start_angle_deg: "chosen: the compression rate there is 0.09, below every onset's threshold, so the growth window lies inside the run"
     end_angle_deg: "chosen: 30 degrees into the extensional quarter, where every seeded bend has peaked and decays"
     amplitude: "chosen: small against the length, large against the straight chain's own bend subtracted from it (the difference is linear in the seed)"
@@ -292,7 +294,8 @@ fig_validation_shear:
 fig_validation_orbits:
   aspect_ratios: [10, 20, 30, 50]
   Nr: 10                    # rods per fibre; N = ar / Nr beads per rod
-  stiffness:                # E in units of 96 ar^4 / mu1 (the steady elastica threshold)
+  drag_laws: [beads, slender_body]  # the corrected variant's drag laws, each a model of its own
+  stiffness:                # E in units of 96 ar^4 / mu1 (the bead chain's steady elastica threshold), for every model
     start: 0.02
     stop: 3.0
     num: 8
@@ -307,6 +310,7 @@ fig_validation_orbits:
   source:
     aspect_ratios: "chosen: those of fig_validation_shear"
     Nr: "chosen: as fig_validation_shear (cost; the thesis uses N = 1)"
+    drag_laws: "chosen: as fig_validation_shear, every model on the same stiffness grid so that a class change is read at the same fibre"
     stiffness: "chosen: from far below every onset to beyond the steady threshold, eight runs per aspect ratio"
     start_angle_deg: "chosen: as fig_validation_shear, before the compression grows"
     end_angle_deg: "chosen: one flip, nearly back along the flow"

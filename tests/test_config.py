@@ -63,6 +63,8 @@ BAD = [
     ("fig_validation_shear.start_angle_deg", -60.0, "-45"),
     ("fig_validation_shear.growth_factor", 1.0, "1"),
     ("fig_validation_orbits.aspect_ratios", [15], "not a multiple of Nr"),
+    ("fig_validation_shear.drag_laws", ["cylinder"], "is not one of"),
+    ("fig_validation_orbits.drag_laws", [], "should be non-empty"),
     ("fig_validation_orbits.stiffness.stop", 0.01, "smaller than stop"),
     ("fig_validation_continuum.drag_ratios", [0.0], "0"),
     ("fig_validation_continuum.mu.stop", 5.0, "smaller than stop"),

@@ -21,6 +21,8 @@ from fibrepro.figures.registry import figure_module
 from fibrepro.numerics import stability_findings
 
 VARIANTS = ("thesis", "corrected")
+#: the corrected variant with slender-body drag, a model of the shear figures
+SLENDER = "corrected, slender-body"
 HOLDS, NOT, UND, REF = "holds", "does not hold", "undecided", "reference-dependent"
 
 
@@ -54,8 +56,17 @@ BASE = {
                    "threshold_Nr_max": 123.52, "Nr_max": 80.0, "Re_max": 0.1})},
     "fig_validation_shear": {**plain(growth_factor=10.0, thesis_dt_change=1e-4,
                                      **{"corrected/from_quasi_static": 0.05}),
-                             **both(over_eq_3_1=0.5, over_steady=0.5)},
-    "fig_validation_orbits": both(bent_above_eq_3_1=0.0, not_run=0.0),
+                             **both(over_eq_3_1=0.5, over_steady=0.5),
+                             **plain(**{f"{SLENDER}/over_eq_3_1": 0.2,
+                                        f"{SLENDER}/over_steady": 0.5,
+                                        f"{SLENDER}/from_quasi_static": 0.05,
+                                        f"{SLENDER}/over_beads": 0.3})},
+    "fig_validation_orbits": {**both(bent_above_eq_3_1=0.0, not_run=0.0),
+                              **plain(runs=32.0, **{
+                                  f"{SLENDER}/bent_above_eq_3_1": 0.0,
+                                  f"{SLENDER}/not_run": 0.0,
+                                  f"{SLENDER}/shortening_over_beads": 0.1,
+                                  f"{SLENDER}/classes_changed": 3.0})},
     "fig_validation_drag": plain(**{
         "corrected/rigid_deviation": 1.5e-4, "beads_rigid_deviation": 7e-5,
         "corrected/eq_2_8_gap": 0.17, "corrected/eq_2_8_gap_falls": 1.0,
@@ -241,8 +252,19 @@ CROSSINGS = [
      UND),
     ("fig_validation_orbits", "rigid orbit", "thesis/bent_above_eq_3_1", 1e-9, NOT, HOLDS,
      UND),
+    ("fig_validation_shear", "critical buckle", f"{SLENDER}/over_eq_3_1", 1.0, NOT, HOLDS,
+     UND),
+    ("fig_validation_shear", "softer fibre", f"{SLENDER}/over_steady", 1.0, NOT, HOLDS, UND),
+    ("fig_validation_shear", "quasi-static", f"{SLENDER}/from_quasi_static", 0.25, NOT, HOLDS,
+     UND),
+    ("fig_validation_shear", "than the bead drag", f"{SLENDER}/over_beads", 1.0, NOT, HOLDS,
+     UND),
     ("fig_validation_orbits", "rigid orbit", "corrected/bent_above_eq_3_1", 1e-9, NOT, HOLDS,
      UND),
+    ("fig_validation_orbits", "rigid orbit", f"{SLENDER}/bent_above_eq_3_1", 1e-9, NOT, HOLDS,
+     UND),
+    ("fig_validation_orbits", "bends less", f"{SLENDER}/shortening_over_beads", 1.0, NOT,
+     HOLDS, UND),
     ("fig_validation_drag", "derived Jeffery", "corrected/rigid_deviation", 1e-3, NOT, HOLDS,
      UND),
     ("fig_validation_drag", "nearer as Nr", "corrected/eq_2_8_gap", 0.2, NOT, HOLDS, UND),

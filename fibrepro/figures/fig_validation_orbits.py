@@ -7,8 +7,10 @@ flip, until the rigid chain would lie along the flow again (``end_angle_deg``). 
 comes from the rule of :mod:`fibrepro.validation.orbit_class`. The stiffness grid is
 relative to each aspect ratio's steady elastica threshold ``96 ar^4 / mu1``; the class
 boundaries are drawn against that line, the quasi-static elastica onset
-(:mod:`fibrepro.validation.onset`) and thesis Eq. 3.1. Another drag law of the chain is one
-more entry of the ``variant`` coordinate.
+(:mod:`fibrepro.validation.onset`) and thesis Eq. 3.1. The chain models are those of
+:func:`fibrepro.figures.fig_validation_shear.models` (the ``variant`` coordinate: the
+corrected variant once per drag law of ``drag_laws``); every model runs on the same grid
+of stiffnesses, so that a drag law's effect is read at the same fibre.
 """
 
 from __future__ import annotations
@@ -23,7 +25,6 @@ import xarray as xr
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_validation_shear as shear
 import fibrepro.figures.style as st
-from fibrepro.buckling import critical_stiffness
 from fibrepro.elastica import thresholds
 from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.provenance import provenance_attrs
@@ -45,26 +46,27 @@ def tilted(d: np.ndarray, theta: float, tilt: float) -> np.ndarray:
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
-    """The three orbit numbers and the class of every (variant, aspect ratio, stiffness)."""
+    """The three orbit numbers and the class of every (model, aspect ratio, stiffness)."""
     section = config[NAME]
     run = onset.shear_run(section, config["rod_chain"])
-    variants = fc.variants(config)
+    chain = shear.models(config, section)
+    laws = list(dict.fromkeys(m.drag_law for m in chain))
     ars = np.array(section["aspect_ratios"], dtype=int)
     rel = fc.log_grid(section["stiffness"])
     mu1 = thresholds.threshold(mapping.DRAG_RATIO, "even", 1)
-    steady = np.array([onset.stiffness_at_peak_mu(mu1, a) for a in ars])
-    m0_star = onset.quasi_static_onset(float(section["onset_factor"]), run.theta0, mu1,
-                                       onset.rate_table(mu1, 40.0 * mu1))
+    unit = np.array([onset.stiffness_at_peak_mu(mu1, a) for a in ars])
+    refs = shear.reference_table(ars, laws, float(section["onset_factor"]), run.theta0)
     d, body = onset.shear_start(run.Nr, onset.seed_mode(), run.amplitude, run.theta0)
     d = tilted(d, run.theta0, math.radians(float(section["tilt_deg"])))
-    shape = (len(variants), ars.size, rel.size)
+    shape = (len(chain), ars.size, rel.size)
     ratio, changes, excursion = np.full(shape, np.nan), np.full(shape, -1), np.full(shape, np.nan)
     code, final = np.full(shape, -1), np.full(shape, np.nan)
-    for v, variant in enumerate(variants):
+    for v, model in enumerate(chain):
         for i, ar in enumerate(ars):
             for j, f in enumerate(rel):
                 try:
-                    p, _ = onset.simulate(run, int(ar), float(f * steady[i]), variant, d, body)
+                    p, _ = onset.simulate(run, int(ar), float(f * unit[i]), model.variant, d,
+                                          body, model.drag_law)
                 except RodChainUnstable:
                     continue
                 ratio[v, i, j], changes[v, i, j], excursion[v, i, j] = \
@@ -73,7 +75,6 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 code[v, i, j] = orbit_class.classify(ratio[v, i, j], int(changes[v, i, j]),
                                                      excursion[v, i, j])
     dims = ("variant", "aspect_ratio", "stiffness")
-    stiff = {"units": "E / (eta gamma_dot)"}
     unstable = "every halving of the explicit step was unstable"
     return xr.Dataset(
         {
@@ -89,21 +90,19 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                          + ", ".join(f"{k} {c}" for k, c in
                                                      enumerate(orbit_class.CLASSES))
                                          + " (-1: not run)"}),
-            "steady": ("aspect_ratio", steady, {**stiff, "long_name": "96 ar^4 / mu1"}),
-            "quasi_static": ("aspect_ratio", [onset.stiffness_at_peak_mu(m0_star, a)
-                                              for a in ars],
-                             {**stiff, "long_name": "quasi-static elastica onset"}),
-            "eq_3_1": ("aspect_ratio", critical_stiffness(ars.astype(float)), {
-                **stiff, "long_name": "thesis Eq. 3.1"}),
+            "stiffness_unit": ("aspect_ratio", unit, {
+                "units": "E / (eta gamma_dot)", "long_name": "96 ar^4 / mu1: the bead chain's "
+                "steady threshold, the unit of the stiffness grid of every model"}),
+            **shear.reference_variables(refs, "quasi-static elastica onset"),
         },
         coords={
-            "variant": ("variant", variants, fc.VARIANT),
+            **shear.model_coords(chain, laws),
             "aspect_ratio": ("aspect_ratio", ars, {"long_name": "aspect ratio N Nr",
                                                    "units": "1"}),
             "stiffness": ("stiffness", rel, {"long_name": "stiffness over 96 ar^4 / mu1",
                                              "units": "1"}),
         },
-        attrs={"title": f"{TITLE} (not in the thesis)", "mu1": mu1, "m0_star": m0_star,
+        attrs={"title": f"{TITLE} (not in the thesis)",
                **provenance_attrs({s: config[s] for s in SECTIONS},
                                   corrected="Radau IIA (fibrepro.rodchain.integrators)",
                                   thesis="explicit scheme at rod_chain.dt, halved up to "
@@ -112,21 +111,26 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     )
 
 
+def stiffnesses(ds: xr.Dataset) -> np.ndarray:
+    """``E / (eta gamma_dot)`` of every run, ``(aspect_ratio, stiffness)``."""
+    return ds["stiffness"].values[None, :] * ds["stiffness_unit"].values[:, None]
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """One panel per variant: the class of every run over (aspect ratio, stiffness), with
-    the three lines."""
+    """One panel per model: the class of every run over (aspect ratio, stiffness), with
+    the references of every drag law."""
     names = fc.variant_names(ds)
     ars = ds["aspect_ratio"].values
+    E = stiffnesses(ds)
     marks = ("o", "s", "^", "*")
     with st.rc():
         fig, axes = st.figure(len(names), 1, height=3.6 * len(names))
         for v, variant in enumerate(names):
             ax = axes[v, 0]
             for i, ar in enumerate(ars):
-                E = ds["stiffness"].values * ds["steady"].values[i]
                 for k, label in enumerate(orbit_class.CLASSES):
                     hit = ds["orbit_class"].values[v, i] == k
-                    ax.scatter(np.full(hit.sum(), ar), E[hit], marker=marks[k],
+                    ax.scatter(np.full(hit.sum(), ar), E[i][hit], marker=marks[k],
                                color=st.series(k), label=label if i == 0 else None, s=40)
             shear.reference_lines(ax, ds)
             ax.set(xlabel="aspect ratio $a_r$",
@@ -136,30 +140,98 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
         st.save(fig, paths)
 
 
+def _shortening_ratio(ds: xr.Dataset, v: int, c: int) -> tuple[Quantity, int]:
+    """Largest ``(1 - R/L)`` of model ``v`` over that of model ``c`` (smallest ``R/L`` over
+    the flip) over the runs where both ran and ``c`` leaves the rigid class, and the number
+    of runs whose class differs."""
+    codes = ds["orbit_class"].values
+    both = (codes[v] >= 0) & (codes[c] >= 0)
+    bent = both & (codes[c] > 0)
+    short = 1.0 - ds["min_end_to_end"].values
+    q = (Quantity(float(np.max(short[v][bent] / short[c][bent]))) if bent.any()
+         else Quantity(float("nan")))
+    return q, int(np.sum(both & (codes[v] != codes[c])))
+
+
 def measure(ds: xr.Dataset) -> Measured:
-    """Per variant: the fraction of the runs stiffer than Eq. 3.1's line that are not rigid,
-    and how many runs were unstable."""
+    """Per model: the fraction of the runs stiffer than Eq. 3.1's line that are not rigid,
+    and how many runs were unstable; for a drag law other than the beads, its largest
+    shortening over the bead chain's (corrected variant) and how many classes differ."""
     out: Measured = {}
-    E = ds["stiffness"].values[None, :] * ds["steady"].values[:, None]
-    stiff_eq = E > ds["eq_3_1"].values[:, None]
-    for v, variant in enumerate(fc.variant_names(ds)):
+    stiff_eq = stiffnesses(ds) > ds["eq_3_1"].values[:, None]
+    names = fc.variant_names(ds)
+    for v, variant in enumerate(names):
         c = ds["orbit_class"].values[v]
         ran = c >= 0
         n = int(np.sum(stiff_eq & ran))
         out[f"{variant}/bent_above_eq_3_1"] = Quantity(
             float(np.sum(stiff_eq & ran & (c != 0)) / n) if n else float("nan"))
         out[f"{variant}/not_run"] = Quantity(float(np.sum(~ran)))
+        if ", " in variant and "corrected" in names:
+            q, changed = _shortening_ratio(ds, v, names.index("corrected"))
+            out[f"{variant}/shortening_over_beads"] = q
+            out[f"{variant}/classes_changed"] = Quantity(float(changed))
+    out["runs"] = Quantity(float(ds.sizes["aspect_ratio"] * ds.sizes["stiffness"]))
     return out
 
 
+#: the claim on the drag law's effect, and its criterion
+BENDS_LESS = ("Validation: with slender-body drag a chain bends less over a flip than with "
+              "the bead drag at the same stiffness and aspect ratio")
+BENDS_LESS_CRITERION = ("largest shortening 1 - R/L over the bead chain's, over the runs where "
+                        "the bead chain is not rigid, below 1")
+
+
 def judge(m: Measured) -> list[Finding]:
-    """Per variant: no chain stiffer than Eq. 3.1's line leaves the rigid class."""
-    return [
-        Finding(claim="Sec. 3.2: a fibre below the critical buckle aspect ratio (Eq. 3.1) "
-                      "keeps a rigid orbit over a flip",
-                variant=variant, verdict=fc.below(q["bent_above_eq_3_1"], 1e-9),
-                estimate=q["bent_above_eq_3_1"],
-                criterion="fraction of the runs stiffer than Eq. 3.1's line that are not rigid "
-                          "(R/L falls by 1e-3 or more): zero",
-                measured=f"{q['not_run'].value:.0f} runs unstable, not classed")
-        for variant, q in fc.by_variant(m).items()]
+    """Per model: no chain stiffer than Eq. 3.1's line leaves the rigid class; another drag
+    law bends the chain less than the beads at the same stiffness and aspect ratio."""
+    out: list[Finding] = []
+    for variant, q in fc.by_variant(m).items():
+        out.append(Finding(
+            claim="Sec. 3.2: a fibre below the critical buckle aspect ratio (Eq. 3.1) keeps a "
+                  "rigid orbit over a flip",
+            variant=variant, verdict=fc.below(q["bent_above_eq_3_1"], 1e-9),
+            estimate=q["bent_above_eq_3_1"],
+            criterion="fraction of the runs stiffer than Eq. 3.1's line that are not rigid "
+                      "(R/L falls by 1e-3 or more): zero",
+            measured=f"{q['not_run'].value:.0f} runs unstable, not classed"))
+        if "shortening_over_beads" in q:
+            short, changed = q["shortening_over_beads"], q["classes_changed"].value
+            out.append(Finding(claim=BENDS_LESS, variant=variant, estimate=short,
+                               verdict=fc.below(short, 1.0), criterion=BENDS_LESS_CRITERION,
+                               measured=f"orbit class changed in {changed:.0f} of "
+                                        f"{m['runs'].value:.0f} runs"))
+    return out
+
+
+def class_table(ds: xr.Dataset) -> str:
+    """Markdown: how many runs of each model fall in each class, and the runs whose class
+    the drag law changes (for the page)."""
+    names = fc.variant_names(ds)
+    codes = ds["orbit_class"].values
+    head = "| model | " + " | ".join(orbit_class.CLASSES) + " | not run |"
+    rows = [head, "|" + "---|" * (len(orbit_class.CLASSES) + 2)]
+    for v, name in enumerate(names):
+        counts = [int(np.sum(codes[v] == k)) for k in range(len(orbit_class.CLASSES))]
+        rows.append(f"| {name} | " + " | ".join(map(str, counts))
+                    + f" | {int(np.sum(codes[v] < 0))} |")
+    out = "\n".join(rows) + "\n"
+    if "corrected" not in names:
+        return out
+    c = names.index("corrected")
+    E = stiffnesses(ds)
+    for v, name in enumerate(names):
+        if ", " not in name:
+            continue
+        moved = [f"$a_r = {ds['aspect_ratio'].values[i]}$, $E/\\eta\\dot\\gamma = "
+                 f"{E[i, j]:.3g}$: {orbit_class.CLASSES[codes[c, i, j]]} to "
+                 f"{orbit_class.CLASSES[codes[v, i, j]]}"
+                 for i, j in zip(*np.nonzero((codes[v] != codes[c]) & (codes[v] >= 0)
+                                             & (codes[c] >= 0)), strict=True)]
+        out += (f"\nRuns whose class changes from the corrected bead chain to {name}: "
+                + ("; ".join(moved) if moved else "none") + ".\n")
+    return out
+
+
+#: markdown the book includes as ``_generated/fig_validation_orbits_<key>.md``
+SNIPPETS = {"classes": class_table}

@@ -31,6 +31,12 @@ $defs:
       method: {enum: [radau, dopri5, scheme, rk4]}
       rtol: {$ref: "#/$defs/tolerance"}
       atol: {$ref: "#/$defs/tolerance"}
+  drag_laws:
+    description: the corrected variant's drag laws (fibrepro.rodchain.drag), each one chain model of the figure
+    type: array
+    items: {enum: [beads, slender_body]}
+    minItems: 1
+    uniqueItems: true
   source:
     description: where each value of the section comes from (stated by the thesis, or chosen)
     type: object
@@ -390,8 +396,8 @@ properties:
     description: onset of buckling in simple shear against the elastica and Eq. 3.1 (not in the thesis)
     type: object
     additionalProperties: false
-    required: [aspect_ratios, Nr, start_angle_deg, end_angle_deg, amplitude, growth_factor,
-               noise_floor, bracket, bisections, frames, rtol, atol]
+    required: [aspect_ratios, Nr, drag_laws, start_angle_deg, end_angle_deg, amplitude,
+               growth_factor, noise_floor, bracket, bisections, frames, rtol, atol]
     properties:
       aspect_ratios:
         description: aspect ratios N Nr, each a multiple of Nr (checked in fibrepro.config)
@@ -401,13 +407,14 @@ properties:
         maxItems: 8
         uniqueItems: true
       Nr: {type: integer, minimum: 4, maximum: 50}
+      drag_laws: {$ref: "#/$defs/drag_laws"}
       start_angle_deg: {type: number, exclusiveMinimum: -45, exclusiveMaximum: 0}
       end_angle_deg: {type: number, minimum: -180, maximum: -90}
       amplitude: {type: number, minimum: 1.0e-9, maximum: 1.0e-2}
       growth_factor: {type: number, exclusiveMinimum: 1, maximum: 1.0e+4}
       noise_floor: {type: number, exclusiveMinimum: 0, maximum: 1}
       bracket:
-        description: starting bracket [low, high] in units of 96 ar^4 / mu1, low < high
+        description: starting bracket [low, high] in units of each model's steady threshold (96 ar^4 / mu1 with the beads), low < high
         type: array
         items: {type: number, minimum: 1.0e-3, maximum: 10.0}
         minItems: 2
@@ -421,8 +428,8 @@ properties:
     description: orbit classes of the rod chain in simple shear (not in the thesis)
     type: object
     additionalProperties: false
-    required: [aspect_ratios, Nr, stiffness, start_angle_deg, end_angle_deg, amplitude,
-               tilt_deg, onset_factor, frames, rtol, atol]
+    required: [aspect_ratios, Nr, drag_laws, stiffness, start_angle_deg, end_angle_deg,
+               amplitude, tilt_deg, onset_factor, frames, rtol, atol]
     properties:
       aspect_ratios:
         description: aspect ratios N Nr, each a multiple of Nr (checked in fibrepro.config)
@@ -432,6 +439,7 @@ properties:
         maxItems: 8
         uniqueItems: true
       Nr: {type: integer, minimum: 4, maximum: 50}
+      drag_laws: {$ref: "#/$defs/drag_laws"}
       stiffness:
         description: log grid of E in units of 96 ar^4 / mu1
         type: object

@@ -12,7 +12,8 @@ of :mod:`fibrepro.validation.mapping` its instantaneous ``mu`` is
 The run (:func:`growth_factor`): a straight chain at ``theta0`` in the compressional
 quarter, its joints displaced in the shear plane normal to the axis by ``amplitude *
 phi(s)`` (``phi``: the continuum's first C-shaped mode at its threshold), integrated until
-rigid Jeffery rotation (the chain's ``lambda = 1 - 1/Nr^2``) would reach ``theta1``; and the
+rigid Jeffery rotation (the chain's ``lambda = 1 - 1/Nr^2``, :func:`rigid_shape_factor`)
+would reach ``theta1``; and the
 same chain started straight. The straight chain does not stay straight: the rods' missing
 strain torque (:mod:`~fibrepro.validation.mapping`) bends it a little whenever it is oblique
 to the flow. The seeded run less the straight one is the perturbation
@@ -35,12 +36,19 @@ It depends on ``m0`` alone; its onset ``m0*`` (:func:`quasi_static_onset`) gives
 ``E = 96 ar^4 / m0*``. Because the compression is transient, ``m0*`` exceeds the steady
 threshold ``mu1``: a fibre must be softer to buckle in shear than at the same compression
 held steady.
+
+Drag laws (:func:`chain_models`): the corrected variant runs with any drag law of
+:mod:`fibrepro.rodchain.drag`, each a model of its own (the thesis variant keeps the
+beads). Under slender-body drag the chain's drag ratio is ``r(ar)`` and
+``mu = 4 zeta_perp eps_dot L^4 / E`` (:mod:`fibrepro.validation.mapping`), so its
+continuum references (:func:`references`) are those of the elastica at ``r(ar)``, with
+``E = 4 zeta_perp(ar) (2 ar)^4 / (2 m)`` for a peak ``mu = m``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -50,12 +58,18 @@ from scipy.optimize import brentq
 
 from fibrepro.elastica import chebyshev, thresholds
 from fibrepro.elastica.problem import PARITIES, RIGID_RATES, ElasticaProblem
+from fibrepro.rodchain import rigid_limit
+from fibrepro.rodchain.drag import check_drag_law
 from fibrepro.rodchain.parameters import SIMPLE_SHEAR, RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable
 from fibrepro.validation import growth, mapping
 
 #: the compression rate of simple shear's compressional axis, in units of gamma_dot
 PEAK_STRAIN_RATE: float = 0.5
+#: the discretised rigid rate must lie this close (relative) to 1 (even) or 2 (odd): where a
+#: bending rate crosses it the pair is nearly defective and both move by ~1e-6 (measured:
+#: 1.4e-6 at drag ratio 0.62, mu = 205), so a tighter test would refuse a correct spectrum
+RIGID_RATE_TOLERANCE: float = 1e-4
 
 
 def shear_frame(theta: float) -> NDArray[np.float64]:
@@ -123,6 +137,34 @@ def jeffery_time(theta0: float, theta1: float, lam: float) -> float:
     return float(quad(lambda t: 2.0 / (1.0 - lam * math.cos(2.0 * t)), theta1, theta0)[0])
 
 
+class ChainModel(NamedTuple):
+    """One rod-chain model of the shear figures: its name (the artifacts' ``variant``
+    entry), the rod-chain variant and the drag law."""
+
+    name: str
+    variant: str
+    drag_law: str
+
+
+def model_name(variant: str, drag_law: str) -> str:
+    """``variant`` for the bead drag, ``"<variant>, <drag law>"`` otherwise
+    (``"corrected, slender-body"``)."""
+    return variant if drag_law == "beads" else f"{variant}, {drag_law.replace('_', '-')}"
+
+
+def chain_models(variants: Sequence[str], drag_laws: Sequence[str]) -> list[ChainModel]:
+    """The models of the variants in order: the thesis variant with the beads, the corrected
+    variant once per drag law of ``drag_laws`` (each checked, at least one)."""
+    laws = [check_drag_law(law) for law in drag_laws]
+    if not laws:
+        raise ValueError("drag_laws must name at least one drag law")
+    out: list[ChainModel] = []
+    for variant in variants:
+        for law in (laws if variant == "corrected" else ["beads"]):
+            out.append(ChainModel(model_name(variant, law), variant, law))
+    return out
+
+
 class ShearRun(NamedTuple):
     """How a seeded shear run is made (module docstring): angles in radians."""
 
@@ -150,13 +192,23 @@ def shear_run(section: Mapping[str, Any], rod_chain: Mapping[str, Any]) -> Shear
                     floor=float(section.get("noise_floor", 1e-3)))
 
 
-def _params(run: ShearRun, ar: int, stiffness: float, variant: str, dt: float
-            ) -> RodChainParameters:
-    t_end = jeffery_time(run.theta0, run.theta1, 1.0 - 1.0 / run.Nr**2)
+def rigid_shape_factor(Nr: int, ar: int, drag_law: str) -> float:
+    """Jeffery factor of the rigid straight chain: ``1 - 1/Nr^2`` with the beads
+    (:func:`~fibrepro.rodchain.rigid_limit.chain_shape_factor`), that of
+    :func:`~fibrepro.rodchain.rigid_limit.slender_chain_shape_factor` at ``ar`` with
+    slender-body drag."""
+    if check_drag_law(drag_law) == "beads":
+        return float(rigid_limit.chain_shape_factor(Nr))
+    return float(rigid_limit.slender_chain_shape_factor(float(ar)))
+
+
+def _params(run: ShearRun, ar: int, stiffness: float, variant: str, dt: float,
+            drag_law: str = "beads") -> RodChainParameters:
+    t_end = jeffery_time(run.theta0, run.theta1, rigid_shape_factor(run.Nr, ar, drag_law))
     save_every = max(1, round(t_end / (run.frames - 1) / dt))
     return RodChainParameters(Nr=run.Nr, N=ar // run.Nr, Re=run.Re, stiffness=stiffness,
                               kappa=SIMPLE_SHEAR, dt=dt, t_end=save_every * (run.frames - 1) * dt,
-                              save_every=save_every, variant=variant)
+                              save_every=save_every, variant=variant, drag_law=drag_law)
 
 
 def seed_mode() -> Callable:
@@ -166,18 +218,19 @@ def seed_mode() -> Callable:
 
 
 def simulate(run: ShearRun, ar: int, stiffness: float, variant: str,
-             directions: NDArray[np.float64], body: NDArray[np.float64]
-             ) -> tuple[NDArray[np.float64], float]:
+             directions: NDArray[np.float64], body: NDArray[np.float64],
+             drag_law: str = "beads") -> tuple[NDArray[np.float64], float]:
     """Rod directions ``(frame, Nr, 3)`` of a chain of aspect ratio ``ar`` (``N = ar / Nr``
     beads per rod) and stiffness ``E / (eta gamma_dot)`` started at rest from
     ``directions`` (body vector ``body``) until the rigid chain would reach ``theta1``, and
     the step used (NaN for Radau). The corrected variant runs Radau IIA at ``rtol``,
-    ``atol``; the thesis variant its explicit scheme at ``thesis_dt``, halved up to
-    ``max_halvings`` times on instability (then :class:`RodChainUnstable` is raised)."""
+    ``atol`` with ``drag_law``; the thesis variant (beads only) its explicit scheme at
+    ``thesis_dt``, halved up to ``max_halvings`` times on instability (then
+    :class:`RodChainUnstable` is raised)."""
     if ar % run.Nr:
         raise ValueError(f"aspect ratio {ar} must be a multiple of Nr = {run.Nr}")
     if variant == "corrected":
-        params = _params(run, ar, stiffness, variant, 1.0)
+        params = _params(run, ar, stiffness, variant, 1.0, drag_law)
         t = np.linspace(0.0, params.t_end, run.frames)
         return growth.run_corrected(params, directions, t, run.rtol, run.atol), float("nan")
     dt = run.thesis_dt
@@ -192,21 +245,21 @@ def simulate(run: ShearRun, ar: int, stiffness: float, variant: str,
     raise AssertionError("unreachable")
 
 
-def growth_factor(run: ShearRun, ar: int, stiffness: float, variant: str, phi: Callable
-                  ) -> tuple[float, float]:
+def growth_factor(run: ShearRun, ar: int, stiffness: float, variant: str, phi: Callable,
+                  drag_law: str = "beads") -> tuple[float, float]:
     """Growth factor of the seeded perturbation (:func:`largest_rise`) of a chain of aspect
-    ratio ``ar`` and stiffness ``E / (eta gamma_dot)`` (:func:`simulate`), and the step
-    used (NaN for Radau; NaN, NaN if every halving of the thesis variant's step was
-    unstable). The straight-started run takes the seeded run's step."""
+    ratio ``ar`` and stiffness ``E / (eta gamma_dot)`` (:func:`simulate`, ``drag_law``),
+    and the step used (NaN for Radau; NaN, NaN if every halving of the thesis variant's
+    step was unstable). The straight-started run takes the seeded run's step."""
     d, body = shear_start(run.Nr, phi, run.amplitude, run.theta0)
     try:
-        seeded, dt = simulate(run, ar, stiffness, variant, d, body)
+        seeded, dt = simulate(run, ar, stiffness, variant, d, body, drag_law)
     except RodChainUnstable:
         return float("nan"), float("nan")
     straight = run if variant == "corrected" else run._replace(thesis_dt=dt, max_halvings=0)
     d0, _ = shear_start(run.Nr, phi, 0.0, run.theta0)
     try:
-        base, _ = simulate(straight, ar, stiffness, variant, d0, body)
+        base, _ = simulate(straight, ar, stiffness, variant, d0, body, drag_law)
     except RodChainUnstable:
         return float("nan"), float("nan")
     return largest_rise(perturbation_amplitude(seeded, base), run.floor), dt
@@ -246,27 +299,29 @@ def bisect_onset(factor: Callable[[float], float], low: float, high: float, G: f
     return Bracket(low, high, evaluated)
 
 
-def continuum_rate(mu: float) -> float:
-    """Rate of the compressed elastica's fastest bending mode (either parity, drag ratio 1),
-    in units of the compression rate: the largest real part of each parity class's rates
-    (:func:`fibrepro.elastica.chebyshev.eigenvalues`) once the class's rigid rate (1 even,
-    2 odd) is taken out."""
-    problem = ElasticaProblem(mu, mapping.DRAG_RATIO)
+def continuum_rate(mu: float, drag_ratio: float = mapping.DRAG_RATIO) -> float:
+    """Rate of the compressed elastica's fastest bending mode (either parity, ``drag_ratio``
+    ``zeta_par / zeta_perp``, 1 by default), in units of the compression rate: the largest
+    real part of each parity class's rates (:func:`fibrepro.elastica.chebyshev.eigenvalues`)
+    once the class's rigid rate (1 even, 2 odd) is taken out (ValueError if no rate lies
+    within :data:`RIGID_RATE_TOLERANCE` of it)."""
+    problem = ElasticaProblem(mu, drag_ratio)
     best = -math.inf
     for parity, rigid in zip(PARITIES, RIGID_RATES, strict=True):
         rates = chebyshev.eigenvalues(problem, parity=parity)
         k = int(np.argmin(np.abs(rates - rigid)))
-        if abs(rates[k] - rigid) > 1e-6 * rigid:
+        if abs(rates[k] - rigid) > RIGID_RATE_TOLERANCE * rigid:
             raise ValueError(f"no rigid rate {rigid} among the {parity} rates at mu = {mu:g}")
         best = max(best, float(np.max(np.delete(rates, k).real)))
     return best
 
 
-def rate_table(low: float, high: float, num: int = 161
+def rate_table(low: float, high: float, num: int = 161,
+               drag_ratio: float = mapping.DRAG_RATIO
                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """:func:`continuum_rate` on ``num`` log-spaced ``mu`` from ``low`` to ``high``."""
     mu = np.geomspace(low, high, num)
-    return mu, np.array([continuum_rate(float(m)) for m in mu])
+    return mu, np.array([continuum_rate(float(m), drag_ratio) for m in mu])
 
 
 def quasi_static_log_growth(m0: float, theta0: float, mu1: float,
@@ -303,7 +358,32 @@ def quasi_static_onset(G: float, theta0: float, mu1: float,
                         mu1 * (1.0 + 1e-9), table[0][-1], xtol=1e-6, rtol=1e-10))
 
 
-def stiffness_at_peak_mu(m0: float, ar: float) -> float:
-    """``E / (eta gamma_dot) = 96 ar^4 / m0``: the stiffness whose peak ``mu`` in shear is
-    ``m0`` (:func:`fibrepro.validation.mapping.stiffness_for_mu` at ``eps_dot = 1/2``)."""
-    return 4.0 * mapping.DRAG_PER_LENGTH * PEAK_STRAIN_RATE * (2.0 * ar) ** 4 / m0
+def stiffness_at_peak_mu(m0: float, ar: float, drag_law: str = "beads") -> float:
+    """``E / (eta gamma_dot) = 4 zeta_perp (2 ar)^4 / (2 m0)``: the stiffness whose peak
+    ``mu`` in shear is ``m0`` (:func:`fibrepro.validation.mapping.stiffness_for_mu` at
+    ``eps_dot = 1/2``), ``96 ar^4 / m0`` for the beads' ``zeta_perp = 3``."""
+    _, perp = mapping.drag_per_length(float(ar), drag_law)
+    return 4.0 * perp * PEAK_STRAIN_RATE * (2.0 * ar) ** 4 / m0
+
+
+class References(NamedTuple):
+    """The continuum's references for one drag law and aspect ratio: the drag ratio, the
+    first threshold ``mu1``, the quasi-static onset ``m0*`` and their stiffnesses."""
+
+    drag_ratio: float
+    mu1: float
+    m0_star: float
+    steady: float
+    quasi_static: float
+
+
+def references(ar: float, drag_law: str, G: float, theta0: float) -> References:
+    """:class:`References` of a chain of aspect ratio ``ar`` under ``drag_law``: the
+    elastica at the chain's drag ratio (:func:`fibrepro.validation.mapping.drag_ratio`),
+    its first (C-shaped) threshold held at shear's peak compression and its quasi-static
+    onset for the growth factor ``G`` from ``theta0`` (:func:`quasi_static_onset`)."""
+    r = mapping.drag_ratio(float(ar), drag_law)
+    mu1 = thresholds.threshold(r, "even", 1)
+    m0 = quasi_static_onset(G, theta0, mu1, rate_table(mu1, 40.0 * mu1, drag_ratio=r))
+    return References(r, mu1, m0, stiffness_at_peak_mu(mu1, ar, drag_law),
+                      stiffness_at_peak_mu(m0, ar, drag_law))

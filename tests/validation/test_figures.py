@@ -9,6 +9,7 @@ import numpy as np
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_validation_continuum as continuum
 import fibrepro.figures.fig_validation_growth as growth_fig
+from fibrepro.elastica import thresholds
 
 
 def test_growth_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
@@ -70,13 +71,35 @@ def test_shear_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
     assert np.all(F[done & (E <= low)] > G) and np.all(F[done & (E >= high)] <= G)
     # the steady line is the continuum's first threshold held at eps_dot = 1/2
     ar = ds["aspect_ratio"].values
-    np.testing.assert_allclose(ds["steady"], 96.0 * ar**4 / 123.50, rtol=1e-4)
+    np.testing.assert_allclose(ds["steady"].sel(drag_law="beads"), 96.0 * ar**4 / 123.50,
+                               rtol=1e-4)
+    # with slender-body drag: 4 zeta_perp (2 ar)^4 / (2 mu1), zeta_perp = 4 / (ln 2ar + 1/2)
+    # (Keller & Rubinow), mu1 the elastica's at the drag ratio (ln 2ar + 1/2) / (2 ln 2ar - 1)
+    log = np.log(2.0 * ar)
+    ratio = (log + 0.5) / (2.0 * (log - 0.5))
+    mu1 = [thresholds.threshold(float(r), "even", 1) for r in ratio]
+    np.testing.assert_allclose(ds["steady"].sel(drag_law="slender_body"),
+                               2.0 * 4.0 / (log + 0.5) * (2.0 * ar) ** 4 / mu1, rtol=1e-10)
     # under the mapping (mu = 192 eps_dot ar^4 / E at any N = ar / Nr) the corrected
     # chain's growth factor at the same E / ar^4 is the same for every aspect ratio
-    c = F[list(ds["variant"].values).index("corrected")]
+    names = list(ds["variant"].values)
+    c = F[names.index("corrected")]
     np.testing.assert_allclose(c[1:], np.broadcast_to(c[0], c[1:].shape), rtol=1e-4)
-    assert len(fc.findings(shear, ds)) == 5
+    # each corrected model's bracket holds its own quasi-static elastica onset (the
+    # continuum puts it at mu1 / m0* = 0.44 (beads) and 0.40 (slender) of the steady line)
+    for name in ("corrected", "corrected, slender-body"):
+        v = names.index(name)
+        q = shear.own(ds, "quasi_static")[v]
+        assert np.all((ds["onset_low"].values[v] <= q) & (q <= ds["onset_high"].values[v]))
+    # the slender-body chain's lower drag across (zeta_perp 1.1 and 0.95 against 3) gives
+    # a smaller mu at the same stiffness: it buckles only when softer
+    s = names.index("corrected, slender-body")
+    assert np.all(ds["onset_high"].values[s] < ds["onset_high"].values[names.index("corrected")])
+    found = fc.findings(shear, ds)
+    assert len(found) == 9
+    assert {f.variant for f in found} == set(names)
     assert "| 10 |" in shear.onsets(ds)
+    assert "corrected, slender-body / corrected" in shear.drag_change(ds)
     shear.render(ds, [str(tmp_path / "s.png")])
     assert (tmp_path / "s.png").stat().st_size > 0
 
@@ -98,7 +121,17 @@ def test_orbit_figure_on_the_ci_grid(ci_config, tmp_path) -> None:
     # the stiffest run of the grid (twice the steady threshold) stays rigid, the softest
     # (a twentieth of it) does not
     assert np.all(code[..., -1] == 0) and np.all(code[..., 0] != 0)
-    assert len(fc.findings(orbits, ds)) == len(ds["variant"])
+    # at the same stiffness and aspect ratio the slender-body chain (smaller mu: drag
+    # across 1.1 against the beads' 3) shortens less than the bead chain wherever it bends
+    names = list(ds["variant"].values)
+    short = 1.0 - ds["min_end_to_end"].values
+    bent = code[names.index("corrected")] > 0
+    assert np.all(short[names.index("corrected, slender-body")][bent]
+                  < short[names.index("corrected")][bent])
+    found = fc.findings(orbits, ds)
+    assert len(found) == len(ds["variant"]) + 1
+    assert found[-1].verdict == "holds"
+    assert "| corrected, slender-body |" in orbits.class_table(ds)
     orbits.render(ds, [str(tmp_path / "o.png")])
     assert (tmp_path / "o.png").stat().st_size > 0
 def test_drag_figure_on_the_ci_grid(ci_config, tmp_path) -> None:

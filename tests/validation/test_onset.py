@@ -111,3 +111,58 @@ def test_stiffness_at_peak_mu_inverts_the_mapping() -> None:
     assert onset.stiffness_at_peak_mu(123.5, 30) == pytest.approx(
         mapping.stiffness_for_mu(123.5, 30, strain_rate=0.5), rel=1e-14)
     assert onset.stiffness_at_peak_mu(96.0, 10) == pytest.approx(1.0e4, rel=1e-14)
+
+
+def test_stiffness_at_peak_mu_with_slender_body_drag() -> None:
+    # 4 zeta_perp eps_dot (2 ar)^4 / m0 at eps_dot = 1/2, zeta_perp = 4 / (ln 2ar + 1/2)
+    # (Keller & Rubinow, written out here)
+    ar, m0 = 20, 140.0
+    zeta = 4.0 / (math.log(2.0 * ar) + 0.5)
+    assert onset.stiffness_at_peak_mu(m0, ar, "slender_body") == pytest.approx(
+        2.0 * zeta * (2.0 * ar) ** 4 / m0, rel=1e-14)
+
+
+def test_chain_models_name_the_corrected_variant_once_per_drag_law() -> None:
+    models = onset.chain_models(["thesis", "corrected"], ["beads", "slender_body"])
+    assert [(m.name, m.variant, m.drag_law) for m in models] == [
+        ("thesis", "thesis", "beads"), ("corrected", "corrected", "beads"),
+        ("corrected, slender-body", "corrected", "slender_body")]
+    # the thesis variant keeps the beads whatever is asked for
+    assert [m.name for m in onset.chain_models(["thesis"], ["slender_body"])] == ["thesis"]
+    with pytest.raises(ValueError, match="drag_law must be one of"):
+        onset.chain_models(["corrected"], ["stokeslet"])
+    with pytest.raises(ValueError, match="at least one"):
+        onset.chain_models(["corrected"], [])
+
+
+def test_rigid_shape_factor_by_drag_law() -> None:
+    assert onset.rigid_shape_factor(10, 30, "beads") == pytest.approx(0.99, rel=1e-15)
+    # 1 / (1 + 3 c_t (ln 2ar + 1/2) / (4 ar^2)), c_t = 8 / (3 1.24^2)
+    c_t = 8.0 / (3.0 * 1.24**2)
+    expected = 1.0 / (1.0 + 0.75 * c_t * (math.log(60.0) + 0.5) / 900.0)
+    assert onset.rigid_shape_factor(10, 30, "slender_body") == pytest.approx(expected, rel=1e-12)
+
+
+def test_references_at_the_slender_chains_drag_ratio() -> None:
+    theta0 = math.radians(-5.0)
+    beads = onset.references(20, "beads", 10.0, theta0)
+    assert beads.drag_ratio == 1.0
+    assert beads.mu1 == pytest.approx(thresholds.threshold(1.0, "even", 1), rel=1e-12)
+    assert beads.steady == pytest.approx(96.0 * 20**4 / beads.mu1, rel=1e-12)
+    slender = onset.references(20, "slender_body", 10.0, theta0)
+    log = math.log(40.0)
+    assert slender.drag_ratio == pytest.approx((log + 0.5) / (2.0 * (log - 0.5)), rel=1e-12)
+    # a smaller drag ratio raises the first threshold (the continuum page's 123.5 at
+    # ratio 1, more at 1/2), and the transient onset needs a larger peak mu than the steady
+    assert beads.mu1 < slender.mu1 < thresholds.threshold(0.5, "even", 1)
+    assert slender.m0_star > slender.mu1
+    assert slender.quasi_static == pytest.approx(
+        onset.stiffness_at_peak_mu(slender.m0_star, 20, "slender_body"), rel=1e-14)
+
+
+def test_continuum_rate_where_a_bending_rate_crosses_the_rigid_one() -> None:
+    # at drag ratio 0.62 (slender-body drag at ar = 50) the fastest C mode's rate passes
+    # the rigid rate 1 near mu = 205, where the discretised rigid rate moves by ~1e-6: the
+    # rigid one is still told apart and the bending rate, just above 1, returned
+    rate = onset.continuum_rate(204.56, 0.6217976)
+    assert 1.0 < rate < 1.02
