@@ -96,6 +96,8 @@ fig_validation_continuum.md:
   "48": "code: fibrepro.elastica.chebyshev.DEFAULT_N, the collocation's default resolution"
   "87": "citation: the volume of Phys. Rev. Lett. of Becker & Shelley (2001)"
   "198301": "citation: the article number of Becker & Shelley (2001) in Phys. Rev. Lett."
+  "115": "citation: the volume of PNAS of Liu et al. (2018)"
+  "9438": "citation: the first page of Liu et al. (2018) in PNAS"
 fig_validation_growth.md:
   "0.9": "code: fibrepro.figures.fig_validation_growth.SHAPE_CORRELATION, the criterion's threshold"
 howto_cluster.md:
