@@ -38,6 +38,7 @@ from fibrepro.artifacts import ArtifactError, read_dataset, write_dataset
 from fibrepro.cli import main as cli_main
 from fibrepro.config import ConfigError, load_config, validate_config
 from fibrepro.micromechanics import (
+    Constituents,
     hsiao_daniel_constants,
     tandon_weng_constants,
     transversely_isotropic_compliance,
@@ -79,7 +80,7 @@ SHEAR = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
 R4 = np.array([[2.0 * i, 0.0, 0.0] for i in range(4)])
 P4 = np.tile([1.0, 0.0, 0.0], (4, 1))
 TW = {"Ef": 100.0, "nu_f": 0.3, "Em": 1.0, "nu_m": 0.35, "Vf": 0.03, "ar": 30.0}
-S_LAMINA = transversely_isotropic_compliance(tandon_weng_constants(**TW))
+S_LAMINA = transversely_isotropic_compliance(tandon_weng_constants(Constituents(**TW)))
 C_LAMINA = np.linalg.inv(S_LAMINA)
 Q4 = np.broadcast_to(np.eye(3), (4, 3, 3))
 A2_ISO = np.eye(3) / 3.0
@@ -87,8 +88,8 @@ A4_ISO = orientation.orientation_tensor4(sampling.isotropic_orientations(50, RNG
 A2_SAMPLE = orientation.orientation_tensor2(sampling.isotropic_orientations(50, RNG))
 
 
-def tw(**kw: Any) -> object:
-    return tandon_weng_constants(**{**TW, **kw})
+def tw(nu12_form: Any = "tucker_liang", **kw: Any) -> object:
+    return tandon_weng_constants(Constituents(**{**TW, **kw}), nu12_form=nu12_form)
 
 
 def with_nan(a: np.ndarray, index: tuple[int, ...]) -> np.ndarray:

@@ -19,6 +19,7 @@ from scipy.spatial.transform import Rotation
 from fibrepro.jeffery import unit_vector
 from fibrepro.micromechanics.hsiao_daniel import wavy_compliance
 from fibrepro.micromechanics.tandon_weng import (
+    Constituents,
     tandon_weng_constants,
     transversely_isotropic_compliance,
 )
@@ -296,7 +297,7 @@ def test_global_wavy_compliance_has_hsiao_daniel_axes():
     """Rotating the wavy lamina by Q^T (Eq. 4.6) puts E_x' along the end-to-end vector,
     E_y' along the normal of the wave plane and E_z' along the in-plane waviness direction."""
     S_lam = transversely_isotropic_compliance(tandon_weng_constants(
-        Ef=100.0, nu_f=0.30, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0))
+        Constituents(Ef=100.0, nu_f=0.30, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0)))
     A_over_L = 0.05
     S_bar = wavy_compliance(S_lam, A_over_L)
     assert S_bar[2, 2] > 1.01 * S_bar[1, 1]  # z' and y' are distinguishable

@@ -11,6 +11,7 @@ from fibrepro.micromechanics.hsiao_daniel import (
     waviness_integrals,
 )
 from fibrepro.micromechanics.tandon_weng import (
+    Constituents,
     tandon_weng_constants,
     transversely_isotropic_compliance,
 )
@@ -69,7 +70,8 @@ def test_identities_leading_axes_and_bad_input():
 
 
 def test_the_compliance_from_closed_form_integrals_is_the_sine_models():
-    lamina = tandon_weng_constants(Ef=100.0, nu_f=0.3, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0)
+    lamina = tandon_weng_constants(
+        Constituents(Ef=100.0, nu_f=0.3, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0))
     S = transversely_isotropic_compliance(lamina)
     a = averaged_compliance_entries(S, 0.07)
     b = compliance_entries_from_integrals(S, waviness_integrals(2 * np.pi * 0.07))

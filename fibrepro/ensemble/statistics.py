@@ -28,6 +28,7 @@ import xarray as xr
 from numpy.typing import NDArray
 
 from fibrepro.micromechanics import (
+    Constituents,
     tandon_weng_constants,
     transversely_isotropic_compliance,
     transversely_isotropic_stiffness,
@@ -141,7 +142,7 @@ def part_stiffness(ds: xr.Dataset, materials: Mapping[str, float], aspect_ratio:
     beta = ds.beta.transpose("time", "fibre").values
     theta, phi = angles_from_direction(p)
     Q = rotation_matrix(theta, phi, beta)                  # (time, fibre, 3, 3)
-    lamina = tandon_weng_constants(ar=aspect_ratio, **materials)
+    lamina = tandon_weng_constants(Constituents(ar=aspect_ratio, **materials))
     S = transversely_isotropic_compliance(lamina)
     C_straight = transversely_isotropic_stiffness(lamina)
     idx = group_indices(p.shape[1], groups, paired)

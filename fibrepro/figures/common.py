@@ -195,6 +195,17 @@ def all_of(*verdicts: Verdict) -> Verdict:
     return "undecided"
 
 
+def two_part(condition: Verdict, estimate: Quantity, threshold: float, *, claim: str,
+             criterion: str, measured: str = "", variant: str = "-",
+             converged: Converged = "n/a") -> Finding:
+    """The finding on a criterion of two parts: ``condition`` (a verdict, e.g. a change of
+    one sign between every two grid points) and ``estimate`` above ``threshold``; the
+    verdict is :func:`all_of` the two, and ``estimate`` is the finding's estimate."""
+    return Finding(claim=claim, variant=variant,
+                   verdict=all_of(condition, above(estimate, threshold)), estimate=estimate,
+                   criterion=criterion, measured=measured, converged=converged)
+
+
 def by_reference(verdicts: Mapping[str, Verdict]) -> tuple[Verdict, str]:
     """One verdict from the same criterion against each Jeffery reference: the common
     verdict if they agree, ``undecided`` if any is, else ``reference-dependent`` (holds

@@ -32,11 +32,11 @@ from scipy.signal import find_peaks
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.style as st
+import fibrepro.provenance as provenance
 from fibrepro.ensemble.design import case_id
 from fibrepro.ensemble.statistics import orientation_moments
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import effective_aspect_ratio, exact_orientation, orbit_constant, shape_factor
-from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio, chain_shape_factor
 
 #: components of a_ij plotted and stored (i <= j)
@@ -54,6 +54,8 @@ def needed(config: Mapping[str, Any], stiffnesses: list[float]) -> list[tuple[st
     return [(v, case_id(s)) for s in stiffnesses for v in fc.variants(config)]
 
 
+#: the merged ensembles an ensemble figure reads, by ``(variant, case)``
+Ensembles = Mapping[tuple[str, str], xr.Dataset]
 #: the sections a figure of the processed part reads (Figs. 4.10, 4.12)
 PART_SECTIONS = ("rod_chain", "ensembles", "processed_part")
 
@@ -75,16 +77,16 @@ def sample_attrs(config: Mapping[str, Any]) -> dict[str, int]:
             "seed": int(ensembles["seed"])}
 
 
-def provenance(config: Mapping[str, Any], sections: tuple[str, ...],
-               ensembles: Mapping[tuple[str, str], xr.Dataset], **settings: Any
-               ) -> dict[str, str]:
-    """:func:`fibrepro.provenance.provenance_attrs` of an ensemble figure: its declared
-    ``sections`` of ``config``, the ensembles' settings and any further ``settings``."""
-    return provenance_attrs({s: config[s] for s in sections}, **ensemble_settings(ensembles),
-                            **settings)
+def figure_attrs(title: str, config: Mapping[str, Any], sections: tuple[str, ...],
+                 ensembles: Ensembles, **settings: Any) -> dict[str, str]:
+    """:func:`fibrepro.provenance.figure_attrs` of an ensemble figure: its ``title``, its
+    declared ``sections`` of ``config``, the ensembles' settings and any further
+    ``settings``."""
+    return provenance.figure_attrs(title, config, sections, **ensemble_settings(ensembles),
+                                   **settings)
 
 
-def ensemble_settings(ensembles: Mapping[tuple[str, str], xr.Dataset]) -> dict[str, Any]:
+def ensemble_settings(ensembles: Ensembles) -> dict[str, Any]:
     """The integrator settings of each ensemble read, for the provenance."""
     return {f"{v}_{c}": ds.attrs["numerical_settings"] for (v, c), ds in ensembles.items()}
 
@@ -171,7 +173,7 @@ def orbit_drift(t: NDArray[np.float64], p: NDArray[np.float64], Nr: int, paired:
     return float(units.mean()), float(units.std(ddof=1) / np.sqrt(units.size))
 
 
-def orientation_block(ensembles: Mapping[tuple[str, str], xr.Dataset], cases: list[str],
+def orientation_block(ensembles: Ensembles, cases: list[str],
                       variants: list[str], config: Mapping[str, Any]) -> xr.Dataset:
     """``a_ij`` with standard errors for every (case, variant), and Jeffery's for each case.
 

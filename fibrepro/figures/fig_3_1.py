@@ -28,7 +28,7 @@ import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
 from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.jeffery import orbit_constant
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_3_1"
 SECTIONS = ("rod_chain", "fig_3_1")
@@ -99,10 +99,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
-            "title": f"Thesis Fig. 3.1: {TITLE}",
             "Nr": Nr, "aspect_ratio": ar, "stiffness": stiffness, **refs,
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               **sf.numerical_settings(config)),
+            **figure_attrs(f"Thesis Fig. 3.1: {TITLE}", config, SECTIONS,
+                           **sf.numerical_settings(config)),
         },
     )
     return ds

@@ -25,7 +25,7 @@ import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_3_2"
 SECTIONS = ("rod_chain", "fig_3_2")
@@ -94,26 +94,26 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             scalars[key].append(float(value))
         for key in ("lambda_chain", "period_chain", "lambda_eq_2_8", "period_eq_2_8"):
             scalars[key].append(refs[key])
-    names = {
-        "Nr": ("rods per fibre", "1"),
-        "aspect_ratio": ("fibre aspect ratio N Nr", "1"),
-        "stiffness": ("fibre stiffness E / (eta gamma_dot)", "1"),
-        "critical_aspect_ratio": ("critical buckle aspect ratio rc of Eq. 3.1", "1"),
-        "lambda_chain": ("shape factor of the straight chain, 1 - 1/Nr^2", "1"),
-        "period_chain": ("Jeffery period with the chain's shape factor", "1/gamma_dot"),
-        "lambda_eq_2_8": ("shape factor at Eq. 2.8's ae", "1"),
-        "period_eq_2_8": ("Jeffery period at Eq. 2.8's ae (Eq. 2.10)", "1/gamma_dot"),
+    long_names = {
+        "Nr": "rods per fibre", "aspect_ratio": "fibre aspect ratio N Nr",
+        "stiffness": "fibre stiffness E / (eta gamma_dot)",
+        "critical_aspect_ratio": "critical buckle aspect ratio rc of Eq. 3.1",
+        "lambda_chain": "shape factor of the straight chain, 1 - 1/Nr^2",
+        "period_chain": "Jeffery period with the chain's shape factor",
+        "lambda_eq_2_8": "shape factor at Eq. 2.8's ae",
+        "period_eq_2_8": "Jeffery period at Eq. 2.8's ae (Eq. 2.10)",
     }
     for key, values in scalars.items():
-        data[key] = ("panel", np.asarray(values), {"long_name": names[key][0],
-                                                   "units": names[key][1]})
+        units = "1/gamma_dot" if key.startswith("period") else "1"
+        data[key] = ("panel", np.asarray(values), {"long_name": long_names[key],
+                                                   "units": units})
     data["refinement_ratio"] = ("variant", [sf.refined_config(config, v)[1]
                                             for v in fc.variants(config)], {
         "long_name": "how much finer the refined run is: step / 2 or tolerances / 10",
         "units": "1"})
     return xr.Dataset(data, coords=coords, attrs={
-        "title": f"Thesis Fig. 3.2: {TITLE}",
-        **provenance_attrs({s: config[s] for s in SECTIONS}, **sf.numerical_settings(config)),
+        **figure_attrs(f"Thesis Fig. 3.2: {TITLE}", config, SECTIONS,
+                       **sf.numerical_settings(config)),
     })
 
 

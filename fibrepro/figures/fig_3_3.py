@@ -28,7 +28,7 @@ import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.shapes import waviness
 
 NAME = "fig_3_3"
@@ -115,10 +115,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
-            "title": f"Thesis Fig. 3.3: {TITLE}", "Nr": Nr, "N": N, "stiffness": stiffness,
+            "Nr": Nr, "N": N, "stiffness": stiffness,
             "contour_length": 2.0 * N * Nr,
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               **sf.numerical_settings(config)),
+            **figure_attrs(f"Thesis Fig. 3.3: {TITLE}", config, SECTIONS,
+                           **sf.numerical_settings(config)),
         },
     )
 

@@ -25,7 +25,7 @@ import fibrepro.figures.common as fc
 import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain.rigid_limit import chain_period, chain_shape_factor
 
 NAME = "fig_3_4"
@@ -82,12 +82,12 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
-            "title": f"Thesis Fig. 3.4: {TITLE}", "Nr": Nr, "stiffness": stiffness,
+            "Nr": Nr, "stiffness": stiffness,
             "lambda_chain": float(chain_shape_factor(Nr)),
             "period_chain": float(chain_period(Nr)), "lambda_rod": lam_rod,
             "rod_aspect_ratio": long_rod,
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               **sf.numerical_settings(config)),
+            **figure_attrs(f"Thesis Fig. 3.4: {TITLE}", config, SECTIONS,
+                           **sf.numerical_settings(config)),
         },
     )
 

@@ -47,13 +47,12 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
     return ec.needed(config, [float(config["fig_3_5"]["stiffness"])])
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     """``a_ij`` of both variants with standard errors and Jeffery's from the same sample."""
     case = case_id(float(config["fig_3_5"]["stiffness"]))
     ds = ec.orientation_block(ensembles, [case], fc.variants(config), config).isel(case=0)
     first = ensembles[(fc.variants(config)[0], case)]
-    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE,
+    ds.attrs.update(ec.figure_attrs(TITLE, config, SECTIONS, ensembles), figure=NAME,
                     **ec.sample_attrs(config), paired=int(first.attrs["paired"]))
     return ds
 

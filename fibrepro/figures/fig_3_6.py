@@ -27,7 +27,7 @@ import fibrepro.figures.fibre_geometry as geo
 import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_3_6"
 SECTIONS = ("rod_chain", "fig_3_6")
@@ -155,10 +155,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
-            "title": f"Thesis Fig. 3.6: {TITLE}", "Nr": Nr, "N": N, "stiffness": stiffness,
+            "Nr": Nr, "N": N, "stiffness": stiffness,
             "contour_length": contour, "diameter": geo.DIAMETER,
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               **sf.numerical_settings(config)),
+            **figure_attrs(f"Thesis Fig. 3.6: {TITLE}", config, SECTIONS,
+                           **sf.numerical_settings(config)),
         },
     )
 
@@ -278,13 +278,10 @@ def judge(m: Measured) -> list[Finding]:
     """The ends bounce back; the fibre passes through itself, within the nine frames."""
     out = []
     for v, q in fc.by_variant(m).items():
-        out.append(Finding(
+        out.append(fc.two_part(
+            fc.below(q["min_length"], FOLD), q["rebound"], REBOUND, variant=v,
             claim=("After the heavy deformation the ends of the fibre suddenly bounce back "
                    "(Sec. 3.2, frames 6-9 of Fig. 3.6)."),
-            variant=v,
-            verdict=fc.all_of(fc.below(q["min_length"], FOLD),
-                              fc.above(q["rebound"], REBOUND)),
-            estimate=q["rebound"],
             criterion=(f"within the nine frames the end-to-end length falls below "
                        f"{FOLD:.0%} of the fibre length and then grows again by more than "
                        f"{REBOUND:.0%} of it (the estimate: that growth)"),

@@ -18,20 +18,18 @@ import fibrepro.figures.style as st
 from fibrepro.figures.common import Finding, Measured, Quantity
 
 NAME = "fig_4_10"
-SECTIONS = ec.PART_SECTIONS
+#: a processed-part figure: its sections, and its ensembles (one per variant)
+SECTIONS, ensembles_needed = ec.PART_SECTIONS, ec.part_needed
 TITLE = "orientation tensor of the processed-part ensemble"
 #: "isotropic": a11 at t = 0 within this of 1/3, a tenth of the 0 to 1 swing of a11 in
 #: a flip, so that the curves start where an isotropic sample starts
 ISOTROPIC_TOL = 0.05
-#: the processed part's ensembles, one per variant
-ensembles_needed = ec.part_needed
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     ds = ec.orientation_block(ensembles, [ec.part_case(config)], fc.variants(config),
                               config).isel(case=0)
-    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE)
+    ds.attrs.update(ec.figure_attrs(TITLE, config, SECTIONS, ensembles), figure=NAME)
     return ds
 
 

@@ -37,7 +37,6 @@ from fibrepro.ensemble.statistics import (
     waviness_mean,
 )
 from fibrepro.figures.common import Finding, Measured, Quantity, materials
-from fibrepro.provenance import provenance_attrs
 
 NAME = "fig_4_11"
 SECTIONS = ("materials", "rod_chain", "ensembles", "processed_part")
@@ -61,8 +60,7 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
     return ec.needed(config, [c.stiffness for c in cases(config)])
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     """The part's constants for every ensemble case (dimension ``case``), the wavy lamina
     at the sine fit's waviness."""
     return part_dataset(config, ensembles, "sine")
@@ -81,10 +79,9 @@ def part_dataset(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], 
         stiffness=("case", [c.stiffness for c in cases(config)],
                    {"long_name": "E / (eta gamma_dot) of the ensemble", "units": "1"}))
     part = config["processed_part"]
-    sections = {s: config[s] for s in SECTIONS}
-    out.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles),
-                                      standard_errors="delete-one-group jackknife"),
-                     figure=NAME, title=TITLE, stiffness=float(part["stiffness"]),
+    out.attrs.update(ec.figure_attrs(TITLE, config, SECTIONS, ensembles,
+                                   standard_errors="delete-one-group jackknife"),
+                     figure=NAME, stiffness=float(part["stiffness"]),
                      aspect_ratio=float(part["aspect_ratio"]), wavy_from=wavy_from)
     return out
 

@@ -22,18 +22,16 @@ from fibrepro.ensemble.statistics import waviness_mean
 from fibrepro.figures.common import Finding, Measured, Quantity
 
 NAME = "fig_4_12"
-SECTIONS = ec.PART_SECTIONS
+#: a processed-part figure: its sections, and its ensembles (one per variant)
+SECTIONS, ensembles_needed = ec.PART_SECTIONS, ec.part_needed
 TITLE = "mean fibre waviness of the processed-part ensemble"
 
 #: "rises and falls": the mean waviness has at least two maxima whose prominence exceeds
 #: this many standard errors
 PROMINENCE_SE = 3.0
-#: the processed part's ensembles, one per variant
-ensembles_needed = ec.part_needed
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     case = ec.part_case(config)
     variants = fc.variants(config)
     t = ensembles[(variants[0], case)].time.values
@@ -47,7 +45,7 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
          "mean_A_over_L_se": (("variant", "time"), se,
                               {"long_name": "standard error of the mean A/L", "units": "1"})},
         coords={"variant": ("variant", variants, fc.VARIANT), "time": ("time", t, fc.TIME)})
-    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE,
+    ds.attrs.update(ec.figure_attrs(TITLE, config, SECTIONS, ensembles), figure=NAME,
                     stiffness=float(config["processed_part"]["stiffness"]))
     return ds
 

@@ -34,7 +34,7 @@ import fibrepro.figures.style as st
 from fibrepro.buckling import critical_aspect_ratio
 from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.jeffery import orbit_constant
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain import simulate
 from fibrepro.shapes import listing_waviness, waviness
 
@@ -147,9 +147,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ),
         },
         attrs={
-            "title": f"Thesis Fig. 4.3: {TITLE}", "Nr": Nr, "aspect_ratio": N * Nr, **refs,
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               **sf.numerical_settings(config)),
+            "Nr": Nr, "aspect_ratio": N * Nr, **refs,
+            **figure_attrs(f"Thesis Fig. 4.3: {TITLE}", config, SECTIONS,
+                           **sf.numerical_settings(config)),
         },
     )
 

@@ -41,11 +41,10 @@ def ensembles_needed(config: Mapping[str, Any]) -> list[tuple[str, str]]:
     return ec.needed(config, [float(s) for s in config["fig_4_5"]["stiffness"]])
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     cases = [case_id(float(s)) for s in config["fig_4_5"]["stiffness"]]
     ds = ec.orientation_block(ensembles, cases, fc.variants(config), config)
-    ds.attrs.update(ec.provenance(config, SECTIONS, ensembles), figure=NAME, title=TITLE,
+    ds.attrs.update(ec.figure_attrs(TITLE, config, SECTIONS, ensembles), figure=NAME,
                     **ec.sample_attrs(config))
     return ds
 

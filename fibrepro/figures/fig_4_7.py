@@ -25,6 +25,7 @@ from fibrepro.figures.common import (
     materials,
 )
 from fibrepro.micromechanics import (
+    Constituents,
     mori_tanaka_constants,
     tandon_weng_constants,
 )
@@ -48,10 +49,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     """The data behind Fig. 4.7 on the configured aspect-ratio grid."""
     mat = materials(config)
     ar = log_grid(config["fig_4_7"]["aspect_ratio"])
-    tw = [tandon_weng_constants(ar=a, **mat) for a in ar]
-    listing = [tandon_weng_constants(ar=a, nu12_form="thesis_listing", **mat) for a in ar]
-    mt = [mori_tanaka_constants(ar=a, **mat) for a in ar]
-    long_fibre = tandon_weng_constants(ar=LONG_FIBRE_AR, **mat)
+    phases = [Constituents(ar=a, **mat) for a in ar]
+    tw = [tandon_weng_constants(c) for c in phases]
+    listing = [tandon_weng_constants(c, nu12_form="thesis_listing") for c in phases]
+    mt = [mori_tanaka_constants(c) for c in phases]
+    long_fibre = tandon_weng_constants(Constituents(ar=LONG_FIBRE_AR, **mat))
     Em = mat["Em"]
 
     def var(values: list[float], long_name: str, units: str = "1") -> tuple:
@@ -137,12 +139,9 @@ def measure(ds: xr.Dataset) -> Measured:
 def judge(m: Measured) -> list[Finding]:
     """The thesis's three statements about Fig. 4.7."""
     return [
-        Finding(
+        fc.two_part(
+            fc.above(m["E11_smallest_rise"], 0.0), m["E11_reached"], PLATEAU_FRACTION,
             claim="E11 increases with the aspect ratio and then levels off (Sec. 4.4.1).",
-            variant="-",
-            verdict=fc.all_of(fc.above(m["E11_smallest_rise"], 0.0),
-                              fc.above(m["E11_reached"], PLATEAU_FRACTION)),
-            estimate=m["E11_reached"],
             criterion=(f"a rise between every two grid points, and the share of the "
                        f"long-fibre stiffening reached at the largest aspect ratio above "
                        f"{PLATEAU_FRACTION:.0%}"),

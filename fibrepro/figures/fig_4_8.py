@@ -29,6 +29,7 @@ from fibrepro.figures.common import (
     materials,
 )
 from fibrepro.micromechanics import (
+    Constituents,
     hsiao_daniel_constants,
     orthotropic_constants,
     tandon_weng_constants,
@@ -53,8 +54,7 @@ CONSTANTS = {
     "E11_over_Em": ("E_x", "modulus along the end-to-end direction E_x' / Em"),
     "E22_over_Em": ("E_y", "modulus normal to the plane of the wave E_y' / Em"),
     "E33_over_Em": ("E_z", "modulus in the plane of the wave, across the fibre E_z' / Em"),
-    "nu12": ("nu_xy", "Poisson ratio nu_x'y'"),
-    "nu13": ("nu_xz", "Poisson ratio nu_x'z'"),
+    "nu12": ("nu_xy", "Poisson ratio nu_x'y'"), "nu13": ("nu_xz", "Poisson ratio nu_x'z'"),
     "G13_over_Em": ("G_xz", "shear modulus G_x'z' / Em"),
 }
 MODULI = {"E11_over_Em", "E22_over_Em", "E33_over_Em", "G13_over_Em"}
@@ -65,7 +65,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     mat = materials(config)
     section = config["fig_4_8"]
     a_over_l = linear_grid(section["A_over_L"])
-    lamina = tandon_weng_constants(ar=float(section["aspect_ratio"]), **mat)
+    lamina = tandon_weng_constants(Constituents(ar=float(section["aspect_ratio"]), **mat))
     S = transversely_isotropic_compliance(lamina)
     closed = [hsiao_daniel_constants(S, w) for w in a_over_l]
     numeric = [orthotropic_constants(wavy_compliance_numerical(S, w)) for w in a_over_l]
@@ -127,14 +127,12 @@ def measure(ds: xr.Dataset) -> Measured:
 
 
 def judge(m: Measured) -> list[Finding]:
-    """The thesis's three statements about Fig. 4.8."""
+    """The thesis's three statements about Fig. 4.8: E11 falls fast, E22 hardly changes,
+    nu12 has a minimum inside the plotted waviness (thresholds: the module constants)."""
     return [
-        Finding(
+        fc.two_part(
+            fc.below(m["E11_largest_step"], 0.0), m["E11_loss"], RAPID_LOSS,
             claim="E11 decreases rapidly as the fibre waviness grows (Sec. 4.4.1).",
-            variant="-",
-            verdict=fc.all_of(fc.below(m["E11_largest_step"], 0.0),
-                              fc.above(m["E11_loss"], RAPID_LOSS)),
-            estimate=m["E11_loss"],
             criterion=(f"a fall between every two grid points, and the share of the "
                        f"stiffening E11 - Em lost by A/L = {RAPID_AT} above {RAPID_LOSS:.0%}"),
             measured=f"E11 {m['E11_loss_0.05'].value:.1%} lower at A/L = 0.05"),

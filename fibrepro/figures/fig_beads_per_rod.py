@@ -24,7 +24,7 @@ import fibrepro.figures.fig_4_3 as fig_4_3
 import fibrepro.figures.single_fibre as sf
 import fibrepro.figures.style as st
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain.rigid_limit import chain_period
 
 NAME = "fig_beads_per_rod"
@@ -59,10 +59,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         coords={"variant": ("variant", names, fc.VARIANT),
                 "N": ("N", beads, {"long_name": "beads per rod", "units": "1"}),
                 "Nr": ("N", rods, {"long_name": "rods per fibre, ar / N", "units": "1"})},
-        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "aspect_ratio": ar,
+        attrs={"figure": NAME, "aspect_ratio": ar,
                "period_eq_2_8": sf.period_cylinder(ar),
-               **provenance_attrs({s: config[s] for s in SECTIONS},
-                                  **sf.numerical_settings(config))})
+               **figure_attrs(f"Not in the thesis: {TITLE}", config, SECTIONS,
+                              **sf.numerical_settings(config))})
 
 
 def errors(ds: xr.Dataset) -> np.ndarray:

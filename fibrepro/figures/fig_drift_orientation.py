@@ -34,7 +34,6 @@ import fibrepro.figures.style as st
 from fibrepro.ensemble.design import case_id
 from fibrepro.figures.common import Finding, Measured, Quantity, Verdict, Z
 from fibrepro.jeffery import orbit_constant
-from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio
 
 NAME = "fig_drift_orientation"
@@ -92,8 +91,7 @@ def class_of(C0: NDArray[np.float64]) -> NDArray[np.int64]:
     return np.where(np.isfinite(C0), out, -1)
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     """Per (variant, stiffness, fibre): ``C0``, late median ``C``, drift of arctan C,
     direction; NaN where a variant ran fewer fibres (the thesis variant's subsamples)."""
     variants = fc.variants(config)
@@ -136,11 +134,10 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
                               {"long_name": "fibre stiffness E/(eta gamma_dot)",
                                "units": "1"}),
                 "fibre": ("fibre", np.arange(n), {"long_name": "fibre index", "units": "1"})},
-        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "Nr": Nr,
+        attrs={"figure": NAME, "Nr": Nr,
                "aspect_ratio": Nr * int(config["rod_chain"]["N"]),
                "drift_window": ec.DRIFT_WINDOW, "t_end": float(first.time.values[-1]),
-               **provenance_attrs({s: config[s] for s in SECTIONS},
-                                  **ec.ensemble_settings(ensembles))})
+               **ec.figure_attrs(f"Not in the thesis: {TITLE}", config, SECTIONS, ensembles)})
 
 
 def _units(x: NDArray[np.float64], n: int, paired: bool) -> NDArray[np.float64]:

@@ -34,7 +34,7 @@ import fibrepro.figures.style as st
 from fibrepro.ensemble.design import EnsembleCase
 from fibrepro.ensemble.run import run_shard
 from fibrepro.figures.common import Finding, Measured, Quantity, Z
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_drift_reynolds"
 SECTIONS = ("rod_chain", "ensembles", NAME)
@@ -95,10 +95,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                              {"long_name": "value, standard error", **unit}),
                 "fibre": ("fibre", np.arange(p0.shape[0]), {"long_name": "fibre", **unit}),
                 "xyz": ("xyz", ["x1", "x2", "x3"], fc.XYZ)},
-        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "variant": VARIANT,
+        attrs={"figure": NAME, "variant": VARIANT,
                "Nr": Nr, "t_end": float(t[-1]), "drift_window": ec.DRIFT_WINDOW,
-               **provenance_attrs({s: config[s] for s in SECTIONS},
-                                  corrected=dict(config["ensembles"]["corrected"]))})
+               **figure_attrs(f"Not in the thesis: {TITLE}", config, SECTIONS,
+                              corrected=dict(config["ensembles"]["corrected"]))})
 
 
 #: the drift "comes from flexibility" when at least this fraction of it is left at the

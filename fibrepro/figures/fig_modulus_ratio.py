@@ -24,11 +24,12 @@ import fibrepro.figures.common as fc
 import fibrepro.figures.style as st
 from fibrepro.figures.common import Finding, Measured, Quantity, log_grid, materials
 from fibrepro.micromechanics import (
+    Constituents,
     hsiao_daniel_constants,
     tandon_weng_constants,
     transversely_isotropic_compliance,
 )
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_modulus_ratio"
 SECTIONS = ("materials", NAME)
@@ -38,7 +39,7 @@ TITLE = "influence of waviness and aspect ratio against the modulus ratio Ef/Em"
 def lamina_compliance(mat: Mapping[str, float], ratio: float, ar: float) -> np.ndarray:
     """Voigt compliance of the straight Tandon-Weng lamina at ``Ef = ratio * Em``."""
     return transversely_isotropic_compliance(
-        tandon_weng_constants(ar=ar, **{**mat, "Ef": ratio * mat["Em"]}))
+        tandon_weng_constants(Constituents(ar=ar, **{**mat, "Ef": ratio * mat["Em"]})))
 
 
 def compute(config: Mapping[str, Any]) -> xr.Dataset:
@@ -55,7 +56,7 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
         S = lamina_compliance(mat, r, ar)
         straight = float(hsiao_daniel_constants(S, 0.0).E_x)
         loss[i] = [1.0 - float(hsiao_daniel_constants(S, w).E_x) / straight for w in waves]
-        E = [float(tandon_weng_constants(ar=a, **{**mat, "Ef": r * mat["Em"]}).E11)
+        E = [float(tandon_weng_constants(Constituents(ar=a, **{**mat, "Ef": r * mat["Em"]})).E11)
              for a in (ar_lo, ar_hi)]
         gain[i] = E[1] / E[0] - 1.0
     unit = {"units": "1"}
@@ -70,9 +71,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                {"long_name": "fibre/matrix modulus ratio Ef/Em", **unit}),
                 "A_over_L": ("A_over_L", waves,
                              {"long_name": "waviness amplitude / wavelength A/L", **unit})},
-        attrs={"title": f"Not in the thesis: {TITLE}", "figure": NAME, "aspect_ratio": ar,
+        attrs={"figure": NAME, "aspect_ratio": ar,
                "aspect_ratio_range": [ar_lo, ar_hi],
-               **provenance_attrs({s: config[s] for s in SECTIONS})})
+               **figure_attrs(f"Not in the thesis: {TITLE}", config, SECTIONS)})
 
 
 def smallest_step(x: np.ndarray) -> float:

@@ -40,7 +40,7 @@ from fibrepro.figures.single_fibre import (
     simulate_variant,
 )
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
 from fibrepro.rodchain.rigid_limit import chain_period
 from fibrepro.rodchain.solver import SCHEME
@@ -192,15 +192,14 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                                    "units": "1"}),
         },
         attrs={
-            "title": f"{TITLE} (not in the thesis)",
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               **integrator_settings(config),
-                               dt_rule="explicit scheme: min(dt, dt sqrt(2e5 / stiffness)), "
-                                       "halved on instability up to 3 times",
-                               minimum_buckling_stiffness=MIN_STIFFNESS_RATIO,
-                               refinement=f"half the step (scheme) or tolerances / "
-                                          f"{TOL_REFINE:g} (adaptive); a point moves when "
-                                          f"its period changes by more than {STEP_MOVE:g}"),
+            **figure_attrs(f"{TITLE} (not in the thesis)", config, SECTIONS,
+                           **integrator_settings(config),
+                           dt_rule="explicit scheme: min(dt, dt sqrt(2e5 / stiffness)), "
+                                   "halved on instability up to 3 times",
+                           minimum_buckling_stiffness=MIN_STIFFNESS_RATIO,
+                           refinement=f"half the step (scheme) or tolerances / "
+                                      f"{TOL_REFINE:g} (adaptive); a point moves when "
+                                      f"its period changes by more than {STEP_MOVE:g}"),
         },
     )
 

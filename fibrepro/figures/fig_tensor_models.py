@@ -39,6 +39,7 @@ from fibrepro.figures.common import Finding, Measured, Quantity, materials
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import exact_orientation
 from fibrepro.micromechanics import (
+    Constituents,
     tandon_weng_constants,
     transversely_isotropic_stiffness,
 )
@@ -53,7 +54,6 @@ from fibrepro.orientation_models.closure_test import half_sample_errors, half_sa
 from fibrepro.orientation_models.closures import closure as closure_by_name
 from fibrepro.orientation_models.fitting import fit_model
 from fibrepro.orientation_models.tensor_models import integrate
-from fibrepro.provenance import provenance_attrs
 from fibrepro.rodchain.rigid_limit import chain_shape_factor
 from fibrepro.shapes import angles_from_direction, rotation_matrix
 
@@ -120,8 +120,7 @@ def _part_stiffness(p: NDArray[np.float64], beta: NDArray[np.float64], C_local: 
             for k, v in out.items()}
 
 
-def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Dataset]
-            ) -> xr.Dataset:
+def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
     tmc = config["tensor_models"]
     closures = [str(c) for c in tmc["closures"]]
     fit_closure, rtol = str(tmc["fit_closure"]), float(tmc["rtol"])
@@ -145,7 +144,8 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
     stiff_names = [*BOUND, *closures]
     stiff = np.full((*shape, len(stiff_names), t.size, 2), np.nan)
     mat = materials(config)
-    lamina = tandon_weng_constants(ar=float(config["processed_part"]["aspect_ratio"]), **mat)
+    lamina = tandon_weng_constants(
+        Constituents(ar=float(config["processed_part"]["aspect_ratio"]), **mat))
     C_local = transversely_isotropic_stiffness(lamina) / mat["Em"]
     wanted_groups = int(config["processed_part"]["jackknife_groups"])
     for i, case in enumerate(cases):
@@ -234,11 +234,10 @@ def compute(config: Mapping[str, Any], ensembles: Mapping[tuple[str, str], xr.Da
                                           "stiffnesses), reuss (of the compliances), or "
                                           "Advani-Tucker with the named closure", **unit}),
                 "modulus": ("modulus", ["E11", "E22"], {"long_name": "modulus", **unit})})
-    sections = {s: config[s] for s in SECTIONS}
-    out.attrs.update(provenance_attrs(sections, **ec.ensemble_settings(ensembles),
-                                      standard_errors="linearised delete-one-group "
-                                                      "jackknife (fits)"),
-                     figure=NAME, title=TITLE, shape_factor=lam, fit_closure=fit_closure)
+    out.attrs.update(ec.figure_attrs(TITLE, config, SECTIONS, ensembles,
+                                   standard_errors="linearised delete-one-group jackknife "
+                                                   "(fits)"),
+                     figure=NAME, shape_factor=lam, fit_closure=fit_closure)
     return out
 
 

@@ -25,7 +25,7 @@ from fibrepro.elastica import chebyshev, finite_difference
 from fibrepro.elastica import thresholds as th
 from fibrepro.elastica.problem import PARITIES, ElasticaProblem
 from fibrepro.figures.common import Finding, Measured, Quantity, log_grid
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 
 NAME = "fig_validation_continuum"
 SECTIONS = (NAME,)
@@ -90,12 +90,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                                  "units": "1"}),
         },
         attrs={
-            "title": f"{TITLE} (not in the thesis)",
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               chebyshev_intervals=chebyshev.DEFAULT_N,
-                               fd_intervals=int(section["fd_intervals"]),
-                               fd_extrapolation="Richardson from n and 2n",
-                               becker_shelley_factor=BECKER_SHELLEY_FACTOR),
+            **figure_attrs(f"{TITLE} (not in the thesis)", config, SECTIONS,
+                           chebyshev_intervals=chebyshev.DEFAULT_N,
+                           fd_intervals=int(section["fd_intervals"]),
+                           fd_extrapolation="Richardson from n and 2n",
+                           becker_shelley_factor=BECKER_SHELLEY_FACTOR),
         },
     )
 

@@ -35,7 +35,7 @@ from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.figures.single_fibre import downward_crossings, simulate_variant, steps_per_save
 from fibrepro.flow import planar_extension_gradient
 from fibrepro.jeffery import effective_aspect_ratio, jeffery_period
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain import RodChainParameters, RodChainUnstable, simulate
 from fibrepro.rodchain.drag import DRAG_LAWS
 from fibrepro.rodchain.rigid_limit import chain_period, slender_chain_period
@@ -180,11 +180,10 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                                                      "units": "1"}),
         },
         attrs={
-            "title": f"{TITLE} (not in the thesis)",
             "period_Nr": int(section["period_Nr"]),
             "threshold_half": threshold(0.5, "even", 1),
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               chebyshev_intervals=chebyshev.DEFAULT_N),
+            **figure_attrs(f"{TITLE} (not in the thesis)", config, SECTIONS,
+                           chebyshev_intervals=chebyshev.DEFAULT_N),
         },
     )
 

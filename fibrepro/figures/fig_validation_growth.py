@@ -45,7 +45,7 @@ from fibrepro.elastica import thresholds as continuum_thresholds
 from fibrepro.elastica.problem import ElasticaProblem
 from fibrepro.figures.common import Finding, Measured, Quantity
 from fibrepro.flow import planar_extension_gradient
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain import ode
 from fibrepro.rodchain.parameters import RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable
@@ -312,7 +312,6 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "long_name": "mu = 96 ar^4 / E of the chain held in shear", "units": "1"}),
         },
         attrs={
-            "title": f"{TITLE} (not in the thesis)",
             "thesis_small_seed_rate": small_seed[0],
             "thesis_small_seed_stderr": small_seed[1],
             "thesis_small_seed_atan2_rate": small_atan2[0],
@@ -321,11 +320,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "held_ar": int(section["held_ar"]),
             "sweep_continuum": float(growth.seed_shape(
                 ElasticaProblem(sweep_mu, mapping.DRAG_RATIO))[0].real),
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               corrected="Radau IIA (fibrepro.rodchain.integrators)",
-                               thesis=f"explicit scheme, halved up to {MAX_HALVINGS} times "
-                                      "on instability",
-                               chebyshev_intervals=chebyshev.DEFAULT_N),
+            **figure_attrs(f"{TITLE} (not in the thesis)", config, SECTIONS,
+                           corrected="Radau IIA (fibrepro.rodchain.integrators)",
+                           thesis=f"explicit scheme, halved up to {MAX_HALVINGS} times "
+                                  "on instability",
+                           chebyshev_intervals=chebyshev.DEFAULT_N),
         },
     )
 

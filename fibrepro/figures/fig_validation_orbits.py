@@ -27,7 +27,7 @@ import fibrepro.figures.fig_validation_shear as shear
 import fibrepro.figures.style as st
 from fibrepro.elastica import thresholds
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.rodchain.simulate import RodChainUnstable
 from fibrepro.validation import mapping, onset, orbit_class
 
@@ -102,12 +102,11 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
             "stiffness": ("stiffness", rel, {"long_name": "stiffness over 96 ar^4 / mu1",
                                              "units": "1"}),
         },
-        attrs={"title": f"{TITLE} (not in the thesis)",
-               **provenance_attrs({s: config[s] for s in SECTIONS},
-                                  corrected="Radau IIA (fibrepro.rodchain.integrators)",
-                                  thesis="explicit scheme at rod_chain.dt, halved up to "
-                                         f"{run.max_halvings} times on instability",
-                                  rule="fibrepro.validation.orbit_class")},
+        attrs=figure_attrs(f"{TITLE} (not in the thesis)", config, SECTIONS,
+                           corrected="Radau IIA (fibrepro.rodchain.integrators)",
+                           thesis="explicit scheme at rod_chain.dt, halved up to "
+                                  f"{run.max_halvings} times on instability",
+                           rule="fibrepro.validation.orbit_class"),
     )
 
 

@@ -32,7 +32,7 @@ import fibrepro.figures.common as fc
 import fibrepro.figures.style as st
 from fibrepro.buckling import critical_stiffness
 from fibrepro.figures.common import Finding, Measured, Quantity
-from fibrepro.provenance import provenance_attrs
+from fibrepro.provenance import figure_attrs
 from fibrepro.validation import onset
 
 NAME = "fig_validation_shear"
@@ -182,14 +182,13 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
                 "units": "1"}),
         },
         attrs={
-            "title": f"{TITLE} (not in the thesis)",
             "growth_factor": G,
             "thesis_dt_change": dt_check,
             "Nr": run.Nr,
-            **provenance_attrs({s: config[s] for s in SECTIONS},
-                               corrected="Radau IIA (fibrepro.rodchain.integrators)",
-                               thesis="explicit scheme at rod_chain.dt, halved up to "
-                                      f"{run.max_halvings} times on instability"),
+            **figure_attrs(f"{TITLE} (not in the thesis)", config, SECTIONS,
+                           corrected="Radau IIA (fibrepro.rodchain.integrators)",
+                           thesis="explicit scheme at rod_chain.dt, halved up to "
+                                  f"{run.max_halvings} times on instability"),
         },
     )
 

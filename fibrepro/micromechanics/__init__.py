@@ -41,6 +41,7 @@ from .mori_tanaka import (
     mori_tanaka_stiffness,
 )
 from .tandon_weng import (
+    Constituents,
     LaminaConstants,
     tandon_weng_constants,
     transversely_isotropic_compliance,
@@ -61,6 +62,7 @@ from .voigt import (
 )
 
 __all__ = [
+    "Constituents",
     "EshelbyComponents",
     "LaminaConstants",
     "WavinessIntegrals",

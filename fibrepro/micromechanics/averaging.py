@@ -91,8 +91,6 @@ __all__ = [
     "sample_mean_stiffness",
 ]
 
-Coefficients = Literal["advani_tucker", "thesis_text"]
-
 #: largest accepted max |Q Q^T - I| of a rotation matrix
 ORTHOGONALITY_TOLERANCE = 1e-8
 #: relative tolerance of the symmetry and transverse-isotropy checks of a stiffness
@@ -317,6 +315,11 @@ def _transversely_isotropic(C: ArrayLike, name: str) -> NDArray[np.float64]:
         raise ValueError(f"{name} must be transversely isotropic about x1 (C22 = C33, "
                          f"C12 = C13, C55 = C66, C44 = (C22 - C23)/2, no other entries)")
     return c
+
+
+#: the coefficients of Eq. 2.119: Advani & Tucker's ``B_i``, or the printed text's (``b2``
+#: differs; module docstring)
+Coefficients = Literal["advani_tucker", "thesis_text"]
 
 
 def advani_tucker_coefficients(

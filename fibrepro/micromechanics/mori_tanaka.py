@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .eshelby import eshelby_tensor
-from .tandon_weng import LaminaConstants, validate_inputs
+from .tandon_weng import Constituents, LaminaConstants
 from .voigt import isotropic_stiffness, mandel_to_voigt, tensor_to_mandel, voigt_to_mandel
 
 
@@ -56,25 +56,15 @@ def mori_tanaka_stiffness_mandel(
     return Cm + v * (Cf - Cm) @ A_mt
 
 
-def mori_tanaka_stiffness(
-    Ef: ArrayLike,
-    nu_f: ArrayLike,
-    Em: ArrayLike,
-    nu_m: ArrayLike,
-    Vf: ArrayLike,
-    ar: ArrayLike,
-) -> NDArray[np.float64]:
+def mori_tanaka_stiffness(phases: Constituents) -> NDArray[np.float64]:
     """Voigt 6x6 Mori-Tanaka stiffness of isotropic spheroids aligned with x1 (any ``ar > 0``).
 
     Parameters
     ----------
-    Ef, nu_f, Em, nu_m : array_like
-        Phase Young's moduli (> 0) and Poisson ratios (in (-1, 0.5)).
-    Vf : array_like
-        Fibre volume fraction in [0, 1] (``0`` gives the matrix, ``1`` the fibre).
-    ar : array_like
-        Aspect ratio, finite and > 0: > 1 fibres, 1 spheres, < 1 platelets (Eshelby tensor
-        of :func:`fibrepro.micromechanics.eshelby.eshelby_tensor`).
+    phases : Constituents
+        The phases, volume fraction in [0, 1] (``0`` gives the matrix, ``1`` the fibre)
+        and aspect ratio (Eshelby tensor of
+        :func:`fibrepro.micromechanics.eshelby.eshelby_tensor`).
 
     Returns
     -------
@@ -82,7 +72,7 @@ def mori_tanaka_stiffness(
         Symmetric, acting on engineering strains (module conventions of
         :mod:`fibrepro.micromechanics.voigt`).
     """
-    Ef, nu_f, Em, nu_m, Vf, ar = validate_inputs((Ef, nu_f, Em, nu_m, Vf, ar), upper_closed=True)
+    Ef, nu_f, Em, nu_m, Vf, ar = phases.checked(upper_closed=True)
     Cm = voigt_to_mandel(isotropic_stiffness(Em, nu_m))
     Cf = voigt_to_mandel(isotropic_stiffness(Ef, nu_f))
     E = tensor_to_mandel(eshelby_tensor(ar, nu_m))
@@ -107,10 +97,7 @@ def engineering_constants_transverse(S_voigt: ArrayLike) -> LaminaConstants:
     )
 
 
-def mori_tanaka_constants(*args: ArrayLike, **kwargs: ArrayLike) -> LaminaConstants:
-    """Lamina constants of the Mori-Tanaka compliance (independent of Eq. 2.106-2.114).
-
-    The arguments are those of :func:`mori_tanaka_stiffness`.
-    """
-    C = mori_tanaka_stiffness(*args, **kwargs)
+def mori_tanaka_constants(phases: Constituents) -> LaminaConstants:
+    """Lamina constants of the Mori-Tanaka compliance (independent of Eq. 2.106-2.114)."""
+    C = mori_tanaka_stiffness(phases)
     return engineering_constants_transverse(np.linalg.inv(C))

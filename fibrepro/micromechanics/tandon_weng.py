@@ -120,35 +120,48 @@ def validate_inputs(
     return arrays
 
 
-def tandon_weng_constants(
-    Ef: ArrayLike,
-    nu_f: ArrayLike,
-    Em: ArrayLike,
-    nu_m: ArrayLike,
-    Vf: ArrayLike,
-    ar: ArrayLike,
-    nu12_form: Nu12Form = "tucker_liang",
-) -> LaminaConstants:
+@dataclass(frozen=True)
+class Constituents:
+    """The phases and the inclusion shape of a unidirectional lamina (thesis Sec. 2.4.1).
+
+    Attributes (array_like, broadcasting together; real numbers, not bools)
+    ----------
+    Ef, nu_f : fibre Young's modulus (> 0) and Poisson ratio (in (-1, 0.5)).
+    Em, nu_m : matrix Young's modulus (> 0) and Poisson ratio (in (-1, 0.5)).
+    Vf : fibre volume fraction, in [0, 1) (Mori-Tanaka also takes 1); 0 gives the matrix.
+    ar : aspect ratio (length along x1 / diameter), finite and > 0: > 1 fibres, 1 spheres,
+        < 1 platelets.
+
+    Nothing is checked on construction; :meth:`checked` checks and converts.
+    """
+
+    Ef: ArrayLike
+    nu_f: ArrayLike
+    Em: ArrayLike
+    nu_m: ArrayLike
+    Vf: ArrayLike
+    ar: ArrayLike
+
+    def checked(self, upper_closed: bool = False) -> tuple[NDArray[np.float64], ...]:
+        """``(Ef, nu_f, Em, nu_m, Vf, ar)`` as float arrays, by :func:`validate_inputs`."""
+        return validate_inputs((self.Ef, self.nu_f, self.Em, self.nu_m, self.Vf, self.ar),
+                               upper_closed)
+
+
+def tandon_weng_constants(phases: Constituents, nu12_form: Nu12Form = "tucker_liang"
+                          ) -> LaminaConstants:
     """Tandon-Weng constants of aligned spheroidal fibres (thesis Eq. 2.106-2.117).
 
     Parameters
     ----------
-    Ef, nu_f : array_like
-        Fibre Young's modulus (> 0) and Poisson ratio (in (-1, 0.5)).
-    Em, nu_m : array_like
-        Matrix Young's modulus (> 0) and Poisson ratio (in (-1, 0.5)).
-    Vf : array_like
-        Fibre volume fraction in [0, 1); ``Vf = 0`` returns the matrix.
-    ar : array_like
-        Aspect ratio (length along x1 / diameter), finite and > 0: > 1 fibres, 1 spheres,
-        < 1 platelets.
+    phases : Constituents
+        The fibre and matrix properties, volume fraction and aspect ratio (``Vf`` in
+        [0, 1); ``Vf = 0`` returns the matrix).
     nu12_form : {"tucker_liang", "thesis_listing"}
         ``"tucker_liang"`` (default): ``nu12 = (nu_m A - Vf (A3 - nu_m A4)) /
         (A + Vf (A1 + 2 nu_m A2))``. ``"thesis_listing"``: the same with ``nu_f`` in place
         of ``Vf``, as in App. B 2.3 (and Eq. 2.110) - not Mori-Tanaka, kept for
         reproducing the thesis.
-
-    All numeric arguments are real numbers (not bools) and broadcast together.
 
     Returns
     -------
@@ -156,7 +169,7 @@ def tandon_weng_constants(
         ``E11`` (Eq. 2.106), ``E22`` (2.107), ``G12`` (2.108), ``G23`` (2.109, with
         ``S2323``), ``nu12`` (2.110) and ``nu23 = E22 / (2 G23) - 1`` (2.111).
     """
-    Ef, nu_f, Em, nu_m, Vf, ar = validate_inputs((Ef, nu_f, Em, nu_m, Vf, ar))
+    Ef, nu_f, Em, nu_m, Vf, ar = phases.checked()
     if nu12_form not in ("tucker_liang", "thesis_listing"):
         raise ValueError(f"nu12_form must be 'tucker_liang' or 'thesis_listing', got {nu12_form!r}")
 

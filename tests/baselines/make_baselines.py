@@ -20,6 +20,7 @@ import numpy as np
 from fibrepro.config import load_config
 from fibrepro.figures.common import linear_grid, log_grid, materials
 from fibrepro.micromechanics import (
+    Constituents,
     mori_tanaka_stiffness,
     orthotropic_constants,
     wavy_compliance_numerical,
@@ -42,11 +43,12 @@ def main() -> None:
     Em = mat["Em"]
     rows = []
     for ar in log_grid(config["fig_4_7"]["aspect_ratio"]):
-        S = np.linalg.inv(mori_tanaka_stiffness(ar=ar, **mat))
+        S = np.linalg.inv(mori_tanaka_stiffness(Constituents(ar=ar, **mat)))
         rows.append([ar, 1 / S[0, 0] / Em, 1 / S[1, 1] / Em, -S[0, 1] / S[0, 0]])
     _write(HERE / "fig_4_7.csv", ["aspect_ratio", "E11_over_Em", "E22_over_Em", "nu12"], rows)
 
-    S_lamina = np.linalg.inv(mori_tanaka_stiffness(ar=config["fig_4_8"]["aspect_ratio"], **mat))
+    S_lamina = np.linalg.inv(mori_tanaka_stiffness(
+        Constituents(ar=config["fig_4_8"]["aspect_ratio"], **mat)))
     rows = []
     for a_over_l in linear_grid(config["fig_4_8"]["A_over_L"]):
         c = orthotropic_constants(wavy_compliance_numerical(S_lamina, a_over_l))

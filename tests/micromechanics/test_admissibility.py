@@ -17,6 +17,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from fibrepro.micromechanics import (
+    Constituents,
     tandon_weng_constants,
     transversely_isotropic_compliance,
     transversely_isotropic_stiffness,
@@ -36,20 +37,20 @@ lamina = st.fixed_dictionaries(
 
 @pytest.mark.parametrize("Vf", [0.03, 0.3, 0.6])
 def test_long_fibres_reach_hills_rule_of_mixtures(Vf):
-    c = tandon_weng_constants(Ef=100.0, nu_f=0.3, Em=1.0, nu_m=0.3, Vf=Vf, ar=1e6)
+    c = tandon_weng_constants(Constituents(Ef=100.0, nu_f=0.3, Em=1.0, nu_m=0.3, Vf=Vf, ar=1e6))
     assert c.E11 == pytest.approx(Vf * 100.0 + (1 - Vf) * 1.0, rel=1e-6)
 
 
 def test_e11_plateau_with_aspect_ratio():
     ar = np.geomspace(1e3, 1e6, 4)
-    c = tandon_weng_constants(Ef=100.0, nu_f=0.3, Em=1.0, nu_m=0.35, Vf=0.03, ar=ar)
+    c = tandon_weng_constants(Constituents(Ef=100.0, nu_f=0.3, Em=1.0, nu_m=0.35, Vf=0.03, ar=ar))
     steps = np.abs(np.diff(c.E11)) / c.E11[1:]
     assert np.all(steps < 2e-2) and np.all(np.diff(steps) < 0)  # converging, not drifting
 
 
 @given(lamina)
 def test_lamina_is_admissible(params):
-    c = tandon_weng_constants(**params)
+    c = tandon_weng_constants(Constituents(**params))
     for name in ("E11", "E22", "G12", "G23"):
         assert getattr(c, name) > 0, name
     assert -1.0 < c.nu23 < 1.0 - 2.0 * c.nu12**2 * c.E22 / c.E11

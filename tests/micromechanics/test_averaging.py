@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from fibrepro.micromechanics import (
+    Constituents,
     averaging,
     rotate_voigt,
     tandon_weng_constants,
@@ -41,7 +42,8 @@ from fibrepro.orientation import orientation_tensor2, orientation_tensor4
 from fibrepro.sampling import isotropic_orientations, mirror_angles, mirror_pairs
 from fibrepro.shapes import angles_from_direction, rotation_matrix
 
-LAMINA = tandon_weng_constants(Ef=100.0, nu_f=0.30, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0)
+LAMINA = tandon_weng_constants(
+    Constituents(Ef=100.0, nu_f=0.30, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0))
 S_LAMINA = transversely_isotropic_compliance(LAMINA)
 C_LAMINA = transversely_isotropic_stiffness(LAMINA)
 D = np.eye(3)

@@ -23,6 +23,7 @@ from fibrepro.micromechanics.hsiao_daniel_alternatives import (
     wavy_compliance_numerical,
 )
 from fibrepro.micromechanics.tandon_weng import (
+    Constituents,
     tandon_weng_constants,
     transversely_isotropic_compliance,
 )
@@ -34,7 +35,7 @@ A_OVER_L = [0.0, 0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 3.0]
 
 def lamina(**kw: float) -> np.ndarray:
     p = dict(Ef=100.0, nu_f=0.30, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0) | kw
-    return transversely_isotropic_compliance(tandon_weng_constants(**p))
+    return transversely_isotropic_compliance(tandon_weng_constants(Constituents(**p)))
 
 
 S_FIG = lamina()

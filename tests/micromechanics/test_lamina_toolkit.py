@@ -8,8 +8,8 @@ series), the sphere's Eshelby tensor, and the closed-form Mori-Tanaka moduli of 
 import numpy as np
 import pytest
 
-from fibrepro.micromechanics import eshelby as es
 from fibrepro.micromechanics import (
+    Constituents,
     eshelby_components,
     eshelby_tensor,
     eshelby_tensor_mura,
@@ -17,6 +17,7 @@ from fibrepro.micromechanics import (
     spheroid_g,
     tandon_weng_constants,
 )
+from fibrepro.micromechanics import eshelby as es
 
 NEAR_ONE = [1.0 - 1e-3, 1.0 - 1e-8, 1.0, 1.0 + 1e-8, 1.0 + 1e-7, 1.0 + 1e-5, 1.0 + 1e-3]
 BAND_EDGES = [np.sqrt(1.0 + s * es.SERIES_BAND * f) for s in (-1, 1) for f in (0.999, 1.001)]
@@ -66,7 +67,7 @@ def test_tandon_weng_spheres_are_the_closed_form(ar):
     """At and near ar = 1 (where the closed form was 0.4 % off at 1 + 1e-7 and 25 % at
     1 + 1e-8) the lamina is isotropic with the spheres' Mori-Tanaka moduli."""
     E, nu, G = _mori_tanaka_spheres(**PHASES)
-    c = tandon_weng_constants(ar=ar, **PHASES)
+    c = tandon_weng_constants(Constituents(ar=ar, **PHASES))
     for name, value in (("E11", E), ("E22", E), ("G12", G), ("G23", G), ("nu12", nu),
                         ("nu23", nu)):
         assert float(getattr(c, name)) == pytest.approx(value, rel=1e-7), name
@@ -74,7 +75,8 @@ def test_tandon_weng_spheres_are_the_closed_form(ar):
 
 @pytest.mark.parametrize("ar", [0.01, 0.2, 0.7, 1.0, 1.0 + 1e-8, 1.3, 10.0])
 def test_tandon_weng_equals_mori_tanaka_at_every_aspect_ratio(ar):
-    tw, mt = tandon_weng_constants(ar=ar, **PHASES), mori_tanaka_constants(ar=ar, **PHASES)
+    phases = Constituents(ar=ar, **PHASES)
+    tw, mt = tandon_weng_constants(phases), mori_tanaka_constants(phases)
     for name in ("E11", "E22", "G12", "G23", "nu12", "nu23"):
         assert float(getattr(tw, name)) == pytest.approx(float(getattr(mt, name)),
                                                          rel=1e-10), name
@@ -83,9 +85,9 @@ def test_tandon_weng_equals_mori_tanaka_at_every_aspect_ratio(ar):
 def test_platelets_stiffen_their_plane_and_fibres_their_axis():
     """Stiff platelets (axis x1 normal to the plate) reinforce x2 more than x1; fibres the
     reverse; both moduli are continuous through the sphere."""
-    plate = tandon_weng_constants(ar=0.02, **PHASES)
-    fibre = tandon_weng_constants(ar=50.0, **PHASES)
+    plate = tandon_weng_constants(Constituents(ar=0.02, **PHASES))
+    fibre = tandon_weng_constants(Constituents(ar=50.0, **PHASES))
     assert plate.E22 > 1.5 * plate.E11 and fibre.E11 > 1.5 * fibre.E22
     ars = np.array([1 - 1e-6, 1 - 1e-9, 1.0, 1 + 1e-9, 1 + 1e-6])
-    c = tandon_weng_constants(ar=ars, **PHASES)
+    c = tandon_weng_constants(Constituents(ar=ars, **PHASES))
     assert np.ptp(c.E11) / c.E11[2] < 1e-5 and np.ptp(c.E22) / c.E22[2] < 1e-5

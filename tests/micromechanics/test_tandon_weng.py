@@ -13,6 +13,7 @@ from fibrepro.micromechanics.eshelby import eshelby_components
 from fibrepro.micromechanics.eshelby_alternatives import spheroid_g_text
 from fibrepro.micromechanics.mori_tanaka import mori_tanaka_constants
 from fibrepro.micromechanics.tandon_weng import (
+    Constituents,
     LaminaConstants,
     tandon_weng_constants,
     transversely_isotropic_compliance,
@@ -88,11 +89,11 @@ def literal_tandon_weng(
 @pytest.mark.parametrize("params", [FIG_4_11, DENSE])
 def test_scaled_implementation_equals_literal_equations(params: dict) -> None:
     """The removable-singularity-free form of the module equals the equations as written."""
-    tw = tandon_weng_constants(**params)
+    tw = tandon_weng_constants(Constituents(**params))
     lit = literal_tandon_weng(**params)
     for name in NAMES:
         assert getattr(tw, name) == pytest.approx(lit[name], rel=1e-12), name
-    listing = tandon_weng_constants(**params, nu12_form="thesis_listing")
+    listing = tandon_weng_constants(Constituents(**params), nu12_form="thesis_listing")
     assert listing.nu12 == pytest.approx(
         literal_tandon_weng(**params, variant="nu12_nu_f")["nu12"], rel=1e-12
     )
@@ -115,7 +116,7 @@ TEXT_VARIANTS = [
 def test_text_variants_disagree_with_mori_tanaka(
     variant: str, changed: list[str], params: dict
 ) -> None:
-    mt = mori_tanaka_constants(**params)
+    mt = mori_tanaka_constants(Constituents(**params))
     listing = literal_tandon_weng(**params)
     text = literal_tandon_weng(**params, variant=variant)
     for name in changed:
@@ -128,9 +129,9 @@ def test_text_variants_disagree_with_mori_tanaka(
 
 def test_nu12_forms() -> None:
     """Tucker-Liang (Vf) form equals Mori-Tanaka; the listing's (nu_f) form does not."""
-    mt = mori_tanaka_constants(**FIG_4_11)
-    tl = tandon_weng_constants(**FIG_4_11)
-    listing = tandon_weng_constants(**FIG_4_11, nu12_form="thesis_listing")
+    mt = mori_tanaka_constants(Constituents(**FIG_4_11))
+    tl = tandon_weng_constants(Constituents(**FIG_4_11))
+    listing = tandon_weng_constants(Constituents(**FIG_4_11), nu12_form="thesis_listing")
     assert tl.nu12 == pytest.approx(mt.nu12, rel=1e-13)
     assert abs(listing.nu12 / mt.nu12 - 1) > 3e-3  # 3.8e-3 at the Fig. 4.11 parameters
     for other in ("E11", "E22", "G12", "G23", "nu23"):
@@ -139,7 +140,7 @@ def test_nu12_forms() -> None:
 
 def test_vf_zero_is_matrix() -> None:
     Em, nu_m = 2.0, 0.35
-    c = tandon_weng_constants(80.0, 0.25, Em, nu_m, 0.0, 20.0)
+    c = tandon_weng_constants(Constituents(80.0, 0.25, Em, nu_m, 0.0, 20.0))
     assert c.E11 == pytest.approx(Em, rel=1e-14)
     assert c.E22 == pytest.approx(Em, rel=1e-14)
     assert c.G12 == pytest.approx(Em / (2 * (1 + nu_m)), rel=1e-14)
@@ -147,14 +148,15 @@ def test_vf_zero_is_matrix() -> None:
     assert c.nu12 == pytest.approx(nu_m, rel=1e-14)
     assert c.nu23 == pytest.approx(nu_m, rel=1e-13)
     # the listing's nu12 does not reduce to the matrix value
-    listing = tandon_weng_constants(80.0, 0.25, Em, nu_m, 0.0, 20.0, nu12_form="thesis_listing")
+    listing = tandon_weng_constants(Constituents(80.0, 0.25, Em, nu_m, 0.0, 20.0),
+                                    nu12_form="thesis_listing")
     assert abs(listing.nu12 - nu_m) > 1e-3
 
 
 def test_equal_phases_need_no_division_by_zero() -> None:
     """lam_f = lam_m and mu_f = mu_m: the thesis's D_i divide by zero; this module does not."""
     with np.errstate(all="raise"):
-        c = tandon_weng_constants(3.0, 0.3, 3.0, 0.3, 0.4, 15.0)
+        c = tandon_weng_constants(Constituents(3.0, 0.3, 3.0, 0.3, 0.4, 15.0))
     assert c.E11 == pytest.approx(3.0, rel=1e-14)
     assert c.E22 == pytest.approx(3.0, rel=1e-14)
     assert c.nu12 == pytest.approx(0.3, rel=1e-14)
@@ -164,7 +166,7 @@ def test_equal_phases_need_no_division_by_zero() -> None:
 def test_stiffening_trends() -> None:
     """E11 grows with aspect ratio towards a plateau; stiff fibres stiffen the lamina."""
     ar = np.array([2.0, 5.0, 10.0, 30.0, 100.0, 1000.0])
-    c = tandon_weng_constants(100.0, 0.3, 1.0, 0.35, 0.1, ar)
+    c = tandon_weng_constants(Constituents(100.0, 0.3, 1.0, 0.35, 0.1, ar))
     assert np.all(np.diff(c.E11) > 0)
     assert np.all(c.E22 > 1.0)
     assert c.E11[-1] < 0.1 * 100.0 + 0.9 * 1.0  # below the Voigt (rule of mixtures) bound
@@ -173,9 +175,9 @@ def test_stiffening_trends() -> None:
 def test_vectorised_matches_scalar() -> None:
     Vf = np.array([0.0, 0.1, 0.3])
     ar = np.array([[5.0], [50.0]])
-    c = tandon_weng_constants(100.0, 0.3, 1.0, 0.35, Vf, ar)
+    c = tandon_weng_constants(Constituents(100.0, 0.3, 1.0, 0.35, Vf, ar))
     assert c.E11.shape == (2, 3)
-    s = tandon_weng_constants(100.0, 0.3, 1.0, 0.35, 0.3, 50.0)
+    s = tandon_weng_constants(Constituents(100.0, 0.3, 1.0, 0.35, 0.3, 50.0))
     for name in NAMES:
         assert getattr(c, name)[1, 2] == pytest.approx(getattr(s, name), rel=1e-15)
 
@@ -193,7 +195,7 @@ class TestLaminaMatrices:
         assert not off.any()
 
     def test_stiffness_is_inverse_and_spd(self) -> None:
-        c = tandon_weng_constants(**DENSE)
+        c = tandon_weng_constants(Constituents(**DENSE))
         S = transversely_isotropic_compliance(c)
         C = transversely_isotropic_stiffness(c)
         np.testing.assert_allclose(C @ S, np.eye(6), atol=1e-13)
@@ -203,7 +205,7 @@ class TestLaminaMatrices:
         assert C[3, 3] == pytest.approx(0.5 * (C[1, 1] - C[1, 2]), rel=1e-12)
 
     def test_stacked(self) -> None:
-        c = tandon_weng_constants(100.0, 0.3, 1.0, 0.35, np.array([0.05, 0.1]), 30.0)
+        c = tandon_weng_constants(Constituents(100.0, 0.3, 1.0, 0.35, np.array([0.05, 0.1]), 30.0))
         assert transversely_isotropic_stiffness(c).shape == (2, 6, 6)
 
 
@@ -218,9 +220,13 @@ class TestLaminaMatrices:
         (dict(nu_f=0.5), r"fibre Poisson ratio .*\(-1, 0\.5\)"),
         (dict(nu_m=-1.0), r"matrix Poisson ratio"),
         (dict(Vf=np.nan), r"volume fraction"),
-        (dict(nu12_form="text"), r"nu12_form"),
     ],
 )
 def test_validation(override: dict, pattern: str) -> None:
     with pytest.raises(ValueError, match=pattern):
-        tandon_weng_constants(**{**FIG_4_11, **override})
+        tandon_weng_constants(Constituents(**{**FIG_4_11, **override}))
+
+
+def test_an_unknown_nu12_form_is_refused() -> None:
+    with pytest.raises(ValueError, match=r"nu12_form"):
+        tandon_weng_constants(Constituents(**FIG_4_11), nu12_form="text")  # type: ignore[arg-type]
