@@ -1,19 +1,22 @@
 """Every figure's ``judge`` pushed across each of its thresholds.
 
 Each figure has a measured base (``BASE``) on which every one of its criteria clearly
-holds. A row of ``CROSSINGS`` moves one measured number to just above and just below
-the value where a criterion flips, and to NaN, and states the verdict the finding must
-then have. The boundary values are the thresholds the modules state, derived by hand
-from the criteria (not read from the modules), so a changed threshold fails here. The
-Monte Carlo / numerical interval of a verdict is checked on ``common`` itself.
+holds. A row of ``CROSSINGS`` (the table ``tests/data/judge_crossings.yaml``) moves one
+measured number to just above and just below the value where a criterion flips, and to
+NaN, and states the verdict the finding must then have. The boundary values are the
+thresholds the modules state, derived by hand from the criteria (not read from the
+modules), so a changed threshold fails here. The Monte Carlo / numerical interval of a
+verdict is checked on ``common`` itself.
 """
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import get_args
 
 import pytest
+import yaml
 
 import fibrepro.figures.common as fc
 from fibrepro.figures.common import Quantity as Q
@@ -147,141 +150,10 @@ BASE = {
 }
 
 #: (figure, part of the claim, measured key, boundary, verdict just above, just below,
-#: at NaN); the boundaries are the modules' thresholds, worked out from each criterion
-CROSSINGS = [
-    ("fig_3_1", "closed", "thesis/closure", 0.05, NOT, HOLDS, UND),
-    ("fig_3_1", "closed", "thesis/C_variation", 0.05, NOT, HOLDS, UND),
-    ("fig_3_1", "Jeffery's orbits", "thesis/distance_eq_2_8", 0.05, REF, HOLDS, UND),
-    ("fig_3_1", "Jeffery's orbits", "thesis/distance_chain", 0.05, REF, HOLDS, UND),
-    ("fig_3_2", "(a)", "thesis/a_distance_eq_2_8", 0.1, REF, HOLDS, UND),
-    ("fig_3_2", "(b)", "thesis/b_shortening_chain", 0.05, HOLDS, REF, UND),
-    ("fig_3_2", "(b)", "thesis/b_spread", 0.05, NOT, HOLDS, UND),
-    ("fig_3_2", "(b)", "thesis/b_estimates", 1.5, HOLDS, NOT, UND),
-    ("fig_3_2", "rc = 21.13", "b_rc", 4.755, NOT, HOLDS, UND),
-    ("fig_3_2", "rc = 21.13", "a_rc", 21.125, HOLDS, NOT, UND),
-    ("fig_3_3", "bent significantly", "thesis/max_A_over_L", 0.05, HOLDS, NOT, UND),
-    ("fig_3_3", "twisted", "thesis/max_out_of_plane", 2.0, HOLDS, NOT, UND),
-    ("fig_3_4", "beads N", "thesis/spread", 1e-3, NOT, HOLDS, UND),
-    ("fig_3_4", "lone rod", "thesis/period_gap", 1e-3, NOT, HOLDS, UND),
-    ("fig_3_4", "contradicts", "eq_2_10_gap", 0.1, HOLDS, NOT, UND),
-    ("fig_3_5", "shorter period", "thesis/shortening_eq_2_8", 0.05, HOLDS, REF, UND),
-    ("fig_3_5", "shear plane", "thesis/drift", 0.1, HOLDS, NOT, UND),
-    ("fig_3_5", "a22 falls", "thesis/late_a22", 0.06, NOT, HOLDS, UND),
-    ("fig_3_5", "double peaks", "thesis/doubles", 0.5, HOLDS, NOT, UND),
-    ("fig_3_6", "bounce back", "thesis/min_length", 0.5, NOT, HOLDS, UND),
-    ("fig_3_6", "bounce back", "thesis/rebound", 0.1, HOLDS, NOT, UND),
-    ("fig_3_6", "passes through", "thesis/pass_throughs", 0.5, HOLDS, NOT, UND),
-    ("fig_4_3", "visually identically", "thesis/distance_eq_2_8", 0.1, REF, HOLDS, UND),
-    ("fig_4_3", "period that decreases", "thesis/first_period_5000", 247.5, NOT, HOLDS,
-     UND),
-    ("fig_4_3", "1e+04 drifts toward C = 0", "thesis/C_ratio_10000", 0.5, NOT, HOLDS, UND),
-    ("fig_4_3", "5e+03 drifts toward C = infinity", "thesis/C_ratio_5000", 2.0, HOLDS, NOT,
-     UND),
-    ("fig_4_3", "different directions", "thesis/C_ratio_5000", 2.0, HOLDS, NOT, UND),
-    ("fig_4_4", "remains zero", "thesis/peak_200000", 0.01, NOT, HOLDS, UND),
-    ("fig_4_4", "remains zero", "thesis/peak_listing_200000", 0.01, NOT, HOLDS, UND),
-    ("fig_4_4", "largest waviness", "thesis/peak_5000", 0.1, HOLDS, NOT, UND),
-    ("fig_4_4", "largest waviness", "thesis/peak_listing_10000", 0.2, NOT, HOLDS, UND),
-    ("fig_4_4", "more time in flexure", "thesis/flexed_10000", 0.2, HOLDS, NOT, UND),
-    ("fig_4_5", "rigid rod chains", "thesis/2e5_gap_eq_2_8", 0.1, REF, HOLDS, UND),
-    ("fig_4_5", "= 10000 the orbits", "thesis/1e4_drift", -0.1, NOT, HOLDS, UND),
-    ("fig_4_5", "= 5000 the orbits", "thesis/5e3_drift", 0.1, HOLDS, NOT, UND),
-    ("fig_4_7", "E11 increases", "E11_smallest_rise", 0.0, HOLDS, NOT, UND),
-    ("fig_4_7", "E11 increases", "E11_reached", 0.95, HOLDS, NOT, UND),
-    ("fig_4_7", "E22 hardly", "E22_range_ratio", 0.1, NOT, HOLDS, UND),
-    ("fig_4_7", "nu12 hardly", "nu12_range_ratio", 0.1, NOT, HOLDS, UND),
-    ("fig_4_8", "E11 decreases", "E11_largest_step", 0.0, NOT, HOLDS, UND),
-    ("fig_4_8", "E11 decreases", "E11_loss", 0.5, HOLDS, NOT, UND),
-    ("fig_4_8", "E22 is hardly", "E22_range_ratio", 0.1, NOT, HOLDS, UND),
-    ("fig_4_8", "nu12 first", "nu12_min_inside", 0.5, HOLDS, NOT, UND),
-    ("fig_4_10", "isotropic", "thesis/departure", 0.05, NOT, HOLDS, UND),
-    ("fig_4_11", "follows a11", "thesis/5e3_corr_E22_a22", 0.9, HOLDS, NOT, UND),
-    ("fig_4_11", "follows a11", "thesis/5e3_corr_E11_a11", 0.9, HOLDS, NOT, UND),
-    ("fig_4_11", "over-predicts E11", "thesis/5e3_E11_share_up", 0.9, HOLDS, NOT, UND),
-    ("fig_4_11", "over-predicts E11", "thesis/5e3_E11_up", 0.5, HOLDS, NOT, UND),
-    ("fig_4_11", "largest where", "thesis/5e3_corr_E11_gap_waviness", 0.9, HOLDS, NOT,
-     UND),
-    ("fig_4_11", "E22 as well", "thesis/5e3_E22_share_up", 0.9, HOLDS, NOT, UND),
-    ("fig_4_11", "slightly", "thesis/5e3_nu12_largest_relative", 0.04, NOT, HOLDS, UND),
-    ("fig_4_12", "rises and falls", "thesis/maxima", 1.5, HOLDS, NOT, UND),
-    ("fig_tensor_models", "exact closure", "thesis/half_ratio_exact", 1.5, NOT, HOLDS, UND),
-    ("fig_tensor_models", "exact closure", "corrected/half_ratio_exact", 1.5, NOT, HOLDS,
-     UND),
-    ("fig_tensor_models", "IBOF (Chung", "thesis/ibof_margin", 0.0, HOLDS, NOT, UND),
-    ("fig_tensor_models", "closed by IBOF", "thesis/ibof_gap_se", 2.0, NOT, HOLDS, UND),
-    ("fig_tensor_models", "fitted Folgar", "corrected/fit_ratio_rsc", 2.0, NOT, HOLDS, UND),
-    ("fig_tensor_models", "stiffness predicted", "thesis/stiffness_error_ibof", 0.01, NOT,
-     HOLDS, UND),
-    ("fig_tensor_models", "flexibility looks like", "thesis/ci_flexible_minus_rigid", 0.0,
-     HOLDS, NOT, UND),
-    ("fig_period_vs_stiffness", "more flexible", "thesis/smallest_change", -1e-4, HOLDS,
-     NOT, UND),
-    ("fig_period_vs_stiffness", "inversely", "thesis/largest_change", 0.0, NOT, HOLDS, UND),
-    ("fig_period_vs_stiffness", "Eq. 3.1", "thesis/onset_gap", 0.0, NOT, HOLDS, UND),
-    ("fig_validation_continuum", "four digits", "rate_difference", 1e-4, NOT, HOLDS, UND),
-    ("fig_validation_continuum", "four digits", "threshold_difference", 1e-4, NOT, HOLDS,
-     UND),
-    ("fig_validation_continuum", "C-shaped", "first_is_even", 0.5, HOLDS, NOT, UND),
-    ("fig_validation_growth", "converges", "corrected/error", 2e-3, NOT, HOLDS, UND),
-    ("fig_validation_growth", "second order", "corrected/order_min", 1.5, HOLDS, NOT, UND),
-    ("fig_validation_growth", "second order", "corrected/order_max", 2.5, NOT, HOLDS, UND),
-    ("fig_validation_growth", "seeded run is", "corrected/fit_deviation", 1e-3, NOT, HOLDS,
-     UND),
-    ("fig_validation_growth", "(same Re", "thesis/fit_deviation", 1e-2, NOT, HOLDS, UND),
-    ("fig_validation_growth", "1e-6 of the length", "thesis/small_seed_deviation", 1e-2,
-     NOT, HOLDS, UND),
-    ("fig_validation_growth", "atan2", "thesis/small_seed_atan2_deviation", 1e-2, NOT, HOLDS,
-     UND),
-    ("fig_validation_growth", "inertia", "corrected/inertia_excess", 0.0, HOLDS, NOT, UND),
-    ("fig_validation_growth", "converges to the elastica's mu1", "corrected/threshold_error",
-     1e-3, NOT, HOLDS, UND),
-    ("fig_validation_growth", "seeded fits is its Jacobian", "corrected/threshold_fit_deviation",
-     1e-3, NOT, HOLDS, UND),
-    ("fig_validation_growth", "at the corrected chain's threshold", "thesis/threshold_deviation",
-     1e-3, NOT, HOLDS, UND),
-    ("fig_validation_growth", "half its planar-extension", "corrected/held_deviation", 5e-3,
-     NOT, HOLDS, UND),
-    ("fig_validation_growth", "the elastica's at eps_dot", "corrected/held_error", 1e-2, NOT,
-     HOLDS, UND),
-    ("fig_validation_shear", "critical buckle", "thesis/over_eq_3_1", 1.0, NOT, HOLDS, UND),
-    ("fig_validation_shear", "critical buckle", "corrected/over_eq_3_1", 1.0, NOT, HOLDS,
-     UND),
-    ("fig_validation_shear", "softer fibre", "thesis/over_steady", 1.0, NOT, HOLDS, UND),
-    ("fig_validation_shear", "softer fibre", "corrected/over_steady", 1.0, NOT, HOLDS, UND),
-    ("fig_validation_shear", "quasi-static", "corrected/from_quasi_static", 0.25, NOT, HOLDS,
-     UND),
-    ("fig_validation_orbits", "rigid orbit", "thesis/bent_above_eq_3_1", 1e-9, NOT, HOLDS,
-     UND),
-    ("fig_validation_shear", "critical buckle", f"{SLENDER}/over_eq_3_1", 1.0, NOT, HOLDS,
-     UND),
-    ("fig_validation_shear", "softer fibre", f"{SLENDER}/over_steady", 1.0, NOT, HOLDS, UND),
-    ("fig_validation_shear", "quasi-static", f"{SLENDER}/from_quasi_static", 0.25, NOT, HOLDS,
-     UND),
-    ("fig_validation_shear", "than the bead drag", f"{SLENDER}/over_beads", 1.0, NOT, HOLDS,
-     UND),
-    ("fig_validation_orbits", "rigid orbit", "corrected/bent_above_eq_3_1", 1e-9, NOT, HOLDS,
-     UND),
-    ("fig_validation_orbits", "rigid orbit", f"{SLENDER}/bent_above_eq_3_1", 1e-9, NOT, HOLDS,
-     UND),
-    ("fig_validation_orbits", "bends less", f"{SLENDER}/shortening_over_beads", 1.0, NOT,
-     HOLDS, UND),
-    ("fig_validation_drag", "derived Jeffery", "corrected/rigid_deviation", 1e-3, NOT, HOLDS,
-     UND),
-    ("fig_validation_drag", "nearer as Nr", "corrected/eq_2_8_gap", 0.2, NOT, HOLDS, UND),
-    ("fig_validation_drag", "nearer as Nr", "corrected/eq_2_8_gap_falls", 0.5, HOLDS, NOT,
-     UND),
-    ("fig_validation_drag", "at its drag ratio", "corrected/growth_error", 1e-2, NOT, HOLDS,
-     UND),
-    ("fig_validation_drag", "at its drag ratio", "corrected/growth_order", 1.5, HOLDS, NOT,
-     UND),
-    ("fig_validation_drag", "changes the flexible", "corrected/period_ratio_max", 0.9, NOT,
-     HOLDS, UND),
-    ("numerics", "largest time step", "thesis/unstable", 0.5, NOT, HOLDS, UND),
-    ("numerics", "largest time step", "thesis/smallest_stable_step", 1e-3 * 2 ** 0.1, NOT,
-     HOLDS, UND),
-    ("numerics", "largest time step", "thesis/smallest_stable_step", 1e-3 * 2 ** -0.1,
-     HOLDS, NOT, UND),
-]
+#: at NaN): the table tests/data/judge_crossings.yaml
+CROSSINGS = [(figure, *row) for figure, rows in yaml.safe_load(
+    (Path(__file__).parent / "data" / "judge_crossings.yaml").read_text(encoding="utf-8")
+).items() for row in rows]
 
 
 def judge(figure: str, measured: dict[str, Q]) -> list[fc.Finding]:
