@@ -383,6 +383,14 @@ def measure(ds: xr.Dataset) -> Measured:
     return out
 
 
+def _below(q: Mapping[str, Quantity], key: str, tol: float, *, claim: str, variant: str,
+           criterion: str, measured: str = "", converged: fc.Converged = "n/a") -> Finding:
+    """The finding that ``q[key]`` (its estimate) lies below ``tol``."""
+    return Finding(claim=claim, variant=variant, verdict=fc.below(q[key], tol),
+                   estimate=q[key], criterion=criterion, measured=measured,
+                   converged=converged)
+
+
 def judge(m: Measured) -> list[Finding]:
     """Per model: below Eq. 3.1 (the thesis's rigid-fibre statement); softer than its steady
     threshold; a corrected model at its quasi-static continuum; another drag law's onset
@@ -394,37 +402,31 @@ def judge(m: Measured) -> list[Finding]:
         converged: fc.Converged = ("yes" if variant != "thesis" or change < DT_TOLERANCE
                                    else "no")
         out += [
-            Finding(claim="Sec. 3.2: a fibre below the critical buckle aspect ratio (Eq. 3.1) "
-                          "is effectively rigid and moves as Jeffery's fibre",
-                    variant=variant, verdict=fc.below(q["over_eq_3_1"], 1.0),
-                    estimate=q["over_eq_3_1"],
-                    criterion="largest onset stiffness over Eq. 3.1's, over ar, below 1 (no "
-                              "chain stiffer than Eq. 3.1's buckles)",
-                    measured=f"onset: a 1e-4 seeded bend grows by more than {G} through the "
-                             "compressional quarter", converged=converged),
-            Finding(claim="Validation (not in the thesis): transient compression in shear "
-                          "needs a softer fibre than the steady threshold",
-                    variant=variant, verdict=fc.below(q["over_steady"], 1.0),
-                    estimate=q["over_steady"],
-                    criterion="largest onset over the model's own steady threshold "
-                              "(96 ar^4 / mu1 with the beads), over ar, below 1",
-                    converged=converged),
+            _below(q, "over_eq_3_1", 1.0, variant=variant, converged=converged,
+                   claim="Sec. 3.2: a fibre below the critical buckle aspect ratio (Eq. 3.1) "
+                         "is effectively rigid and moves as Jeffery's fibre",
+                   criterion="largest onset stiffness over Eq. 3.1's, over ar, below 1 (no "
+                             "chain stiffer than Eq. 3.1's buckles)",
+                   measured=f"onset: a 1e-4 seeded bend grows by more than {G} through the "
+                            "compressional quarter"),
+            _below(q, "over_steady", 1.0, variant=variant, converged=converged,
+                   claim="Validation (not in the thesis): transient compression in shear "
+                         "needs a softer fibre than the steady threshold",
+                   criterion="largest onset over the model's own steady threshold "
+                             "(96 ar^4 / mu1 with the beads), over ar, below 1"),
         ]
         if variant != "thesis":
-            out.append(Finding(
+            out.append(_below(
+                q, "from_quasi_static", QUASI_STATIC_TOLERANCE, variant=variant,
                 claim="Validation: the corrected chain's onset in shear is the quasi-static "
                       "elastica's",
-                variant=variant,
-                verdict=fc.below(q["from_quasi_static"], QUASI_STATIC_TOLERANCE),
-                estimate=q["from_quasi_static"],
                 criterion=f"largest relative distance over ar, from the elastica at the "
                           f"model's own drag, below {QUASI_STATIC_TOLERANCE:g}"))
         if "over_beads" in q:
-            out.append(Finding(
+            out.append(_below(
+                q, "over_beads", 1.0, variant=variant,
                 claim="Validation: slender-body drag moves the shear onset to softer fibres "
                       "than the bead drag",
-                variant=variant, verdict=fc.below(q["over_beads"], 1.0),
-                estimate=q["over_beads"],
                 criterion="largest onset over the corrected bead chain's, over ar, below 1 "
                           "(interval: the two brackets)"))
     return out
