@@ -61,6 +61,7 @@ def figure_code(name):
 
 include: "workflow/rules/kernels.smk"
 include: "workflow/rules/ensembles.smk"
+include: "workflow/rules/tol_check.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/dt_check.smk"

@@ -70,6 +70,8 @@ processed_part:
 # Numerics: a 2 x 2 x 2 stability map over 50 flow units (the wiring, not the limits).
 numerics:
   publish: results/numerics-published   # never over the committed thesis-resolution results
+  tolerance_check:
+    fibres: 8
   stability_map:
     methods: [scheme-corrected, radau]
     stiffness: [1.0e+2, 1.0e+4]

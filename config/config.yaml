@@ -453,6 +453,10 @@ numerics:
   publish: benchmarks/results  # where `numerics` copies its tables (the book reads them there)
   dt_check:                 # the thesis variant's ensembles again, at the thesis's own step
     thesis_dt: 1.0e-3       # replaces ensembles.cases[*].thesis_dt in the check ensembles
+  tolerance_check:          # the corrected variant's first fibres again, at a finer tolerance
+    fibres: 40              # simulated fibres per case (with their mirror images: 80)
+    ratio: 10               # ensembles.corrected's rtol and atol divided by this
+    skip: [fig_tensor_models]   # ensemble figures left out (their corrected numbers: not estimated)
   stability_map:            # the largest stable step of each integrator
     methods: [scheme-thesis, scheme-corrected, rk4, dopri5, radau]   # mapped, by label
     integrators:            # what each label runs: the model variant and its integrator
@@ -478,6 +482,9 @@ numerics:
   source:
     publish: "chosen: the committed results folder, so the book shows the latest measurement with its machine and date"
     dt_check.thesis_dt: "stated: Sec. 3.1, the thesis's step for every run; checks that the larger steps of ensembles.cases[*].thesis_dt change no verdict"
+    tolerance_check.fibres: "chosen: 40 of the 500 simulated fibres per case, 8 % of the corrected variant's cost, and a multiple of twice processed_part.jackknife_groups so that each half can be jackknifed; the difference of two runs of the same fibres has no Monte Carlo noise of its own, so the subsample estimates the mean change (book Numerics page)"
+    tolerance_check.ratio: "chosen: a tenth of the tolerance; Radau's error is about proportional to it, so the change is 9/10 of the build's error (Richardson)"
+    tolerance_check.skip: "chosen: fig_tensor_models integrates its closure models for about 40 s per compute whatever the fibre count, and the check computes each figure six times"
     stability_map.methods: "chosen: the explicit scheme of Appendix A for both variants, and three integrators of the corrected variant's ODE form (fibrepro.rodchain.integrators)"
     stability_map.integrators: "chosen: the fixed-step methods at the ladder's steps; the adaptive ones at rtol = atol = 1e-4, the ensembles' setting (ensembles.corrected)"
     stability_map.stiffness: "chosen: Issue 4's range, 1e2 to 1e7, one point per decade"

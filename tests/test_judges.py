@@ -388,6 +388,42 @@ def test_the_dt_check_error_decides_converged_and_widens_the_interval(other, ver
     assert h.estimate.num_from.startswith("not estimated")
 
 
+#: Fig. 3.5's drift toward C = infinity (threshold 0.1 rad) of the corrected variant,
+#: 0.3 +- 0.019, with the tolerance check's subsample values (subset x run: the build's
+#: tolerance, a tenth of it): (values, verdict, converged). num = 10/9 of the largest
+#: change over the subsample and its halves; converged when num <= SE (0.019) or 1 % of
+#: 0.3; the interval 0.3 -+ 2 hypot(0.019, num) against 0.1.
+CORRECTED_DRIFT = [
+    ([[0.3, 0.3], [0.3, 0.3], [0.3, 0.3]], HOLDS, "yes"),          # num 0
+    ([[0.3, 0.31], [0.3, 0.31], [0.3, 0.31]], HOLDS, "yes"),       # num 0.011 < SE
+    ([[0.3, 0.3], [0.3, 0.36], [0.3, 0.24]], HOLDS, "no"),         # halves: num 0.067
+    ([[0.3, 0.21], [0.3, 0.21], [0.3, 0.21]], UND, "no"),          # num 0.1: 0.3 - 0.204
+    ([[NAN, 0.3], [0.3, 0.3], [0.3, 0.3]], HOLDS, "yes"),          # not on the subsample
+]
+
+
+@pytest.mark.parametrize(("values", "verdict", "converged"), CORRECTED_DRIFT)
+def test_the_tolerance_check_decides_the_corrected_variants_converged(values, verdict,
+                                                                      converged):
+    import numpy as np
+
+    from fibrepro.figures import step_error as se
+    from fibrepro.numerics import tol_check as tc
+
+    ds = tc.attach(_with_check(values=(0.3, 0.3)), ["drift"], np.array([values]), 10.0, 50)
+    m = {**BASE["fig_3_5"], "corrected/drift": Q(0.3, 0.019)}
+    found = se.settle(judge("fig_3_5", se.apply(m, ds)), ds)
+    g = finding(found, "shear plane", "corrected/x")
+    assert (g.verdict, g.converged) == (verdict, converged), values
+    if np.isnan(values[0][0]):  # stated, and the judge's converged stands
+        assert g.estimate.num == 0 and g.estimate.num_from.startswith("not estimated")
+    else:
+        assert g.estimate.num_from.startswith(tc.FROM_TOLERANCE)
+        assert g.reading == (verdict if converged == "yes" else
+                             f"{verdict} at its tolerance, not converged"
+                             if verdict != UND else UND)
+
+
 def test_a_start_value_stays_not_applicable_and_a_combined_estimate_says_so():
     from fibrepro.figures import step_error as se
 

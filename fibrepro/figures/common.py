@@ -115,8 +115,9 @@ class Finding:
     variant measured (``"-"`` where the claim involves none); ``estimate`` is the effect
     measured with its interval (:attr:`Quantity.interval`), in the units of ``criterion``,
     which states the threshold; ``measured`` adds the numbers behind it in words;
-    ``converged`` says whether the estimate is converged in the step (``"no"`` makes the
-    verdict read "... at the thesis's dt, not converged"); ``reference`` names the Jeffery
+    ``converged`` says whether the estimate is converged in the step or tolerance
+    (``"no"`` makes the verdict read "... at the thesis's dt, not converged", "... at its
+    tolerance, not converged" for the corrected variant); ``reference`` names the Jeffery
     reference a comparison uses, and for a ``reference-dependent`` verdict the verdict
     under each.
     """
@@ -132,9 +133,11 @@ class Finding:
 
     @property
     def reading(self) -> str:
-        """The verdict as the pages print it: a non-converged result says so."""
+        """The verdict as the pages print it: a non-converged result says so (at the
+        thesis's dt for the thesis variant, at its tolerance for another)."""
         if self.converged == "no" and self.verdict in ("holds", "does not hold"):
-            return f"{self.verdict} at the thesis's dt, not converged"
+            where = "the thesis's dt" if self.variant == "thesis" else "its tolerance"
+            return f"{self.verdict} at {where}, not converged"
         return self.verdict
 
     @property

@@ -138,7 +138,8 @@ def ensemble_key(path: str | Path) -> tuple[str, str]:
 def artifact(name: str, config: Mapping[str, Any], *,
              ensembles: Mapping[tuple[str, str], xr.Dataset] | None = None,
              runs: xr.Dataset | None = None,
-             dt_check: xr.Dataset | None = None) -> xr.Dataset:
+             dt_check: xr.Dataset | None = None,
+             refined: Mapping[str, xr.Dataset] | None = None) -> xr.Dataset:
     """Figure ``name``'s artifact from its declared sections of ``config`` and its inputs.
 
     ``runs``: the artifact of ``DERIVED_FROM`` (then ``derive(runs)``; computed from
@@ -146,7 +147,9 @@ def artifact(name: str, config: Mapping[str, Any], *,
     ``{(variant, case): Dataset}`` an ensemble figure reads; neither for a figure that
     computes from the configuration alone. An ensemble figure's artifact also carries
     its rows of ``dt_check`` (the published dt check, or None:
-    :func:`fibrepro.figures.step_error.attach`).
+    :func:`fibrepro.figures.step_error.attach`) and, where ``refined`` gives the
+    corrected variant's refined subsample shards ``{case: Dataset}``, the tolerance
+    check's rows (:mod:`fibrepro.numerics.tol_check`).
     """
     module = figure_module(name)
     if (source := derived_from(name)) is not None:
@@ -158,6 +161,7 @@ def artifact(name: str, config: Mapping[str, Any], *,
         from fibrepro.figures import step_error
 
         cases = sorted({c for v, c in ensembles_needed(name, config) if v == "thesis"})
-        return step_error.attach(module.compute(sections, ensembles), dt_check, sections,
-                                 name, cases)
+        out = step_error.attach(module.compute(sections, ensembles), dt_check, sections,
+                                name, cases)
+        return step_error.attach_tolerance(out, module, sections, ensembles, refined)
     return module.compute(sections)

@@ -16,10 +16,10 @@ A number gets an error only where the check applies to it: the check was made wi
 build's ``rod_chain`` and ``ensembles`` sections (the steps apart), one of its two steps
 is this build's step for the number's case, that case was rerun, and the check's value at
 that step is this build's value (else the published check is stale). Everywhere else
-``num`` stays 0 and ``num_from`` says why it is not estimated; the corrected variant's
-ensembles have no tolerance refinement of these numbers (``ensemble_integrators.md``
-measures single fibres' R/L, ``work_precision`` the a_ij curves of small ensembles), so
-its numbers are "not estimated" too.
+``num`` stays 0 and ``num_from`` says why it is not estimated. The corrected variant's
+numbers take theirs from the tolerance check (:mod:`fibrepro.numerics.tol_check`, the
+build's own subsample rerun at a finer tolerance; :func:`attach_tolerance`), where the
+figure's rule has it.
 """
 
 from __future__ import annotations
@@ -27,6 +27,7 @@ from __future__ import annotations
 import dataclasses
 import json
 from collections.abc import Mapping, Sequence
+from types import ModuleType
 from typing import Any
 
 import numpy as np
@@ -34,7 +35,11 @@ import xarray as xr
 
 from fibrepro.figures.common import Finding, Measured, Quantity, converged_from
 
-__all__ = ["FROM_CHECK", "PUBLISHED", "apply", "attach", "settle"]
+#: the start of ``num_from`` for a corrected number from the tolerance check
+#: (:data:`fibrepro.numerics.tol_check.FROM_TOLERANCE`)
+FROM_TOLERANCE = "tolerance check"
+
+__all__ = ["FROM_CHECK", "PUBLISHED", "apply", "attach", "attach_tolerance", "settle"]
 
 #: the published dt check, relative to the repository root
 PUBLISHED = "benchmarks/results/dt_check.nc"
@@ -44,10 +49,9 @@ FROM_CHECK = "dt check"
 STATUS = "step_error_status"
 #: which of the check's two runs is at this build's steps ("ensembles" or "check")
 COLUMN = "step_error_column"
-#: what a corrected-variant number says
-CORRECTED = ("not estimated: no tolerance refinement of the corrected variant's ensemble "
-             "numbers (the work-precision benchmark refines small ensembles' a_ij curves "
-             "only)")
+#: what a corrected-variant number of a figure without the tolerance check says
+CORRECTED = ("not estimated: this figure has no tolerance check of the corrected variant "
+             "(numerics.tolerance_check.skip)")
 #: relative agreement of this build's number with the check's at the same step
 SAME = 1.0e-9
 
@@ -133,6 +137,25 @@ def attach(ds: xr.Dataset, check: xr.Dataset | None, config: Mapping[str, Any],
                                                  "units": "1 (text)"}))
 
 
+def attach_tolerance(ds: xr.Dataset, module: ModuleType, sections: Mapping[str, Any],
+                     ensembles: Mapping[tuple[str, str], xr.Dataset],
+                     refined: Mapping[str, xr.Dataset] | None) -> xr.Dataset:
+    """``ds`` (figure ``module``'s artifact) with the tolerance check's rows of its
+    corrected numbers (:func:`fibrepro.numerics.tol_check.differences`) when
+    ``refined`` holds the refined subsample shards, else with the attribute saying
+    there is none (:data:`CORRECTED`)."""
+    from fibrepro.numerics import tol_check
+
+    if refined is None:
+        return ds.assign_attrs({tol_check.STATUS: CORRECTED})
+    return tol_check.attach(ds, *tol_check.differences(module, sections, ensembles, refined))
+
+
+def _has_tolerance(ds: xr.Dataset) -> bool:
+    """Whether ``ds`` carries the tolerance check's rows."""
+    return "tolerance_quantity" in ds
+
+
 def _same(a: float, b: float) -> bool:
     return bool(np.isclose(a, b, rtol=SAME, atol=0.0, equal_nan=True))
 
@@ -165,8 +188,11 @@ def apply(measured: Measured, ds: xr.Dataset) -> Measured:
     ``ds`` without :data:`STATUS` (not an ensemble figure's artifact) leaves ``measured``
     as it is. The thesis variant's numbers take ``num`` from the attached dt check where
     it applies (module docstring), else ``num_from`` says why not; the corrected
-    variant's say :data:`CORRECTED`; numbers of no variant are left alone.
+    variant's from the attached tolerance check
+    (:func:`fibrepro.numerics.tol_check.quantity`); numbers of no variant are left alone.
     """
+    from fibrepro.numerics import tol_check
+
     if STATUS not in ds.attrs:
         return measured
     status = str(ds.attrs[STATUS])
@@ -178,26 +204,29 @@ def apply(measured: Measured, ds: xr.Dataset) -> Measured:
         elif variant == "thesis":
             out[key] = q._replace(num_from=status) if status else _one(q, name, ds)
         else:
-            out[key] = q._replace(num_from=CORRECTED)
+            out[key] = (tol_check.quantity(q, name, ds) if tol_check.STATUS in ds.attrs
+                        else q._replace(num_from=CORRECTED))
     return out
 
 
 def settle(found: Sequence[Finding], ds: xr.Dataset) -> list[Finding]:
     """The findings of an ensemble figure with *converged* from their estimate's dt-check
-    error (``converged_from``; a finding the judge marks ``n/a``, with no integration
-    behind it, stays so), and "not estimated" on a rod-chain estimate that carries no
-    source (one ``judge`` combined from several numbers); others unchanged."""
+    or tolerance-check error (``converged_from``; a finding the judge marks ``n/a``,
+    with no integration behind it, stays so), and "not estimated" on a rod-chain estimate
+    that carries no source (one ``judge`` combined from several numbers); others
+    unchanged."""
     if STATUS not in ds.attrs:
         return list(found)
     out = []
     for f in found:
         q = f.estimate
-        if q.num_from.startswith(FROM_CHECK):
+        if q.num_from.startswith((FROM_CHECK, FROM_TOLERANCE)):
             if f.converged != "n/a":  # n/a: no integration behind it (a start value)
                 f = dataclasses.replace(f, converged=converged_from(q))
         elif f.variant != "-" and not q.num_from:
+            plain = f.variant != "thesis" and not _has_tolerance(ds)
             f = dataclasses.replace(f, estimate=q._replace(
-                num_from=CORRECTED if f.variant != "thesis" else
+                num_from=CORRECTED if plain else
                 "not estimated: the estimate combines several measured numbers"))
         out.append(f)
     return out

@@ -747,12 +747,32 @@ properties:
     description: numerical studies of the book's Numerics page (target numerics)
     type: object
     additionalProperties: false
-    required: [publish, dt_check, stability_map]
+    required: [publish, dt_check, tolerance_check, stability_map]
     properties:
       publish:
         description: folder where the numerics target copies its results
         type: string
         minLength: 1
+      tolerance_check:
+        description: the corrected variant's first simulated fibres of each ensemble rerun at a finer tolerance (fibrepro.numerics.tol_check)
+        type: object
+        additionalProperties: false
+        required: [fibres, ratio, skip]
+        properties:
+          fibres:
+            description: simulated fibres per case (all of them where the corrected variant simulates fewer)
+            type: integer
+            minimum: 2
+          ratio:
+            description: the build's rtol and atol divided by this
+            type: number
+            exclusiveMinimum: 1
+            maximum: 1000
+          skip:
+            description: ensemble figures without the check
+            type: array
+            items: {type: string, pattern: "^fig_[a-z0-9_]+$"}
+            uniqueItems: true
       dt_check:
         description: the thesis variant's ensembles rerun at one step
         type: object

@@ -5,7 +5,9 @@
 #                    and, where it declares them, the artifact it is DERIVED_FROM or the
 #                    merged ensembles of its ensembles_needed (and then the published dt
 #                    check, benchmarks/results/dt_check.nc, where it exists: the thesis
-#                    variant's numerical errors, fibrepro.figures.step_error); its code
+#                    variant's numerical errors, fibrepro.figures.step_error) and the
+#                    refined subsample shards of tol_check.smk (the corrected variant's
+#                    numerical errors, fibrepro.numerics.tol_check); its code
 #                    inputs are every
 #                    fibrepro module it imports, so editing one reruns only its figures
 #   <fig>            the artifact drawn (render.smk)
@@ -23,6 +25,9 @@ def figure_inputs(name):
         inputs["ensembles"] = ensemble_paths(name)
         if (ROOT / STEP_ERROR_PUBLISHED).exists():  # committed: its numerical errors
             inputs["dt_check"] = ROOT / STEP_ERROR_PUBLISHED
+        if refined := tol_check_shards(name):  # the corrected variant's numerical errors
+            inputs["refined"] = refined
+            inputs["tolerance_code"] = source_files("fibrepro.numerics.tol_check")
     return inputs
 
 
