@@ -48,19 +48,19 @@ errata_micromechanics.md:
   "44": *micro
   "63": *micro
   "81": *micro
-  "0.0518": *micro
-  "0.0442": *micro
-  "0.438": *micro
-  "0.243": *micro
-  "0.2480": *micro
-  "0.2518": *micro
-  "0.084": *micro
-  "0.304": *micro
-  "4.3": *micro
-  "36": *micro
-  "0.368": *micro
-  "0.338": *micro
-  "1.5": *micro
+  "0.0518": &microtest "test: tests/micromechanics/test_errata_numbers.py computes it from fibrepro.micromechanics (the printed-text variant or the listing's form at the page's lamina) and checks the printed digits"
+  "0.0442": *microtest
+  "0.438": *microtest
+  "0.243": *microtest
+  "0.2480": *microtest
+  "0.2518": *microtest
+  "0.084": *microtest
+  "0.304": *microtest
+  "4.3": *microtest
+  "36": *microtest
+  "0.368": *microtest
+  "0.338": *microtest
+  "1.5": *microtest
 errata_rodchain.md:
   "12": &rod "one-off: a diagnostic run of the listing's equations or of one fix described in the sentence (tests/rodchain/ check the behaviour, not this number)"
   "0.95": *rod

@@ -12,7 +12,9 @@ every number outside math, code, includes and references (Eq., Sec., Fig., ...) 
   stale (a count of the thesis's, a definition, an example); a reason that starts with
   ``benchmarks/results/<file>:`` names the committed result it is read from, and the
   number must be in that file to its printed digits; one that starts with
-  ``code: <module>.<NAME>`` names a constant of the code, which must print as the number.
+  ``code: <module>.<NAME>`` names a constant of the code, which must print as the number;
+  one that starts with ``test: tests/<file>.py`` names the test that computes the number
+  again and checks the page's digits (the file must quote it).
 
 * a closed-form value of the thesis's own formulas at its parameters
   (:func:`derived_values`: Jeffery's periods of Eq. 2.10 with each shape factor), which
@@ -130,11 +132,20 @@ def unaccounted(name: str) -> list[str]:
         reason = listed.get(t)
         source = re.match(r"benchmarks/results/([\w.-]+):", reason or "")
         constant = re.match(r"code: ([\w.]+)\.(\w+)\b", reason or "")
+        test = re.match(r"test: (tests/[\w/.-]+\.py)\b", reason or "")
         if reason is None or (source and not any(matches(t, v) for v in
                                                  file_values([source.group(1)]))) or (
-                constant and not matches(t, code_value(*constant.groups()))):
+                constant and not matches(t, code_value(*constant.groups()))) or (
+                test and not checked_by(test.group(1), t)):
             out.append(t)
     return out
+
+
+def checked_by(test_file: str, token: str) -> bool:
+    """A reason ``test: tests/<file>.py ...``: that test file exists and quotes the
+    number (``"<token>"``) as one it computes and checks against the page."""
+    path = ROOT / test_file
+    return path.is_file() and f'"{token}"' in path.read_text(encoding="utf-8")
 
 
 def code_value(module: str, name: str) -> float:
@@ -181,10 +192,12 @@ def test_a_number_typed_by_hand_fails(tmp_path, monkeypatch):
 
 #: (page, number on it, the number changed by hand): one of each kind of accounted
 #: number, a configuration value, a closed-form period, a benchmark table the page
-#: includes, an allowlisted result file and an allowlisted code constant
+#: includes, an allowlisted result file, an allowlisted code constant and a number a
+#: named test computes again
 CHANGED_BY_HAND = [("fig_3_2.md", "500", "520"), ("jeffery.md", "89.1", "89.3"),
                    ("fig_3_2.md", "266.6", "266.9"), ("fig_4_10.md", "13", "19"),
-                   ("numerics.md", "15.5", "15.8"), ("fig_validation_growth.md", "0.9", "0.8")]
+                   ("numerics.md", "15.5", "15.8"), ("fig_validation_growth.md", "0.9", "0.8"),
+                   ("errata_micromechanics.md", "0.0518", "0.0519")]
 
 
 @pytest.mark.parametrize(("name", "number", "changed"), CHANGED_BY_HAND)
@@ -202,7 +215,7 @@ def test_a_number_changed_by_hand_fails(tmp_path, monkeypatch, name, number, cha
 
 #: the most "one-off:" reasons the allowlist may hold: measurements of runs the build does
 #: not make, unchecked; a new measured number goes into an artifact and a snippet instead
-MAX_ONE_OFF = 71
+MAX_ONE_OFF = 58
 
 
 def test_one_off_numbers_do_not_grow():

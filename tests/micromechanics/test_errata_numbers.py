@@ -1,0 +1,63 @@
+"""The micromechanics errata page's quoted values, computed again from fibrepro.
+
+Each row names a number the page prints (``book/errata_micromechanics.md``) and how it
+is computed: the printed-text variant of an equation (``*_alternatives``) or the
+listing's form, at the page's stated lamina. The test fails when the code no longer
+gives the printed digits, or the page no longer prints the number
+(``book/_prose_numbers.yaml`` points here for each of them).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from fibrepro.micromechanics.eshelby import eshelby_components
+from fibrepro.micromechanics.eshelby_alternatives import (
+    eshelby_components_text,
+    spheroid_g_text,
+)
+from fibrepro.micromechanics.hsiao_daniel import hsiao_daniel_constants
+from fibrepro.micromechanics.hsiao_daniel_alternatives import (
+    E_x_text,
+    wavy_compliance_numerical,
+)
+from tests.conftest import ROOT
+from tests.micromechanics.test_hsiao_daniel import S_FIG, constants_of
+from tests.test_prose_numbers import matches, numbers
+
+PAGE = ROOT / "book" / "errata_micromechanics.md"
+
+
+def _text(name: str) -> float:
+    return float(eshelby_components_text(10.0, 0.35)[name])
+
+
+def _listing(name: str) -> float:
+    return float(getattr(eshelby_components(10.0, 0.35), name))
+
+
+def _E_x_shortfall(r: float) -> float:
+    reference = constants_of(wavy_compliance_numerical(S_FIG, r))["E_x"]
+    return 1.0 - float(E_x_text(S_FIG, r)) / reference
+
+
+#: (the number as the page prints it, its value from the code): Eq. 2.116's five text
+#: components against the listing's at ar = 10, nu_m = 0.35; Eq. 2.117's text g at
+#: ar = 2 and 10; Eq. 4.8's mislabelled line (nu_z'x' against nu_z'y' at A/L = 0.2) and
+#: the text's E_x' without I1 (shortfall at A/L = 0.02), on the Fig. 4.11 lamina
+ROWS = [
+    ("0.0518", lambda: _text("s1111")), ("0.0442", lambda: _listing("s1111")),
+    ("0.438", lambda: _text("s1122")), ("0.243", lambda: _listing("s1212")),
+    ("0.2480", lambda: _text("s2211")), ("0.2518", lambda: _listing("s2211")),
+    ("0.084", lambda: _text("s2323")), ("0.304", lambda: _listing("s2323")),
+    ("4.3", lambda: float(spheroid_g_text(2.0))), ("36", lambda: float(spheroid_g_text(10.0))),
+    ("0.368", lambda: hsiao_daniel_constants(S_FIG, 0.2).nu_zx),
+    ("0.338", lambda: constants_of(wavy_compliance_numerical(S_FIG, 0.2))["nu_zy"]),
+    ("1.5", lambda: _E_x_shortfall(0.02)),
+]
+
+
+@pytest.mark.parametrize(("printed", "value"), ROWS, ids=[r[0] for r in ROWS])
+def test_the_errata_page_prints_what_the_code_gives(printed, value):
+    assert printed in numbers(PAGE.read_text(encoding="utf-8")), printed
+    assert matches(printed, value()), (printed, value())
