@@ -33,8 +33,8 @@ ensembles.md:
   "25": "definition: 20 jackknife groups of the 500 mirror pairs (config) hold 25 pairs each"
 errata.md:
   "4.75": "the thesis's printed critical aspect ratio (captions of Figs. 3.2b and 3.5), a statement of the thesis"
-  "0.577": "one-off: A/L of the listing's formula on the hooked fibre of tests/test_shapes.py::test_listing_folds_joints_beyond_the_head"
-  "0.192": "one-off: A/L of the sine fit on the hooked fibre of tests/test_shapes.py::test_listing_folds_joints_beyond_the_head"
+  "0.577": "test: tests/test_shapes.py computes A/L of the listing's formula on its hooked fibre (test_the_errata_page_quotes_the_hooked_fibres_waviness)"
+  "0.192": "test: tests/test_shapes.py computes A/L of the sine fit on its hooked fibre (test_the_errata_page_quotes_the_hooked_fibres_waviness)"
 errata_micromechanics.md:
   "67": &micro "one-off: the text's formula against the listing's at the page's stated lamina (fibrepro.micromechanics evaluated once; not in an artifact)"
   "95": *micro
@@ -83,7 +83,7 @@ fig_3_2.md:
   "0.06": "one-off: the lag of the rigid chain behind Jeffery's solution, measured once on this figure's run (tests/rodchain/test_rigid_limit.py checks its scaling with Re)"
   "0.015": "one-off: the rigid chain against the chain's own Jeffery solution after that lag, measured once on this figure's run"
 fig_drift_orientation.md:
-  "2.6": &classes "one-off: the share of an isotropic sample in each orbit class by Monte Carlo over 400 000 directions (stated on the page), and the fibres of a 1000-fibre ensemble it gives"
+  "2.6": &classes "test: tests/test_drift_controls.py computes the share of an isotropic sample in each orbit class over 400 000 seeded directions, and the fibres of a 1000-fibre ensemble it gives"
   "88": *classes
   "26": *classes
   "13": *classes

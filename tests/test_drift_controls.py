@@ -123,3 +123,23 @@ def test_tangent_against_sine_judge(upper, lower, limit, verdict):
     from fibrepro.figures import fig_4_11_tangent as tangent
 
     assert tangent.captures(Quantity(*upper), Quantity(*lower), limit) == verdict
+
+
+def test_the_page_quotes_the_orbit_classes_of_an_isotropic_sample():
+    """book/fig_drift_orientation.md: with the chain's a_e at Nr = 30, "2.6" % of an
+    isotropic sample has C0 < 0.05 and "88" % C0 > 0.2 (400 000 seeded directions, Monte
+    Carlo error about 0.03 and 0.05 points), so "26" fibres ("13" mirror pairs) of a
+    1000-fibre ensemble are in the small class."""
+    from fibrepro.jeffery import orbit_constant
+    from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio
+    from fibrepro.sampling import isotropic_orientations
+    from tests.conftest import ROOT
+    from tests.test_prose_numbers import matches, numbers
+
+    p = isotropic_orientations(400_000, np.random.default_rng(1))
+    C0 = orbit_constant(p, float(chain_effective_aspect_ratio(30)))
+    low, high = float(np.mean(C0 < orient.C_LOW)), float(np.mean(C0 > orient.C_HIGH))
+    on_page = numbers((ROOT / "book" / "fig_drift_orientation.md").read_text(encoding="utf-8"))
+    for printed, value in (("2.6", 100 * low), ("88", 100 * high), ("26", 1000 * low),
+                           ("13", 500 * low)):
+        assert printed in on_page and matches(printed, value), (printed, value)

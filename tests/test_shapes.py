@@ -407,6 +407,21 @@ def test_listing_folds_joints_beyond_the_head():
     assert abs(listing_waviness(r, p, u, N) - fit.A_over_L) > 0.1 * fit.A_over_L
 
 
+def test_the_errata_page_quotes_the_hooked_fibres_waviness():
+    """book/errata.md ("Folded joints"): on the hooked fibre above the listing's formula
+    gives A/L = "0.577" against the sine fit's "0.192" (the page's printed digits)."""
+    from tests.conftest import ROOT
+    from tests.test_prose_numbers import matches, numbers
+
+    P = np.array([[0.0, 0, 0], [2.0, 0, 0], [4.0, 0, 0], [2.4, 0, 1.2]])
+    r, p, N = rods_from_points(P)
+    fit = fit_sine(r, p, N)
+    listing = listing_waviness(r, p, np.tile(fit.deflection, (3, 1)), N)
+    on_page = numbers((ROOT / "book" / "errata.md").read_text(encoding="utf-8"))
+    for printed, value in (("0.577", listing), ("0.192", fit.A_over_L)):
+        assert printed in on_page and matches(printed, value), (printed, value)
+
+
 @given(theta=polar, phi=angles, beta=angles)
 def test_listing_beta_is_angle_of_u(theta, phi, beta):
     Q = rotation_matrix(theta, phi, beta)
