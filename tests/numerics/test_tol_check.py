@@ -192,6 +192,12 @@ def test_a_figure_artifact_carries_the_refined_subsample(tmp_path):
         if f.variant == "corrected" and f.estimate.num_from.startswith(tc.FROM_TOLERANCE) \
                 and f.converged != "n/a":
             assert f.converged == converged_from(f.estimate), f.claim
+    # the claims page's rows of the corrected variant state the error and its source
+    from fibrepro.book import claims_table
+
+    rows = [r for r in claims_table({"fig_3_5": art}).splitlines() if "| corrected |" in r]
+    assert rows and any("tolerance check: 4 simulated fibres" in r for r in rows)
+    assert all(r.split(" | ")[5].split(";")[0] in ("yes", "no", "n/a") for r in rows)
     write_dataset(art, tmp_path / "fig_3_5.nc")
     back = read_dataset(tmp_path / "fig_3_5.nc")
     assert [(f.verdict, f.converged, f.estimate.num_from) for f in findings(module, back)] \
