@@ -86,6 +86,7 @@ from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from . import kernels
+from .omega_rows import omega_rows
 from .parameters import RodChainParameters
 from .simulate import _centre, initial_vectors
 
@@ -282,7 +283,7 @@ def rhs(y: np.ndarray, kappa: np.ndarray, omega_inf: np.ndarray, c: np.ndarray,
 @njit(cache=True)
 def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.ndarray,
              c: np.ndarray, ws: tuple, J: np.ndarray, y_work: np.ndarray,
-             f_work: np.ndarray) -> int:
+             f_work: np.ndarray, differences: bool = False) -> int:
     """The Jacobian ``J = df/dy`` at ``y`` (``f0 = f(y)``), dense ``(n, n)``, in place.
 
     The rows of ``p``, ``theta`` and the centre of mass are written analytically
@@ -300,11 +301,14 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
       rows are forward differences over every column, 6 evaluations more).
 
     The ``omega`` rows (Eq. 2.78 through the constraint solve of Eq. 2.80, which couples
-    every rod to every other) are dense; they are forward differences of :func:`rhs`,
-    one per column of ``p``, ``omega`` and ``theta`` (``7 Nr - 1`` evaluations; they do
-    not depend on the centre of mass). Returns the number of evaluations of :func:`rhs`.
-    ``y_work``, ``f_work`` are scratch of length ``n``; ``ws`` is left holding the loads
-    of the last perturbed state.
+    every rod to every other) are dense in the ``p``, ``omega`` and ``theta`` columns
+    (they do not depend on the centre of mass). Under the bead drag they are analytic,
+    :func:`~.omega_rows.omega_rows` after one evaluation of :func:`rhs` at ``y``; with
+    ``differences=True``, and always under slender-body drag, they are forward
+    differences of :func:`rhs`, one per column (``7 Nr - 1`` evaluations, step
+    ``sqrt(eps) max(1, |y_j|)``). Returns the number of evaluations of :func:`rhs`
+    (:func:`jacobian_evaluations`). ``y_work``, ``f_work`` are scratch of length ``n``;
+    ``ws`` is left holding the loads of the last state evaluated.
     """
     n = y.shape[0]
     Nr = (n - 5) // 7
@@ -314,12 +318,17 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
     for i in range(n):
         for j in range(n):
             J[i, j] = 0.0
+    slender = c[C_SLENDER] != 0.0
+    n_fd = 0
+    if slender or differences:
+        n_fd = n if slender else cm_off
+    else:  # analytic omega rows (bead drag), from the loads at y
+        rhs(y, kappa, omega_inf, c, ws, f_work)
+        omega_rows(y, kappa, c[C_N], c[C_RE], c[C_KB], c[C_KT], c[C_ROT], ws, J)
     # omega rows by forward differences over the p, omega, theta columns
     root_eps = 1.4901161193847656e-08  # sqrt(2^-52)
     for i in range(n):
         y_work[i] = y[i]
-    slender = c[C_SLENDER] != 0.0
-    n_fd = n if slender else cm_off
     for j in range(n_fd):
         step = root_eps * max(1.0, abs(y[j]))
         y_work[j] = y[j] + step
@@ -377,7 +386,17 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
         for m in range(3):
             J[cm_off + 3 + k, cm_off + m] = drag * kappa[k, m]
         J[cm_off + 3 + k, cm_off + 3 + k] = -drag
-    return cm_off
+    return n_fd if differences else 1
+
+
+def jacobian_evaluations(Nr: int, slender_body: bool = False,
+                         differences: bool = False) -> int:
+    """Evaluations of :func:`rhs` per :func:`jacobian`: ``1`` for the analytic ``omega``
+    rows (bead drag), ``7 Nr - 1`` forward differences, ``7 Nr + 5`` under slender-body
+    drag (every column)."""
+    if slender_body:
+        return 7 * Nr + 5
+    return 7 * Nr - 1 if differences else 1
 
 
 def jacobian_sparsity(Nr: int, slender_body: bool = False) -> NDArray[np.bool_]:

@@ -163,9 +163,11 @@ def test_loads_constraint_forces_and_rates_are_the_kernels(Nr):
                                rtol=1e-12)
 
 
-def test_jacobian_rows_and_pattern():
-    """Analytic rows = central differences to 1e-7; forward-difference omega rows to
-    1e-6 relative; no entry outside jacobian_sparsity."""
+@pytest.mark.parametrize("differences", [False, True])
+def test_jacobian_rows_and_pattern(differences):
+    """Every row = central differences: the analytic ones (all of them by default) to
+    1e-7, the forward-difference omega rows to 1e-6 relative; no entry outside
+    jacobian_sparsity; the evaluations counted as jacobian_evaluations says."""
     rng = np.random.default_rng(6)
     Nr = 6
     prm = RodChainParameters(Nr=Nr, stiffness=2e3, variant="corrected",
@@ -178,8 +180,9 @@ def test_jacobian_rows_and_pattern():
     f0, ws = rhs_of(prm, y)
     J = np.empty((n, n))
     evaluations = ode.jacobian(y, f0, prm.kappa_hat, prm.omega_inf, ode.ode_constants(prm), ws,
-                               J, np.empty(n), np.empty(n))
-    assert evaluations == 7 * Nr - 1
+                               J, np.empty(n), np.empty(n), differences)
+    assert evaluations == ode.jacobian_evaluations(Nr, differences=differences)
+    assert evaluations == (7 * Nr - 1 if differences else 1)
     central = np.empty((n, n))
     for j in range(n):
         e = np.zeros(n)
@@ -190,7 +193,7 @@ def test_jacobian_rows_and_pattern():
     np.testing.assert_allclose(J[analytic], central[analytic], rtol=0, atol=1e-7)
     scale = np.abs(central[layout.omega]).max()
     np.testing.assert_allclose(J[layout.omega], central[layout.omega], rtol=0,
-                               atol=1e-6 * scale)
+                               atol=(1e-6 if differences else 1e-8) * scale)
     pattern = ode.jacobian_sparsity(Nr)
     assert np.all(J[~pattern] == 0)
     assert np.abs(central[~pattern]).max() < 1e-9 * scale
@@ -338,8 +341,8 @@ def test_all_methods_agree_and_report_their_work():
         kw = {"dt": 1e-3} if method == "rk4" else {"rtol": 1e-8, "atol": 1e-10}
         states, stats = integrate(prm, TILTED, method, t_eval=t_eval, **kw)
         assert stats.method == method and stats.n_steps > 0 and stats.wall_time > 0
-        assert stats.rhs_per_jacobian == 7 * 5 - 1
-        assert stats.total_rhs == stats.nfev + stats.njev * 34
+        assert stats.rhs_per_jacobian == (2 if method.startswith("scipy-") else 1)
+        assert stats.total_rhs == stats.nfev + stats.njev * stats.rhs_per_jacobian
         np.testing.assert_allclose(states[0], ode.initial_state(prm, TILTED), rtol=0, atol=1e-15)
         np.testing.assert_array_equal(states[2], states[3])
         results[method] = R_over_L(states, 5)

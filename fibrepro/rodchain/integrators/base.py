@@ -21,6 +21,8 @@ FIXED_STEP: tuple[str, ...] = ("rk4",)
 #: adaptive methods (take ``rtol``, ``atol``)
 ADAPTIVE: tuple[str, ...] = ("dopri5", "radau", "scipy-radau", "scipy-bdf", "scipy-lsoda")
 METHODS: tuple[str, ...] = FIXED_STEP + ADAPTIVE
+#: how the implicit methods form the Jacobian's dense rows (:func:`.ode.jacobian`)
+JACOBIANS: tuple[str, ...] = ("analytic", "differences")
 SCIPY_SOLVERS = {"scipy-radau": "Radau", "scipy-bdf": "BDF", "scipy-lsoda": "LSODA"}
 
 #: status codes of the numba loops
@@ -48,7 +50,7 @@ class IntegrationStats:
         Evaluations of the right-hand side by the stepping (stages, Newton iterations,
         error estimates), not counting those inside Jacobians.
     njev : int
-        Jacobian evaluations (:func:`.ode.jacobian`, ``7 Nr - 1`` right-hand sides each).
+        Jacobian evaluations (:func:`.ode.jacobian`).
     nlu : int
         Matrix factorisations (scipy's count: Radau factors a real and a complex matrix
         each time, and counts 2).
@@ -58,7 +60,9 @@ class IntegrationStats:
         Rejected step attempts: by the error test, or (Radau) by a Newton iteration that
         did not converge; 0 for RK4; None for scipy's solvers, which do not expose it.
     rhs_per_jacobian : int
-        Right-hand sides per Jacobian, ``7 Nr - 1``.
+        Right-hand sides per Jacobian (:func:`.ode.jacobian_evaluations`): 1 with the
+        analytic ``omega`` rows, ``7 Nr - 1`` by forward differences, ``7 Nr + 5`` under
+        slender-body drag; scipy's solvers evaluate one more (the Jacobian's ``f(y)``).
     wall_time : float
         Seconds spent integrating (after compilation; includes the output).
     max_unit_error : float
@@ -253,12 +257,12 @@ def initial_step(y0: np.ndarray, f0: np.ndarray, t_span: float, order: int, rtol
 
 
 def stats_from_counts(method: str, counts: np.ndarray, info: np.ndarray, Nr: int,
-                      wall: float) -> IntegrationStats:
+                      wall: float, rhs_per_jacobian: int) -> IntegrationStats:
     """The :class:`IntegrationStats` of a numba loop's counters and ``info``."""
     return IntegrationStats(method, int(counts[NFEV]), int(counts[NJEV]), int(counts[NLU]),
                             int(counts[NSTEPS]),
                             int(counts[NREJECTED]) if method != "rk4" else 0,
-                            7 * Nr - 1, wall, float(info[2]))
+                            rhs_per_jacobian, wall, float(info[2]))
 
 
 def raise_for_status(status: int, method: str, info: np.ndarray, omega_bound: float,

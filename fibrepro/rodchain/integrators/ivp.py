@@ -15,6 +15,7 @@ from .base import (
     ADAPTIVE,
     EPS,
     FIXED_STEP,
+    JACOBIANS,
     METHODS,
     Y0_UNIT_TOLERANCE,
     IntegrationStats,
@@ -57,7 +58,7 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
               atol: float | None = None, y0: ArrayLike | None = None,
               centre: ArrayLike | None = None, project: bool = True,
               omega_bound: float = OMEGA_BOUND, max_steps: int = 10_000_000,
-              ) -> tuple[NDArray[np.float64], IntegrationStats]:
+              jacobian: str = "analytic") -> tuple[NDArray[np.float64], IntegrationStats]:
     """Integrate the corrected rod chain (ODE of :mod:`.ode`) and report the work.
 
     Parameters
@@ -93,6 +94,11 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
         Stability bound on ``|omega_i|`` and on the centre's slip (flow units).
     max_steps : int
         Bound on the number of accepted steps.
+    jacobian : {"analytic", "differences"}
+        How the implicit methods form the dense ``omega`` rows of the Jacobian
+        (:func:`.ode.jacobian`): analytically (the default; one right-hand side each) or by
+        forward differences (``7 Nr - 1`` right-hand sides each). Under slender-body drag
+        they are forward differences either way.
 
     Returns
     -------
@@ -118,6 +124,9 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
         raise ValueError("params.variant must be 'corrected': the ODE is the corrected "
                          f"variant's physics, got {params.variant!r}")
     omega_bound = check_positive("omega_bound", omega_bound)
+    if jacobian not in JACOBIANS:
+        raise ValueError(f"jacobian must be one of {JACOBIANS}, got {jacobian!r}")
+    differences = jacobian == "differences"
     if not isinstance(project, bool | np.bool_):
         raise ValueError(f"project must be a bool, got {project!r}")
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or (
@@ -162,7 +171,7 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     info = np.zeros(3)
     if method.startswith("scipy-"):
         return integrate_scipy(method, y, t, rtol, atol, kappa, omega_inf, c, ws, bound2,
-                               omega_bound, max_steps, Y)
+                               omega_bound, max_steps, Y, differences)
     start = time.perf_counter()
     if method == "rk4":
         status = rk4_run(y, t, step, project, bound2, kappa, omega_inf, c, ws, Y,
@@ -174,8 +183,9 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     else:
         status = radau_run(y, t, rtol, atol, project, max_steps, bound2, kappa, omega_inf, c,
                            ws, factor_arrays(Nr), factor_arrays(Nr, np.complex128), Y, counts,
-                           info)
+                           info, differences)
     wall = time.perf_counter() - start
     raise_for_status(status, method, info, omega_bound, counts)
-    stats = stats_from_counts(method, counts, info, Nr, wall)
+    stats = stats_from_counts(method, counts, info, Nr, wall, ode.jacobian_evaluations(
+        Nr, params.drag_law == "slender_body", differences))
     return Y, stats

@@ -124,7 +124,7 @@ def _predict_factor(h_abs: float, h_abs_old: float, error_norm: float,
 def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, project: bool,
               max_steps: int, bound2: float, kappa: np.ndarray, omega_inf: np.ndarray,
               c: np.ndarray, ws: tuple, fr: tuple, fc: tuple, Y: np.ndarray,
-              counts: np.ndarray, info: np.ndarray) -> int:
+              counts: np.ndarray, info: np.ndarray, differences: bool = False) -> int:
     """Radau IIA (order 5) from ``t = 0`` through ``t_eval``: scipy's algorithm, in numba.
 
     Simplified Newton iterations on the collocation system, transformed by the
@@ -135,7 +135,8 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
     step-size increase below 1.2 is not taken, to keep them). Error estimate of order 3,
     Gustafsson's predictive step control, the collocation polynomial as dense output and
     as the next step's initial guess. Arrays are allocated once, before the loop.
-    ``info`` as :func:`rk4_run`.
+    ``info`` as :func:`rk4_run`. ``differences``: the Jacobian's ``omega`` rows by forward
+    differences instead of analytically (:func:`.ode.jacobian`).
     """
     n, Nr = y.shape[0], base.rods_of(y)
     k_out = base.store_initial(y, t_eval, Y, project, Nr, info[2:3])
@@ -165,7 +166,7 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
     h_abs = base.initial_step(y, f, t_end, 3, rtol, atol, kappa, omega_inf, c, ws, y_work,
                               f_work, scale)
     counts[NFEV] += 2
-    ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work)
+    ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work, differences)
     counts[NJEV] += 1
     current_jac = True
     have_lu = False
@@ -223,7 +224,7 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
                 if not converged:
                     if current_jac:
                         break
-                    ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work)
+                    ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work, differences)
                     counts[NJEV] += 1
                     current_jac = True
                     have_lu = False
@@ -295,7 +296,7 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
         ode.rhs(y, kappa, omega_inf, c, ws, f)
         counts[NFEV] += 1
         if recompute_jac:
-            ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work)
+            ode.jacobian(y, f, kappa, omega_inf, c, ws, J, y_work, f_work, differences)
             counts[NJEV] += 1
             current_jac = True
         else:

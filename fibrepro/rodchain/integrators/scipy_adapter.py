@@ -14,8 +14,10 @@ from .base import SCIPY_SOLVERS, IntegrationStats, is_unstable, unit_error
 
 
 def integrate_scipy(method, y, t, rtol, atol, kappa, omega_inf, c, ws, bound2, omega_bound,
-                     max_steps, Y) -> tuple[NDArray[np.float64], IntegrationStats]:
-    """Step a scipy OdeSolver over ``[0, t[-1]]`` with the numba right-hand side."""
+                     max_steps, Y, differences: bool = False
+                     ) -> tuple[NDArray[np.float64], IntegrationStats]:
+    """Step a scipy OdeSolver over ``[0, t[-1]]`` with the numba right-hand side;
+    ``differences`` as :func:`.ode.jacobian`'s."""
     n = y.size
     Nr = (n - 5) // 7
     nfev = [0]
@@ -33,7 +35,7 @@ def integrate_scipy(method, y, t, rtol, atol, kappa, omega_inf, c, ws, bound2, o
     def jac(_t: float, state: NDArray[np.float64]) -> NDArray[np.float64]:
         ode.rhs(state, kappa, omega_inf, c, ws, f0)
         ode.jacobian(np.ascontiguousarray(state), f0, kappa, omega_inf, c, ws, J, y_work,
-                     f_work)
+                     f_work, differences)
         njev[0] += 1
         return J.copy()
 
@@ -71,6 +73,7 @@ def integrate_scipy(method, y, t, rtol, atol, kappa, omega_inf, c, ws, bound2, o
     wall = time.perf_counter() - start
     unit = max(unit_error(np.ascontiguousarray(row), Nr) for row in Y)
     nlu = int(getattr(solver, "nlu", 0) or 0) if solver is not None else 0
-    stats = IntegrationStats(method, nfev[0], njev[0], nlu, n_steps, None, 7 * Nr - 1, wall,
+    per_jacobian = 1 + ode.jacobian_evaluations(Nr, c[ode.C_SLENDER] != 0.0, differences)
+    stats = IntegrationStats(method, nfev[0], njev[0], nlu, n_steps, None, per_jacobian, wall,
                              float(unit))
     return Y, stats

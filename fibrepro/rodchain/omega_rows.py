@@ -1,0 +1,285 @@
+"""The ``omega`` rows of the corrected rod chain's Jacobian, analytic (bead drag).
+
+The angular accelerations of :func:`fibrepro.rodchain.ode.rhs` (Eq. 2.78 with the
+constraint forces of Eq. 2.80) are, rod by rod,
+``omega_i' = alpha [T_i - N p_i x Y_i]`` with ``T_i = Th_i + Tb_i - Tb_{i+1} + Tt_i -
+Tt_{i+1}`` and ``Y_i = X_i + X_{i+1}`` (the forces at the rod's two joints). The joint
+forces solve the block-tridiagonal system of :func:`~.kernels.constraint_system`, whose
+row ``j`` (the joint between rods ``j`` and ``j + 1``) reads, with
+``K_i = |p_i|^2 I - p_i p_i^T``,
+
+    ``(X_j - 2 X_{j+1} + X_{j+2}) - 0.75 (K_j Y_j + K_{j+1} Y_{j+1}) = beta_j + beta_{j+1}``,
+    ``beta_i = 6 N^2 (kappa p_i - q_i) - (0.75 / N) T_i x p_i
+    - (2 Re N^2 / pi) omega_i x (omega_i x p_i)``,
+
+because under the bead drag (Eq. 2.73) the difference of two neighbours' forces involves
+only the differences of their centres and velocities, ``N (p_j + p_{j+1})`` and
+``N (q_j + q_{j+1})`` (Eqs. 2.83-2.84), ``q_i = omega_i x p_i``. Differentiating,
+``A dX = g`` with ``g_j = h_j + h_{j+1}``, ``h_i = d beta_i + 0.75 dK_i Y_i``: a
+perturbation of one rod's ``p`` or ``omega``, or of one twist angle, changes ``h`` on at
+most three neighbouring rods, and ``dX`` follows from one block forward and back sweep
+with the factors of ``A`` (computed once per Jacobian). Then
+``d omega_i' = alpha [dT_i - N (dp_i x Y_i + p_i x dY_i)]``.
+
+The local derivatives: ``dq = d omega x p + omega x dp``; ``dTh_i = -2 N^3 d omega_i``
+(Eq. 2.74); ``dTt_k = -k_t (d theta_k p_k + theta_k dp_k)`` (Eq. 2.76);
+``dK Y = 2 (p . dp) Y - dp (p . Y) - p (dp . Y)``; and for the bending torque (Eq. 2.75,
+:func:`~.kernels.bending_torques_atan2`) ``Tb = -k_b phi n`` with ``n = a x b``,
+``c = a . b``, ``s = |n|``, ``phi = atan2(s, c) / s``:
+``dTb = -k_b [(phi_u 2 n . dn + phi_c dc) n + phi dn]``, ``phi_c = -1 / (s^2 + c^2)``,
+``phi_u = d phi / d(s^2) = (s c / (s^2 + c^2) - atan2(s, c)) / (2 s^3)``, which for
+``t = s / c`` small is evaluated by its series ``(-2/3 + 4 t^2/5 - 6 t^4/7 + 8 t^6/9) /
+(2 c^3)`` (the closed form cancels there).
+
+These are the exact derivatives of the right-hand side as the code computes it (the
+``p_i`` need not be unit vectors). Cost: ``O(Nr)`` per column, about a tenth of a
+right-hand side, against one right-hand side per column for forward differences.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+#: below this ``s / c``, ``phi_u`` by its series (truncation ``(10/11) t^8 < 1e-16``)
+_SERIES_T = 1e-2
+
+
+@njit(cache=True)
+def _phi_u(s: float, c: float) -> float:
+    """``d phi / d(s^2)`` of ``phi = atan2(s, c) / s`` (module docstring)."""
+    if c > 0.0 and s < _SERIES_T * c:
+        t2 = (s / c) ** 2
+        return (-2.0 / 3.0 + t2 * (0.8 + t2 * (-6.0 / 7.0 + t2 * (8.0 / 9.0)))) / (2.0 * c**3)
+    if s == 0.0:
+        return 0.0
+    return (s * c / (s * s + c * c) - math.atan2(s, c)) / (2.0 * s**3)
+
+
+@njit(cache=True)
+def _bend_base(p: np.ndarray, bend: np.ndarray) -> None:
+    """Per joint ``k``: ``bend[k] = (phi, phi_u, phi_c)`` of the bending torque at the
+    state (module docstring), ``bend[0]`` unused."""
+    for k in range(1, p.shape[0]):
+        c = 0.0
+        s2 = 0.0
+        for r in range(3):
+            c += p[k - 1, r] * p[k, r]
+            u, v = (r + 1) % 3, (r + 2) % 3
+            n_r = p[k - 1, u] * p[k, v] - p[k - 1, v] * p[k, u]
+            s2 += n_r * n_r
+        s = math.sqrt(s2)
+        bend[k, 0] = math.atan2(s, c) / s if s > 0.0 else 1.0
+        bend[k, 1] = _phi_u(s, c)
+        bend[k, 2] = -1.0 / (s * s + c * c)
+
+
+@njit(cache=True, inline="always")
+def _bend_tangent(p: np.ndarray, dp: np.ndarray, k: int, k_b: float, bend: np.ndarray,
+                  out: np.ndarray) -> None:
+    """``out[k] = dTb_k`` of joint ``k`` (rods ``k - 1``, ``k``) for the rod change ``dp``,
+    ``bend`` of :func:`_bend_base`."""
+    a0, a1, a2 = p[k - 1, 0], p[k - 1, 1], p[k - 1, 2]
+    b0, b1, b2 = p[k, 0], p[k, 1], p[k, 2]
+    da0, da1, da2 = dp[k - 1, 0], dp[k - 1, 1], dp[k - 1, 2]
+    db0, db1, db2 = dp[k, 0], dp[k, 1], dp[k, 2]
+    n0 = a1 * b2 - a2 * b1
+    n1 = a2 * b0 - a0 * b2
+    n2 = a0 * b1 - a1 * b0
+    dn0 = (da1 * b2 - da2 * b1) + (a1 * db2 - a2 * db1)
+    dn1 = (da2 * b0 - da0 * b2) + (a2 * db0 - a0 * db2)
+    dn2 = (da0 * b1 - da1 * b0) + (a0 * db1 - a1 * db0)
+    dc = (da0 * b0 + da1 * b1 + da2 * b2) + (a0 * db0 + a1 * db1 + a2 * db2)
+    phi = bend[k, 0]
+    dphi = bend[k, 1] * 2.0 * (n0 * dn0 + n1 * dn1 + n2 * dn2) + bend[k, 2] * dc
+    out[k, 0] = -k_b * (dphi * n0 + phi * dn0)
+    out[k, 1] = -k_b * (dphi * n1 + phi * dn1)
+    out[k, 2] = -k_b * (dphi * n2 + phi * dn2)
+
+
+@njit(cache=True)
+def _factor(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, m: int,
+            Sinv: np.ndarray, C: np.ndarray) -> None:
+    """Block LU of the constraint system (as :func:`~.kernels.block_thomas_solve`):
+    ``Sinv[j] = S_j^{-1}`` (adjugate), ``C[j] = S_j^{-1} upper[j]``,
+    ``S_j = diag[j] - lower[j] C[j-1]``."""
+    S = np.empty((3, 3))
+    for j in range(m):
+        for r in range(3):
+            for s in range(3):
+                acc = diag[j, r, s]
+                if j > 0:
+                    for k in range(3):
+                        acc -= lower[j, r, k] * C[j - 1, k, s]
+                S[r, s] = acc
+        for r in range(3):
+            for s in range(3):
+                r1, r2, s1, s2 = (s + 1) % 3, (s + 2) % 3, (r + 1) % 3, (r + 2) % 3
+                Sinv[j, r, s] = S[r1, s1] * S[r2, s2] - S[r1, s2] * S[r2, s1]
+        inv_det = 1.0 / (S[0, 0] * Sinv[j, 0, 0] + S[0, 1] * Sinv[j, 1, 0]
+                         + S[0, 2] * Sinv[j, 2, 0])
+        for r in range(3):
+            for s in range(3):
+                Sinv[j, r, s] *= inv_det
+        for r in range(3):
+            for s in range(3):
+                C[j, r, s] = (Sinv[j, r, 0] * upper[j, 0, s] + Sinv[j, r, 1] * upper[j, 1, s]
+                              + Sinv[j, r, 2] * upper[j, 2, s])
+
+
+@njit(cache=True, inline="always")
+def _cross_into(a0, a1, a2, b0, b1, b2, out: np.ndarray, i: int, scale: float) -> None:
+    """``out[i] += scale (a x b)``."""
+    out[i, 0] += scale * (a1 * b2 - a2 * b1)
+    out[i, 1] += scale * (a2 * b0 - a0 * b2)
+    out[i, 2] += scale * (a0 * b1 - a1 * b0)
+
+
+@njit(cache=True, inline="always")
+def _h_rod(i: int, p, omega, T, Yv, kappa, dp, dw, dT, six_N2: float, c1: float, c2: float,
+           h: np.ndarray) -> None:
+    """``h[i] = d beta_i + 0.75 dK_i Y_i`` (module docstring) for the changes ``dp``,
+    ``dw`` (of ``omega``) and ``dT`` of rod ``i``."""
+    a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+    w0, w1, w2 = omega[i, 0], omega[i, 1], omega[i, 2]
+    e0, e1, e2 = dp[i, 0], dp[i, 1], dp[i, 2]
+    d0, d1, d2 = dw[i, 0], dw[i, 1], dw[i, 2]
+    for k in range(3):
+        h[i, k] = six_N2 * (kappa[k, 0] * e0 + kappa[k, 1] * e1 + kappa[k, 2] * e2)
+    # - 6 N^2 dq, dq = dw x p + w x dp
+    _cross_into(d0, d1, d2, a0, a1, a2, h, i, -six_N2)
+    _cross_into(w0, w1, w2, e0, e1, e2, h, i, -six_N2)
+    # - c1 (dT x p + T x dp)
+    _cross_into(dT[i, 0], dT[i, 1], dT[i, 2], a0, a1, a2, h, i, -c1)
+    _cross_into(T[i, 0], T[i, 1], T[i, 2], e0, e1, e2, h, i, -c1)
+    # - c2 d[w (w . p) - p |w|^2]
+    wp = w0 * a0 + w1 * a1 + w2 * a2
+    dwp = d0 * a0 + d1 * a1 + d2 * a2 + w0 * e0 + w1 * e1 + w2 * e2
+    ww = w0 * w0 + w1 * w1 + w2 * w2
+    wdw = w0 * d0 + w1 * d1 + w2 * d2
+    h[i, 0] -= c2 * (d0 * wp + w0 * dwp - e0 * ww - 2.0 * a0 * wdw)
+    h[i, 1] -= c2 * (d1 * wp + w1 * dwp - e1 * ww - 2.0 * a1 * wdw)
+    h[i, 2] -= c2 * (d2 * wp + w2 * dwp - e2 * ww - 2.0 * a2 * wdw)
+    # + 0.75 dK Y, dK Y = 2 (p . dp) Y - dp (p . Y) - p (dp . Y)
+    y0, y1, y2 = Yv[i, 0], Yv[i, 1], Yv[i, 2]
+    pdp = a0 * e0 + a1 * e1 + a2 * e2
+    pY = a0 * y0 + a1 * y1 + a2 * y2
+    dpY = e0 * y0 + e1 * y1 + e2 * y2
+    h[i, 0] += 0.75 * (2.0 * pdp * y0 - e0 * pY - a0 * dpY)
+    h[i, 1] += 0.75 * (2.0 * pdp * y1 - e1 * pY - a1 * dpY)
+    h[i, 2] += 0.75 * (2.0 * pdp * y2 - e2 * pY - a2 * dpY)
+
+
+@njit(cache=True)
+def omega_rows(y: np.ndarray, kappa: np.ndarray, N: float, Re: float, k_b: float,
+               k_t: float, alpha: float, ws: tuple, J: np.ndarray) -> None:
+    """``J[omega rows, p/omega/theta columns] = d omega' / dy`` at ``y``, bead drag.
+
+    ``ws`` is the workspace of :func:`fibrepro.rodchain.ode.rhs` holding the state ``y``
+    (its rods, loads, constraint forces and system, i.e. just after ``rhs(y)``); ``N``,
+    ``Re``, ``k_b``, ``k_t`` and ``alpha = 3 pi / (8 Re N^3)`` as the right-hand side's
+    constants. Writes the ``3 Nr`` rows ``omega`` and the ``7 Nr - 1`` columns before the
+    centre of mass (those rows do not depend on the centre of mass under the bead drag);
+    nothing else of ``J`` is touched. Module docstring for the derivation.
+    """
+    p, omega, _, _, _, _, Th, Tb, Tt, X, _, _, lower, diag, upper, _, _, _ = ws
+    Nr = p.shape[0]
+    m = Nr - 1
+    w_off, th_off = 3 * Nr, 6 * Nr
+    six_N2 = 6.0 * N * N
+    c1 = 0.75 / N
+    c2 = 2.0 * Re * N**2 / math.pi
+    two_N3 = 2.0 * N**3
+    T = np.empty((Nr, 3))
+    Yv = np.empty((Nr, 3))
+    for i in range(Nr):
+        for k in range(3):
+            T[i, k] = Th[i, k] + Tb[i, k] - Tb[i + 1, k] + Tt[i, k] - Tt[i + 1, k]
+            Yv[i, k] = X[i, k] + X[i + 1, k]
+    mm = max(m, 1)
+    Sinv = np.zeros((mm, 3, 3))
+    C = np.zeros((mm, 3, 3))
+    if m > 0:
+        _factor(lower, diag, upper, m, Sinv, C)
+    bend = np.empty((Nr, 3))
+    _bend_base(p, bend)
+    n_col = th_off + Nr - 1
+    for r in range(w_off, th_off):
+        for col in range(n_col):
+            J[r, col] = 0.0
+    dp = np.zeros((Nr, 3))
+    dw = np.zeros((Nr, 3))
+    dth = np.zeros(Nr + 1)
+    dTb = np.zeros((Nr + 1, 3))
+    dTt = np.zeros((Nr + 1, 3))
+    dT = np.zeros((Nr, 3))
+    h = np.zeros((Nr + 1, 3))
+    # G[j + 1, :, col]: row j of A dX = g for every column, then dX_{j+1} in place
+    G = np.zeros((Nr + 1, 3, n_col))
+    for col in range(n_col):
+        # the perturbed entry and the rods it reaches
+        if col < w_off:
+            rod = col // 3
+            dp[rod, col % 3] = 1.0
+        elif col < th_off:
+            rod = (col - w_off) // 3
+            dw[rod, (col - w_off) % 3] = 1.0
+        else:
+            rod = col - th_off + 1
+            dth[rod] = 1.0
+        lo, hi = max(0, rod - 1), min(Nr - 1, rod + 1)
+        for k in range(max(1, lo), min(Nr - 1, hi + 1) + 1):
+            _bend_tangent(p, dp, k, k_b, bend, dTb)
+            for s in range(3):
+                dTt[k, s] = -k_t * (dth[k] * p[k, s] + y[th_off + k - 1] * dp[k, s])
+        for i in range(lo, hi + 1):
+            for s in range(3):
+                dT[i, s] = (-two_N3 * dw[i, s] + dTb[i, s] - dTb[i + 1, s] + dTt[i, s]
+                            - dTt[i + 1, s])
+            _h_rod(i, p, omega, T, Yv, kappa, dp, dw, dT, six_N2, c1, c2, h)
+            # the local part alpha [dT_i - N dp_i x Y_i]
+            e0, e1, e2 = dp[i, 0], dp[i, 1], dp[i, 2]
+            y0, y1, y2 = Yv[i, 0], Yv[i, 1], Yv[i, 2]
+            J[w_off + 3 * i, col] = alpha * (dT[i, 0] - N * (e1 * y2 - e2 * y1))
+            J[w_off + 3 * i + 1, col] = alpha * (dT[i, 1] - N * (e2 * y0 - e0 * y2))
+            J[w_off + 3 * i + 2, col] = alpha * (dT[i, 2] - N * (e0 * y1 - e1 * y0))
+        for j in range(max(0, lo - 1), min(m - 1, hi) + 1):
+            for s in range(3):
+                G[j + 1, s, col] = h[j, s] + h[j + 1, s]
+        # back to zero
+        dp[rod] = 0.0
+        dw[rod] = 0.0
+        dth[rod] = 0.0
+        for k in range(lo, hi + 2):
+            for s in range(3):
+                dTb[k, s] = 0.0
+                dTt[k, s] = 0.0
+                h[k, s] = 0.0
+    # A dX = G for every column at once: forward sweep, back substitution (rows j + 1)
+    for j in range(m):
+        for col in range(n_col):
+            g0, g1, g2 = G[j + 1, 0, col], G[j + 1, 1, col], G[j + 1, 2, col]
+            if j > 0:
+                x0, x1, x2 = G[j, 0, col], G[j, 1, col], G[j, 2, col]
+                g0 -= lower[j, 0, 0] * x0 + lower[j, 0, 1] * x1 + lower[j, 0, 2] * x2
+                g1 -= lower[j, 1, 0] * x0 + lower[j, 1, 1] * x1 + lower[j, 1, 2] * x2
+                g2 -= lower[j, 2, 0] * x0 + lower[j, 2, 1] * x1 + lower[j, 2, 2] * x2
+            for s in range(3):
+                G[j + 1, s, col] = Sinv[j, s, 0] * g0 + Sinv[j, s, 1] * g1 + Sinv[j, s, 2] * g2
+    for j in range(m - 2, -1, -1):
+        for col in range(n_col):
+            x0, x1, x2 = G[j + 2, 0, col], G[j + 2, 1, col], G[j + 2, 2, col]
+            for s in range(3):
+                G[j + 1, s, col] -= C[j, s, 0] * x0 + C[j, s, 1] * x1 + C[j, s, 2] * x2
+    # the coupled part - alpha N p_i x (dX_i + dX_{i+1}), added to the local part
+    for i in range(Nr):
+        a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+        for col in range(n_col):
+            z0 = G[i, 0, col] + G[i + 1, 0, col]
+            z1 = G[i, 1, col] + G[i + 1, 1, col]
+            z2 = G[i, 2, col] + G[i + 1, 2, col]
+            J[w_off + 3 * i, col] -= alpha * N * (a1 * z2 - a2 * z1)
+            J[w_off + 3 * i + 1, col] -= alpha * N * (a2 * z0 - a0 * z2)
+            J[w_off + 3 * i + 2, col] -= alpha * N * (a0 * z1 - a1 * z0)
