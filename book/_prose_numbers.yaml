@@ -42,13 +42,13 @@ errata_micromechanics.md:
   "18": *micro
   "13": *micro
   "49": *micro
-  "0.38": *micro
-  "2.7": *micro
+  "0.38": &microtest "test: tests/micromechanics/test_errata_numbers.py computes it from fibrepro.micromechanics (the printed-text variant or the listing's form at the page's lamina) and checks the printed digits"
+  "2.7": *microtest
   "32": *micro
   "44": *micro
   "63": *micro
   "81": *micro
-  "0.0518": &microtest "test: tests/micromechanics/test_errata_numbers.py computes it from fibrepro.micromechanics (the printed-text variant or the listing's form at the page's lamina) and checks the printed digits"
+  "0.0518": *microtest
   "0.0442": *microtest
   "0.438": *microtest
   "0.243": *microtest

@@ -21,6 +21,7 @@ from fibrepro.micromechanics.hsiao_daniel_alternatives import (
     E_x_text,
     wavy_compliance_numerical,
 )
+from fibrepro.micromechanics.tandon_weng import Constituents, tandon_weng_constants
 from tests.conftest import ROOT
 from tests.micromechanics.test_hsiao_daniel import S_FIG, constants_of
 from tests.test_prose_numbers import matches, numbers
@@ -36,6 +37,17 @@ def _listing(name: str) -> float:
     return float(getattr(eshelby_components(10.0, 0.35), name))
 
 
+#: the page's two laminae: Fig. 4.11's and the dense one
+FIG_4_11 = Constituents(Ef=100.0, nu_f=0.30, Em=1.0, nu_m=0.35, Vf=0.03, ar=30.0)
+DENSE = Constituents(Ef=70.0, nu_f=0.22, Em=3.0, nu_m=0.38, Vf=0.25, ar=10.0)
+
+
+def _nu12_listing_off(phases: Constituents) -> float:
+    """How far the listing's nu12 (nu_f for V_f) is off the volume-fraction form, %."""
+    right = float(tandon_weng_constants(phases).nu12)
+    return 100.0 * abs(float(tandon_weng_constants(phases, "thesis_listing").nu12) / right - 1)
+
+
 def _E_x_shortfall(r: float) -> float:
     reference = constants_of(wavy_compliance_numerical(S_FIG, r))["E_x"]
     return 1.0 - float(E_x_text(S_FIG, r)) / reference
@@ -44,7 +56,8 @@ def _E_x_shortfall(r: float) -> float:
 #: (the number as the page prints it, its value from the code): Eq. 2.116's five text
 #: components against the listing's at ar = 10, nu_m = 0.35; Eq. 2.117's text g at
 #: ar = 2 and 10; Eq. 4.8's mislabelled line (nu_z'x' against nu_z'y' at A/L = 0.2) and
-#: the text's E_x' without I1 (shortfall at A/L = 0.02), on the Fig. 4.11 lamina
+#: the text's E_x' without I1 (shortfall at A/L = 0.02), on the Fig. 4.11 lamina; Eq.
+#: 2.110's listing form of nu12 against the volume-fraction form, % (both laminae)
 ROWS = [
     ("0.0518", lambda: _text("s1111")), ("0.0442", lambda: _listing("s1111")),
     ("0.438", lambda: _text("s1122")), ("0.243", lambda: _listing("s1212")),
@@ -54,6 +67,7 @@ ROWS = [
     ("0.368", lambda: hsiao_daniel_constants(S_FIG, 0.2).nu_zx),
     ("0.338", lambda: constants_of(wavy_compliance_numerical(S_FIG, 0.2))["nu_zy"]),
     ("1.5", lambda: _E_x_shortfall(0.02)),
+    ("0.38", lambda: _nu12_listing_off(FIG_4_11)), ("2.7", lambda: _nu12_listing_off(DENSE)),
 ]
 
 
