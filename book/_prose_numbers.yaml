@@ -12,7 +12,7 @@ errata_ensembles.md:
   "94.2": "stated in tests/test_orientation.py's docstring and asserted there (fixed seeds, no build input)"
 fig_4_10.md: &ensemble_error
   "400": "benchmarks/results/ensemble_integrators.md: the span of that benchmark's fibres"
-  "13": "benchmarks/results/dt_check.md: the largest curve difference over its SE, rounded"
+  "14": "benchmarks/results/dt_check.md: the largest curve difference over its SE, rounded (tests/test_dt_check_prose.py)"
 fig_4_11.md:
   <<: *ensemble_error
   "25": "definition: 20 jackknife groups of the 500 mirror pairs (config) hold 25 pairs each"
@@ -29,7 +29,7 @@ numerics.md:
 # variant the build does not make (a diagnostic experiment described in the sentence):
 # no artifact or test holds it, so it is not checked; the test caps how many there are.
 ensembles.md:
-  "13": "benchmarks/results/dt_check.md: the largest curve difference over its SE, rounded"
+  "14": "benchmarks/results/dt_check.md: the largest curve difference over its SE, rounded (tests/test_dt_check_prose.py)"
   "25": "definition: 20 jackknife groups of the 500 mirror pairs (config) hold 25 pairs each"
 errata.md:
   "4.75": "the thesis's printed critical aspect ratio (captions of Figs. 3.2b and 3.5), a statement of the thesis"

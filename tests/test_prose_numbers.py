@@ -195,7 +195,7 @@ def test_a_number_typed_by_hand_fails(tmp_path, monkeypatch):
 #: includes, an allowlisted result file, an allowlisted code constant and a number a
 #: named test computes again
 CHANGED_BY_HAND = [("fig_3_2.md", "500", "520"), ("jeffery.md", "89.1", "89.3"),
-                   ("fig_3_2.md", "266.6", "266.9"), ("fig_4_10.md", "13", "19"),
+                   ("fig_3_2.md", "266.6", "266.9"), ("fig_4_10.md", "14", "19"),
                    ("numerics.md", "15.5", "15.8"), ("fig_validation_growth.md", "0.9", "0.8"),
                    ("errata_micromechanics.md", "0.0518", "0.0519")]
 
