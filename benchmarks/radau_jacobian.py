@@ -18,12 +18,17 @@ and the error: the largest difference in the end-to-end vector over the contour 
 ``R/L`` at the frames against Radau at ``rtol = atol = --reference-tol`` (the first
 ``--error-fibres`` fibres).
 
-Usage: ``python -m benchmarks.radau_jacobian [--fibres 8] [--repeats 3] [--markdown FILE]``
+``--drag-law slender_body`` runs the same fibres under the slender-body drag
+(:mod:`fibrepro.rodchain.drag`) instead of the configured ``rod_chain.drag_law``.
+
+Usage: ``python -m benchmarks.radau_jacobian [--fibres 8] [--repeats 3] [--drag-law LAW]
+[--markdown FILE]``
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import datetime
 import os
 import statistics
@@ -55,6 +60,7 @@ def main() -> None:
     ap.add_argument("--error-fibres", type=int, default=2)
     ap.add_argument("--reference-tol", type=float, default=1e-9)
     ap.add_argument("--config", type=Path, nargs="+", default=[ROOT / "config" / "config.yaml"])
+    ap.add_argument("--drag-law", choices=("beads", "slender_body"))
     ap.add_argument("--markdown", type=Path)
     args = ap.parse_args()
     config = load_config(*args.config)
@@ -66,6 +72,8 @@ def main() -> None:
         sections = ensemble_sections(config, name)
         case = case_for(sections, name)
         params = _parameters(sections, "corrected", case, float(sections["rod_chain"]["dt"]))
+        if args.drag_law:
+            params = dataclasses.replace(params, drag_law=args.drag_law)
         integrator = corrected_integrator(sections)
         t = frame_times(sections)
         Nr = params.Nr
@@ -117,7 +125,8 @@ def main() -> None:
              f"the first {args.fibres} fibres of the ensembles' sample, corrected variant, "
              f"Nr = {ens['Nr']}, {float(ens['t_end']):g} flow units, "
              f"{ens['corrected']['method']} at rtol = {ens['corrected']['rtol']:g}, "
-             f"atol = {ens['corrected']['atol']:g}, the Jacobian's omega rows by forward "
+             f"atol = {ens['corrected']['atol']:g}, {params.drag_law} drag, "
+             "the Jacobian's omega rows by forward "
              "differences or analytic; counts and times are means per fibre (a time: the "
              f"median of {args.repeats} runs, the two Jacobians alternating); error: the "
              f"largest error in R/L at the frames against Radau at "

@@ -298,14 +298,14 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
       of the rod centres is ``x_cm`` and that of their velocities ``v_cm`` (bead drag;
       under slender-body drag the mean drag depends on the rod directions and the
       differences of the rod drags on the centre's slip, so the ``omega`` and ``v_cm``
-      rows are forward differences over every column, 6 evaluations more).
+      rows are dense in every column).
 
     The ``omega`` rows (Eq. 2.78 through the constraint solve of Eq. 2.80, which couples
     every rod to every other) are dense in the ``p``, ``omega`` and ``theta`` columns
-    (they do not depend on the centre of mass). Under the bead drag they are analytic,
+    (under the bead drag they do not depend on the centre of mass). They are analytic,
     :func:`~.omega_rows.omega_rows` after one evaluation of :func:`rhs` at ``y``; with
-    ``differences=True``, and always under slender-body drag, they are forward
-    differences of :func:`rhs`, one per column (``7 Nr - 1`` evaluations, step
+    ``differences=True`` they are forward differences of :func:`rhs`, one per column
+    (``7 Nr - 1`` evaluations, ``7 Nr + 5`` under slender-body drag; step
     ``sqrt(eps) max(1, |y_j|)``). Returns the number of evaluations of :func:`rhs`
     (:func:`jacobian_evaluations`). ``y_work``, ``f_work`` are scratch of length ``n``;
     ``ws`` is left holding the loads of the last state evaluated.
@@ -320,11 +320,12 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
             J[i, j] = 0.0
     slender = c[C_SLENDER] != 0.0
     n_fd = 0
-    if slender or differences:
+    if differences:
         n_fd = n if slender else cm_off
-    else:  # analytic omega rows (bead drag), from the loads at y
+    else:  # analytic omega (and slender-body v_cm) rows, from the loads at y
         rhs(y, kappa, omega_inf, c, ws, f_work)
-        omega_rows(y, kappa, c[C_N], c[C_RE], c[C_KB], c[C_KT], c[C_ROT], ws, J)
+        omega_rows(y, kappa, omega_inf, c[C_N], c[C_RE], c[C_KB], c[C_KT], c[C_ROT], ws, J,
+                   slender, c[C_FPAR:C_RSPIN + 1], c[C_TRANS])
     # omega rows by forward differences over the p, omega, theta columns
     root_eps = 1.4901161193847656e-08  # sqrt(2^-52)
     for i in range(n):
@@ -380,7 +381,7 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
     for k in range(3):
         J[cm_off + k, cm_off + 3 + k] = 1.0
     if slender:
-        return n_fd
+        return n_fd if differences else 1
     drag = 6.0 * c[C_N] * c[C_TRANS]
     for k in range(3):
         for m in range(3):
@@ -391,12 +392,12 @@ def jacobian(y: np.ndarray, f0: np.ndarray, kappa: np.ndarray, omega_inf: np.nda
 
 def jacobian_evaluations(Nr: int, slender_body: bool = False,
                          differences: bool = False) -> int:
-    """Evaluations of :func:`rhs` per :func:`jacobian`: ``1`` for the analytic ``omega``
-    rows (bead drag), ``7 Nr - 1`` forward differences, ``7 Nr + 5`` under slender-body
-    drag (every column)."""
-    if slender_body:
-        return 7 * Nr + 5
-    return 7 * Nr - 1 if differences else 1
+    """Evaluations of :func:`rhs` per :func:`jacobian`: ``1`` for the analytic rows,
+    ``7 Nr - 1`` forward differences, ``7 Nr + 5`` under slender-body drag (every
+    column)."""
+    if not differences:
+        return 1
+    return 7 * Nr + 5 if slender_body else 7 * Nr - 1
 
 
 def jacobian_sparsity(Nr: int, slender_body: bool = False) -> NDArray[np.bool_]:

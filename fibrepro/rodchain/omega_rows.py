@@ -1,4 +1,4 @@
-"""The ``omega`` rows of the corrected rod chain's Jacobian, analytic (bead drag).
+"""The ``omega`` rows of the corrected rod chain's Jacobian, analytic.
 
 The angular accelerations of :func:`fibrepro.rodchain.ode.rhs` (Eq. 2.78 with the
 constraint forces of Eq. 2.80) are, rod by rod,
@@ -31,6 +31,14 @@ The local derivatives: ``dq = d omega x p + omega x dp``; ``dTh_i = -2 N^3 d ome
 ``t = s / c`` small is evaluated by its series ``(-2/3 + 4 t^2/5 - 6 t^4/7 + 8 t^6/9) /
 (2 c^3)`` (the closed form cancels there).
 
+Under slender-body drag (:mod:`fibrepro.rodchain.drag`) a rod's force depends on its
+absolute slip ``w_i = kappa r_i - v_i``, and ``r_i = x_cm + N sum_n c_in p_n``,
+``v_i = v_cm + N sum_n c_in q_n`` (the chain map, :func:`~.kernels.centre_of_mass_chain`),
+so every rod's force moves with every column: ``dFh_i = F_perp dw_i + (F_par - F_perp)
+((dp_i . w_i + p_i . dw_i) p_i + (p_i . w_i) dp_i)`` enters ``g_j`` as
+``dFh_{j+1} - dFh_j`` (not through ``beta``), its mean gives the ``v_cm`` rows, and the
+torque's derivative replaces ``-2 N^3 d omega_i``.
+
 These are the exact derivatives of the right-hand side as the code computes it (the
 ``p_i`` need not be unit vectors). Cost: ``O(Nr)`` per column, about a tenth of a
 right-hand side, against one right-hand side per column for forward differences.
@@ -42,6 +50,8 @@ import math
 
 import numpy as np
 from numba import njit
+
+from . import kernels
 
 #: below this ``s / c``, ``phi_u`` by its series (truncation ``(10/11) t^8 < 1e-16``)
 _SERIES_T = 1e-2
@@ -173,22 +183,116 @@ def _h_rod(i: int, p, omega, T, Yv, kappa, dp, dw, dT, six_N2: float, c1: float,
 
 
 @njit(cache=True)
-def omega_rows(y: np.ndarray, kappa: np.ndarray, N: float, Re: float, k_b: float,
-               k_t: float, alpha: float, ws: tuple, J: np.ndarray) -> None:
-    """``J[omega rows, p/omega/theta columns] = d omega' / dy`` at ``y``, bead drag.
+def _slender_torque_tangent(i: int, p, omega, omega_inf, kappa, dp, dw, resist,
+                            out: np.ndarray) -> None:
+    """``out[i] += dTh_i`` of the slender-body torque (:func:`~.kernels.slender_body_loads`)
+    for the changes ``dp``, ``dw`` of rod ``i``; ``resist = (f_par, f_perp, r_line,
+    r_thick, r_spin)``."""
+    r_line, r_across, r_spin = resist[2], resist[2] + resist[3], resist[4]
+    a = p[i]
+    e = dp[i]
+    dd = dw[i]
+    d = omega[i] - omega_inf
+    pd = a[0] * d[0] + a[1] * d[1] + a[2] * d[2]
+    dpd = e[0] * d[0] + e[1] * d[1] + e[2] * d[2] + a[0] * dd[0] + a[1] * dd[1] + a[2] * dd[2]
+    Da = np.empty(3)
+    De = np.empty(3)
+    for k in range(3):
+        Da[k] = 0.0
+        De[k] = 0.0
+        for s in range(3):
+            sym = 0.5 * (kappa[k, s] + kappa[s, k])
+            Da[k] += sym * a[s]
+            De[k] += sym * e[s]
+    for k in range(3):
+        u, v = (k + 1) % 3, (k + 2) % 3
+        cross = (e[u] * Da[v] - e[v] * Da[u]) + (a[u] * De[v] - a[v] * De[u])
+        out[i, k] += (-r_across * (dd[k] - dpd * a[k] - pd * e[k]) + r_line * cross
+                      - r_spin * (dpd * a[k] + pd * e[k]))
+
+
+@njit(cache=True)
+def _slender_force_tangents(col: int, p, omega, r, v, kappa, chain, resist, N: float,
+                            dFh: np.ndarray) -> None:
+    """``dFh[i]`` of every rod's slender-body force for the unit change of state entry
+    ``col``: the slip ``w_i = kappa r_i - v_i`` changes by ``N chain[i, n] (kappa e -
+    omega_n x e)`` for ``p_n``, by ``-N chain[i, n] e x p_n`` for ``omega_n``, by
+    ``kappa e`` for ``x_cm`` and ``-e`` for ``v_cm``, not for a twist angle; and
+    ``dFh = F_perp dw + (F_par - F_perp) ((dp . w + p . dw) p + (p . w) dp)``."""
+    Nr = p.shape[0]
+    f_par, f_perp = resist[0], resist[1]
+    w_off, th_off, cm_off = 3 * Nr, 6 * Nr, 7 * Nr - 1
+    u = np.zeros(3)
+    rod = -1
+    k = 0
+    uniform = False
+    if col < w_off:
+        rod, k = col // 3, col % 3
+        for s in range(3):
+            u[s] = kappa[s, k]
+        u[(k + 1) % 3] -= omega[rod, (k + 2) % 3]  # - omega x e_k
+        u[(k + 2) % 3] += omega[rod, (k + 1) % 3]
+    elif col < th_off:
+        n, k = (col - w_off) // 3, (col - w_off) % 3
+        u[(k + 1) % 3] += p[n, (k + 2) % 3]  # - e_k x p_n
+        u[(k + 2) % 3] -= p[n, (k + 1) % 3]
+        rod = -2 - n
+    elif col >= cm_off:
+        uniform = True
+        k = (col - cm_off) % 3
+        if col < cm_off + 3:
+            for s in range(3):
+                u[s] = kappa[s, k]
+        else:
+            u[k] = -1.0
+    for i in range(Nr):
+        if uniform:
+            scale = 1.0
+        elif rod >= 0:
+            scale = N * chain[i, rod]
+        elif rod <= -2:
+            scale = N * chain[i, -2 - rod]
+        else:
+            scale = 0.0
+        wi0 = kappa[0, 0] * r[i, 0] + kappa[0, 1] * r[i, 1] + kappa[0, 2] * r[i, 2] - v[i, 0]
+        wi1 = kappa[1, 0] * r[i, 0] + kappa[1, 1] * r[i, 1] + kappa[1, 2] * r[i, 2] - v[i, 1]
+        wi2 = kappa[2, 0] * r[i, 0] + kappa[2, 1] * r[i, 1] + kappa[2, 2] * r[i, 2] - v[i, 2]
+        dw0, dw1, dw2 = scale * u[0], scale * u[1], scale * u[2]
+        a0, a1, a2 = p[i, 0], p[i, 1], p[i, 2]
+        pw = a0 * wi0 + a1 * wi1 + a2 * wi2
+        g = a0 * dw0 + a1 * dw1 + a2 * dw2
+        own = rod == i  # dp_i = e_k
+        if own:
+            g += wi0 if k == 0 else (wi1 if k == 1 else wi2)
+        dFh[i, 0] = f_perp * dw0 + (f_par - f_perp) * (g * a0 + (pw if own and k == 0 else 0.0))
+        dFh[i, 1] = f_perp * dw1 + (f_par - f_perp) * (g * a1 + (pw if own and k == 1 else 0.0))
+        dFh[i, 2] = f_perp * dw2 + (f_par - f_perp) * (g * a2 + (pw if own and k == 2 else 0.0))
+
+
+@njit(cache=True)
+def omega_rows(y: np.ndarray, kappa: np.ndarray, omega_inf: np.ndarray, N: float, Re: float,
+               k_b: float, k_t: float, alpha: float, ws: tuple, J: np.ndarray,
+               slender: bool, resist: np.ndarray, alpha_t: float) -> None:
+    """``J[omega rows, :] = d omega' / dy`` at ``y`` (and under slender-body drag the
+    ``v_cm`` rows).
 
     ``ws`` is the workspace of :func:`fibrepro.rodchain.ode.rhs` holding the state ``y``
     (its rods, loads, constraint forces and system, i.e. just after ``rhs(y)``); ``N``,
-    ``Re``, ``k_b``, ``k_t`` and ``alpha = 3 pi / (8 Re N^3)`` as the right-hand side's
-    constants. Writes the ``3 Nr`` rows ``omega`` and the ``7 Nr - 1`` columns before the
-    centre of mass (those rows do not depend on the centre of mass under the bead drag);
-    nothing else of ``J`` is touched. Module docstring for the derivation.
+    ``Re``, ``k_b``, ``k_t``, ``alpha = 3 pi / (8 Re N^3)`` and ``alpha_t = pi / (2 N
+    Re)`` as the right-hand side's constants. Bead drag (``slender`` False): writes the
+    ``3 Nr`` rows ``omega`` in the ``7 Nr - 1`` columns before the centre of mass (those
+    rows do not depend on it). Slender-body drag (``resist = (f_par, f_perp, r_line,
+    r_thick, r_spin)``): the rods' forces depend on their absolute slips, so the ``omega``
+    and ``v_cm`` rows are written in every column, with ``dFh`` of
+    :func:`_slender_force_tangents` in the constraint system and ``dTh`` of
+    :func:`_slender_torque_tangent` in the torques. Nothing else of ``J`` is touched.
+    Module docstring for the derivation.
     """
-    p, omega, _, _, _, _, Th, Tb, Tt, X, _, _, lower, diag, upper, _, _, _ = ws
+    p, omega, _, r, v, _, Th, Tb, Tt, X, _, _, lower, diag, upper, _, _, _ = ws
     Nr = p.shape[0]
     m = Nr - 1
-    w_off, th_off = 3 * Nr, 6 * Nr
-    six_N2 = 6.0 * N * N
+    w_off, th_off, cm_off = 3 * Nr, 6 * Nr, 7 * Nr - 1
+    six_N2 = 0.0 if slender else 6.0 * N * N  # the bead drag's force differences
     c1 = 0.75 / N
     c2 = 2.0 * Re * N**2 / math.pi
     two_N3 = 2.0 * N**3
@@ -205,10 +309,22 @@ def omega_rows(y: np.ndarray, kappa: np.ndarray, N: float, Re: float, k_b: float
         _factor(lower, diag, upper, m, Sinv, C)
     bend = np.empty((Nr, 3))
     _bend_base(p, bend)
-    n_col = th_off + Nr - 1
-    for r in range(w_off, th_off):
+    n_col = y.shape[0] if slender else cm_off
+    for row in range(w_off, th_off):
         for col in range(n_col):
-            J[r, col] = 0.0
+            J[row, col] = 0.0
+    chain = np.zeros((Nr, Nr))  # r_i = x_cm + N sum_n chain[i, n] p_n (slender only)
+    dFh = np.zeros((Nr, 3))
+    if slender:
+        unit_p = np.zeros((Nr, 3))
+        centres = np.empty((Nr, 3))
+        origin = np.zeros(3)
+        for n in range(Nr):
+            unit_p[n, 0] = 1.0
+            kernels.centre_of_mass_chain(origin, unit_p, 1.0, centres)
+            unit_p[n, 0] = 0.0
+            for i in range(Nr):
+                chain[i, n] = centres[i, 0]
     dp = np.zeros((Nr, 3))
     dw = np.zeros((Nr, 3))
     dth = np.zeros(Nr + 1)
@@ -226,18 +342,24 @@ def omega_rows(y: np.ndarray, kappa: np.ndarray, N: float, Re: float, k_b: float
         elif col < th_off:
             rod = (col - w_off) // 3
             dw[rod, (col - w_off) % 3] = 1.0
-        else:
+        elif col < cm_off:
             rod = col - th_off + 1
             dth[rod] = 1.0
+        else:  # the centre of mass: only the slender-body forces see it
+            rod = 0
         lo, hi = max(0, rod - 1), min(Nr - 1, rod + 1)
+        if col >= cm_off:
+            lo, hi = 1, 0
         for k in range(max(1, lo), min(Nr - 1, hi + 1) + 1):
             _bend_tangent(p, dp, k, k_b, bend, dTb)
             for s in range(3):
                 dTt[k, s] = -k_t * (dth[k] * p[k, s] + y[th_off + k - 1] * dp[k, s])
         for i in range(lo, hi + 1):
             for s in range(3):
-                dT[i, s] = (-two_N3 * dw[i, s] + dTb[i, s] - dTb[i + 1, s] + dTt[i, s]
-                            - dTt[i + 1, s])
+                dT[i, s] = (dTb[i, s] - dTb[i + 1, s] + dTt[i, s] - dTt[i + 1, s]
+                            - (0.0 if slender else two_N3 * dw[i, s]))
+            if slender:
+                _slender_torque_tangent(i, p, omega, omega_inf, kappa, dp, dw, resist, dT)
             _h_rod(i, p, omega, T, Yv, kappa, dp, dw, dT, six_N2, c1, c2, h)
             # the local part alpha [dT_i - N dp_i x Y_i]
             e0, e1, e2 = dp[i, 0], dp[i, 1], dp[i, 2]
@@ -248,6 +370,16 @@ def omega_rows(y: np.ndarray, kappa: np.ndarray, N: float, Re: float, k_b: float
         for j in range(max(0, lo - 1), min(m - 1, hi) + 1):
             for s in range(3):
                 G[j + 1, s, col] = h[j, s] + h[j + 1, s]
+        if slender:  # the forces' differences, every row; their mean drives v_cm
+            _slender_force_tangents(col, p, omega, r, v, kappa, chain, resist, N, dFh)
+            for j in range(m):
+                for s in range(3):
+                    G[j + 1, s, col] += dFh[j + 1, s] - dFh[j, s]
+            for s in range(3):
+                acc = 0.0
+                for i in range(Nr):
+                    acc += dFh[i, s]
+                J[cm_off + 3 + s, col] = alpha_t * (acc / Nr)
         # back to zero
         dp[rod] = 0.0
         dw[rod] = 0.0

@@ -191,7 +191,7 @@ def test_jacobian_under_slender_body_drag():
     f0 = f(y)
     J = np.empty((n, n))
     assert ode.jacobian(y, f0, prm.kappa_hat, prm.omega_inf, c, ode.workspace(Nr), J,
-                        np.empty(n), np.empty(n)) == n
+                        np.empty(n), np.empty(n)) == 1  # analytic: the rhs at y only
     central = np.empty((n, n))
     for j in range(n):
         e = np.zeros(n)

@@ -2,9 +2,10 @@
 
 Independent references: central differences of the right-hand side (truncation error
 ``O(h^2)``, far below the forward differences' ``O(sqrt(eps))``) on random chain states,
-bent or straight, twisted, spinning, in random linear flows; the forward-difference rows
-the integrators used before must agree with them to their own accuracy. And a corrected
-Radau run with either Jacobian reaches the same solution to well within its tolerance.
+bent or straight, twisted, spinning, in random linear flows, under either drag law; the
+forward-difference rows (``jacobian="differences"``) must agree with them to their own
+accuracy. And a corrected Radau run with either Jacobian reaches the same solution to
+well within its tolerance.
 """
 
 from __future__ import annotations
@@ -41,9 +42,9 @@ def _jacobian(prm: RodChainParameters, y: np.ndarray, differences: bool) -> np.n
     return J
 
 
-def _central(prm: RodChainParameters, y: np.ndarray, rows: slice) -> np.ndarray:
+def _central(prm: RodChainParameters, y: np.ndarray, rows) -> np.ndarray:
     n = y.size
-    out = np.empty((rows.stop - rows.start, n))
+    out = np.empty((np.arange(n)[rows].size, n))
     for j in range(n):
         h = 1e-5 * max(1.0, abs(y[j]))
         e = np.zeros(n)
@@ -56,13 +57,16 @@ def _central(prm: RodChainParameters, y: np.ndarray, rows: slice) -> np.ndarray:
 @given(seed=st.integers(0, 2**32 - 1), Nr=st.integers(2, 9),
        bend=st.sampled_from([1e-4, 0.05, 0.4]), straight=st.booleans(),
        stiffness=st.sampled_from([1e2, 2e3, 2e5]),
-       flow=st.lists(st.floats(-1, 1), min_size=9, max_size=9))
+       flow=st.lists(st.floats(-1, 1), min_size=9, max_size=9),
+       drag_law=st.sampled_from(["beads", "slender_body"]))
 def test_analytic_omega_rows_equal_central_and_forward_differences(seed, Nr, bend, straight,
-                                                                   stiffness, flow):
+                                                                   stiffness, flow, drag_law):
+    """The rows the analytic code writes: omega (and, under slender-body drag, v_cm)."""
     prm = RodChainParameters(Nr=Nr, stiffness=stiffness, variant="corrected",
-                             kappa=np.reshape(flow, (3, 3)))
+                             kappa=np.reshape(flow, (3, 3)), drag_law=drag_law)
     y = _state(seed, Nr, bend, straight)
-    rows = ode.Layout(Nr).omega
+    layout = ode.Layout(Nr)
+    rows = layout.omega if drag_law == "beads" else np.r_[layout.omega, layout.v_cm]
     analytic = _jacobian(prm, y, False)
     forward = _jacobian(prm, y, True)
     central = _central(prm, y, rows)
@@ -78,17 +82,19 @@ def test_analytic_omega_rows_equal_central_and_forward_differences(seed, Nr, ben
     np.testing.assert_array_equal(analytic[others], forward[others])
 
 
-def test_radau_with_either_jacobian_reaches_the_same_solution():
+@pytest.mark.parametrize("drag_law", ["beads", "slender_body"])
+def test_radau_with_either_jacobian_reaches_the_same_solution(drag_law):
     """A bent, tumbling fibre over 20 flow units at rtol = atol = 1e-4 (the ensembles'):
     same accepted steps within a few, states within 1e-6, far inside the tolerance; the
-    analytic Jacobian costs one right-hand side, the differenced one 7 Nr - 1."""
+    analytic Jacobian costs one right-hand side, the differenced one a column each."""
     Nr = 10
-    prm = RodChainParameters(Nr=Nr, stiffness=2e3, variant="corrected")
+    prm = RodChainParameters(Nr=Nr, stiffness=2e3, variant="corrected", drag_law=drag_law)
     t_eval = np.linspace(0.0, 20.0, 41)
     runs = {jac: integrate(prm, TILTED, "radau", t_eval=t_eval, rtol=1e-4, atol=1e-4,
                            jacobian=jac) for jac in ("analytic", "differences")}
     (ya, sa), (yd, sd) = runs["analytic"], runs["differences"]
-    assert sa.rhs_per_jacobian == 1 and sd.rhs_per_jacobian == 7 * Nr - 1
+    assert sa.rhs_per_jacobian == 1
+    assert sd.rhs_per_jacobian == 7 * Nr + (5 if drag_law == "slender_body" else -1)
     assert abs(sa.n_steps - sd.n_steps) <= 3
     assert np.abs(R_over_L(ya, Nr) - R_over_L(yd, Nr)).max() < 1e-6
     assert np.abs(ya - yd).max() < 1e-5

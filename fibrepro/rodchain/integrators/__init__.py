@@ -17,9 +17,8 @@ in the ODE form of :mod:`.ode`) from a straight fibre at rest, by one of:
     ``3 Nr`` angular velocities only;
 ``"scipy-radau"``, ``"scipy-bdf"``, ``"scipy-lsoda"``
     :mod:`scipy.integrate`'s solvers stepped from Python on the numba right-hand side, with
-    the Jacobian of :func:`.ode.jacobian` (analytic; under slender-body drag, or with
-    ``jacobian="differences"``, forward differences for the dense ``omega`` rows) as
-    ``jac``.
+    the Jacobian of :func:`.ode.jacobian` (analytic; with ``jacobian="differences"``
+    forward differences for the dense ``omega`` rows) as ``jac``.
 
 Each returns the states at ``t_eval`` and an :class:`IntegrationStats` (cf. scipy's
 ``OdeSolver`` counters ``nfev``, ``njev``, ``nlu``, plus steps and rejected steps).

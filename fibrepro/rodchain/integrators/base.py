@@ -61,8 +61,8 @@ class IntegrationStats:
         did not converge; 0 for RK4; None for scipy's solvers, which do not expose it.
     rhs_per_jacobian : int
         Right-hand sides per Jacobian (:func:`.ode.jacobian_evaluations`): 1 with the
-        analytic ``omega`` rows, ``7 Nr - 1`` by forward differences, ``7 Nr + 5`` under
-        slender-body drag; scipy's solvers evaluate one more (the Jacobian's ``f(y)``).
+        analytic ``omega`` rows, ``7 Nr - 1`` by forward differences (``7 Nr + 5`` under
+        slender-body drag); scipy's solvers evaluate one more (the Jacobian's ``f(y)``).
     wall_time : float
         Seconds spent integrating (after compilation; includes the output).
     max_unit_error : float

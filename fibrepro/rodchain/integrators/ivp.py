@@ -97,8 +97,8 @@ def integrate(params: RodChainParameters, p0: ArrayLike, method: Method = "radau
     jacobian : {"analytic", "differences"}
         How the implicit methods form the dense ``omega`` rows of the Jacobian
         (:func:`.ode.jacobian`): analytically (the default; one right-hand side each) or by
-        forward differences (``7 Nr - 1`` right-hand sides each). Under slender-body drag
-        they are forward differences either way.
+        forward differences (``7 Nr - 1`` right-hand sides each, ``7 Nr + 5`` under
+        slender-body drag).
 
     Returns
     -------

@@ -129,7 +129,8 @@ def radau_run(y: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float, proje
 
     Simplified Newton iterations on the collocation system, transformed by the
     eigenvectors of the Radau matrix into one real and one complex linear system per
-    iteration, both with matrices ``mu / h I - J`` solved by :func:`structured_solve`;
+    iteration, both with matrices ``mu / h I - J`` solved by :func:`structured_solve`
+    (``J`` of :func:`.ode.jacobian`, analytic: one right-hand side per Jacobian);
     the Jacobian is recomputed only when Newton converges slowly (more than 2 iterations
     at a rate above 1e-3) or fails, and the factorisations only when ``h`` changes (a
     step-size increase below 1.2 is not taken, to keep them). Error estimate of order 3,
