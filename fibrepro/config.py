@@ -50,7 +50,10 @@ def load_config(*paths: str | Path) -> dict[str, Any]:
         try:
             data = load_mapping(path)
         except FileNotFoundError as err:
-            raise ConfigError(f"config file not found: {path}") from err
+            hint = ("" if Path(path).suffix in (".yaml", ".yml") else
+                    " (a target? Snakemake reads every name after --configfile as a file:"
+                    " put targets before --configfile)")
+            raise ConfigError(f"config file not found: {path}{hint}") from err
         except IsADirectoryError as err:
             raise ConfigError(f"config file {path} is a directory, not a YAML file") from err
         except StrictYAMLError as err:

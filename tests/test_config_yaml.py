@@ -170,8 +170,10 @@ def _repro_build(*args: str) -> subprocess.CompletedProcess:
     (["fig_4_99", "--cores", "1"], "target 'fig_4_99': no such figure (accepted: fig_3_1"),
     (["fig_4_7_artefact"], "target 'fig_4_7_artefact': no such figure"),
     (["--configfile", "no/such.yaml"], "config file not found: no/such.yaml"),
+    (["--configfile", "config/ci.yaml", "fig_3_5"],
+     "config file not found: fig_3_5 (a target? Snakemake reads every name after --configfile"),
 ], ids=["dotted-config-key", "config-without-value", "unknown-figure", "misspelt-rule",
-        "missing-configfile"])
+        "missing-configfile", "target-after-configfile"])
 def test_repro_build_refuses_a_bad_command_line(args, words):
     run = _repro_build(*args)
     assert run.returncode == 2, run.stderr[-2000:]
