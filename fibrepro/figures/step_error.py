@@ -35,8 +35,9 @@ import xarray as xr
 
 from fibrepro.figures.common import Finding, Measured, Quantity, converged_from
 
-#: the start of ``num_from`` for a corrected number from the tolerance check
-#: (:data:`fibrepro.numerics.tol_check.FROM_TOLERANCE`)
+#: the start of ``num_from`` for a corrected number whose error the tolerance check
+#: measured (:func:`fibrepro.numerics.tol_check.quantity` writes it; defined here, where
+#: :func:`settle` reads it, so that reading an artifact does not import the shard runner)
 FROM_TOLERANCE = "tolerance check"
 
 __all__ = ["FROM_CHECK", "PUBLISHED", "apply", "attach", "attach_tolerance", "settle"]

@@ -40,6 +40,7 @@ import xarray as xr
 
 from fibrepro.ensemble.merge import mirror_completion
 from fibrepro.figures.common import Measured, Quantity
+from fibrepro.figures.step_error import FROM_TOLERANCE
 
 __all__ = ["FROM_TOLERANCE", "RUNS", "SUBSETS", "attach", "check_sections",
            "differences", "num", "quantity", "refined_ensemble", "subsample",
@@ -51,8 +52,6 @@ VARIANT = "corrected"
 SUBSETS = ("all", "first half", "second half")
 #: the two runs of the subsample: the build's tolerance and the refined one
 RUNS = ("build", "refined")
-#: the start of ``num_from`` for a number whose error the tolerance check measured
-FROM_TOLERANCE = "tolerance check"
 #: the artifact attribute that says why the check does not apply ("": it applies)
 STATUS = "tolerance_status"
 
