@@ -119,17 +119,7 @@ howto_cluster.md:
 intro.md:
   "3.11": "the oldest Python the project supports (pyproject.toml's requires-python)"
 performance.md:
-  "128": "definition: the fibre counts of the benchmark run described (2000 steps, 32 or 128 fibres)"
-  "1.97": &perf "one-off: a timing measured once on this machine, quoted as the history of the kernel (the current numbers are the included benchmark tables)"
   "22": "a count of the operations in the thesis variant's step (fibrepro.rodchain.kernels), not a timing"
-  "1.5": *perf
-  "1.2": *perf
-  "3900": *perf
-  "17.3": *perf
-  "15.5": *perf
-  "2.7": *perf
-  "15.1": *perf
-  "0.27": *perf
 rodchain.md:
   "0.99996": *rod
 fig_tensor_models.md:
