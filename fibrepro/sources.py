@@ -3,17 +3,23 @@
 Snakemake reruns a job when its inputs change; a figure's code lives in the package, not
 in the rule, so each rule lists the fibrepro modules its figure imports (transitively) as
 inputs. Editing ``fibrepro/figures/fig_4_8.py`` then reruns Fig. 4.8 and nothing else.
+
+The Snakefile asks for the closures of many modules that share most of their imports, so
+each module's imports are parsed once per process (a Snakemake process reads its rules
+once; the files do not change while it does).
 """
 
 from __future__ import annotations
 
 import ast
+from functools import cache
 from importlib.util import find_spec
 from pathlib import Path
 
 PACKAGE = "fibrepro"
 
 
+@cache
 def _module_file(name: str) -> Path | None:
     try:
         spec = find_spec(name)
@@ -22,7 +28,8 @@ def _module_file(name: str) -> Path | None:
     return Path(spec.origin) if spec and spec.origin and spec.origin.endswith(".py") else None
 
 
-def _imports(name: str, path: Path) -> set[str]:
+@cache
+def _imports(name: str, path: Path) -> frozenset[str]:
     """Names of the fibrepro modules imported by the module ``name`` stored at ``path``."""
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found: set[str] = set()
@@ -37,7 +44,7 @@ def _imports(name: str, path: Path) -> set[str]:
                 module = node.module or ""
             found.add(module)
             found |= {f"{module}.{a.name}" for a in node.names}  # submodules imported by name
-    return {m for m in found if m == PACKAGE or m.startswith(PACKAGE + ".")}
+    return frozenset(m for m in found if m == PACKAGE or m.startswith(PACKAGE + "."))
 
 
 def source_files(module: str) -> list[str]:
