@@ -38,8 +38,10 @@ SLURM_TARGETS = ["results/ensembles/thesis/2e3.nc", "results/ensembles/corrected
 #: no wait for a network file system, no resubmission of a failed job.
 LOCALHOST = ["--slurm-init-seconds-before-status-checks", "2", "--latency-wait", "5",
              "--retries", "0"]
-#: the SLURM run must end well within this (a hang on the status query would not)
-TIMEOUT_S = 600
+#: a hang detector (a status query that never learns a job ended waits for ever), not a
+#: speed test: each of the 16 jobs starts Snakemake twice (about 10 s each to read the
+#: workflow), so the run takes about 6 min on a loaded 2-core host and more on a slow one
+TIMEOUT_S = 1500
 
 
 @pytest.fixture(scope="module")
