@@ -103,19 +103,13 @@ fig_validation_growth.md:
 howto_cluster.md:
   "120": "definition: three times the profile's 40 s (the plugin's rule, stated in the sentence)"
   "180": "the SLURM plugin's longest wait between status checks, a property of the plugin"
-  "310": &slurm "one-off: measured once while the SLURM test ran (tests/test_slurm.py), memory or time of that run"
   "51": "definition: 4 x 5 + 3 x 10 + 1 shard jobs of the default configuration (stated in the sentence)"
   "8": "definition: one merge per (variant, case), 2 x 4 in the default configuration"
   "22.05": "the version of Debian's SLURM package the test ran with"
-  "1.6": *slurm
-  "22": *slurm
-  "25": *slurm
-  "82": *slurm
-  "84": *slurm
-  "107": *slurm
-  "111": *slurm
-  "105": *slurm
-  "234": *slurm
+  "722": "benchmarks/results/ensemble_build.md: the peak memory of one process of the build"
+  "1650": "benchmarks/results/ensemble_build.md: the shards' busy core-seconds"
+  "9": &shards "test: tests/test_cluster_prose.py computes the range of the mean shard times of benchmarks/results/ensemble_build.md"
+  "42": *shards
 intro.md:
   "3.11": "the oldest Python the project supports (pyproject.toml's requires-python)"
 performance.md:
