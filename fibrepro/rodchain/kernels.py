@@ -595,8 +595,9 @@ def _block_thomas(
     """
     # Deliberate twin: lockstep._eliminate_row repeats this elimination lane by lane,
     # operation for operation (the lockstep kernel must stay bit-identical to this one,
-    # tests/rodchain/test_lockstep.py), and linalg.inv3 is the same adjugate inverse for
-    # the Radau LU (real or complex entries, no registers carried): edit the three together.
+    # tests/rodchain/test_lockstep.py), and linalg3.inv3 is the same adjugate inverse for
+    # the Radau LU and omega_rows (real or complex entries, no registers carried): edit the
+    # three together.
     # C_{j-1} and d_{j-1}, carried in registers from one block to the next
     c00 = c01 = c02 = c10 = c11 = c12 = c20 = c21 = c22 = 0.0
     e0 = e1 = e2 = 0.0

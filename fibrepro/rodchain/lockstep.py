@@ -329,7 +329,7 @@ def _eliminate_row(p, omega, T, Fh, N, Re, j, CD) -> None:
     row's ``C_j`` is formed with the last rod's block and never read. No branch, so that
     every lane does the same instructions.
     """
-    # Deliberate twin of kernels._block_thomas (and of linalg.inv3's adjugate), kept
+    # Deliberate twin of kernels._block_thomas (and of linalg3.inv3's adjugate), kept
     # operation for operation so that the two kernels stay bit-identical: edit them together.
     c1 = 0.75 / N
     c2 = 2.0 * Re * N**2 / math.pi

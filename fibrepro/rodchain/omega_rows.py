@@ -52,6 +52,7 @@ import numpy as np
 from numba import njit
 
 from . import kernels
+from .linalg3 import inv3
 
 #: below this ``s / c``, ``phi_u`` by its series (truncation ``(10/11) t^8 < 1e-16``)
 _SERIES_T = 1e-2
@@ -113,7 +114,7 @@ def _bend_tangent(p: np.ndarray, dp: np.ndarray, k: int, k_b: float, bend: np.nd
 def _factor(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, m: int,
             Sinv: np.ndarray, C: np.ndarray) -> None:
     """Block LU of the constraint system (as :func:`~.kernels.block_thomas_solve`):
-    ``Sinv[j] = S_j^{-1}`` (adjugate), ``C[j] = S_j^{-1} upper[j]``,
+    ``Sinv[j] = S_j^{-1}`` (:func:`.linalg3.inv3`), ``C[j] = S_j^{-1} upper[j]``,
     ``S_j = diag[j] - lower[j] C[j-1]``."""
     S = np.empty((3, 3))
     for j in range(m):
@@ -124,15 +125,8 @@ def _factor(lower: np.ndarray, diag: np.ndarray, upper: np.ndarray, m: int,
                     for k in range(3):
                         acc -= lower[j, r, k] * C[j - 1, k, s]
                 S[r, s] = acc
-        for r in range(3):
-            for s in range(3):
-                r1, r2, s1, s2 = (s + 1) % 3, (s + 2) % 3, (r + 1) % 3, (r + 2) % 3
-                Sinv[j, r, s] = S[r1, s1] * S[r2, s2] - S[r1, s2] * S[r2, s1]
-        inv_det = 1.0 / (S[0, 0] * Sinv[j, 0, 0] + S[0, 1] * Sinv[j, 1, 0]
-                         + S[0, 2] * Sinv[j, 2, 0])
-        for r in range(3):
-            for s in range(3):
-                Sinv[j, r, s] *= inv_det
+        inv3(S[0, 0], S[0, 1], S[0, 2], S[1, 0], S[1, 1], S[1, 2], S[2, 0], S[2, 1], S[2, 2],
+             Sinv[j])
         for r in range(3):
             for s in range(3):
                 C[j, r, s] = (Sinv[j, r, 0] * upper[j, 0, s] + Sinv[j, r, 1] * upper[j, 1, s]

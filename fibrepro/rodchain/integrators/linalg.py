@@ -14,6 +14,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..linalg3 import inv3
+
 try:
     from numba.np.linalg import _LAPACK, F_INT_nptype, ensure_lapack, get_blas_kind
 except ImportError:  # pragma: no cover - other numba versions
@@ -99,27 +101,6 @@ def lu_solve(a: np.ndarray, ipiv: np.ndarray, b: np.ndarray, offset: int) -> Non
             tmp = b[offset + i]
             b[offset + i] = b[offset + k]
             b[offset + k] = tmp
-
-
-@njit(cache=True)
-def inv3(a00, a01, a02, a10, a11, a12, a20, a21, a22, out: np.ndarray) -> None:
-    """``out = A^{-1}`` of a 3x3 matrix (real or complex) by the adjugate."""
-    # Deliberate twin of the adjugate inverse written out in kernels._block_thomas and
-    # lockstep._eliminate_row: those keep every entry in registers and must stay
-    # bit-identical to each other; this one serves the Radau LU. Edit the three together.
-    i00 = a11 * a22 - a12 * a21
-    i01 = a02 * a21 - a01 * a22
-    i02 = a01 * a12 - a02 * a11
-    i10 = a12 * a20 - a10 * a22
-    i11 = a00 * a22 - a02 * a20
-    i12 = a02 * a10 - a00 * a12
-    i20 = a10 * a21 - a11 * a20
-    i21 = a01 * a20 - a00 * a21
-    i22 = a00 * a11 - a01 * a10
-    inv_det = 1.0 / (a00 * i00 + a01 * i10 + a02 * i20)
-    out[0, 0], out[0, 1], out[0, 2] = i00 * inv_det, i01 * inv_det, i02 * inv_det
-    out[1, 0], out[1, 1], out[1, 2] = i10 * inv_det, i11 * inv_det, i12 * inv_det
-    out[2, 0], out[2, 1], out[2, 2] = i20 * inv_det, i21 * inv_det, i22 * inv_det
 
 
 @njit(cache=True, inline="always")
