@@ -36,18 +36,22 @@ errata.md:
   "0.577": "test: tests/test_shapes.py computes A/L of the listing's formula on its hooked fibre (test_the_errata_page_quotes_the_hooked_fibres_waviness)"
   "0.192": "test: tests/test_shapes.py computes A/L of the sine fit on its hooked fibre (test_the_errata_page_quotes_the_hooked_fibres_waviness)"
 errata_micromechanics.md:
-  "67": &micro "one-off: the text's formula against the listing's at the page's stated lamina (fibrepro.micromechanics evaluated once; not in an artifact)"
-  "95": *micro
-  "1.8": *micro
-  "18": *micro
-  "13": *micro
-  "49": *micro
-  "0.38": &microtest "test: tests/micromechanics/test_errata_numbers.py computes it from fibrepro.micromechanics (the printed-text variant or the listing's form at the page's lamina) and checks the printed digits"
+  "0.38": &microtest "test: tests/micromechanics/test_errata_numbers.py computes it from fibrepro.micromechanics (the printed-text variant, or the listing's form, against the listing or the Mori-Tanaka referee at the page's lamina) and checks the printed digits"
   "2.7": *microtest
-  "32": *micro
-  "44": *micro
-  "63": *micro
-  "81": *micro
+  "12": *microtest
+  "67": *microtest
+  "95": *microtest
+  "1.8": *microtest
+  "18": *microtest
+  "13": *microtest
+  "49": *microtest
+  "32": *microtest
+  "44": *microtest
+  "63": *microtest
+  "81": *microtest
+  "62": *microtest
+  "5": *microtest
+  "15": *microtest
   "0.0518": *microtest
   "0.0442": *microtest
   "0.438": *microtest
