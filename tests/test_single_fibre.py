@@ -124,6 +124,48 @@ def test_module_computes_renders_and_measures(tiny_artifacts, tmp_path, name):
     assert {f.variant for f in found} - {"-"} == set(VARIANTS)  # every variant is judged
 
 
+def test_frame_ticks_are_round_values_inside_the_frame():
+    # the largest 1, 2 or 5 times a power of ten at most 0.7 half: between 0.28 and 0.7
+    assert sf.frame_ticks(30.0) == [-20.0, 0.0, 20.0]
+    assert sf.frame_ticks(5.0) == [-2.0, 0.0, 2.0]
+    assert sf.frame_ticks(1.0) == pytest.approx([-0.5, 0.0, 0.5])
+    for half in np.geomspace(0.3, 3000.0, 41):
+        step = sf.frame_ticks(float(half))[2]
+        assert 0.28 * half <= step <= 0.7 * half
+
+
+@pytest.mark.parametrize("name", ["fig_3_3", "fig_3_6"])
+def test_every_3d_frame_names_its_axes_and_shows_its_scale(tiny_artifacts, tmp_path,
+                                                          monkeypatch, name):
+    """Each drawn 3-D frame: the flow, vorticity and gradient axes named in fibre radii,
+    a cube one contour length wide, and tick values that are the tick positions."""
+    import fibrepro.figures.style as st
+
+    _, artifacts = tiny_artifacts
+    ds = artifacts[name]
+    drawn = []
+    monkeypatch.setattr(st, "save", lambda fig, paths: drawn.append(fig))
+    figure_module(name).render(ds, [str(tmp_path / f"{name}.png")])
+    frames = [ax for ax in drawn[0].axes if ax.name == "3d" and ax.lines]
+    n_frames = ds.sizes["snapshot" if name == "fig_3_3" else "frame"]
+    assert len(frames) == n_frames * ds.sizes["variant"]
+    half = 0.5 * ds.attrs["contour_length"]
+    for ax in frames:
+        for axis, symbol, direction, limits in zip(
+                (ax.xaxis, ax.yaxis, ax.zaxis), ("x_1", "x_2", "x_3"),
+                ("flow", "vort", "grad"), (ax.get_xlim(), ax.get_ylim(), ax.get_zlim()),
+                strict=True):
+            assert f"${symbol}/a$" in axis.get_label_text()
+            assert direction in axis.get_label_text()
+            assert limits == pytest.approx((-half, half))
+            shown = [float(t.get_text().replace("\u2212", "-")) for t in axis.get_ticklabels()]
+            assert shown == pytest.approx(list(axis.get_ticklocs()))
+            assert max(shown) > 0.25 * half and min(shown) < -0.25 * half
+    import matplotlib.pyplot as plt
+
+    plt.close(drawn[0])
+
+
 def test_fig_4_4_is_derived_not_simulated(tiny_artifacts):
     """Fig. 4.4's artifact is Fig. 4.3's waviness, with the same runs and provenance."""
     _, artifacts = tiny_artifacts

@@ -123,26 +123,40 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
     )
 
 
+#: snapshots per row of the 3-D frames: wide enough for each frame's axis names and values
+SNAPSHOTS_PER_ROW = 4
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """A row of 3-D snapshots per variant; below, the shape measures against time."""
+    """Rows of 3-D snapshots per variant (:data:`SNAPSHOTS_PER_ROW` a row); below, the
+    shape measures against time."""
     n_var, n_snap = ds.sizes["variant"], ds.sizes["snapshot"]
+    cols = min(n_snap, SNAPSHOTS_PER_ROW)
+    rows = -(-n_snap // cols)
+    frames_in = sf.FRAME_ROW_IN * rows * n_var
     with st.rc():
-        fig = st.blank(height=1.6 * n_var + 4.6)
-        top, bottom = fig.subfigures(2, 1, height_ratios=(1.6 * n_var, 4.6))
-        axes = top.subplots(n_var, n_snap, subplot_kw={"projection": "3d"}, squeeze=False)
+        fig = st.blank(height=frames_in + 4.6)
+        fig.get_layout_engine().set(hspace=sf.FRAME_HSPACE)
+        top, bottom = fig.subfigures(2, 1, height_ratios=(frames_in, 4.6))
+        axes = top.subplots(rows * n_var, cols, subplot_kw={"projection": "3d"},
+                            squeeze=False)
         half = 0.5 * ds.attrs["contour_length"]
         for i, v in enumerate(ds["variant"].values):
-            for k in range(n_snap):
+            for k in range(rows * cols):
+                ax = axes[i * rows + k // cols, k % cols]
+                if k >= n_snap:
+                    ax.set_axis_off()
+                    continue
                 title = f"$t = {float(ds['snapshot_time'][k]):g}$"
                 if n_var > 1 and k == 0:
                     title = f"{v}: {title}"
-                sf.draw_fibre(axes[i, k], ds["centreline"].sel(variant=v).values[k],
+                sf.draw_fibre(ax, ds["centreline"].sel(variant=v).values[k],
                               color=st.VARIANT_COLOUR.get(str(v), "k"))
-                sf.fibre_axes(axes[i, k], half, title=title)
+                sf.fibre_axes(ax, half, title=title)
         top.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$, "
                      f"$E/\\eta\\dot\\gamma = {st.sci(ds.attrs['stiffness'])}$)\n"
-                     f"frames {ds.attrs['contour_length']:g} radii wide; grey arrow: end-to-end "
-                     "vector, red dot: end 1")
+                     f"axes in fibre radii $a$, each frame one fibre length wide; grey arrow: "
+                     "end-to-end vector, red dot: end 1")
         panels = bottom.subplots(2, 2).ravel()
         panels[-1].set_axis_off()
         t = ds["time"].values

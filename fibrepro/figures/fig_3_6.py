@@ -175,8 +175,10 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
     cols = min(n_fr, 5)
     rows = -(-n_fr // cols)
     with st.rc():
-        fig = st.blank(height=1.5 * rows * n_var + 3.4)
-        top, bottom = fig.subfigures(2, 1, height_ratios=(1.5 * rows * n_var, 3.4))
+        frames_in = sf.FRAME_ROW_IN * rows * n_var
+        fig = st.blank(height=frames_in + 3.4)
+        fig.get_layout_engine().set(hspace=sf.FRAME_HSPACE)
+        top, bottom = fig.subfigures(2, 1, height_ratios=(frames_in, 3.4))
         axes = top.subplots(rows * n_var, cols, subplot_kw={"projection": "3d"},
                             squeeze=False)
         half = 0.5 * ds.attrs["contour_length"]
@@ -198,8 +200,8 @@ def render(ds: xr.Dataset, paths: list[str]) -> None:
                 sf.fibre_axes(ax, half, title=title)
         top.suptitle(f"{TITLE} ($N_r = {ds.attrs['Nr']}$, "
                      f"$E/\\eta\\dot\\gamma = {st.sci(ds.attrs['stiffness'])}$)\n"
-                     f"frames {ds.attrs['contour_length']:g} radii wide; pink: rods closer than a "
-                     "diameter; red dot: end 1")
+                     f"axes in fibre radii $a$, each frame one fibre length wide; pink: rods "
+                     "closer than a diameter; red dot: end 1")
         ax_l, ax_d = bottom.subplots(1, 2)
         for v in ds["variant"].values:
             L = ds["end_to_end_length"].sel(variant=v).values / ds.attrs["contour_length"]

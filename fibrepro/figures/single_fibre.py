@@ -347,17 +347,45 @@ def draw_fibre(ax: Any, points: NDArray[np.float64], *, color: str = "C0",
         ax.scatter(*tail, color="C3", s=10, depthshade=False)
 
 
+#: axis labels of the 3-D fibre frames: the thesis's simple shear has its flow along x1,
+#: its velocity gradient along x3 and its vorticity along x2 (:mod:`fibrepro.flow`);
+#: the centreline is stored in fibre radii ``a``
+FRAME_AXES = (r"$x_1/a$ flow", r"$x_2/a$ vort.", r"$x_3/a$ grad.")
+#: (tick pad, label pad) in points of each frame axis: drawn close so that small frames
+#: keep their data large; the vorticity axis, seen end-on, keeps its values off x1's
+FRAME_PADS = ((-3.0, -7.0), (-1.0, -3.0), (-3.0, -7.0))
+#: height of a row of 3-D frames [in] and the layout's vertical space between rows (a
+#: fraction of the figure), so that a frame's title clears the axis names above it
+FRAME_ROW_IN, FRAME_HSPACE = 1.9, 0.06
+
+
+def frame_ticks(half: float) -> list[float]:
+    """Ticks of a frame of half-width ``half``: 0 and the largest 1, 2 or 5 times a power
+    of ten at most 0.7 ``half`` on either side, away from the cube's corners, where the
+    values of two axes would meet."""
+    reach = 0.7 * half
+    power = 10.0 ** math.floor(math.log10(reach))
+    step = max(m * power for m in (1.0, 2.0, 5.0) if m * power <= reach)
+    return [-step, 0.0, step]
+
+
 def fibre_axes(ax: Any, half: float, *, title: str = "") -> None:
-    """Common limits (a cube of half-width ``half``, in fibre radii ``a``) and view of a
-    fibre snapshot; no ticks (the figure's title states the frame's width), so that the
-    frames stay legible when small."""
+    """Common limits and view of a fibre snapshot: a cube of half-width ``half`` about the
+    centroid, in fibre radii ``a``, its three axes named (:data:`FRAME_AXES`) and ticked
+    with their values (:func:`frame_ticks`), so that each frame carries its own scale."""
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-half, half)
-    ax.set_box_aspect((1.0, 1.0, 1.0), zoom=1.1)
+    ax.set_box_aspect((1.0, 1.0, 1.0), zoom=0.88)
     ax.view_init(elev=18.0, azim=-70.0)
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_ticklabels([])
-        axis.set_ticks([-half, 0.0, half])
+    ax.set_facecolor("none")  # a frame's background must not hide its neighbour's names
+    ticks = frame_ticks(half)
+    for axis, name, (pad, labelpad) in zip((ax.xaxis, ax.yaxis, ax.zaxis), FRAME_AXES,
+                                            FRAME_PADS, strict=True):
+        axis.set_ticks(ticks)
+        axis.set_ticklabels([f"{t:g}" for t in ticks])
+        axis.set_tick_params(pad=pad)
+        axis.labelpad = labelpad
+        axis.set_label_text(name)
     if title:
         ax.set_title(title, pad=0)
 
