@@ -26,6 +26,7 @@ import fibrepro.book_text as bt
 from fibrepro.artifacts import read_dataset
 from fibrepro.figures.common import Finding, findings
 from fibrepro.figures.registry import FIGURES, figure_module
+from fibrepro.figures.thresholds import thresholds
 from fibrepro.numerics import stability_findings
 
 #: MathJax 3 files copied next to the site so that math renders offline
@@ -199,8 +200,12 @@ def _product(labels: list[list[str]]) -> list[list[str]]:
 
 
 def findings_table(name: str, ds: xr.Dataset) -> str:
-    """Markdown list of the thesis's claims about a figure with the measured verdicts."""
-    return bt.findings_blocks(findings(figure_module(name), ds))
+    """Markdown list of the thesis's claims about a figure with the measured verdicts,
+    then the thresholds its judge uses, each with its value and why
+    (:func:`fibrepro.book_text.thresholds_block`)."""
+    module = figure_module(name)
+    return bt.findings_blocks(findings(module, ds)) + "\n" + bt.thresholds_block(
+        thresholds(module))
 
 
 def figure_label(name: str) -> str:

@@ -14,6 +14,7 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 
 from fibrepro.figures.common import Finding, Z
+from fibrepro.figures.thresholds import Threshold
 
 #: the sphinx-design badge colour of each verdict
 BADGE = {"holds": "success", "does not hold": "danger", "undecided": "warning",
@@ -168,3 +169,24 @@ def summary(groups: Sequence[tuple[str, str, str, Sequence[Finding]]]) -> str:
             f"**Holds for one variant only** ({len(split)} claims):", "",
             *(split or ["- none"]), ""]
     return "\n".join(out)
+
+
+def _unrole(text: str) -> str:
+    """A docstring's Sphinx roles (``:mod:`x```) as plain inline code for MyST."""
+    return re.sub(r":\w+:`", "`", text)
+
+
+def thresholds_block(found: Sequence[Threshold]) -> str:
+    """The numbers a figure's judge uses (:func:`fibrepro.figures.thresholds.thresholds`),
+    each name with its value and its reason, names that share one reason on one line, in
+    a collapsed dropdown ("" for none)."""
+    shared: dict[str, list[Threshold]] = {}
+    for t in found:
+        shared.setdefault(t.reason, []).append(t)
+    rows = [", ".join(f"`{t.name}` = {t.value:g}" for t in group) + ": "
+            + (typeset(_unrole(reason)) or "(no reason stated)")
+            for reason, group in shared.items()]
+    if not rows:
+        return ""
+    return "\n".join(["::::{dropdown} The thresholds of these verdicts, and why these values",
+                       *(f"- {row}" for row in rows), "::::", ""])

@@ -24,7 +24,8 @@ VARIANT = {"long_name": "rod-chain model variant", "units": "1"}
 #: whether the numbers of a finding are converged in the step / tolerance (n/a: no
 #: integration behind them)
 Converged = Literal["yes", "no", "n/a"]
-#: interval half-width in combined standard errors: estimate +- Z sqrt(se^2 + num^2)
+#: interval half-width in combined standard errors: estimate +- Z sqrt(se^2 + num^2); Z
+#: = 2 is a 95 % interval for a normal estimate
 Z = 2.0
 
 

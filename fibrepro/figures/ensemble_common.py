@@ -41,11 +41,18 @@ from fibrepro.rodchain.rigid_limit import chain_effective_aspect_ratio, chain_sh
 
 #: components of a_ij plotted and stored (i <= j)
 COMPONENTS = ("11", "22", "33", "12", "13", "23")
-#: a peak of a11 counts when its prominence exceeds this many standard errors
+#: a peak of a11 counts when its prominence exceeds this many standard errors: sampling
+#: noise alone makes such a dip with a one-sided normal probability of about 0.1 %, so
+#: that over a run's few hundred frames noise does not pass for a flip
 PEAK_PROMINENCE = 3.0
-#: smallest prominence of a peak in absolute terms (Jeffery curves have no error)
+#: smallest prominence of a peak in absolute terms, for the Jeffery curves, which have
+#: no sampling error: a hundredth of a11's range, the size of the rod chains' standard
+#: errors, so that both are held to a comparable bar
 PEAK_FLOOR = 0.01
-#: the orbit drift is read over the last DRIFT_WINDOW flow units
+#: the orbit drift is read over the last DRIFT_WINDOW flow units: a third of the default
+#: span and about one Jeffery period of Eq. 2.8's cylinder at the thesis's aspect ratio
+#: 30, so that the late median is not carried by one fold's jump of the orbit angle and
+#: still reads the late state
 DRIFT_WINDOW = 100.0
 
 
@@ -112,7 +119,10 @@ def orbit_angle(p: NDArray[np.float64], Nr: int) -> NDArray[np.float64]:
     return np.arctan(orbit_constant(p, float(chain_effective_aspect_ratio(Nr))))
 
 
-#: a drift counts when the mean orbit-angle change exceeds this (radians) and 3 SE
+#: a drift counts when the mean orbit-angle change exceeds this (radians) and 3 SE. A
+#: stated choice, not a thesis number: about 6 degrees, a fifteenth of the orbit angle's
+#: range 0 to pi/2, well above the rigid ensemble's drift (Fig. 4.5, which Jeffery says
+#: is none); the same change a factor 2 in C makes for C between 0.1 and 5
 DRIFT_MIN = 0.1
 
 

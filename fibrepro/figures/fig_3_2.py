@@ -37,9 +37,18 @@ PANELS = ("a", "b")
 #: lag falls in proportion to Re), which moves p by up to 0.065 during the fast flip from
 #: p0 = [1, 0, 0]; a wrong period moves it by O(1)
 SAME_TOL = 0.1
-#: "periodic": every full-period estimate within this fraction of their mean
+#: "periodic": every full-period estimate within this fraction of their mean. Chosen
+#: equal to SHORTER: a motion whose period varies from one orbit to the next by as much
+#: as the shortening the claim credits it with has no single period to be shorter; the
+#: crossing times themselves are far more accurate (the period figure's
+#: PERIOD_RESOLUTION)
 PERIODIC_TOL = 0.05
-#: "considerably shorter": at least this fraction below the Jeffery period
+#: "considerably shorter": at least this fraction below the Jeffery period. The thesis
+#: gives no number; chosen at five times the fraction within which a number counts as
+#: converged (common.CONVERGED_FRACTION) and five times the inertial error of a rigid
+#: chain's path (common.INERTIA_ERROR), so that neither can make a period "considerably"
+#: shorter; moving it changes the verdict only where the measured shortening (the
+#: finding's estimate and interval) lies near the new value
 SHORTER = 0.05
 #: the thesis prints rc to two decimals (Sec. 3.2): 21.13 for 2e5 and 4.75 for 2e3
 THESIS_RC = {"a": 21.13, "b": 4.75}

@@ -38,8 +38,10 @@ TITLE = "deformation of a flexible fibre"
 #: "bent significantly": a sine-fit waviness of at least this much (a wave whose amplitude
 #: is 5 % of the end-to-end length; Fig. 4.8's E11 has lost a third of its stiffening there)
 BENT = 0.05
-#: "twisted significantly": some part of the centreline at least one fibre diameter out of
-#: the fibre's best-fit plane
+#: "twisted significantly": some part of the centreline at least one fibre diameter out
+#: of the fibre's best-fit plane. A smaller distance lies within the fibre's own
+#: thickness (a planar fibre drawn solid would cover it); one diameter puts a
+#: cross-section wholly off the plane, a three-dimensional shape the eye can see
 TWISTED = geo.DIAMETER
 
 

@@ -35,7 +35,11 @@ TITLE = "one rod: the number of beads N does not change the motion"
 #: "does not change the motion": runs for different N agree to this (largest |p - p_N1|);
 #: far below the 1e-2 effect of particle inertia, far above round-off
 SAME_TOL = 1.0e-3
-#: the measured spin period matches 4 pi to this relative tolerance
+#: the measured spin period matches 4 pi (one rod turns with the fluid's angular
+#: velocity, half the shear rate) to this relative tolerance: SAME_TOL's tolerance on
+#: the motion, far above the error of a zero crossing interpolated between the frames of
+#: a uniform rotation and a hundred times below EQ_2_10_GAP, the gap the Eq. 2.10
+#: finding reads
 PERIOD_RTOL = 1.0e-3
 #: Eq. 2.10 "says otherwise" when its period differs from the model's by more than this:
 #: ten times the inertia error at Re = 0.1, far below the factor Eq. 2.10 predicts

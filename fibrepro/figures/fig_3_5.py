@@ -33,11 +33,15 @@ SECTIONS = ("rod_chain", "ensembles", "fig_3_5")
 TITLE = "orientation tensor of a flexible-fibre ensemble against Jeffery"
 
 #: "shorter period": the rod chains' flip spacing (a11 minima) at least this fraction
-#: shorter than Jeffery's
+#: shorter than Jeffery's. The value of Fig. 3.2's SHORTER, for its reasons: five times
+#: the converged fraction and five times the inertial error of a rigid chain's path, so
+#: that neither numerical error nor inertia makes the spacing shorter by this much
 PERIOD_STEP = 0.05
 #: "double peaks": two significant extrema of one component (a11 minima, a22 and a33
-#: maxima) closer than this fraction of the flip spacing of Jeffery's fibres (chain shape
-#: factor), where Jeffery's curves have none
+#: maxima) closer than this fraction of the flip spacing of Jeffery's fibres (chain
+#: shape factor), where Jeffery's curves have none. Jeffery's extrema are a whole flip
+#: spacing apart, so two extrema within a quarter of it belong to one flip split in two,
+#: not to two flips
 DOUBLE_FRACTION = 0.25
 #: the components searched for double peaks, and the sign that makes their extrema maxima
 DOUBLE_COMPONENTS = {"11": -1.0, "22": 1.0, "33": 1.0}

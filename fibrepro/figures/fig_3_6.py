@@ -33,10 +33,15 @@ NAME = "fig_3_6"
 SECTIONS = ("rod_chain", "fig_3_6")
 TITLE = "nine consecutive frames of a strongly flexing fibre"
 
-#: the fold: the end-to-end length falls below this fraction of the fibre length
+#: the fold: the end-to-end length falls below this fraction of the fibre length.
+#: Chosen: a fibre whose ends have come within half its length is bent back on itself,
+#: far beyond the 5 % waviness that counts as "bent significantly" (Fig. 3.3's BENT);
+#: the nine frames are placed around the first such minimum
 FOLD = 0.5
-#: "bounce back": after the fold the ends separate again by at least this fraction of the
-#: fibre length within the frames
+#: "bounce back": after the fold the ends separate again by at least this fraction of
+#: the fibre length within the frames. Chosen: ten times the inertial error of a chain's
+#: path (common.INERTIA_ERROR), so that a wobble of the ends is not a rebound, and a
+#: fifth of the depth FOLD the fibre must have reached first
 REBOUND = 0.1
 
 

@@ -42,14 +42,21 @@ NAME = "fig_4_11"
 SECTIONS = ("materials", "rod_chain", "ensembles", "processed_part")
 TITLE = "stiffness of the processed part, straight against wavy fibres"
 
-#: "follows": Pearson correlation over the frames above this
+#: "follows": Pearson correlation over the frames above this. Chosen: r = 0.9 means the
+#: waviness accounts for r^2 = 81 % of the variance of the other curve over time, so
+#: that the two move together rather than merely trend the same way
 FOLLOWS = 0.9
 #: "over-predicts": of the frames where straight - wavy differs from 0 by more than
-#: SIGNIFICANT jackknife SE of the difference, at least MOSTLY of them positive; "the more
-#: so": correlation of the difference with the mean waviness above FOLLOWS
+#: SIGNIFICANT jackknife SE of the difference, at least MOSTLY of them positive; "the
+#: more so": correlation of the difference with the mean waviness above FOLLOWS. Three
+#: SE make a frame's sign significant at a two-sided normal probability of 0.3 %, so
+#: that over a few hundred frames noise alone marks about one; nine in ten tolerates
+#: that one and the frames at a sign change while still reading a systematic sign
 SIGNIFICANT, MOSTLY = 3.0, 0.9
 #: "slightly": the largest relative straight-wavy difference in nu12 below this fraction
-#: of that in E11
+#: of that in E11. The thesis gives no number; nu12 is read against E11, the constant
+#: waviness changes most, and below a fifth E11's effect is at least five times nu12's
+#: (a stated choice)
 SLIGHTLY = 0.2
 MODEL = {"straight": "Tandon-Weng (straight fibres)", "wavy": "Hsiao-Daniel (wavy fibres)"}
 

@@ -30,7 +30,10 @@ NAME = "fig_4_11_tangent"
 SECTIONS = fig_4_11.SECTIONS
 TITLE = "stiffness of the processed part, waviness from the rod tangents"
 #: the sine fit "captures" the waviness where the wavy moduli of the two measures differ
-#: by less than this fraction of the straight-wavy gap of the sine model, at every frame
+#: by less than this fraction of the straight-wavy gap of the sine model, at every
+#: frame. Chosen: a tenth of the effect Fig. 4.11 is about, so that the choice of
+#: waviness measure changes none of its readings (which model predicts more, and by how
+#: much to a tenth)
 CAPTURES = 0.1
 
 

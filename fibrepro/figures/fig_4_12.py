@@ -27,7 +27,9 @@ SECTIONS, ensembles_needed = ec.PART_SECTIONS, ec.part_needed
 TITLE = "mean fibre waviness of the processed-part ensemble"
 
 #: "rises and falls": the mean waviness has at least two maxima whose prominence exceeds
-#: this many standard errors
+#: this many standard errors; three, as ensemble_common.PEAK_PROMINENCE, so that
+#: sampling noise alone makes such a maximum with a one-sided normal probability of
+#: about 0.1 %
 PROMINENCE_SE = 3.0
 
 

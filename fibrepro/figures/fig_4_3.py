@@ -46,11 +46,18 @@ TITLE = "end-to-end vector of single fibres of several stiffnesses"
 #: makes the rigid chain lag Jeffery's solution by about 0.06 flow units, up to ~0.065
 #: in p during a flip, and a wrong period moves p by O(1)
 SAME_TOL = 0.1
-#: "the period falls": each softer fibre's period at least this fraction shorter
+#: "the period falls": each softer fibre's period at least this fraction shorter than
+#: the next stiffer one's. The fraction within which a number counts as converged
+#: (common.CONVERGED_FRACTION) and the period figure's DEPARTURE: a smaller step could
+#: be numerical error, and the period figure reads a departure at the same fraction
 PERIOD_STEP = 0.01
 #: a drift: the median orbit constant of the last full period differs from that of the
-#: first full period by this factor (C fluctuates within a period and jumps at a fold, so
-#: the trend between whole periods is measured, not single values)
+#: first full period by this factor (C fluctuates within a period and jumps at a fold,
+#: so the trend between whole periods is measured, not single values). C runs from 0 to
+#: infinity and is read as the orbit angle arctan C, so its drift is a ratio; for C
+#: between 0.1 and 5 a factor 2 moves arctan C by about 0.1 rad or more, the ensembles'
+#: DRIFT_MIN. With only two full periods the ratio rests on two medians, so a verdict
+#: near the factor is fragile (the page says which)
 DRIFT_FACTOR = 2.0
 #: the thesis's reading of the drift (Sec. 4.3): stiffness -> direction
 THESIS_DRIFT = {1.0e4: "C = 0", 5.0e3: "C = infinity"}

@@ -35,14 +35,19 @@ TITLE = "noise on the end-to-end vector of Fig. 4.3's fibres"
 #: the smoothing window [flow units]: long against the saved frames (0.1), short
 #: against a flip of the rigid fibre (about 10 flow units)
 WINDOW = 2.0
-#: blocks over which the residual's RMS is shown against time [flow units]
+#: blocks over which the residual's RMS is taken [flow units]: about as long as a flip
+#: of the rigid fibre (WINDOW), so that its flips, the only rough parts of a smooth run,
+#: fill few blocks, and a hundred saved frames each
 BLOCK = 10.0
 #: a block of time is noisy when its RMS residual exceeds this: between flips the smooth
 #: runs stay below 1e-6 (the rigid fibre's residual reaches ~2e-3 only at its flips)
 NOISE_FLOOR = 1.0e-3
-#: "noise": the share of noisy blocks exceeds the rigid fibre's (its flips) by this
+#: "noise": the share of noisy blocks exceeds the rigid fibre's (its flips) by this.
+#: Chosen: a quarter of the run noisy beyond what flips make, several BLOCKs, so that a
+#: single fold or flip cannot pass for noise
 NOISE_SHARE = 0.25
-#: the fibre the thesis names
+#: the fibre the thesis names as noisy (Sec. 4.3: the less flexible of its two flexible
+#: fibres): its stiffness, not a choice
 NOISY = 1.0e4
 
 

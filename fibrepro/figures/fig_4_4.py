@@ -37,11 +37,15 @@ SECTIONS = fig_4_3.SECTIONS
 DERIVED_FROM = fig_4_3.NAME
 TITLE = "waviness of single fibres of several stiffnesses"
 
-#: "the waviness remains zero": below this A/L (a sine of amplitude 1 % of the length)
+#: "the waviness remains zero": below this A/L (a sine of amplitude 1 % of the length).
+#: Chosen: a fifth of FLEXED, the bar of "in flexure", so that a fibre that "remains
+#: straight" is far from flexed, not just below its bar
 STRAIGHT = 0.01
-#: "in flexure": a waviness above this (as Fig. 3.3's "bent significantly")
+#: "in flexure": a waviness above this, the bar of Fig. 3.3's "bent significantly" (its
+#: BENT, whose reason is on that page), so that the two pages read flexure alike
 FLEXED = 0.05
-#: the two fibres the thesis compares for the time spent in flexure (Sec. 4.3)
+#: the two fibres the thesis compares for the time spent in flexure (Sec. 4.3): its
+#: stiffnesses, not a choice
 SEMI_RIGID, SOFT = 1.0e4, 5.0e3
 VARIABLES = ("A_over_L", "A_over_L_listing", "end_to_end_length", "critical_aspect_ratio",
              "A_over_L_refined", "A_over_L_listing_refined", "refinement_ratio")

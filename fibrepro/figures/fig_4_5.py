@@ -31,7 +31,11 @@ NAME = "fig_4_5"
 SECTIONS = ("rod_chain", "ensembles", "fig_4_5")
 TITLE = "orientation tensors of ensembles of several stiffnesses"
 
-#: "the same pattern": largest |a_ij(rod chain) - a_ij(Jeffery)| over the run below this
+#: "the same pattern": largest |a_ij(rod chain) - a_ij(Jeffery)| over the run below
+#: this. Chosen: a tenth of a11's swing from 1 to 0 in a flip and several Monte Carlo
+#: standard errors of the curves (of order 0.01 for 1000 fibres, the bands), so that
+#: sampling noise alone does not fail it, while a flip displaced by a tenth of a period
+#: moves a_ij by more
 SAME_TOL = 0.1
 #: the thesis's reading (Sec. 4.3): stiffness -> drift
 THESIS_DRIFT = {1.0e4: "C = 0", 5.0e3: "C = infinity"}

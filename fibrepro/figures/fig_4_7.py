@@ -37,9 +37,13 @@ TITLE = "Tandon-Weng constants against fibre aspect ratio"
 
 #: "hardly changes" is read against the rise of E11 that the same sentence describes: a
 #: constant hardly changes when its relative variation over the plotted range is below
-#: this fraction of E11's relative variation
+#: this fraction of E11's relative variation. A stated choice: E11 then changes at least
+#: ten times as much as the constant
 HARDLY_CHANGES = 0.1
-#: fraction of the long-fibre limit that counts as "on the plateau"
+#: "levels off": by the largest plotted aspect ratio E11 has reached this share of the
+#: stiffening an infinitely long fibre gives (E11 - Em at LONG_FIBRE_AR). Chosen: the
+#: curve can then gain at most the last twentieth of its rise beyond the plot, which
+#: reads as flat; the aspect ratio where the share is first reached is reported with it
 PLATEAU_FRACTION = 0.95
 #: aspect ratio standing in for an infinitely long fibre
 LONG_FIBRE_AR = 1.0e6

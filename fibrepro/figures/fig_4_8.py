@@ -43,7 +43,8 @@ SECTIONS = ("materials", "fig_4_8")
 TITLE = "Hsiao-Daniel constants against fibre waviness"
 
 #: "hardly influenced", read against the fall of E11 that the same sentence describes:
-#: relative variation below this fraction of E11's relative variation
+#: relative variation below this fraction of E11's relative variation. A stated choice,
+#: as Fig. 4.7's: E11 then changes at least ten times as much
 HARDLY_CHANGES = 0.1
 #: "decreases rapidly" is read as: half of the stiffening E11 - Em that straight fibres give
 #: is lost before the waviness reaches A/L = RAPID_AT (a largest fibre tilt of 32 degrees)

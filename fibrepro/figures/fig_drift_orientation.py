@@ -43,8 +43,9 @@ TITLE = "orbit drift of each fibre against its initial orbit constant"
 #: the rule the thesis cites (Sec. 4.3, [22]): above C_HIGH toward infinity, below C_LOW
 #: toward 0
 C_HIGH, C_LOW = 0.2, 0.05
-#: a fibre's drift has a direction when its late median C differs from C0 by this factor
-#: (the criterion of Fig. 4.3's single fibres)
+#: a fibre's drift has a direction when its late median C differs from C0 by this
+#: factor: the criterion of Fig. 4.3's single fibres (for C between 0.1 and 5 a change
+#: of the orbit angle arctan C by about 0.1 rad or more, the ensembles' DRIFT_MIN)
 DRIFT_FACTOR = 2.0
 #: "independent of the initial orientation": the share of fibres drifting toward
 #: C = infinity differs between the large-C0 and the small-C0 class by less than this

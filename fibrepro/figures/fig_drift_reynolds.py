@@ -102,7 +102,9 @@ def compute(config: Mapping[str, Any]) -> xr.Dataset:
 
 
 #: the drift "comes from flexibility" when at least this fraction of it is left at the
-#: smallest Re (inertia gone by two decades) and the rigid fibres' stays below DRIFT_MIN
+#: smallest Re (inertia gone by two decades) and the rigid fibres' stays below
+#: DRIFT_MIN. Half is where the larger share of the drift changes sides: above it
+#: flexibility carries most of it, below it inertia does
 RETAINED = 0.5
 
 

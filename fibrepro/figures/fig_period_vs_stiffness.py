@@ -56,7 +56,12 @@ MAX_HALVINGS = 3
 #: relative accuracy of a measured period (frames every save_interval, dt error, Re
 #: inertia: measured ~4e-5 in the rigid limit); smaller changes are not trends
 PERIOD_RESOLUTION = 1e-4
-#: a period departs from the rigid chain's when it differs by more than this fraction
+#: a period departs from the rigid chain's when it differs by more than this fraction: a
+#: hundred times PERIOD_RESOLUTION, so that no change this large is measurement noise,
+#: and the fraction within which a number counts as converged
+#: (common.CONVERGED_FRACTION). Eq. 3.1 predicts a sharp threshold and the period
+#: changes smoothly, so where the first departing point lies depends on this bar: moved,
+#: it can shift by a step of the stiffness grid (a stated choice)
 DEPARTURE = 0.01
 #: a point "moves with the step" when its period at half the step (explicit scheme) or at
 #: a tenth of the tolerances (adaptive integrator) differs by more than this fraction: the

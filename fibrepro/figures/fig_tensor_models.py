@@ -71,9 +71,13 @@ BOUND = ("voigt", "reuss")
 #: noise, and the ratio falls towards 1 as the sample grows), ORF 1.3-2.1 and hybrid
 #: 1.8-4.4, rising with the sample (``tests/orientation_models/test_closure_test.py``)
 HALF_RATIO = 1.5
-#: a fitted model "reproduces" the ensemble when its rms residual is below this many rms SE
+#: a fitted model "reproduces" the ensemble when its rms residual is below this many rms
+#: SE. A model whose residual is sampling noise alone scores about 1; below 2 its
+#: systematic part is at most about 1.7 SE (sqrt(2^2 - 1)), within the curves' own bands
 REPRODUCES_SE = 2.0
-#: "within 1 %": the largest relative error of E11, E22 from a2 alone
+#: "within 1 %": the largest relative error of E11, E22 from a2 alone; the number the
+#: claim itself states (the stiffness predicted from a2 with the IBOF closure is within
+#: 1 % of Eq. 4.12's sample mean), not a tuned value
 STIFFNESS_TOL = 0.01
 
 

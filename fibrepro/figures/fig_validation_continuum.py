@@ -33,7 +33,10 @@ TITLE = "growth rates and buckling thresholds of the compressed elastica"
 
 #: ``eta_bar`` of Becker & Shelley over ``mu`` (module docstring)
 BECKER_SHELLEY_FACTOR = 2.0
-#: relative agreement required of the two discretisations
+#: relative agreement required of the two discretisations (Chebyshev collocation and
+#: finite differences). Chosen ten times tighter than the tightest comparison of the
+#: chain with this continuum (fig_validation_growth's threshold tolerances, 1e-3), so
+#: that the reference's own error cannot decide a chain's verdict
 AGREEMENT = 1e-4
 
 

@@ -45,9 +45,15 @@ NAME = "fig_validation_drag"
 SECTIONS = ("rod_chain", NAME)
 TITLE = "the rod chain with slender-body drag: rigid period, growth rates, flexible periods"
 
-#: the simulated rigid chain must match its derived period to this relative difference
+#: the simulated rigid chain must match its derived period to this relative difference:
+#: the run against its own closed form, ten times the accuracy of a period read off a
+#: run (the period figure's PERIOD_RESOLUTION), so that only a wrong derivation fails it
 RIGID_TOLERANCE = 1e-3
-#: the slender-body chain's rigid period counts as near Eq. 2.10 at Eq. 2.8 within this
+#: the slender-body chain's rigid period counts as near Eq. 2.10 at Eq. 2.8 within this.
+#: Chosen: the question is whether slender-body drag removes the bead chain's period
+#: error, a factor of about two (Jeffery page); a fifth of the period is far tighter
+#: than that and looser than the difference between a chain of rods and the continuum
+#: fibre Eq. 2.8 fits
 COX_TOLERANCE = 0.2
 #: the slender-body chain's linear rate at its largest Nr within this relative error of
 #: the continuum (of max(1, |sigma|)). Looser than fig_validation_growth's 2e-3 for the
@@ -55,9 +61,14 @@ COX_TOLERANCE = 0.2
 #: slender continuum lacks, shifts the rates by O(c_t k^2 / zeta_perp), k the mode's
 #: wavenumber in units of 1/a, i.e. O(ln(ar) / ar^2) with ar = Nr here
 GROWTH_TOLERANCE = 1e-2
-#: the drag law "changes the period" where slender-body over bead period is below this
+#: the drag law "changes the period" where slender-body over bead period is below this:
+#: a 10 % change, ten times the period figure's DEPARTURE, so that the change is the
+#: drag law's and not step or tolerance error
 PERIOD_CHANGE = 0.9
 #: the observed order of the slender-body chain's error over the last Nr pair at least
+#: this: the chain is second order (the bead chain's order finding,
+#: fig_validation_growth); 1.5 accepts a pair not yet in the asymptotic range and
+#: rejects first order
 GROWTH_ORDER = 1.5
 
 

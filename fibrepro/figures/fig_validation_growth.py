@@ -61,8 +61,23 @@ SHAPE_CORRELATION = 0.9
 #: an eigenvector's direction block below this fraction of its norm is round-off
 SHAPE_ROUNDOFF = 1e-8
 #: the corrected chain at its largest Nr must be within this relative error of the
-#: continuum (of max(1, |sigma|))
+#: continuum (of max(1, |sigma|)). A stated choice, a fifth of a percent of the rate;
+#: that the chain converges to the elastica is tested by the order finding (ORDER_MIN to
+#: ORDER_MAX), so moving this bound moves only this finding's verdict
 TOLERANCE = 2e-3
+#: "second order in 1/Nr": the observed order of the chain's error against the elastica
+#: over the largest Nr pair lies between these; half an order either side of 2 accepts a
+#: pair not yet in the asymptotic range while rejecting first and third order
+ORDER_MIN, ORDER_MAX = 1.5, 2.5
+#: the rate fitted to a seeded corrected run against the chain's linear (Jacobian) rate:
+#: half of TOLERANCE, so that a fit that passes cannot decide the chain-against-continuum
+#: finding; the fit's standard errors (in the finding) are the noise it must clear
+FIT_DEVIATION = 1e-3
+#: the thesis variant's fitted rate against the corrected chain's linear rate: ten times
+#: FIT_DEVIATION, room for the explicit scheme's step error at its configured step, which
+#: the corrected chain's Radau runs do not have; the 1e-6-seed findings look for a failure
+#: of another kind (the listing's acos angle zeroes a bend that small)
+THESIS_DEVIATION = 1e-2
 #: how many times the explicit scheme's step is halved on instability
 MAX_HALVINGS = 4
 #: root-finding tolerance on log mu: Jacobian rates (smooth) and fitted rates (whose
@@ -504,33 +519,37 @@ def judge(m: Measured) -> list[Finding]:
         Finding(claim="Validation: the chain's error against the elastica falls at second "
                       "order in 1/Nr",
                 variant="corrected",
-                verdict=fc.all_of(fc.above(m["corrected/order_min"], 1.5),
-                                  fc.below(m["corrected/order_max"], 2.5)),
+                verdict=fc.all_of(fc.above(m["corrected/order_min"], ORDER_MIN),
+                                  fc.below(m["corrected/order_max"], ORDER_MAX)),
                 estimate=m["corrected/order_min"],
-                criterion="observed orders of the largest Nr pair between 1.5 and 2.5"),
+                criterion=(f"observed orders of the largest Nr pair between {ORDER_MIN:g} and "
+                           f"{ORDER_MAX:g}")),
         Finding(claim="Validation: the rate fitted to a seeded run is the chain's linear rate",
-                variant="corrected", verdict=fc.below(m["corrected/fit_deviation"], 1e-3),
+                variant="corrected",
+                verdict=fc.below(m["corrected/fit_deviation"], FIT_DEVIATION),
                 estimate=m["corrected/fit_deviation"],
-                criterion="largest relative difference below 1e-3",
+                criterion=f"largest relative difference below {FIT_DEVIATION:g}",
                 measured=f"fit standard errors up to {m['corrected/fit_stderr'].value:.1e}; "
                          "the fit also carries the slower decay of the next even mode"),
         Finding(claim="Validation: the thesis variant's seeded bending mode grows at the "
                       "corrected chain's linear rate (same Re, same Nr)",
-                variant="thesis", verdict=fc.below(m["thesis/fit_deviation"], 1e-2),
+                variant="thesis", verdict=fc.below(m["thesis/fit_deviation"], THESIS_DEVIATION),
                 estimate=m["thesis/fit_deviation"],
-                criterion="largest relative difference below 1e-2"),
+                criterion=f"largest relative difference below {THESIS_DEVIATION:g}"),
         Finding(claim="Validation: seeded at 1e-6 of the length, the thesis variant's bend "
                       "still relaxes at the chain's linear rate",
-                variant="thesis", verdict=fc.below(m["thesis/small_seed_deviation"], 1e-2),
+                variant="thesis",
+                verdict=fc.below(m["thesis/small_seed_deviation"], THESIS_DEVIATION),
                 estimate=m["thesis/small_seed_deviation"],
-                criterion="relative difference below 1e-2 (listing's acos angle and its "
-                          "10 eps guard)"),
+                criterion=(f"relative difference below {THESIS_DEVIATION:g} (listing's acos "
+                           "angle and its 10 eps guard)")),
         Finding(claim="Validation: with atan2 joint angles (the corrected variant's 'angles' "
                       "fix) alone, the thesis variant's 1e-6 bend relaxes at the linear rate",
                 variant="thesis",
-                verdict=fc.below(m["thesis/small_seed_atan2_deviation"], 1e-2),
+                verdict=fc.below(m["thesis/small_seed_atan2_deviation"], THESIS_DEVIATION),
                 estimate=m["thesis/small_seed_atan2_deviation"],
-                criterion="relative difference below 1e-2: the acos angle is the cause"),
+                criterion=(f"relative difference below {THESIS_DEVIATION:g}: the acos angle is "
+                           "the cause")),
         Finding(claim="Validation: at the thesis's Re the chain's inertia moves the bending "
                       "rate further than its discretisation does",
                 variant="corrected", verdict=fc.above(m["corrected/inertia_excess"], 0.0),

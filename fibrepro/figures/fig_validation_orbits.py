@@ -34,6 +34,9 @@ from fibrepro.validation import mapping, onset, orbit_class
 NAME = "fig_validation_orbits"
 SECTIONS = (NAME, "rod_chain")
 TITLE = "orbit classes of the rod chain in simple shear against the elastica and Eq. 3.1"
+#: "keeps a rigid orbit", for every run: a fraction of the runs is 0 or at least one over
+#: their number, so any bound below that reads "none"; this one stays clear of round-off
+NONE = 1e-9
 
 
 def tilted(d: np.ndarray, theta: float, tilt: float) -> np.ndarray:
@@ -189,7 +192,7 @@ def judge(m: Measured) -> list[Finding]:
         out.append(Finding(
             claim="Sec. 3.2: a fibre below the critical buckle aspect ratio (Eq. 3.1) keeps a "
                   "rigid orbit over a flip",
-            variant=variant, verdict=fc.below(q["bent_above_eq_3_1"], 1e-9),
+            variant=variant, verdict=fc.below(q["bent_above_eq_3_1"], NONE),
             estimate=q["bent_above_eq_3_1"],
             criterion="fraction of the runs stiffer than Eq. 3.1's line that are not rigid "
                       "(R/L falls by 1e-3 or more): zero",

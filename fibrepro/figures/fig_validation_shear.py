@@ -46,7 +46,8 @@ QUASI_STATIC_TOLERANCE = 0.25
 
 
 #: the thesis variant's onset counts as converged in the step when halving it moves the
-#: growth factor at the onset by less than this (relative)
+#: growth factor at the onset by less than this (relative): the fraction within which
+#: the project counts a number as converged (common.CONVERGED_FRACTION)
 DT_TOLERANCE = 1e-2
 
 
