@@ -5,6 +5,8 @@ model must fit with no interaction and no bending, the exact closure must reprod
 and the Voigt average must bound the Reuss average from above.
 """
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -32,7 +34,8 @@ def _jeffery_ensemble(n: int, t: np.ndarray, Nr: int, stiffness: float) -> xr.Da
 
 
 @pytest.fixture(scope="module")
-def artifact():
+def inputs():
+    """The configuration and the one synthetic ensemble the figure is computed from."""
     config = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
     config = deep_merge(config, {
         "rod_chain": {"variants": ["corrected"]},
@@ -42,7 +45,12 @@ def artifact():
     t = np.linspace(0.0, 30.0, 31)
     ens = {("corrected", "2e5"): _jeffery_ensemble(400, t, int(config["ensembles"]["Nr"]),
                                                    2.0e5)}
-    return fig.compute(config, ens)
+    return config, ens
+
+
+@pytest.fixture(scope="module")
+def artifact(inputs):
+    return fig.compute(*inputs)
 
 
 def test_jeffery_fibres_fit_with_no_interaction(artifact):
@@ -112,3 +120,33 @@ def test_two_ensembles_are_measured_and_compared(artifact):
     assert finding.verdict == "undecided"
     text = fig.closing(two)
     assert text.count("| corrected | 2000 |") == 3 and text.count("| corrected | 200000 |") == 3
+
+
+def test_the_closure_tests_read_no_integrated_trajectory(inputs, artifact, monkeypatch):
+    """Why part of the figure needs no tolerance check (Numerics page): the half-sample
+    ratios are measured on Jeffery's exact fibres and the IBOF gap on tensor equations
+    started from the ensemble's first frame, its initial sample. Another integration of
+    the same fibres (here every later direction turned by up to about 1e-2) leaves them
+    exactly as they were, while the numbers read from the trajectories move."""
+    config, ens = inputs
+    ds = ens[("corrected", "2e5")]
+    p = ds.p_end_to_end.values.copy()
+    noise = 1e-2 * np.random.default_rng(3).uniform(-1.0, 1.0, size=p[:, 1:].shape)
+    moved = p[:, 1:] + noise
+    p[:, 1:] = moved / np.linalg.norm(moved, axis=-1, keepdims=True)
+
+    def no_fit(model, t, a2, loo, kappa, lam, closure, rtol, names):  # the costly part
+        nan = np.full(len(names), np.nan)
+        return SimpleNamespace(a2=a2, rms=np.nan, names=names, values=nan, errors=nan)
+
+    monkeypatch.setattr(fig, "fit_model", no_fit)
+    other = fig.compute(config, {("corrected", "2e5"): ds.copy(
+        data={**{k: v.values for k, v in ds.data_vars.items()}, "p_end_to_end": p})})
+    before, after = fig.measure(artifact), fig.measure(other)
+    unmoved = [k for k in before if "half_ratio_" in k] + ["corrected/ibof_gap"]
+    assert len(unmoved) == artifact.sizes["closure"] + 1
+    for key in unmoved:
+        assert after[key].value == before[key].value, key
+    for key in ("corrected/a4_error_ibof", "corrected/stiffness_error_ibof"):
+        assert after[key].value != before[key].value, key
+
