@@ -18,7 +18,6 @@ import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
 from fibrepro.checks import real_array
 
@@ -74,6 +73,8 @@ def _critical_aspect_ratio(x: float) -> float:
             f"solution (its right-hand side peaks at {2.0 / MIN_STIFFNESS_RATIO:.6g}), and <= "
             f"{MAX_STIFFNESS_RATIO:g} (above, rc^4 overflows), got {x!r}"
         )
+    from scipy.optimize import brentq  # not at the top: the Snakefile imports this
+
     target = 1.0 / x
 
     def f(r: float) -> float:

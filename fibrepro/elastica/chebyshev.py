@@ -17,7 +17,6 @@ and at ``n = 64`` spurious rates of size 1e9 appear. ``n`` is therefore limited 
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import NDArray
 
 from .problem import ElasticaProblem, parity_block, sort_rates
@@ -83,6 +82,8 @@ def eigenvalues(problem: ElasticaProblem, n: int = DEFAULT_N, parity: str | None
     A, _, _ = operator(problem, n)
     if parity is not None:
         A = parity_block(A, parity)
+    import scipy.linalg  # not at the top: the Snakefile imports this
+
     return sort_rates(scipy.linalg.eigvals(A))
 
 
@@ -93,6 +94,8 @@ def modes(problem: ElasticaProblem, n: int = DEFAULT_N
     Ordered as :func:`eigenvalues`; each shape is scaled to unit maximum modulus, real
     and positive where that maximum is.
     """
+    import scipy.linalg  # not at the top: the Snakefile imports this
+
     A, _, E = operator(problem, n)
     sigma, vectors = scipy.linalg.eig(A)
     order = np.argsort(-sigma.real, kind="stable")

@@ -14,7 +14,6 @@ the eigenvalues of the two grids by nearest value.
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import NDArray
 
 from .problem import ElasticaProblem, parity_block, sort_rates
@@ -66,6 +65,8 @@ def eigenvalues_on_grid(problem: ElasticaProblem, n: int, parity: str | None = N
     L, _ = operator(problem, n)
     if parity is not None:
         L = parity_block(L, parity)
+    import scipy.linalg  # not at the top: the Snakefile imports this
+
     return sort_rates(scipy.linalg.eigvals(L))
 
 

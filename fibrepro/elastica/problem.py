@@ -47,7 +47,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
 #: growth rates of the rigid motions, translation (phi = 1) and rotation (phi = s)
 RIGID_RATES: tuple[float, float] = (1.0, 2.0)
@@ -168,6 +167,8 @@ def free_free_wavenumbers(n: int) -> NDArray[np.float64]:
     def f(k: float) -> float:
         # cos k - 1 / cosh k, which has the same roots and no overflow
         return math.cos(k) - 1.0 / math.cosh(k)
+
+    from scipy.optimize import brentq  # not at the top: the Snakefile imports this
 
     roots = []
     for m in range(1, n + 1):

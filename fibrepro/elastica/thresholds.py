@@ -16,7 +16,6 @@ from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import brentq
 
 from . import chebyshev, finite_difference
 from .problem import PARITIES, ElasticaProblem
@@ -60,6 +59,8 @@ def threshold(drag_ratio: float, parity: str, k: int, method: str = "chebyshev",
     Brent's method in ``log mu`` on ``bracket`` (the rate must change sign across it);
     ``rtol`` is the relative tolerance on ``mu``; ``n`` as in :func:`bending_rate`.
     """
+    from scipy.optimize import brentq  # not at the top: the Snakefile imports this
+
     lo, hi = (math.log(b) for b in bracket)
 
     def f(log_mu: float) -> float:

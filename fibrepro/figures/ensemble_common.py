@@ -28,7 +28,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 from numpy.typing import NDArray
-from scipy.signal import find_peaks
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.style as st
@@ -260,6 +259,8 @@ def orientation_block(ensembles: Ensembles, cases: list[str],
 
 def peaks(x: NDArray[np.float64], se: NDArray[np.float64] | None = None) -> NDArray[np.int64]:
     """Indices of the maxima of ``x`` whose prominence exceeds the noise (module docstring)."""
+    from scipy.signal import find_peaks  # not at the top: the Snakefile imports this
+
     floor = PEAK_FLOOR if se is None else max(PEAK_FLOOR, PEAK_PROMINENCE * float(np.max(se)))
     return find_peaks(x, prominence=floor)[0]
 

@@ -20,7 +20,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 from numpy.typing import NDArray
-from scipy.signal import savgol_filter
 
 import fibrepro.figures.common as fc
 import fibrepro.figures.fig_4_3 as fig_4_3
@@ -53,6 +52,8 @@ NOISY = 1.0e4
 
 def residual(t: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64]:
     """``p`` (time x 3) minus its cubic Savitzky-Golay fit over :data:`WINDOW`."""
+    from scipy.signal import savgol_filter  # not at the top: the Snakefile imports this
+
     n = max(5, round(WINDOW / float(t[1] - t[0])) | 1)
     return p - savgol_filter(p, n, 3, axis=0, mode="interp")
 

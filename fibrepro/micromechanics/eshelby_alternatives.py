@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import quad
 
 from .eshelby import eshelby_components, spheroid_g
 
@@ -25,6 +24,8 @@ def _potential_integral(semi_axes: NDArray[np.float64], extra: tuple[int, ...]) 
     slender ellipsoid; the integrand decays like ``e^t`` as ``t -> -inf`` and at least
     like ``e^(-3t/2)`` as ``t -> inf``, so the finite window below loses < 1e-20.
     """
+    from scipy.integrate import quad  # not at the top: the Snakefile imports this
+
     sq = semi_axes**2
 
     def integrand(t: float) -> float:

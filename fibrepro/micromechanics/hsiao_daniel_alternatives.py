@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import quad_vec
 
 from .hsiao_daniel import waviness_from_amplitude, waviness_integrals
 from .voigt import rotate_voigt
@@ -67,6 +66,8 @@ def wavy_compliance_numerical(
         Full averaged Voigt compliance in ``x', y', z'``, including any coupling terms
         (which vanish by the symmetry ``theta -> -theta`` of the sine).
     """
+    from scipy.integrate import quad_vec  # not at the top: the Snakefile imports this
+
     S = np.asarray(S_lamina, dtype=float)
     if S.shape != (6, 6):
         raise ValueError(f"S_lamina must have shape (6, 6), got {S.shape}")

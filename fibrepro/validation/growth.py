@@ -18,9 +18,10 @@ is the growth rate, with the fit's standard error.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import NDArray
-from scipy.interpolate import BarycentricInterpolator
 
 from fibrepro.elastica import chebyshev
 from fibrepro.elastica.problem import RIGID_RATES, ElasticaProblem
@@ -28,6 +29,9 @@ from fibrepro.rodchain import kernels, ode
 from fibrepro.rodchain.integrators import integrate
 from fibrepro.rodchain.parameters import RodChainParameters
 from fibrepro.rodchain.simulate import RodChainUnstable, initialise, save_steps
+
+if TYPE_CHECKING:
+    from scipy.interpolate import BarycentricInterpolator
 
 #: the body vector of every rod: normal to the plane of bending
 BODY_VECTOR = np.array([0.0, 0.0, 1.0])
@@ -54,6 +58,10 @@ def seed_shape(problem: ElasticaProblem, parity: str = "even"
     motion (rates 1 even, 2 odd); the shape (real part, unit maximum) as an interpolant
     through the Chebyshev points.
     """
+    from scipy.interpolate import (
+        BarycentricInterpolator,  # not at the top: the Snakefile imports this
+    )
+
     sigma, s, phi = chebyshev.modes(problem)
     mirror = phi[:, ::-1]
     sign = 1.0 if parity == "even" else -1.0

@@ -53,8 +53,6 @@ from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.integrate import quad
-from scipy.optimize import brentq
 
 from fibrepro.elastica import chebyshev, thresholds
 from fibrepro.elastica.problem import PARITIES, RIGID_RATES, ElasticaProblem
@@ -134,6 +132,8 @@ def jeffery_time(theta0: float, theta1: float, lam: float) -> float:
     ``theta1 < theta0`` (radians, flow units)."""
     if not theta1 < theta0:
         raise ValueError(f"theta1 must be below theta0, got {theta1!r} >= {theta0!r}")
+    from scipy.integrate import quad  # not at the top: the Snakefile imports this
+
     return float(quad(lambda t: 2.0 / (1.0 - lam * math.cos(2.0 * t)), theta1, theta0)[0])
 
 
@@ -347,6 +347,8 @@ def quasi_static_log_growth(m0: float, theta0: float, mu1: float,
         m = max(m0 * math.sin(2.0 * u), mu[0])
         return float(np.interp(math.log(m), np.log(mu), rate)) / math.tan(u)
 
+    from scipy.integrate import quad  # not at the top: the Snakefile imports this
+
     return float(quad(integrand, start, end, limit=200)[0])
 
 
@@ -354,6 +356,8 @@ def quasi_static_onset(G: float, theta0: float, mu1: float,
                        table: tuple[NDArray[np.float64], NDArray[np.float64]]) -> float:
     """The peak ``m0*`` at which :func:`quasi_static_log_growth` reaches ``log G``, searched
     from ``mu1`` to the table's largest ``mu``."""
+    from scipy.optimize import brentq  # not at the top: the Snakefile imports this
+
     return float(brentq(lambda m: quasi_static_log_growth(m, theta0, mu1, table) - math.log(G),
                         mu1 * (1.0 + 1e-9), table[0][-1], xtol=1e-6, rtol=1e-10))
 

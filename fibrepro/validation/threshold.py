@@ -15,8 +15,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 
-from scipy.optimize import brentq
-
 
 def check_bracket(bracket: Sequence[float]) -> tuple[float, float]:
     """``(low, high)`` of a ``mu`` bracket: two finite numbers with ``0 < low < high``."""
@@ -39,6 +37,8 @@ def zero_crossing(rate: Callable[[float], float], bracket: Sequence[float],
     tolerance on ``mu``). ``rate(low) < 0 < rate(high)`` is required: a ValueError names
     both rates otherwise, or the ``mu`` at which a rate is not finite.
     """
+    from scipy.optimize import brentq  # not at the top: the Snakefile imports this
+
     low, high = check_bracket(bracket)
     if not (math.isfinite(xtol) and xtol > 0.0):
         raise ValueError(f"xtol must be finite and > 0, got {xtol!r}")
