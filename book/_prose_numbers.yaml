@@ -83,17 +83,11 @@ errata_rodchain.md:
   "28.5": *rod
   "39.8": *rod
   "0.19": *rod
-fig_3_2.md:
-  "0.06": "one-off: the lag of the rigid chain behind Jeffery's solution, measured once on this figure's run (tests/rodchain/test_rigid_limit.py checks its scaling with Re)"
-  "0.015": "one-off: the rigid chain against the chain's own Jeffery solution after that lag, measured once on this figure's run"
 fig_drift_orientation.md:
   "2.6": &classes "test: tests/test_drift_controls.py computes the share of an isotropic sample in each orbit class over 400 000 seeded directions, and the fibres of a 1000-fibre ensemble it gives"
   "88": *classes
   "26": *classes
   "13": *classes
-fig_drift_reynolds.md:
-  "810": "one-off: a wall time of one build on the shared machine (a cost note, not a result)"
-  "7": "one-off: the growth of right-hand sides per run over the Re range, read once from the solver statistics"
 fig_period_vs_stiffness.md:
   "27": "definition: the thesis-resolution grid, 3 aspect ratios by 9 stiffnesses (config) of one variant"
 fig_validation_continuum.md:

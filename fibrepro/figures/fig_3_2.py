@@ -207,8 +207,40 @@ def refinement(ds: xr.Dataset) -> str:
     return "At the refined step or tolerance: " + "; ".join(parts) + ".\n"
 
 
+#: the lags tried by :func:`inertial_lag`: every 0.001 flow units up to 0.2 either way
+LAGS = np.linspace(-0.2, 0.2, 401)
+
+
+def inertial_lag(ds: xr.Dataset, v: str) -> tuple[float, float, float]:
+    """Panel (a)'s rigid chain of variant ``v`` against the chain's own Jeffery solution
+    (Eq. 2.8 with lam = 1 - 1/Nr^2) delayed by a lag ``tau``: the ``tau`` of ``LAGS`` that
+    makes the largest distance ``max_t |p(t) - p_J(t - tau)|`` smallest, that distance,
+    and the distance without the delay. ``p_J(t - tau)`` is Jeffery's solution from
+    ``p_J(-tau)``, so every lag is one batched exact solution."""
+    t = ds["time_a"].values
+    p = ds["p_a"].sel(variant=v).values
+    lam = float(ds["lambda_chain"].sel(panel="a"))
+    start = ds["jeffery_chain_a"].values[0]
+    delayed = sf.jeffery(sf.jeffery(start, -LAGS, lam), t, lam)
+    distance = np.max(np.linalg.norm(p[:, None, :] - delayed, axis=-1), axis=0)
+    best = int(np.argmin(distance))
+    undelayed = float(np.max(np.linalg.norm(p - ds["jeffery_chain_a"].values, axis=-1)))
+    return float(LAGS[best]), float(distance[best]), undelayed
+
+
+def lag(ds: xr.Dataset) -> str:
+    """The page's sentence on panel (a)'s lag behind the chain's own Jeffery solution."""
+    parts = []
+    for v in fc.variant_names(ds):
+        tau, shifted, unshifted = inertial_lag(ds, v)
+        parts.append(f"{v} variant: lag {tau:.3f} flow units, largest distance "
+                     f"{shifted:.2g} with it and {unshifted:.2g} without")
+    return ("In (a), against the chain's own Jeffery solution delayed by the lag that "
+            "brings them closest: " + "; ".join(parts) + ".\n")
+
+
 #: book snippets made from the artifact: ``_generated/fig_3_2_<key>.md``
-SNIPPETS = {"refinement": refinement}
+SNIPPETS = {"refinement": refinement, "lag": lag}
 
 
 def judge(m: Measured) -> list[Finding]:

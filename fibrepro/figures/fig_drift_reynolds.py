@@ -175,6 +175,28 @@ def judge(m: Measured) -> list[Finding]:
     return out
 
 
+def rhs_growth(ds: xr.Dataset) -> dict[float, float]:
+    """Per stiffness: how much more a run costs at the smallest Re than at the largest,
+    ``total_rhs(Re_min) / total_rhs(Re_max) - 1`` (right-hand sides, Jacobians included)."""
+    hi, lo = max(ds.Re.values), min(ds.Re.values)
+    return {float(E): float(ds.total_rhs.sel(Re=lo, stiffness=E)
+                            / ds.total_rhs.sel(Re=hi, stiffness=E)) - 1.0
+            for E in ds.stiffness.values}
+
+
+def cost(ds: xr.Dataset) -> str:
+    """The page's sentence on the cost of smaller Re, from the runs' solver counts."""
+    hi, lo = max(ds.Re.values), min(ds.Re.values)
+    growth = ", ".join(f"{100 * g:+.1f} % at E/(eta gamma_dot) = {E:g}"
+                       for E, g in rhs_growth(ds).items())
+    return (f"Right-hand sides per run from Re = {hi:g} to {lo:g}: {growth} "
+            f"({ds.sizes['fibre']} fibres per run over {ds.attrs['t_end']:g} flow units).\n")
+
+
+#: book snippets made from the artifact: ``_generated/fig_drift_reynolds_<key>.md``
+SNIPPETS = {"cost": cost}
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Mean drift of arctan C (+-2 SE) against Re, one line per stiffness; each fibre's
     drift as faint points."""
