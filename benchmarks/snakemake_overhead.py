@@ -41,8 +41,8 @@ COMMANDS = {
                                          "import fibrepro.figures.registry"],
     "snakemake -n, CI profile": ["snakemake", "-n", *_CI],
     "snakemake -n, thesis profile": ["snakemake", "-n"],
-    "snakemake -n, one job (CI profile)": ["snakemake", "-n", *_CI,
-                                          "results/kernels/thesis.txt"],
+    "snakemake -n, one job (CI profile)": ["snakemake", "-n", "results/kernels/thesis.txt",
+                                          *_CI],  # the target first: --configfile takes many
 }
 
 
@@ -51,8 +51,10 @@ def _run(tree: Path, command: list[str]) -> tuple[float, float]:
     env = {**os.environ, "PYTHONPATH": str(tree)}
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    subprocess.run(command, cwd=tree, env=env, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.PIPE, check=True)
+    done = subprocess.run(command, cwd=tree, env=env, stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE, text=True)
+    if done.returncode:
+        raise RuntimeError(f"{' '.join(command)} failed in {tree}:\n{done.stderr[-2000:]}")
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import re
+import subprocess
+import sys
 import types
 
 import pytest
@@ -129,3 +132,17 @@ def test_the_workflow_has_a_rule_pair_per_figure_wired_as_declared(tmp_path, ci_
     assert int(jobs["ensemble_merge"]) == len(ensembles_needed("fig_3_5", ci_config))
     assert "fig_3_1_artifact" not in jobs
 
+
+
+#: SciPy submodules that every Snakemake process would otherwise import through the
+#: registry (each figure module's imports): imported inside the functions that use them
+LAZY_SCIPY = ("scipy.signal", "scipy.stats", "scipy.optimize", "scipy.integrate",
+              "scipy.interpolate", "scipy.linalg")
+
+
+def test_importing_the_registry_loads_no_heavy_scipy_module():
+    code = ("import sys, fibrepro.figures.registry; "
+            f"print(' '.join(m for m in {LAZY_SCIPY!r} if m in sys.modules))")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert run.stdout.split() == []
