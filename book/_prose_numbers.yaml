@@ -66,23 +66,24 @@ errata_micromechanics.md:
   "0.338": *microtest
   "1.5": *microtest
 errata_rodchain.md:
-  "12": &rod "one-off: a diagnostic run of the listing's equations or of one fix described in the sentence (tests/rodchain/ check the behaviour, not this number)"
-  "0.95": *rod
-  "1.7": *rod
-  "0.49": *rod
+  "12": &rodtest "test: tests/rodchain/test_errata_numbers.py reruns the diagnostic (the listing's equations or one fix, in the sentence's setting) and checks the printed digits"
   "106": "the blow-up time of the thesis variant at Nr = 100 in the committed stability map (benchmarks/results/stability_map.nc)"
-  "3.84": *rod
-  "7.67": *rod
-  "0.021": *rod
-  "0.28": *rod
-  "0.996": *rod
-  "0.999": *rod
-  "1.9": *rod
-  "0.11": *rod
-  "0.77": *rod
-  "28.5": *rod
-  "39.8": *rod
-  "0.19": *rod
+  "1.1": *rodtest
+  "2.2": *rodtest
+  "0.49": *rodtest
+  "3.84": *rodtest
+  "7.67": *rodtest
+  "0.021": *rodtest
+  "0.28": *rodtest
+  "0.996": *rodtest
+  "0.999": *rodtest
+  "1.9": *rodtest
+  "0.11": *rodtest
+  "0.76": *rodtest
+  "0.03": *rodtest
+  "28.5": *rodtest
+  "39.8": *rodtest
+  "0.19": *rodtest
 fig_drift_orientation.md:
   "2.6": &classes "test: tests/test_drift_controls.py computes the share of an isotropic sample in each orbit class over 400 000 seeded directions, and the fibres of a 1000-fibre ensemble it gives"
   "88": *classes
@@ -113,7 +114,7 @@ intro.md:
 performance.md:
   "22": "a count of the operations in the thesis variant's step (fibrepro.rodchain.kernels), not a timing"
 rodchain.md:
-  "0.99996": *rod
+  "0.99996": *rodtest
 fig_tensor_models.md:
   "1.5": "code: fibrepro.figures.fig_tensor_models.HALF_RATIO, the exact-closure criterion's threshold"
   "1.25": "asserted in tests/orientation_models/test_closure_test.py (fixed seeds, no build input): the exact closure's half-sample ratio stays below it"

@@ -215,7 +215,7 @@ def test_a_number_changed_by_hand_fails(tmp_path, monkeypatch, name, number, cha
 
 #: the most "one-off:" reasons the allowlist may hold: measurements of runs the build does
 #: not make, unchecked; a new measured number goes into an artifact and a snippet instead
-MAX_ONE_OFF = 17
+MAX_ONE_OFF = 0
 
 
 def test_one_off_numbers_do_not_grow():

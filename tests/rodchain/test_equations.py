@@ -63,9 +63,10 @@ def joint_acceleration_mismatch(p, omega, dv, dw):
     return head[:-1] - tail[1:]
 
 
-@pytest.mark.parametrize("name", sorted(CONSTANTS))
-def test_which_constants_satisfy_the_joint_condition(name):
-    """Random rods, spins, forces and torques: the joint accelerations of Eq. 2.79."""
+def worst_joint_mismatch(name: str) -> float:
+    """Random rods, spins, forces and torques (20 seeded draws): the largest mismatch of
+    the joint accelerations of Eq. 2.79 with the constants ``name``, relative to the
+    accelerations themselves."""
     rng = np.random.default_rng(4)
     worst = 0.0
     for _ in range(20):
@@ -75,6 +76,13 @@ def test_which_constants_satisfy_the_joint_condition(name):
         dv, dw = accelerations(p, omega, Fh, T, *CONSTANTS[name])
         scale = np.abs(dv).max() + N * np.abs(dw).max()
         worst = max(worst, np.abs(joint_acceleration_mismatch(p, omega, dv, dw)).max() / scale)
+    return worst
+
+
+@pytest.mark.parametrize("name", sorted(CONSTANTS))
+def test_which_constants_satisfy_the_joint_condition(name):
+    """Random rods, spins, forces and torques: the joint accelerations of Eq. 2.79."""
+    worst = worst_joint_mismatch(name)
     if CONSISTENT[name]:
         assert worst < 1e-13
     else:
