@@ -13,7 +13,6 @@ Usage: ``python -m benchmarks.cli_latency [--against DIR [--label TEXT]] [--repe
 
 from __future__ import annotations
 
-import argparse
 import datetime
 import os
 import statistics
@@ -23,7 +22,7 @@ import time
 from pathlib import Path
 
 from benchmarks import reference
-from benchmarks.machine import cpu_model, report
+from benchmarks.machine import cpu_model, report, trees_to_time
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULT = ROOT / "benchmarks" / "results" / "cli_latency.md"
@@ -53,14 +52,7 @@ def measure(tree: Path, repeats: int) -> dict[str, tuple[float, list[str]]]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--against", type=Path, help="another source tree to time too")
-    parser.add_argument("--label", help="what --against is, e.g. 'commit 60907db'")
-    parser.add_argument("--repeats", type=int, default=7)
-    parser.add_argument("--out", action="store_true", help=f"write {RESULT.name}")
-    args = parser.parse_args()
-    other = args.label or str(args.against)
-    trees = {"this tree": ROOT} | ({other: args.against} if args.against else {})
+    args, trees = trees_to_time(__doc__.splitlines()[0], ROOT, repeats=7)
     ref = reference.measure()
     rows = ["| tree | command | median wall time | heavy modules imported |",
             "|---|---|---|---|"]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import time
 from collections.abc import Callable
@@ -39,3 +40,17 @@ def timed(run: Callable[[], Any], single_above: float) -> tuple[Any, float, int]
         if times[0] > single_above:
             break
     return result, statistics.median(times), len(times)
+
+
+def trees_to_time(description: str, root: Path, repeats: int
+                  ) -> tuple[argparse.Namespace, dict[str, Path]]:
+    """The command line of a benchmark that times this source tree ``root`` and, with
+    ``--against DIR [--label TEXT]``, another one: (arguments, ``{label: tree}``)."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--against", type=Path, help="another source tree to time too")
+    parser.add_argument("--label", help="what --against is, e.g. 'commit 60907db'")
+    parser.add_argument("--repeats", type=int, default=repeats)
+    parser.add_argument("--out", action="store_true", help="write the result table")
+    args = parser.parse_args()
+    other = args.label or str(args.against)
+    return args, {"this tree": root} | ({other: args.against} if args.against else {})

@@ -18,7 +18,6 @@ Usage: ``python -m benchmarks.snakemake_overhead [--against DIR [--label TEXT]]
 
 from __future__ import annotations
 
-import argparse
 import datetime
 import os
 import resource
@@ -30,7 +29,7 @@ import time
 from pathlib import Path
 
 from benchmarks import reference
-from benchmarks.machine import cpu_model, report
+from benchmarks.machine import cpu_model, report, trees_to_time
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULT = ROOT / "benchmarks" / "results" / "snakemake_overhead.md"
@@ -73,14 +72,7 @@ def measure(tree: Path, repeats: int) -> dict[str, tuple[float, float]]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--against", type=Path, help="another source tree to time too")
-    parser.add_argument("--label", help="what --against is, e.g. 'commit 60907db'")
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--out", action="store_true", help=f"write {RESULT.name}")
-    args = parser.parse_args()
-    other = args.label or str(args.against)
-    trees = {"this tree": ROOT} | ({other: args.against} if args.against else {})
+    args, trees = trees_to_time(__doc__.splitlines()[0], ROOT, repeats=3)
     load = os.getloadavg()[0]
     ref = reference.measure()
     rows = ["| tree | command | median wall time | median CPU time |", "|---|---|---|---|"]
