@@ -55,12 +55,14 @@ def compute(config: Mapping[str, Any], ensembles: ec.Ensembles) -> xr.Dataset:
 def measure(ds: xr.Dataset) -> Measured:
     """Per variant: the number of significant maxima of the mean A/L, the largest mean
     A/L with its SE and its time."""
+    from scipy.signal import find_peaks  # not at the top: the Snakefile imports this
+
     out: Measured = {}
     for v in fc.variant_names(ds):
         w = ds.mean_A_over_L.sel(variant=v).values
         se = ds.mean_A_over_L_se.sel(variant=v).values
         k = int(np.argmax(w))
-        peaks = ec.find_peaks(w, prominence=PROMINENCE_SE * float(np.max(se)))[0]
+        peaks = find_peaks(w, prominence=PROMINENCE_SE * float(np.max(se)))[0]
         out[f"{v}/maxima"] = Quantity(float(peaks.size))
         out[f"{v}/largest"] = Quantity(float(w[k]), float(se[k]))
         out[f"{v}/t_largest"] = Quantity(float(ds.time[k]))
