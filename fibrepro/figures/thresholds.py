@@ -50,6 +50,7 @@ def _tree(module_name: str) -> ast.Module:
     return ast.parse(inspect.getsource(importlib.import_module(module_name)))
 
 
+@cache
 def documented(module_name: str) -> dict[str, str]:
     """The ``#:`` comment block right above each module-level assignment of
     ``module_name``, joined into one line, by the assigned name."""
@@ -70,6 +71,7 @@ def documented(module_name: str) -> dict[str, str]:
     return out
 
 
+@cache
 def _functions(module_name: str) -> dict[str, ast.FunctionDef]:
     return {n.name: n for n in _tree(module_name).body if isinstance(n, ast.FunctionDef)}
 
