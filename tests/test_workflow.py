@@ -81,12 +81,18 @@ def test_book_needs_no_network(build):
         assert 'class="math' in (html / f"{name}.html").read_text(encoding="utf-8")
 
 
-def test_bad_config_stops_before_any_work(tmp_path):
+@pytest.mark.parametrize("override, named", [
+    ("materials:\n  Vf: 1.5\n", ["materials.Vf", "< 1"]),
+    # a misspelt figure in the skip list would silently keep that figure's check
+    ("numerics:\n  tolerance_check:\n    skip: [fig_tensor_model]\n",
+     ["numerics.tolerance_check.skip: 'fig_tensor_model' is invalid", "fig_tensor_models"]),
+], ids=["schema", "tolerance-check-skip"])
+def test_bad_config_stops_before_any_work(tmp_path, override, named):
     bad = tmp_path / "bad.yaml"
-    bad.write_text("materials:\n  Vf: 1.5\n")
+    bad.write_text(override)
     run = snakemake(tmp_path, extra_config=bad)
     assert run.returncode != 0
-    assert "materials.Vf" in run.stderr and "< 1" in run.stderr
+    assert all(text in run.stderr for text in named), run.stderr[-2000:]
     assert "Traceback" not in run.stderr
     assert not (tmp_path / "results").exists()
 

@@ -43,8 +43,8 @@ from fibrepro.figures.common import Measured, Quantity
 from fibrepro.figures.step_error import FROM_TOLERANCE
 
 __all__ = ["FROM_TOLERANCE", "RUNS", "SUBSETS", "attach", "check_sections",
-           "differences", "num", "quantity", "refined_ensemble", "subsample",
-           "subset_fibres"]
+           "differences", "num", "quantity", "refined_ensemble", "skip_errors",
+           "subsample", "subset_fibres"]
 
 #: the variant whose tolerance is refined
 VARIANT = "corrected"
@@ -54,6 +54,16 @@ SUBSETS = ("all", "first half", "second half")
 RUNS = ("build", "refined")
 #: the artifact attribute that says why the check does not apply ("": it applies)
 STATUS = "tolerance_status"
+
+
+def skip_errors(skip: Sequence[str], ensemble_figures: Sequence[str]) -> list[str]:
+    """One message per name in ``numerics.tolerance_check.skip`` that is not one of
+    ``ensemble_figures`` (the figures computed from merged ensembles, which alone have a
+    check to skip): such a name would skip nothing, and a misspelt figure would keep its
+    check."""
+    return [f"numerics.tolerance_check.skip: {name!r} is invalid: it is not a figure "
+            f"computed from ensembles (accepted: {', '.join(ensemble_figures)})"
+            for name in skip if name not in ensemble_figures]
 
 
 def check_sections(sections: Mapping[str, Any], tolerance: Mapping[str, Any]

@@ -205,3 +205,14 @@ def test_a_figure_artifact_carries_the_refined_subsample(tmp_path):
     # without the refined shards (a skipped figure): stated, num stays 0
     bare = registry.artifact("fig_3_5", config, ensembles=ens)
     assert se.apply(module.measure(bare), bare)["corrected/drift"].num_from == se.CORRECTED
+
+
+def test_skip_errors_name_each_unknown_figure_and_the_accepted_ones():
+    figures = ["fig_3_5", "fig_tensor_models"]
+    assert tc.skip_errors(["fig_tensor_models"], figures) == []
+    assert tc.skip_errors([], figures) == []
+    errors = tc.skip_errors(["fig_3_5", "fig_tensor_model", "fig_4_3"], figures)
+    assert len(errors) == 2
+    assert all(e.startswith("numerics.tolerance_check.skip: ") for e in errors)
+    assert "'fig_tensor_model'" in errors[0] and "'fig_4_3'" in errors[1]
+    assert all("accepted: fig_3_5, fig_tensor_models" in e for e in errors)

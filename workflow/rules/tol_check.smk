@@ -13,6 +13,10 @@ from fibrepro.numerics import tol_check as TOL
 
 TOL_CHECK = f"{RESULTS}/numerics/tol_check"
 TOL_SKIP = set(config["numerics"]["tolerance_check"]["skip"])
+if _skip_errors := TOL.skip_errors(config["numerics"]["tolerance_check"]["skip"],
+                                   REGISTRY.ensemble_figures()):
+    sys.stderr.write("fibrepro: invalid configuration:\n  " + "\n  ".join(_skip_errors) + "\n")
+    sys.exit(1)
 
 
 def tol_check_sections(case):
