@@ -132,23 +132,13 @@ SNAPSHOTS_PER_ROW = 4
 def render(ds: xr.Dataset, paths: list[str]) -> None:
     """Rows of 3-D snapshots per variant (:data:`SNAPSHOTS_PER_ROW` a row); below, the
     shape measures against time."""
-    n_var, n_snap = ds.sizes["variant"], ds.sizes["snapshot"]
-    cols = min(n_snap, SNAPSHOTS_PER_ROW)
-    rows = -(-n_snap // cols)
-    frames_in = sf.FRAME_ROW_IN * rows * n_var
+    n_var = ds.sizes["variant"]
     with st.rc():
-        fig = st.blank(height=frames_in + 4.6)
-        fig.get_layout_engine().set(hspace=sf.FRAME_HSPACE)
-        top, bottom = fig.subfigures(2, 1, height_ratios=(frames_in, 4.6))
-        axes = top.subplots(rows * n_var, cols, subplot_kw={"projection": "3d"},
-                            squeeze=False)
+        fig, top, bottom, frames = sf.frame_rows(n_var, ds.sizes["snapshot"],
+                                                 SNAPSHOTS_PER_ROW, 4.6)
         half = 0.5 * ds.attrs["contour_length"]
-        for i, v in enumerate(ds["variant"].values):
-            for k in range(rows * cols):
-                ax = axes[i * rows + k // cols, k % cols]
-                if k >= n_snap:
-                    ax.set_axis_off()
-                    continue
+        for v, variant_frames in zip(ds["variant"].values, frames, strict=True):
+            for k, ax in enumerate(variant_frames):
                 title = f"$t = {float(ds['snapshot_time'][k]):g}$"
                 if n_var > 1 and k == 0:
                     title = f"{v}: {title}"

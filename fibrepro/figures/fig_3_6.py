@@ -174,26 +174,20 @@ def _window(ds: xr.Dataset, v: Any) -> np.ndarray:
     return (t >= ft[0] - 1e-9) & (t <= ft[-1] + 1e-9)
 
 
+#: frames in a row of the figure: the nine frames fit two rows on the book's width
+FRAMES_PER_ROW = 5
+
+
 def render(ds: xr.Dataset, paths: list[str]) -> None:
-    """Rows of 3-D frames per variant (five a row); below, length and contact."""
-    n_var, n_fr = ds.sizes["variant"], ds.sizes["frame"]
-    cols = min(n_fr, 5)
-    rows = -(-n_fr // cols)
+    """Rows of 3-D frames per variant (:data:`FRAMES_PER_ROW` a row); below, length and
+    contact."""
+    n_var = ds.sizes["variant"]
     with st.rc():
-        frames_in = sf.FRAME_ROW_IN * rows * n_var
-        fig = st.blank(height=frames_in + 3.4)
-        fig.get_layout_engine().set(hspace=sf.FRAME_HSPACE)
-        top, bottom = fig.subfigures(2, 1, height_ratios=(frames_in, 3.4))
-        axes = top.subplots(rows * n_var, cols, subplot_kw={"projection": "3d"},
-                            squeeze=False)
+        fig, top, bottom, frames = sf.frame_rows(n_var, ds.sizes["frame"], FRAMES_PER_ROW, 3.4)
         half = 0.5 * ds.attrs["contour_length"]
         t = ds["time"].values
-        for i, v in enumerate(ds["variant"].values):
-            for k in range(rows * cols):
-                ax = axes[i * rows + k // cols, k % cols]
-                if k >= n_fr:
-                    ax.set_axis_off()
-                    continue
+        for v, variant_frames in zip(ds["variant"].values, frames, strict=True):
+            for k, ax in enumerate(variant_frames):
                 ft = float(ds["frame_time"].sel(variant=v)[k])
                 j = int(np.argmin(np.abs(t - ft)))
                 touching = bool(geo.overlaps(float(ds["contact_distance"].sel(variant=v)[j])))

@@ -34,6 +34,7 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
+import fibrepro.figures.style as st
 from fibrepro.figures.common import variants
 from fibrepro.flow import simple_shear_gradient
 from fibrepro.jeffery import (
@@ -388,6 +389,30 @@ def fibre_axes(ax: Any, half: float, *, title: str = "") -> None:
         axis.set_label_text(name)
     if title:
         ax.set_title(title, pad=0)
+
+
+def frame_rows(n_variants: int, n_frames: int, per_row: int, below_in: float
+               ) -> tuple[Any, Any, Any, list[list[Any]]]:
+    """The layout of Figs. 3.3 and 3.6 (call inside :func:`fibrepro.figures.style.rc`):
+    for each variant, rows of ``n_frames`` 3-D frames, ``per_row`` a row, above a
+    subfigure ``below_in`` inches tall for the panels; the cells past ``n_frames`` in a
+    variant's last row are switched off. Returns the figure, the frames' and the panels'
+    subfigures, and each variant's ``n_frames`` frame axes in order."""
+    cols = min(n_frames, per_row)
+    rows = -(-n_frames // cols)
+    frames_in = FRAME_ROW_IN * rows * n_variants
+    fig = st.blank(height=frames_in + below_in)
+    fig.get_layout_engine().set(hspace=FRAME_HSPACE)
+    top, bottom = fig.subfigures(2, 1, height_ratios=(frames_in, below_in))
+    axes = top.subplots(rows * n_variants, cols, subplot_kw={"projection": "3d"},
+                        squeeze=False)
+    frames = []
+    for i in range(n_variants):
+        cells = [axes[i * rows + k // cols, k % cols] for k in range(rows * cols)]
+        for ax in cells[n_frames:]:
+            ax.set_axis_off()
+        frames.append(cells[:n_frames])
+    return fig, top, bottom, frames
 
 
 def as_list(values: Sequence[Any]) -> list[float]:
