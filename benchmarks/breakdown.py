@@ -6,7 +6,9 @@ however many outputs it has), :func:`breakdown` sums their run times per kind
 (:data:`KINDS`) and sets them against ``cores x wall``: what no job used is the
 scheduler's overhead and idle cores, split into the time before the first job starts
 (Snakemake reading the workflow and building the DAG), between jobs, and after the last
-one ends. :func:`table` writes it as markdown, in seconds and in reference units.
+one ends. :func:`table` writes it as markdown, in seconds and in reference units, and
+:func:`timeline` the jobs themselves for the Performance page's figure
+(:mod:`fibrepro.numerics.build_timeline`).
 """
 
 from __future__ import annotations
@@ -21,8 +23,8 @@ from pathlib import Path
 from benchmarks.reference import Reference
 
 #: the kinds of job, in the order of the table
-KINDS = ("compile kernels", "thesis shards", "corrected shards", "merges", "figure artifacts",
-         "renders", "book", "other")
+KINDS = ("compile kernels", "thesis shards", "corrected shards", "tolerance-check shards",
+         "merges", "figure artifacts", "renders", "book", "other")
 _SHARD = re.compile(r"ensembles/(thesis|corrected)/")
 
 
@@ -43,6 +45,8 @@ def kind(job: Job) -> str:
     if job.rule == "ensemble_shard":
         match = _SHARD.search(job.output)
         return f"{match.group(1)} shards" if match else "other"
+    if job.rule == "tol_check_shard":
+        return "tolerance-check shards"
     if job.rule == "ensemble_merge":
         return "merges"
     if job.rule.endswith("_artifact"):
@@ -106,3 +110,14 @@ def table(parts: dict[str, float], cores: int, wall: float, ref: Reference) -> l
     for name, seconds in parts.items():
         lines.append(f"| {name} | {ref.both(seconds)} | {seconds / total:.0%} |")
     return lines
+
+
+def timeline(jobs: Iterable[Job], started: float, wall: float, cores: int, host: str,
+             ref: Reference) -> dict[str, object]:
+    """The build record :func:`fibrepro.numerics.build_timeline.read_timeline` reads:
+    the host, cores, wall time and reference speed, and per job its rule, kind and
+    start and end in seconds after ``started``."""
+    return {"host": host, "cores": cores, "wall_s": round(wall, 3),
+            "reference_speed": ref.steps_per_second,
+            "jobs": [{"rule": j.rule, "kind": kind(j), "start": round(j.start - started, 3),
+                      "end": round(j.end - started, 3)} for j in jobs]}

@@ -1,4 +1,4 @@
-"""Time the ensemble part of the DAG from scratch; not a test.
+"""Time a build from scratch, by default all of it (what ``./repro build`` runs); not a test.
 
 Runs ``snakemake --cores N <targets>`` in an empty working directory (the repository's
 Snakefile, ``config/config.yaml`` plus any ``--configfile``), and reports
@@ -19,15 +19,18 @@ Snakefile, ``config/config.yaml`` plus any ``--configfile``), and reports
   the build (before it, it would fill the numba cache the build's first jobs compile), and
   every time also in its reference units (ru), which transfer to a host of another speed.
 
-Writes a markdown summary to ``--markdown``. Usage:
+Writes a markdown summary to ``--markdown`` and beside it (``.json``) every job's rule, kind,
+start and end, which the Performance page draws (:mod:`fibrepro.numerics.build_timeline`).
+Usage:
 ``python -m benchmarks.ensemble_build [--cores 2] [--configfile config/ci.yaml]
-[--targets ensembles fig_3_5 ...] [--markdown benchmarks/results/ensemble_build.md]``.
+[--targets all] [--markdown benchmarks/results/ensemble_build.md]``.
 """
 
 from __future__ import annotations
 
 import argparse
 import datetime
+import json
 import os
 import re
 import resource
@@ -46,7 +49,8 @@ from benchmarks.machine import cpu_model, report
 
 ROOT = Path(__file__).resolve().parent.parent
 SHARD_LINE = re.compile(r"fibrepro: (\w+) (\S+) shard (\d+): (\d+) fibres in ([0-9.]+) s")
-TARGETS = ["ensembles", "fig_3_5", "fig_4_5", "fig_4_10", "fig_4_11", "fig_4_12"]
+#: the default target: every figure and the book, as ``./repro build``
+TARGETS = ["all"]
 
 
 def _size(path: Path) -> int:
@@ -62,6 +66,10 @@ def main() -> None:
     ap.add_argument("--markdown", type=Path)
     args = ap.parse_args()
     workdir = args.workdir or Path(tempfile.mkdtemp(prefix="fibrepro_ensemble_build_"))
+    workdir.mkdir(parents=True, exist_ok=True)
+    if any(workdir.iterdir()):
+        ap.error(f"--workdir {workdir}: not empty (the build is timed from scratch; "
+                 "accepted: a new or empty folder)")
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(workdir),
            "--cores", str(args.cores), *args.targets]
@@ -114,9 +122,14 @@ def main() -> None:
     for variant, case, n, fibres, seconds, per, rate in rows:
         lines.append(f"| {variant} | {case} | {n} | {fibres} | {ref.both(seconds)} | "
                      f"{per:.3f} | {ref.units(per):.3g} | {rate} |")
-    parts = breakdown.breakdown(breakdown.read_jobs(workdir), started, ended, args.cores)
+    jobs = breakdown.read_jobs(workdir)
+    parts = breakdown.breakdown(jobs, started, ended, args.cores)
     lines += ["", *breakdown.table(parts, args.cores, wall, ref)]
     report(lines, args.markdown)
+    if args.markdown:  # the jobs, for the Performance page's timeline
+        args.markdown.with_suffix(".json").write_text(json.dumps(
+            breakdown.timeline(jobs, started, wall, args.cores, cpu_model(), ref), indent=1)
+            + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@ import json
 
 import pytest
 
-from benchmarks.breakdown import breakdown, read_jobs, table
+from benchmarks.breakdown import breakdown, kind, read_jobs, table, timeline
 from benchmarks.reference import Reference
+from fibrepro.numerics.build_timeline import lanes, read_timeline
 
 # (rule, outputs, start, end); two cores, the build from t = 95 to t = 162
 JOBS = [("compile_kernels", ["results/kernels/thesis.txt"], 100.0, 110.0),
@@ -70,3 +71,27 @@ def test_the_table_gives_core_time_in_seconds_and_ru_and_the_share(workdir):
     assert "| thesis shards | 40 s = 40 ru | 30% |" in lines
     assert "| idle between jobs | 40 s = 40 ru | 30% |" in lines
     assert len(lines) == 4 + len(parts)
+
+
+def test_the_tolerance_check_shards_are_a_kind_of_their_own(workdir):
+    from benchmarks.breakdown import Job
+
+    job = Job("tol_check_shard",
+              "results/numerics/tol_check/ensembles/corrected/2e3/shard_0000.nc", 0.0, 1.0)
+    assert kind(job) == "tolerance-check shards"
+
+
+def test_the_timeline_record_is_what_the_book_reads(workdir, tmp_path):
+    record = timeline(read_jobs(workdir), 95.0, 67.0, 2, "test host", Reference(2.0e5))
+    assert [(j["kind"], j["start"], j["end"]) for j in record["jobs"]] == [
+        ("compile kernels", 5.0, 15.0), ("corrected shards", 15.0, 35.0),
+        ("thesis shards", 15.0, 55.0), ("renders", 55.0, 60.0), ("book", 60.0, 65.0)]
+    path = tmp_path / "build.json"
+    path.write_text(json.dumps(record))
+    back = read_timeline(path)
+    assert back == record
+    # by hand: the corrected shard (the shorter of the two starting at 15) follows the
+    # compile job on core 0, the thesis shard opens core 1; the render goes to the core
+    # free longest (core 0, free since 35), the book then to core 1 (free since 55)
+    assert lanes([j["start"] for j in back["jobs"]], [j["end"] for j in back["jobs"]]) == [
+        0, 0, 1, 0, 1]
