@@ -115,9 +115,10 @@ def table(parts: dict[str, float], cores: int, wall: float, ref: Reference) -> l
 def timeline(jobs: Iterable[Job], started: float, wall: float, cores: int, host: str,
              ref: Reference) -> dict[str, object]:
     """The build record :func:`fibrepro.numerics.build_timeline.read_timeline` reads:
-    the host, cores, wall time and reference speed, and per job its rule, kind and
-    start and end in seconds after ``started``."""
+    the host, cores, wall time and reference speed, the kinds of job in the table's
+    order (:data:`KINDS`), and per job its rule, kind and start and end in seconds after
+    ``started``."""
     return {"host": host, "cores": cores, "wall_s": round(wall, 3),
-            "reference_speed": ref.steps_per_second,
+            "reference_speed": ref.steps_per_second, "kinds": list(KINDS),
             "jobs": [{"rule": j.rule, "kind": kind(j), "start": round(j.start - started, 3),
                       "end": round(j.end - started, 3)} for j in jobs]}

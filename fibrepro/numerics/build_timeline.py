@@ -58,7 +58,7 @@ def read_timeline(path: str | Path) -> dict[str, Any]:
     except (OSError, ValueError) as err:
         raise ArtifactError(f"build timeline {path}: cannot be read ({err})") from err
     for field, kind in (("cores", int), ("wall_s", (int, float)), ("jobs", list),
-                        ("host", str), ("reference_speed", (int, float))):
+                        ("kinds", list), ("host", str), ("reference_speed", (int, float))):
         if not isinstance(data.get(field) if isinstance(data, dict) else None, kind):
             raise ArtifactError(f"build timeline {path}: field {field!r} is missing or "
                                 f"not a {getattr(kind, '__name__', 'number')}")
@@ -69,10 +69,9 @@ def read_timeline(path: str | Path) -> dict[str, Any]:
     return data
 
 
-def render_build_timeline(timeline: Mapping[str, Any], kinds: Sequence[str],
-                          paths: Sequence[str | Path]) -> None:
+def render_build_timeline(timeline: Mapping[str, Any], paths: Sequence[str | Path]) -> None:
     """One row per core, a bar per job from its start to its end, coloured by its kind
-    (``kinds`` in legend order); time in minutes after the build started."""
+    (the record's ``kinds`` in legend order); time in minutes after the build started."""
     import matplotlib.pyplot as plt
 
     jobs = timeline["jobs"]
@@ -83,7 +82,7 @@ def render_build_timeline(timeline: Mapping[str, Any], kinds: Sequence[str],
     with st.rc():
         fig, ax = plt.subplots(figsize=(st.WIDTH_IN, 1.6 + 0.4 * n_cores),
                                layout="constrained")
-        for colour, kind in enumerate(kinds):
+        for colour, kind in enumerate(timeline["kinds"]):
             mine = [i for i, j in enumerate(jobs) if j["kind"] == kind]
             if mine:
                 ax.barh([core[i] for i in mine], [ends[i] - starts[i] for i in mine],

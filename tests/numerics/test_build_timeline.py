@@ -59,6 +59,7 @@ def test_lanes_refuse_inconsistent_jobs():
 
 
 RECORD = {"host": "test host", "cores": 2, "wall_s": 70.0, "reference_speed": 2.5e5,
+          "kinds": ["thesis shards", "figure artifacts", "book"],
           "jobs": [{"rule": "ensemble_shard", "kind": "thesis shards", "start": 1.0, "end": 50.0},
                    {"rule": "fig_3_1_artifact", "kind": "figure artifacts", "start": 1.0,
                     "end": 20.0},
@@ -82,7 +83,6 @@ def test_the_timeline_is_drawn(tmp_path):
     path = tmp_path / "build.json"
     path.write_text(json.dumps(RECORD))
     out = [tmp_path / "fig" / "build_timeline.png", tmp_path / "fig" / "build_timeline.svg"]
-    render_build_timeline(read_timeline(path), ["thesis shards", "figure artifacts", "book"],
-                          out)
+    render_build_timeline(read_timeline(path), out)
     assert all(p.stat().st_size > 1000 for p in out)
     assert "core 2" in out[1].read_text(encoding="utf-8")
