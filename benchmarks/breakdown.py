@@ -17,7 +17,7 @@ import base64
 import dataclasses
 import json
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from benchmarks.reference import Reference
@@ -60,9 +60,11 @@ def kind(job: Job) -> str:
 
 def read_jobs(workdir: Path) -> list[Job]:
     """The jobs recorded in ``workdir/.snakemake/metadata`` (file names: the output path in
-    URL-safe base64, long ones split into ``@``-prefixed folders)."""
+    URL-safe base64, long ones split into ``@``-prefixed folders). A job with several
+    outputs has a record per output, with the same ``job_hash`` and end but starts that
+    differ by a fraction of a millisecond: it counts once, from its earliest start."""
     root = workdir / ".snakemake" / "metadata"
-    seen: dict[tuple[str, float, float], Job] = {}
+    seen: dict[tuple[str, object], Job] = {}
     for record in sorted(p for p in root.rglob("*") if p.is_file()):
         name = "".join(part.lstrip("@") for part in record.relative_to(root).parts)
         try:
@@ -72,32 +74,53 @@ def read_jobs(workdir: Path) -> list[Job]:
                       float(data["endtime"]))
         except (ValueError, KeyError, TypeError, UnicodeDecodeError):
             continue  # not a job record
-        seen.setdefault((job.rule, job.start, job.end), job)
+        key = (job.rule, data.get("job_hash") or job.end)
+        if key not in seen or job.start < seen[key].start:
+            seen[key] = job
     return sorted(seen.values(), key=lambda j: (j.start, j.output))
 
 
 def breakdown(jobs: Iterable[Job], started: float, ended: float, cores: int
               ) -> dict[str, float]:
-    """Core-seconds per kind of :data:`KINDS` (only the kinds that occur) and the rest of
-    ``cores x (ended - started)``: ``"before the first job"``, ``"after the last job"``
-    (both times ``cores``) and ``"idle between jobs"``."""
-    jobs = list(jobs)
+    """Core-seconds per kind of :data:`KINDS` of ``jobs`` and the rest of
+    ``cores x (ended - started)`` (:func:`breakdown_of_kinds`)."""
+    return breakdown_of_kinds([(kind(j), j.start, j.end) for j in jobs], started, ended,
+                              cores)
+
+
+def breakdown_of_kinds(jobs: Sequence[tuple[str, float, float]], started: float,
+                       ended: float, cores: int) -> dict[str, float]:
+    """Core-seconds per kind (``(kind, start, end)`` per job; the kinds of :data:`KINDS`
+    that occur, in its order) and what no job used of ``cores x (ended - started)``:
+    ``"before the first job"`` and ``"after the last job"`` (both times ``cores``), and
+    ``"idle between jobs"``, the integral of ``max(cores - running, 0)`` from the first
+    job's start to the last one's end. Snakemake stamps a job's start when it schedules
+    it and its end once its outputs are checked, so the records of two jobs that follow
+    each other on one core overlap by about a second: the integral of
+    ``max(running - cores, 0)`` is then given, negated, as ``"overlap of job records"``,
+    and the parts add up to ``cores x (ended - started)``."""
     if not jobs:
         raise ValueError("no job records: was the build run in this working directory?")
     if cores < 1 or ended < started:
         raise ValueError(f"cores must be >= 1 and ended >= started, got {cores}, "
                          f"{started}, {ended}")
     out: dict[str, float] = {}
-    for job in jobs:
-        out[kind(job)] = out.get(kind(job), 0.0) + (job.end - job.start)
-    out = {k: out[k] for k in KINDS if k in out}
-    first, last = min(j.start for j in jobs), max(j.end for j in jobs)
-    before = cores * max(first - started, 0.0)
-    after = cores * max(ended - last, 0.0)
-    busy = sum(out.values())
-    out["before the first job"] = before
-    out["idle between jobs"] = cores * (ended - started) - busy - before - after
-    out["after the last job"] = after
+    for name, start, end in jobs:
+        out[name] = out.get(name, 0.0) + (end - start)
+    out = {k: out[k] for k in (*KINDS, *sorted(set(out) - set(KINDS))) if k in out}
+    first, last = min(j[1] for j in jobs), max(j[2] for j in jobs)
+    events = sorted([(j[1], 1) for j in jobs] + [(j[2], -1) for j in jobs])
+    idle = overlap = 0.0
+    running, t = 0, first
+    for when, change in events:
+        idle += max(cores - running, 0) * (when - t)
+        overlap += max(running - cores, 0) * (when - t)
+        running, t = running + change, when
+    out["before the first job"] = cores * max(first - started, 0.0)
+    out["idle between jobs"] = idle
+    out["after the last job"] = cores * max(ended - last, 0.0)
+    if overlap > 0:
+        out["overlap of job records"] = -overlap
     return out
 
 
@@ -122,3 +145,24 @@ def timeline(jobs: Iterable[Job], started: float, wall: float, cores: int, host:
             "reference_speed": ref.steps_per_second, "kinds": list(KINDS),
             "jobs": [{"rule": j.rule, "kind": kind(j), "start": round(j.start - started, 3),
                       "end": round(j.end - started, 3)} for j in jobs]}
+
+
+def main() -> None:
+    """``python -m benchmarks.breakdown RECORD.json``: the breakdown table of a recorded
+    build (:func:`timeline`), from its jobs' kinds and times alone."""
+    import argparse
+
+    from fibrepro.numerics.build_timeline import read_timeline
+
+    ap = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
+    ap.add_argument("record", type=Path)
+    args = ap.parse_args()
+    rec = read_timeline(args.record)
+    jobs = [(j["kind"], float(j["start"]), float(j["end"])) for j in rec["jobs"]]
+    parts = breakdown_of_kinds(jobs, 0.0, float(rec["wall_s"]), rec["cores"])
+    print("\n".join(table(parts, rec["cores"], float(rec["wall_s"]),
+                          Reference(float(rec["reference_speed"])))))
+
+
+if __name__ == "__main__":
+    main()

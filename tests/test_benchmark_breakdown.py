@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from benchmarks.breakdown import breakdown, kind, read_jobs, table, timeline
+from benchmarks.breakdown import breakdown, breakdown_of_kinds, kind, read_jobs, table, timeline
 from benchmarks.reference import Reference
 from fibrepro.numerics.build_timeline import lanes, read_timeline
 
@@ -21,19 +21,22 @@ JOBS = [("compile_kernels", ["results/kernels/thesis.txt"], 100.0, 110.0),
         ("book", ["results/book/_build/html/index.html"], 155.0, 160.0)]
 
 
-def _record(folder, output, rule, start, end, split=False):
+def _record(folder, output, rule, start, end, job_hash, split=False):
     name = base64.urlsafe_b64encode(output.encode()).decode()
     path = folder / (f"@{name[:8]}/@{name[8:]}" if split else name)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({"rule": rule, "starttime": start, "endtime": end}))
+    path.write_text(json.dumps({"rule": rule, "starttime": start, "endtime": end,
+                                "job_hash": job_hash}))
 
 
 @pytest.fixture
 def workdir(tmp_path):
     meta = tmp_path / ".snakemake" / "metadata"
     for n, (rule, outputs, start, end) in enumerate(JOBS):
-        for output in outputs:
-            _record(meta, output, rule, start, end, split=n == 1)
+        for k, output in enumerate(outputs):
+            # as Snakemake writes them: one record per output, the same job hash and end,
+            # starts a fraction of a millisecond apart (the render's second output later)
+            _record(meta, output, rule, start + 1e-4 * k, end, 1000 + n, split=n == 1)
     (meta / "not-a-record").write_text("{}")
     return tmp_path
 
@@ -90,8 +93,37 @@ def test_the_timeline_record_is_what_the_book_reads(workdir, tmp_path):
     path.write_text(json.dumps(record))
     back = read_timeline(path)
     assert back == record
-    # by hand: the corrected shard (the shorter of the two starting at 15) follows the
-    # compile job on core 0, the thesis shard opens core 1; the render goes to the core
-    # free longest (core 0, free since 35), the book then to core 1 (free since 55)
-    assert lanes([j["start"] for j in back["jobs"]], [j["end"] for j in back["jobs"]]) == [
-        0, 0, 1, 0, 1]
+    # by hand: the compile job on core 0; the corrected shard (the shorter of the two
+    # starting at 15) on core 1, never used, so free longest; the thesis shard on core 0;
+    # the render on core 1 (free since 35), the book on core 0 (free since 55)
+    assert lanes([j["start"] for j in back["jobs"]], [j["end"] for j in back["jobs"]],
+                 2) == [0, 1, 0, 1, 0]
+
+
+def test_overlapping_records_are_counted_apart_from_idle_time():
+    # two cores, 0-30 s: a, b on core 1 (b's record starts 1 s before a's ends), c on
+    # core 2 from 0 to 20, then nothing: by hand, idle 10 core-s (core 2, 20-30 minus
+    # none), records overlapping 1 core-s (three jobs running from 9 to 10)
+    jobs = [("thesis shards", 0.0, 10.0), ("thesis shards", 9.0, 30.0),
+            ("renders", 0.0, 20.0)]
+    parts = breakdown_of_kinds(jobs, 0.0, 30.0, cores=2)
+    assert parts == {"thesis shards": 31.0, "renders": 20.0, "before the first job": 0.0,
+                     "idle between jobs": 10.0, "after the last job": 0.0,
+                     "overlap of job records": -1.0}
+    assert sum(parts.values()) == pytest.approx(2 * 30.0)
+
+
+def test_the_table_of_a_record_is_printed_from_its_kinds(tmp_path, capsys, monkeypatch):
+    from benchmarks import breakdown as bd
+
+    record = {"host": "h", "cores": 2, "wall_s": 30.0, "reference_speed": 1.0e6,
+              "kinds": list(bd.KINDS),
+              "jobs": [{"rule": "ensemble_shard", "kind": "thesis shards", "start": 0.0,
+                        "end": 30.0}]}
+    path = tmp_path / "build.json"
+    path.write_text(json.dumps(record))
+    monkeypatch.setattr("sys.argv", ["breakdown", str(path)])
+    bd.main()
+    out = capsys.readouterr().out
+    assert "| thesis shards | 30 s = 30 ru | 50% |" in out
+    assert "| idle between jobs | 30 s = 30 ru | 50% |" in out

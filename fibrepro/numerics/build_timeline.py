@@ -21,31 +21,23 @@ from fibrepro.artifacts import ArtifactError
 
 __all__ = ["lanes", "read_timeline", "render_build_timeline"]
 
-#: a job may start this many seconds before the one it follows on a core ends: Snakemake
-#: records a job's end after its output is checked and the next job's start when it is
-#: scheduled, so consecutive jobs of one core can overlap by a fraction of a second
-OVERLAP_S = 1.0
-
-
-def lanes(starts: Sequence[float], ends: Sequence[float]) -> list[int]:
-    """The core (0, 1, ...) of each job: in order of start, each job goes to the core
-    that has been free longest (whose last job ended first); a new core is opened only
-    when every open one is still busy more than :data:`OVERLAP_S` after the job starts.
-    So at most as many cores are used as jobs ever ran at once (for jobs that overlap by
-    less than :data:`OVERLAP_S` only where one follows another)."""
+def lanes(starts: Sequence[float], ends: Sequence[float], cores: int) -> list[int]:
+    """The core (``0 .. cores - 1``) of each job: in order of start, each job goes to the
+    core that has been free longest (whose last job ended first). Jobs that a scheduler
+    ran on ``cores`` cores, one at a time on each, land on cores without overlapping (the
+    greedy colouring of intervals); Snakemake's records of two jobs that follow each
+    other overlap by about a second, and such a pair shares a core all the same."""
     if len(starts) != len(ends):
         raise ValueError(f"starts and ends differ in length: {len(starts)} and {len(ends)}")
+    if cores < 1:
+        raise ValueError(f"cores must be at least 1, got {cores}")
     if any(e < s for s, e in zip(starts, ends, strict=True)):
         raise ValueError("every job must end at or after its start")
-    free_at: list[float] = []  # per core, when its last job ended
+    free_at = [-np.inf] * cores  # per core, when its last job ended
     out = [0] * len(starts)
     for i in sorted(range(len(starts)), key=lambda i: (starts[i], ends[i])):
-        core = int(np.argmin(free_at)) if free_at else -1
-        if core < 0 or free_at[core] > starts[i] + OVERLAP_S:
-            free_at.append(ends[i])
-            core = len(free_at) - 1
-        else:
-            free_at[core] = ends[i]
+        core = int(np.argmin(free_at))
+        free_at[core] = ends[i]
         out[i] = core
     return out
 
@@ -75,10 +67,11 @@ def render_build_timeline(timeline: Mapping[str, Any], paths: Sequence[str | Pat
     import matplotlib.pyplot as plt
 
     jobs = timeline["jobs"]
-    core = lanes([float(j["start"]) for j in jobs], [float(j["end"]) for j in jobs])
+    core = lanes([float(j["start"]) for j in jobs], [float(j["end"]) for j in jobs],
+                 int(timeline["cores"]))
     starts = [float(j["start"]) / 60 for j in jobs]
     ends = [float(j["end"]) / 60 for j in jobs]
-    n_cores = max(core, default=0) + 1
+    n_cores = int(timeline["cores"])
     with st.rc():
         fig, ax = plt.subplots(figsize=(st.WIDTH_IN, 1.6 + 0.4 * n_cores),
                                layout="constrained")

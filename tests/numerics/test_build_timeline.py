@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as hs
 
 from fibrepro.artifacts import ArtifactError
-from fibrepro.numerics.build_timeline import OVERLAP_S, lanes, read_timeline, render_build_timeline
+from fibrepro.numerics.build_timeline import lanes, read_timeline, render_build_timeline
 
 
 @hs.composite
@@ -33,29 +33,29 @@ def schedules(draw):
 
 @settings(max_examples=200, deadline=None)
 @given(schedules())
-def test_lanes_never_overlap_and_use_no_more_cores_than_ran(schedule):
+def test_jobs_run_on_cores_land_on_cores_without_overlap(schedule):
     cores, starts, ends = schedule
-    core = lanes(starts, ends)
-    assert len(core) == len(starts)
-    assert set(core) == set(range(len(set(core))))  # cores numbered from 0
-    assert len(set(core)) <= cores
-    for c in set(core):
+    core = lanes(starts, ends, cores)
+    assert len(core) == len(starts) and set(core) <= set(range(cores))
+    for c in range(cores):
         mine = sorted((starts[i], ends[i]) for i in range(len(core)) if core[i] == c)
         for (_, end), (start, _) in itertools.pairwise(mine):
-            assert start >= end - OVERLAP_S
+            assert start >= end
 
 
 def test_a_job_that_starts_just_before_the_last_one_ends_shares_its_core():
     # Snakemake stamps the next job's start a moment before the last one's end
-    assert lanes([0.0, 9.5, 0.0], [10.0, 20.0, 30.0]) == [0, 0, 1]
-    assert lanes([0.0, 8.0], [10.0, 20.0]) == [0, 1]
+    assert lanes([0.0, 9.5, 0.0], [10.0, 20.0, 30.0], 2) == [0, 0, 1]
+    assert lanes([0.0, 10.0, 0.0], [10.0, 20.0, 30.0], 3) == [0, 2, 1]  # a core free longer
 
 
 def test_lanes_refuse_inconsistent_jobs():
     with pytest.raises(ValueError, match="differ in length"):
-        lanes([0.0], [])
+        lanes([0.0], [], 1)
     with pytest.raises(ValueError, match="end at or after its start"):
-        lanes([2.0], [1.0])
+        lanes([2.0], [1.0], 1)
+    with pytest.raises(ValueError, match="cores must be at least 1"):
+        lanes([0.0], [1.0], 0)
 
 
 RECORD = {"host": "test host", "cores": 2, "wall_s": 70.0, "reference_speed": 2.5e5,
