@@ -127,3 +127,24 @@ def test_the_table_of_a_record_is_printed_from_its_kinds(tmp_path, capsys, monke
     out = capsys.readouterr().out
     assert "| thesis shards | 30 s = 30 ru | 50% |" in out
     assert "| idle between jobs | 30 s = 30 ru | 50% |" in out
+
+
+def test_the_shard_table_counts_shard_jobs_from_the_records(tmp_path):
+    import numpy as np
+    import xarray as xr
+
+    from benchmarks.ensemble_build import shard_rows
+
+    meta = tmp_path / ".snakemake" / "metadata"
+    _record(meta, "results/ensembles/thesis/2e3/shard_0000.nc", "ensemble_shard", 0.0, 40.0, 1)
+    _record(meta, "results/ensembles/thesis/2e3/shard_0001.nc", "ensemble_shard", 0.0, 60.0, 2)
+    # the tolerance check's shard of the same case is not one of the ensemble's shards
+    _record(meta, "results/numerics/tol_check/ensembles/thesis/2e3/shard_0000.nc",
+            "tol_check_shard", 60.0, 70.0, 3)
+    ens = tmp_path / "results" / "ensembles" / "thesis"
+    ens.mkdir(parents=True)
+    xr.Dataset({"simulated": ("fibre", np.ones(4, bool)), "dt": ("fibre", np.full(4, 1e-3))},
+               coords={"time": [0.0, 10.0]}).to_netcdf(ens / "2e3.nc")
+    rows = shard_rows(read_jobs(tmp_path), tmp_path / "results" / "ensembles")
+    # by hand: 2 jobs, 100 s, 4 fibres of 1e4 steps each: 400 fibre-steps/s
+    assert rows == [("thesis", "2e3", 2, 4, 100.0, 25.0, "400")]
