@@ -13,7 +13,8 @@ STABILITY = config["numerics"]["stability_map"]
 NUMERICS = f"{RESULTS}/numerics"
 PUBLISHED = ROOT / "benchmarks" / "results"   # what the book shows
 PUBLISH = config["numerics"]["publish"]        # where `numerics` copies a new measurement
-NUMERICS_FIGURES = [f"{NUMERICS}/{name}.{ext}" for name in ("stability_map", "work_precision")
+NUMERICS_FIGURES = [f"{NUMERICS}/{name}.{ext}"
+                    for name in ("stability_map", "work_precision", "build_timeline")
                     for ext in IMAGE_FORMATS] + [f"{NUMERICS}/work_precision.md"]
 
 
@@ -112,7 +113,9 @@ rule numerics_figures:
         stability=PUBLISHED / "stability_map.nc",
         work_precision=PUBLISHED / "work_precision.csv",
         summary=PUBLISHED / "work_precision.json",
-        code=source_files("fibrepro.numerics.plots"),
+        timeline=PUBLISHED / "ensemble_build.json",
+        code=source_files("fibrepro.numerics.plots")
+             + source_files("fibrepro.numerics.build_timeline"),
     output:
         NUMERICS_FIGURES,
     script:
