@@ -105,10 +105,10 @@ howto_cluster.md:
   "51": "definition: 4 x 5 + 3 x 10 + 1 shard jobs of the default configuration (stated in the sentence)"
   "8": "definition: one merge per (variant, case), 2 x 4 in the default configuration"
   "22.05": "the version of Debian's SLURM package the test ran with"
-  "722": "benchmarks/results/ensemble_build.md: the peak memory of one process of the build"
-  "1650": "benchmarks/results/ensemble_build.md: the shards' busy core-seconds"
-  "9": &shards "test: tests/test_cluster_prose.py computes the range of the mean shard times of benchmarks/results/ensemble_build.md"
-  "42": *shards
+  "920": "benchmarks/results/ensemble_build.md: the peak memory of one process of the build"
+  "3813": "benchmarks/results/ensemble_build.md: the shard jobs' busy core-seconds"
+  "23": &shards "test: tests/test_cluster_prose.py computes the range of the mean shard times of benchmarks/results/ensemble_build.md"
+  "104": *shards
 intro.md:
   "3.11": "the oldest Python the project supports (pyproject.toml's requires-python)"
 performance.md:

@@ -18,12 +18,13 @@ PAGE = ROOT / "book" / "howto_cluster.md"
 
 
 def mean_shard_times() -> list[float]:
-    """Seconds per shard of every row of the committed build's table."""
+    """Seconds per shard job of every row of the committed build's table (its job time
+    cell prints ``"<s> s = <ru> ru"``)."""
     out = []
     for line in TABLE.read_text(encoding="utf-8").splitlines():
         cells = [c.strip() for c in line.strip("|").split("|")]
-        if len(cells) == 7 and cells[2].isdigit():
-            out.append(float(cells[4]) / int(cells[2]))
+        if len(cells) == 8 and cells[2].isdigit():
+            out.append(float(cells[4].split(" s = ")[0]) / int(cells[2]))
     return out
 
 
@@ -34,6 +35,6 @@ def test_the_table_has_every_ensemble():
 def test_the_page_states_the_range_of_mean_shard_times():
     times = mean_shard_times()
     low, high = f"{min(times):.0f}", f"{max(times):.0f}"
-    assert (low, high) == ("9", "42")
+    assert (low, high) == ("23", "104")
     stated = re.findall(r"(\d+) to (\d+) s on one core", PAGE.read_text(encoding="utf-8"))
     assert stated == [(low, high)] * 2
