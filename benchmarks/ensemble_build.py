@@ -46,6 +46,7 @@ import xarray as xr
 
 from benchmarks import breakdown, reference
 from benchmarks.machine import cpu_model, report
+from fibrepro.numerics.build_timeline import read_timeline
 
 ROOT = Path(__file__).resolve().parent.parent
 #: the output of an ensemble shard job: results/ensembles/<variant>/<case>/shard_NNNN.nc
@@ -132,7 +133,7 @@ def main() -> None:
     if args.report_of:
         if args.workdir is None or args.peak_mb is None:
             ap.error("--report-of needs the build's --workdir and its --peak-mb")
-        old = json.loads(args.report_of.read_text(encoding="utf-8"))
+        old = read_timeline(args.report_of)
         first = min(j.start for j in breakdown.read_jobs(args.workdir))
         started = first - min(float(j["start"]) for j in old["jobs"])
         lines, record = summary(args.workdir, started, float(old["wall_s"]), args.cores,

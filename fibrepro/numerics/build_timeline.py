@@ -21,6 +21,7 @@ from fibrepro.artifacts import ArtifactError
 
 __all__ = ["lanes", "read_timeline", "render_build_timeline"]
 
+
 def lanes(starts: Sequence[float], ends: Sequence[float], cores: int) -> list[int]:
     """The core (``0 .. cores - 1``) of each job: in order of start, each job goes to the
     core that has been free longest (whose last job ended first). Jobs that a scheduler
@@ -67,11 +68,10 @@ def render_build_timeline(timeline: Mapping[str, Any], paths: Sequence[str | Pat
     import matplotlib.pyplot as plt
 
     jobs = timeline["jobs"]
-    core = lanes([float(j["start"]) for j in jobs], [float(j["end"]) for j in jobs],
-                 int(timeline["cores"]))
+    n_cores = int(timeline["cores"])
+    core = lanes([float(j["start"]) for j in jobs], [float(j["end"]) for j in jobs], n_cores)
     starts = [float(j["start"]) / 60 for j in jobs]
     ends = [float(j["end"]) / 60 for j in jobs]
-    n_cores = int(timeline["cores"])
     with st.rc():
         fig, ax = plt.subplots(figsize=(st.WIDTH_IN, 1.6 + 0.4 * n_cores),
                                layout="constrained")
