@@ -94,11 +94,10 @@ def breakdown_of_kinds(jobs: Sequence[tuple[str, float, float]], started: float,
     that occur, in its order) and what no job used of ``cores x (ended - started)``:
     ``"before the first job"`` and ``"after the last job"`` (both times ``cores``), and
     ``"idle between jobs"``, the integral of ``max(cores - running, 0)`` from the first
-    job's start to the last one's end. Snakemake stamps a job's start when it schedules
-    it and its end once its outputs are checked, so the records of two jobs that follow
-    each other on one core overlap by about a second: the integral of
-    ``max(running - cores, 0)`` is then given, negated, as ``"overlap of job records"``,
-    and the parts add up to ``cores x (ended - started)``."""
+    job's start to the last one's end. Where more jobs than cores are recorded at once
+    (records that overlap, or one job counted twice), the integral of
+    ``max(running - cores, 0)`` is given, negated, as ``"overlap of job records"``, so
+    that the parts add up to ``cores x (ended - started)``."""
     if not jobs:
         raise ValueError("no job records: was the build run in this working directory?")
     if cores < 1 or ended < started:

@@ -26,8 +26,8 @@ def lanes(starts: Sequence[float], ends: Sequence[float], cores: int) -> list[in
     """The core (``0 .. cores - 1``) of each job: in order of start, each job goes to the
     core that has been free longest (whose last job ended first). Jobs that a scheduler
     ran on ``cores`` cores, one at a time on each, land on cores without overlapping (the
-    greedy colouring of intervals); Snakemake's records of two jobs that follow each
-    other overlap by about a second, and such a pair shares a core all the same."""
+    greedy colouring of intervals); where records overlap (more jobs than cores at
+    once), a job still goes to the core that frees first."""
     if len(starts) != len(ends):
         raise ValueError(f"starts and ends differ in length: {len(starts)} and {len(ends)}")
     if cores < 1:

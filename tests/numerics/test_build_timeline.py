@@ -44,7 +44,7 @@ def test_jobs_run_on_cores_land_on_cores_without_overlap(schedule):
 
 
 def test_a_job_that_starts_just_before_the_last_one_ends_shares_its_core():
-    # Snakemake stamps the next job's start a moment before the last one's end
+    # a record that starts before the last one on its core ends still follows it there
     assert lanes([0.0, 9.5, 0.0], [10.0, 20.0, 30.0], 2) == [0, 0, 1]
     assert lanes([0.0, 10.0, 0.0], [10.0, 20.0, 30.0], 3) == [0, 2, 1]  # a core free longer
 
